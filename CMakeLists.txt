@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(trajbench VERSION 0.1.0 DESCRIPTION "Benchmarking optimisers on robot trajectory planning"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TRAJBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TRAJBENCH_BUILD_BENCHMARKS "Build the Google Benchmark program" ON)
+option(TRAJBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(GNUInstallDirs)
+include(cmake/TrajbenchHelpers.cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt 9 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(NLopt 2.7 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+
+if(TRAJBENCH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(problems)
+add_subdirectory(algorithms)
+add_subdirectory(harness)
+add_subdirectory(results)
+add_subdirectory(apps)
+
+if(TRAJBENCH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TRAJBENCH_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# The exported package: find_package(trajbench) gives trajbench::core, ::problems, ...
+include(CMakePackageConfigHelpers)
+install(EXPORT trajbenchTargets NAMESPACE trajbench::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trajbench)
+configure_package_config_file(cmake/trajbenchConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/trajbenchConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trajbench)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/trajbenchConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/trajbenchConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/trajbenchConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trajbench)

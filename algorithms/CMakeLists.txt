@@ -1,0 +1,3 @@
+trajbench_library(algorithms
+  SOURCES src/random_search.cc src/register.cc
+  DEPENDS trajbench::core)

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "trajbench/harness/registries.h"
+
+namespace trajbench::cli {
+
+// Each command adds its subcommand and options to the app and returns the action to run
+// when that subcommand is chosen; the action returns the process exit code.
+using Action = std::function<int()>;
+
+struct Command {
+  CLI::App* app;
+  Action action;
+};
+
+Command AddListCommand(CLI::App& app, const Registries& registries);
+Command AddRunCommand(CLI::App& app, const Registries& registries);
+Command AddDemoCommand(CLI::App& app, const Registries& registries);
+
+}  // namespace trajbench::cli

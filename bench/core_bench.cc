@@ -1,0 +1,51 @@
+// Framework overhead: batch evaluation of a trivial problem, so that the cost of the
+// bookkeeping (budget, best tracking, trace) is visible next to the cost itself.
+#include <benchmark/benchmark.h>
+
+#include "trajbench/core/evaluator.h"
+#include "trajbench/core/rng.h"
+#include "trajbench/problems/test_functions.h"
+
+namespace trajbench {
+namespace {
+
+Eigen::MatrixXd RandomPopulation(const Problem& problem, int count) {
+  Rng rng(1);
+  Eigen::MatrixXd population(problem.dimension(), count);
+  for (Eigen::Index j = 0; j < population.cols(); ++j)
+    for (Eigen::Index i = 0; i < population.rows(); ++i)
+      population(i, j) = rng.Uniform(problem.bounds().lower[i], problem.bounds().upper[i]);
+  return population;
+}
+
+// The problem's own batch evaluation: the floor.
+void BM_SphereBatch(benchmark::State& state) {
+  const TestFunctionProblem sphere(TestFunction::kSphere, 6);
+  const Eigen::MatrixXd population = RandomPopulation(sphere, 1000);
+  Eigen::VectorXd values(population.cols());
+  for (auto _ : state) {
+    sphere.EvaluateBatch(population, values, 1);
+    benchmark::DoNotOptimize(values.data());
+  }
+  state.SetItemsProcessed(state.iterations() * population.cols());
+}
+BENCHMARK(BM_SphereBatch);
+
+// Through the Evaluator, as every algorithm evaluates: adds budget and best tracking.
+void BM_SphereBatchThroughEvaluator(benchmark::State& state) {
+  const TestFunctionProblem sphere(TestFunction::kSphere, 6);
+  const Eigen::MatrixXd population = RandomPopulation(sphere, 1000);
+  Eigen::VectorXd values(population.cols());
+  Evaluator evaluator(sphere, std::numeric_limits<std::int64_t>::max());
+  for (auto _ : state) {
+    evaluator.EvaluateBatch(population, values);
+    benchmark::DoNotOptimize(values.data());
+  }
+  state.SetItemsProcessed(state.iterations() * population.cols());
+}
+BENCHMARK(BM_SphereBatchThroughEvaluator);
+
+}  // namespace
+}  // namespace trajbench
+
+BENCHMARK_MAIN();

@@ -1,0 +1,82 @@
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "trajbench/core/problem.h"
+
+namespace trajbench {
+
+// One point of a convergence trace: after `evaluations` evaluations, the best value was
+// `best_value`. Traces hold the improvements only, in order.
+struct TracePoint {
+  std::int64_t evaluations = 0;
+  double best_value = 0.0;
+  friend bool operator==(const TracePoint&, const TracePoint&) = default;
+};
+
+// Told of every improvement of the best-so-far value during a run (progress displays,
+// live plots). The trace itself is always recorded by the Evaluator.
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual void OnImprovement(const TracePoint& point) = 0;
+};
+
+// Thrown by Evaluator when an evaluation is asked for past the budget. Algorithm::Run
+// catches it: an algorithm never needs to check the budget to stay within it.
+struct BudgetExhausted {};
+
+// Every evaluation of a run goes through here: it enforces the evaluation budget as a hard
+// cap, keeps the best point so far and the convergence trace, and runs batches in parallel.
+// NaN costs count as +infinity, so they never become the best.
+class Evaluator {
+ public:
+  Evaluator(const Problem& problem, std::int64_t budget, int threads = 1,
+            Observer* observer = nullptr);
+
+  const Problem& problem() const { return problem_; }
+  int threads() const { return threads_; }
+  std::int64_t budget() const { return budget_; }
+  std::int64_t used() const { return used_; }
+  // Evaluations left before the current limit (the budget, or a tighter stage limit).
+  std::int64_t remaining() const { return limit_ - used_; }
+  bool exhausted() const { return used_ >= limit_; }
+
+  // Evaluates one point; throws BudgetExhausted when none is left.
+  double Evaluate(std::span<const double> x);
+
+  // Evaluates the columns of `population` into `values`. If fewer evaluations are left than
+  // columns, evaluates (and records) the first ones that fit, sets the rest to +infinity and
+  // throws BudgetExhausted.
+  void EvaluateBatch(const Eigen::Ref<const Eigen::MatrixXd>& population,
+                     Eigen::Ref<Eigen::VectorXd> values);
+
+  // Lowers the limit to at most `used() + evaluations` (staged refinement runs each stage on
+  // part of the budget); ResetLimit() restores the full budget.
+  void LimitTo(std::int64_t evaluations);
+  void ResetLimit() { limit_ = budget_; }
+
+  bool has_best() const { return !best_point_.empty(); }
+  double best_value() const { return best_value_; }
+  const std::vector<double>& best_point() const { return best_point_; }
+  const std::vector<TracePoint>& trace() const { return trace_; }
+
+ private:
+  void Record(std::span<const double> x, double value);
+
+  const Problem& problem_;
+  std::int64_t budget_;
+  std::int64_t limit_;
+  int threads_;
+  Observer* observer_;
+  std::int64_t used_ = 0;
+  double best_value_;
+  std::vector<double> best_point_;
+  std::vector<TracePoint> trace_;
+};
+
+}  // namespace trajbench

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+namespace trajbench {
+
+// SplitMix64 (Steele, Lea, Flood 2014): expands one 64-bit seed into a well-mixed stream.
+// Used to seed Rng and to derive per-trial seeds.
+class SplitMix64 {
+ public:
+  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t Next();
+
+ private:
+  std::uint64_t state_;
+};
+
+// The random engine every algorithm draws from: xoshiro256** 1.0 (Blackman, Vigna 2018) with
+// distributions written here, so a seed gives the same stream on every platform and standard
+// library (std::uniform_real_distribution and friends are implementation-defined).
+// Randomness is always passed in; nothing in trajbench owns a global engine.
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed);
+
+  std::uint64_t NextU64();
+  // Uniform in [0, 1) with 53 random bits.
+  double Uniform();
+  // Uniform in [lo, hi).
+  double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
+  // Uniform integer in [0, n), unbiased (Lemire 2019). n must be > 0.
+  std::uint64_t UniformInt(std::uint64_t n);
+  // Uniform integer in [lo, hi], inclusive.
+  std::int64_t UniformInt(std::int64_t lo, std::int64_t hi);
+  // Standard normal by Marsaglia's polar method. Bit-identical wherever std::log and std::sqrt
+  // are correctly rounded (IEEE sqrt always is; glibc's log is).
+  double Normal();
+  double Normal(double mean, double stddev) { return mean + stddev * Normal(); }
+  bool Bernoulli(double p) { return Uniform() < p; }
+
+ private:
+  std::uint64_t s_[4];
+  double spare_normal_ = 0.0;
+  bool has_spare_normal_ = false;
+};
+
+// Stable 64-bit FNV-1a hash of a string (used to fold names into seeds).
+std::uint64_t StableHash(std::string_view text);
+
+// The seed of one trial, from (master seed, problem label, algorithm label, trial index).
+// It depends on these four only, so adding or removing other entries of an experiment never
+// changes the seeds (and so the results) of the ones that stay.
+std::uint64_t DeriveSeed(std::uint64_t master_seed, std::string_view problem,
+                         std::string_view algorithm, std::uint64_t trial);
+
+}  // namespace trajbench

@@ -1,0 +1,80 @@
+#include "trajbench/core/algorithm.h"
+
+#include <array>
+#include <chrono>
+#include <exception>
+
+#include <fmt/format.h>
+
+#include "trajbench/core/error.h"
+
+namespace trajbench {
+namespace {
+
+constexpr std::array<std::pair<Termination, std::string_view>, 5> kTerminationNames{{
+    {Termination::kBudgetExhausted, "budget_exhausted"},
+    {Termination::kIterationLimit, "iteration_limit"},
+    {Termination::kConverged, "converged"},
+    {Termination::kStopped, "stopped"},
+    {Termination::kFailed, "failed"},
+}};
+
+}  // namespace
+
+std::string_view ToString(Termination termination) {
+  for (const auto& [value, name] : kTerminationNames) {
+    if (value == termination) return name;
+  }
+  return "unknown";
+}
+
+Termination TerminationFromString(std::string_view text) {
+  std::string valid;
+  for (const auto& [value, name] : kTerminationNames) {
+    if (name == text) return value;
+    valid += (valid.empty() ? "" : ", ") + std::string(name);
+  }
+  throw InputError(fmt::format("unknown termination '{}'; valid: {}", text, valid));
+}
+
+RunResult Algorithm::Run(const Problem& problem, const RunSettings& settings, Rng& rng) {
+  if (settings.budget < 1) {
+    throw InputError(fmt::format("budget = {}: must be >= 1", settings.budget));
+  }
+  if (settings.threads < 1) {
+    throw InputError(fmt::format("threads = {}: must be >= 1", settings.threads));
+  }
+  Evaluator evaluator(problem, settings.budget, settings.threads, settings.observer);
+  SearchContext context{evaluator, problem.bounds(), rng};
+  RunResult result;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    result.termination = Search(context);
+  } catch (const BudgetExhausted&) {
+    result.termination = Termination::kBudgetExhausted;
+  } catch (const std::exception& error) {
+    result.termination = Termination::kFailed;
+    result.message = error.what();
+  }
+  result.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.evaluations = evaluator.used();
+  result.best_point = evaluator.best_point();
+  result.best_value = evaluator.best_value();
+  result.trace = evaluator.trace();
+  if (!evaluator.has_best() && result.termination != Termination::kFailed) {
+    result.termination = Termination::kFailed;
+    result.message = "the algorithm evaluated no point";
+  }
+  return result;
+}
+
+Termination IterativeAlgorithm::Search(SearchContext& context) {
+  Initialize(context);
+  for (std::int64_t iteration = 0; iteration < max_iterations_; ++iteration) {
+    if (!Step(context, iteration)) return Termination::kConverged;
+  }
+  return Termination::kIterationLimit;
+}
+
+}  // namespace trajbench

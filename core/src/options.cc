@@ -1,0 +1,294 @@
+#include "trajbench/core/options.h"
+
+#include <charconv>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
+
+#include "trajbench/core/error.h"
+
+namespace trajbench {
+namespace {
+
+std::string Trim(std::string_view s) {
+  const auto first = s.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return "";
+  const auto last = s.find_last_not_of(" \t");
+  return std::string(s.substr(first, last - first + 1));
+}
+
+std::optional<double> ParseReal(std::string_view text) {
+  const std::string trimmed = Trim(text);
+  double value = 0;
+  const auto [end, ec] = std::from_chars(trimmed.data(), trimmed.data() + trimmed.size(), value);
+  if (ec != std::errc() || end != trimmed.data() + trimmed.size() || trimmed.empty()) return {};
+  return value;
+}
+
+std::optional<std::int64_t> ParseInteger(std::string_view text) {
+  const std::string trimmed = Trim(text);
+  std::int64_t value = 0;
+  const auto [end, ec] = std::from_chars(trimmed.data(), trimmed.data() + trimmed.size(), value);
+  if (ec == std::errc() && end == trimmed.data() + trimmed.size() && !trimmed.empty()) return value;
+  // Accept integral reals such as "1e3" or "1000.0".
+  const auto real = ParseReal(text);
+  if (real && std::isfinite(*real) && std::floor(*real) == *real && std::fabs(*real) < 9.0e18)
+    return static_cast<std::int64_t>(*real);
+  return {};
+}
+
+std::string FormatReal(double v) { return fmt::format("{}", v); }
+
+struct TypeName {
+  std::string operator()(int*) const { return "int"; }
+  std::string operator()(std::int64_t*) const { return "int"; }
+  std::string operator()(double*) const { return "real"; }
+  std::string operator()(bool*) const { return "bool"; }
+  std::string operator()(std::string*) const { return "string"; }
+  std::string operator()(std::vector<double>*) const { return "list"; }
+};
+
+struct ValueText {
+  std::string operator()(int* f) const { return std::to_string(*f); }
+  std::string operator()(std::int64_t* f) const { return std::to_string(*f); }
+  std::string operator()(double* f) const { return FormatReal(*f); }
+  std::string operator()(bool* f) const { return *f ? "true" : "false"; }
+  std::string operator()(std::string* f) const { return *f; }
+  std::string operator()(std::vector<double>* f) const {
+    std::vector<std::string> items;
+    for (double v : *f) items.push_back(FormatReal(v));
+    return fmt::format("[{}]", fmt::join(items, ", "));
+  }
+};
+
+}  // namespace
+
+std::string Rule::Describe() const {
+  if (!choices.empty()) return fmt::format("must be one of {{{}}}", fmt::join(choices, ", "));
+  if (size) return fmt::format("must have {} values", *size);
+  if (min && max) {
+    return fmt::format("must be in {}{}, {}{}", min_exclusive ? "(" : "[", FormatReal(*min),
+                       FormatReal(*max), max_exclusive ? ")" : "]");
+  }
+  if (min) return fmt::format("must be {} {}", min_exclusive ? ">" : ">=", FormatReal(*min));
+  if (max) return fmt::format("must be {} {}", max_exclusive ? "<" : "<=", FormatReal(*max));
+  return "";
+}
+
+OptionList& OptionList::AddField(std::string name, Field field, std::string description,
+                                 Rule rule) {
+  for (const auto& entry : entries_) {
+    if (entry.name == name) throw std::logic_error("option defined twice: " + owner_ + "." + name);
+  }
+  entries_.push_back({std::move(name), field, std::move(description), std::move(rule)});
+  return *this;
+}
+
+OptionList& OptionList::AddCheck(std::function<std::optional<std::string>()> check) {
+  checks_.push_back(std::move(check));
+  return *this;
+}
+
+const OptionList::Entry& OptionList::Find(const std::string& name) const {
+  for (const auto& entry : entries_) {
+    if (entry.name == name) return entry;
+  }
+  std::vector<std::string> names;
+  for (const auto& entry : entries_) names.push_back(entry.name);
+  throw InputError(fmt::format("unknown option '{}' for '{}'; valid options: {}", name, owner_,
+                               names.empty() ? "(none)" : fmt::format("{}", fmt::join(names, ", "))));
+}
+
+void OptionList::Set(const std::string& name, const nlohmann::json& value) {
+  if (value.is_string()) return SetFromText(name, value.get<std::string>());
+  const Entry& entry = Find(name);
+  const auto fail = [&](std::string_view expected) {
+    throw InputError(
+        fmt::format("{}.{} = {}: must be {}", owner_, name, value.dump(), expected));
+  };
+  std::visit(
+      [&](auto* field) {
+        using T = std::remove_pointer_t<decltype(field)>;
+        if constexpr (std::is_same_v<T, bool>) {
+          if (!value.is_boolean()) fail("true or false");
+          *field = value.get<bool>();
+        } else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, std::int64_t>) {
+          if (!value.is_number()) fail("an integer");
+          const auto parsed = ParseInteger(value.dump());
+          if (!parsed) fail("an integer");
+          if constexpr (std::is_same_v<T, int>) {
+            if (*parsed > std::numeric_limits<int>::max() ||
+                *parsed < std::numeric_limits<int>::min())
+              fail("an integer that fits in 32 bits");
+          }
+          *field = static_cast<T>(*parsed);
+        } else if constexpr (std::is_same_v<T, double>) {
+          if (!value.is_number()) fail("a number");
+          *field = value.get<double>();
+        } else if constexpr (std::is_same_v<T, std::string>) {
+          fail("a string");
+        } else {
+          if (!value.is_array()) fail("a list of numbers");
+          std::vector<double> items;
+          for (const auto& item : value) {
+            if (!item.is_number()) fail("a list of numbers");
+            items.push_back(item.get<double>());
+          }
+          *field = std::move(items);
+        }
+      },
+      entry.field);
+  Check(entry);
+}
+
+void OptionList::SetFromText(const std::string& name, const std::string& text) {
+  const Entry& entry = Find(name);
+  const auto fail = [&](std::string_view expected) {
+    throw InputError(fmt::format("{}.{} = \"{}\": must be {}", owner_, name, text, expected));
+  };
+  std::visit(
+      [&](auto* field) {
+        using T = std::remove_pointer_t<decltype(field)>;
+        if constexpr (std::is_same_v<T, bool>) {
+          const std::string t = Trim(text);
+          if (t == "true" || t == "1" || t == "yes" || t == "on") {
+            *field = true;
+          } else if (t == "false" || t == "0" || t == "no" || t == "off") {
+            *field = false;
+          } else {
+            fail("true or false");
+          }
+        } else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, std::int64_t>) {
+          const auto parsed = ParseInteger(text);
+          if (!parsed) fail("an integer");
+          if constexpr (std::is_same_v<T, int>) {
+            if (*parsed > std::numeric_limits<int>::max() ||
+                *parsed < std::numeric_limits<int>::min())
+              fail("an integer that fits in 32 bits");
+          }
+          *field = static_cast<T>(*parsed);
+        } else if constexpr (std::is_same_v<T, double>) {
+          const auto parsed = ParseReal(text);
+          if (!parsed) fail("a number");
+          *field = *parsed;
+        } else if constexpr (std::is_same_v<T, std::string>) {
+          *field = text;
+        } else {
+          // A list: "1,2,3", "1;2;3" or "[1, 2, 3]".
+          std::string body = Trim(text);
+          if (body.size() >= 2 && body.front() == '[' && body.back() == ']')
+            body = body.substr(1, body.size() - 2);
+          std::vector<double> items;
+          std::size_t start = 0;
+          while (start <= body.size() && !Trim(body).empty()) {
+            const std::size_t end = body.find_first_of(",;", start);
+            const auto parsed = ParseReal(body.substr(start, end - start));
+            if (!parsed) fail("a list of numbers");
+            items.push_back(*parsed);
+            if (end == std::string::npos) break;
+            start = end + 1;
+          }
+          *field = std::move(items);
+        }
+      },
+      entry.field);
+  Check(entry);
+}
+
+void OptionList::SetAll(const nlohmann::json& values) {
+  if (values.is_null()) return;
+  if (!values.is_object()) {
+    throw InputError(fmt::format("options of '{}' must be an object of name: value, got {}",
+                                 owner_, values.dump()));
+  }
+  for (const auto& [name, value] : values.items()) Set(name, value);
+}
+
+void OptionList::Check(const Entry& entry) const {
+  const Rule& rule = entry.rule;
+  const auto fail = [&] {
+    throw InputError(fmt::format("{}.{} = {}: {}", owner_, entry.name,
+                                 std::visit(ValueText{}, entry.field), rule.Describe()));
+  };
+  std::visit(
+      [&](auto* field) {
+        using T = std::remove_pointer_t<decltype(field)>;
+        if constexpr (std::is_same_v<T, std::string>) {
+          if (!rule.choices.empty() &&
+              std::find(rule.choices.begin(), rule.choices.end(), *field) == rule.choices.end())
+            fail();
+        } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+          if (rule.size && field->size() != *rule.size) fail();
+          for (double v : *field) {
+            if (!std::isfinite(v)) fail();
+          }
+        } else if constexpr (!std::is_same_v<T, bool>) {
+          const double v = static_cast<double>(*field);
+          if (std::isnan(v)) fail();
+          if (rule.min && (rule.min_exclusive ? v <= *rule.min : v < *rule.min)) fail();
+          if (rule.max && (rule.max_exclusive ? v >= *rule.max : v > *rule.max)) fail();
+        }
+      },
+      entry.field);
+}
+
+void OptionList::Validate() const {
+  for (const auto& entry : entries_) Check(entry);
+  for (const auto& check : checks_) {
+    if (auto error = check()) throw InputError(fmt::format("{}: {}", owner_, *error));
+  }
+}
+
+std::vector<OptionInfo> OptionList::Describe() const {
+  std::vector<OptionInfo> infos;
+  for (const auto& entry : entries_) {
+    infos.push_back({entry.name, std::visit(TypeName{}, entry.field),
+                     std::visit(ValueText{}, entry.field), entry.description,
+                     entry.rule.Describe()});
+  }
+  return infos;
+}
+
+nlohmann::json OptionList::ToJson() const {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& entry : entries_) {
+    std::visit([&](auto* field) { out[entry.name] = *field; }, entry.field);
+  }
+  return out;
+}
+
+nlohmann::json ParseOptionText(const std::string& text) {
+  nlohmann::json out = nlohmann::json::object();
+  std::size_t start = 0;
+  // Split on commas that start a new "name=": a list value may itself hold commas ("1,2,3").
+  std::string pending_name, pending_value;
+  const auto flush = [&] {
+    if (pending_name.empty()) return;
+    out[pending_name] = Trim(pending_value);
+    pending_name.clear();
+    pending_value.clear();
+  };
+  while (start <= text.size()) {
+    const std::size_t end = text.find(',', start);
+    const std::string piece = text.substr(start, end == std::string::npos ? end : end - start);
+    const std::size_t eq = piece.find('=');
+    if (eq != std::string::npos) {
+      flush();
+      pending_name = Trim(piece.substr(0, eq));
+      pending_value = piece.substr(eq + 1);
+      if (pending_name.empty()) throw InputError("option without a name in '" + text + "'");
+    } else if (!pending_name.empty()) {
+      pending_value += "," + piece;
+    } else if (!Trim(piece).empty()) {
+      throw InputError("expected name=value, got '" + Trim(piece) + "' in '" + text + "'");
+    }
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  flush();
+  return out;
+}
+
+}  // namespace trajbench

@@ -1,0 +1,50 @@
+#include "trajbench/core/problem.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "trajbench/core/error.h"
+
+namespace trajbench {
+
+bool Bounds::Contains(std::span<const double> x) const {
+  if (x.size() != lower.size()) return false;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!(x[i] >= lower[i] && x[i] <= upper[i])) return false;
+  }
+  return true;
+}
+
+void Bounds::Validate(const std::string& owner) const {
+  if (lower.empty() || lower.size() != upper.size()) {
+    throw InputError(fmt::format("{}: bounds need as many lower as upper values, at least one "
+                                 "(got {} and {})",
+                                 owner, lower.size(), upper.size()));
+  }
+  for (std::size_t i = 0; i < lower.size(); ++i) {
+    if (!std::isfinite(lower[i]) || !std::isfinite(upper[i]) || lower[i] > upper[i]) {
+      throw InputError(fmt::format("{}: bound {} = [{}, {}] must be finite with lower <= upper",
+                                   owner, i, lower[i], upper[i]));
+    }
+  }
+}
+
+Problem::Problem(std::string name, Bounds bounds) : name_(std::move(name)), bounds_(std::move(bounds)) {
+  bounds_.Validate(name_);
+}
+
+void Problem::EvaluateBatch(const Eigen::Ref<const Eigen::MatrixXd>& population,
+                            Eigen::Ref<Eigen::VectorXd> values, int threads) const {
+  const Eigen::Index count = population.cols();
+  const std::size_t dim = static_cast<std::size_t>(population.rows());
+  // Columns of a column-major matrix are contiguous; Eigen::Ref guarantees an inner stride of 1.
+  const double* data = population.data();
+  const Eigen::Index stride = population.outerStride();
+#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
+  for (Eigen::Index i = 0; i < count; ++i) {
+    values[i] = Evaluate(std::span<const double>(data + i * stride, dim));
+  }
+}
+
+}  // namespace trajbench

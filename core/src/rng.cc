@@ -1,0 +1,106 @@
+#include "trajbench/core/rng.h"
+
+#include <cassert>
+#include <cmath>
+
+namespace trajbench {
+namespace {
+
+// GCC and Clang's 128-bit integer, for the one wide multiply below.
+__extension__ using Uint128 = unsigned __int128;
+
+constexpr std::uint64_t RotateLeft(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+
+// The SplitMix64 output function, also a good 64-bit mixer on its own.
+constexpr std::uint64_t Mix(std::uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+}  // namespace
+
+std::uint64_t SplitMix64::Next() {
+  state_ += 0x9e3779b97f4a7c15ULL;
+  return Mix(state_);
+}
+
+Rng::Rng(std::uint64_t seed) {
+  SplitMix64 seeder(seed);
+  for (auto& word : s_) word = seeder.Next();
+}
+
+std::uint64_t Rng::NextU64() {
+  const std::uint64_t result = RotateLeft(s_[1] * 5, 7) * 9;
+  const std::uint64_t t = s_[1] << 17;
+  s_[2] ^= s_[0];
+  s_[3] ^= s_[1];
+  s_[1] ^= s_[2];
+  s_[0] ^= s_[3];
+  s_[2] ^= t;
+  s_[3] = RotateLeft(s_[3], 45);
+  return result;
+}
+
+double Rng::Uniform() { return static_cast<double>(NextU64() >> 11) * 0x1.0p-53; }
+
+std::uint64_t Rng::UniformInt(std::uint64_t n) {
+  assert(n > 0);
+  // Lemire's multiply-and-reject: the high word of x * n is uniform on [0, n) once the
+  // few low words that would bias it are rejected.
+  Uint128 product = static_cast<Uint128>(NextU64()) * n;
+  std::uint64_t low = static_cast<std::uint64_t>(product);
+  if (low < n) {
+    const std::uint64_t threshold = (0 - n) % n;
+    while (low < threshold) {
+      product = static_cast<Uint128>(NextU64()) * n;
+      low = static_cast<std::uint64_t>(product);
+    }
+  }
+  return static_cast<std::uint64_t>(product >> 64);
+}
+
+std::int64_t Rng::UniformInt(std::int64_t lo, std::int64_t hi) {
+  assert(lo <= hi);
+  const std::uint64_t span = static_cast<std::uint64_t>(hi) - static_cast<std::uint64_t>(lo) + 1;
+  if (span == 0) return static_cast<std::int64_t>(NextU64());  // the full 64-bit range
+  return static_cast<std::int64_t>(static_cast<std::uint64_t>(lo) + UniformInt(span));
+}
+
+double Rng::Normal() {
+  if (has_spare_normal_) {
+    has_spare_normal_ = false;
+    return spare_normal_;
+  }
+  double u, v, s;
+  do {
+    u = 2.0 * Uniform() - 1.0;
+    v = 2.0 * Uniform() - 1.0;
+    s = u * u + v * v;
+  } while (s >= 1.0 || s == 0.0);
+  const double factor = std::sqrt(-2.0 * std::log(s) / s);
+  spare_normal_ = v * factor;
+  has_spare_normal_ = true;
+  return u * factor;
+}
+
+std::uint64_t StableHash(std::string_view text) {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) {
+    hash ^= c;
+    hash *= 0x100000001b3ULL;
+  }
+  return hash;
+}
+
+std::uint64_t DeriveSeed(std::uint64_t master_seed, std::string_view problem,
+                         std::string_view algorithm, std::uint64_t trial) {
+  // Each component is mixed in turn, so (a, b) and (b, a) give different seeds.
+  std::uint64_t seed = Mix(master_seed + 0x9e3779b97f4a7c15ULL);
+  seed = Mix(seed ^ StableHash(problem));
+  seed = Mix(seed ^ StableHash(algorithm));
+  seed = Mix(seed ^ (trial + 0x632be59bd9b4e019ULL));
+  return seed;
+}
+
+}  // namespace trajbench

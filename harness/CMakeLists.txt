@@ -1,0 +1,3 @@
+trajbench_library(harness
+  SOURCES src/experiment.cc src/registries.cc
+  DEPENDS trajbench::core trajbench::problems trajbench::algorithms)

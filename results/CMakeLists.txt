@@ -1,0 +1,3 @@
+trajbench_library(results
+  SOURCES src/summary.cc
+  DEPENDS trajbench::core)

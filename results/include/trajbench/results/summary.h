@@ -1,0 +1,25 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace trajbench {
+
+// The final values of one problem x algorithm cell of an experiment.
+struct CellSummary {
+  std::string problem;
+  std::string algorithm;
+  int n = 0;
+  double mean = 0, stddev = 0, median = 0, best = 0, worst = 0;
+  double mean_evaluations = 0;
+  double mean_seconds = 0;
+};
+
+// Sample statistics of `values` (n >= 1; stddev is the n-1 sample standard deviation).
+CellSummary Summarize(std::string problem, std::string algorithm, std::vector<double> values,
+                      double mean_evaluations, double mean_seconds);
+
+// A plain-text table, one row per cell, for a terminal.
+std::string FormatSummaryTable(const std::vector<CellSummary>& cells);
+
+}  // namespace trajbench

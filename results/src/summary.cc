@@ -1,0 +1,49 @@
+#include "trajbench/results/summary.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace trajbench {
+
+CellSummary Summarize(std::string problem, std::string algorithm, std::vector<double> values,
+                      double mean_evaluations, double mean_seconds) {
+  CellSummary cell{std::move(problem), std::move(algorithm)};
+  cell.n = static_cast<int>(values.size());
+  cell.mean_evaluations = mean_evaluations;
+  cell.mean_seconds = mean_seconds;
+  if (values.empty()) return cell;
+  std::sort(values.begin(), values.end());
+  double sum = 0;
+  for (double v : values) sum += v;
+  cell.mean = sum / cell.n;
+  double squares = 0;
+  for (double v : values) squares += (v - cell.mean) * (v - cell.mean);
+  cell.stddev = cell.n > 1 ? std::sqrt(squares / (cell.n - 1)) : 0.0;
+  const std::size_t mid = values.size() / 2;
+  cell.median = values.size() % 2 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
+  cell.best = values.front();
+  cell.worst = values.back();
+  return cell;
+}
+
+std::string FormatSummaryTable(const std::vector<CellSummary>& cells) {
+  std::size_t problem_width = 7, algorithm_width = 9;
+  for (const auto& cell : cells) {
+    problem_width = std::max(problem_width, cell.problem.size());
+    algorithm_width = std::max(algorithm_width, cell.algorithm.size());
+  }
+  std::string out = fmt::format("{:<{}}  {:<{}}  {:>3}  {:>12}  {:>10}  {:>12}  {:>12}  {:>10}  {:>8}\n",
+                                "problem", problem_width, "algorithm", algorithm_width, "n",
+                                "mean", "std", "median", "best", "evals", "seconds");
+  for (const auto& c : cells) {
+    out += fmt::format(
+        "{:<{}}  {:<{}}  {:>3}  {:>12.6g}  {:>10.3g}  {:>12.6g}  {:>12.6g}  {:>10.0f}  {:>8.3f}\n",
+        c.problem, problem_width, c.algorithm, algorithm_width, c.n, c.mean, c.stddev, c.median,
+        c.best, c.mean_evaluations, c.mean_seconds);
+  }
+  return out;
+}
+
+}  // namespace trajbench

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages trajbench needs, and only those missing.
+# Idempotent: with everything present it installs nothing and says so.
+set -euo pipefail
+
+packages=(
+  cmake g++ make git
+  libeigen3-dev libfmt-dev nlohmann-json3-dev libcli11-dev libnlopt-cxx-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  python3-scipy python3-matplotlib  # statistics references and figures, for /usr/bin/python3
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$package")
+  fi
+done
+
+if [[ ${#missing[@]} -eq 0 ]]; then
+  echo "setup: all ${#packages[@]} required packages are installed"
+  exit 0
+fi
+
+echo "setup: installing ${missing[*]}"
+if ! command -v apt-get >/dev/null; then
+  echo "setup: error: apt-get not found; trajbench's set-up expects Debian 12. Install by hand: ${missing[*]}" >&2
+  exit 1
+fi
+sudo=()
+if [[ $(id -u) -ne 0 ]]; then
+  if ! command -v sudo >/dev/null; then
+    echo "setup: error: not root and no sudo; run as root or install: ${missing[*]}" >&2
+    exit 1
+  fi
+  sudo=(sudo)
+fi
+export DEBIAN_FRONTEND=noninteractive
+if ! "${sudo[@]}" apt-get update -qq || ! "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"; then
+  echo "setup: error: apt-get could not install: ${missing[*]} (is the Debian archive reachable?)" >&2
+  exit 1
+fi
+echo "setup: installed ${missing[*]}"

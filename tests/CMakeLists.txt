@@ -1,0 +1,33 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test binary; one test file per source file, in the folder of the library it tests.
+add_executable(trajbench_tests
+  core/algorithm_test.cc
+  core/evaluator_test.cc
+  core/options_test.cc
+  core/problem_test.cc
+  core/registry_test.cc
+  core/rng_test.cc
+  problems/test_functions_test.cc
+  algorithms/random_search_test.cc
+  harness/experiment_test.cc
+  results/summary_test.cc
+)
+target_link_libraries(trajbench_tests PRIVATE trajbench::harness trajbench::results
+                                              GTest::gtest GTest::gtest_main)
+trajbench_warnings(trajbench_tests)
+gtest_discover_tests(trajbench_tests DISCOVERY_TIMEOUT 60)
+
+# The command line: exit codes and messages (tests/apps/cli_test.sh).
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:trajbench>)
+
+# A user's project against the installed package: install, then configure and build
+# tests/consumer with find_package(trajbench). Slow (a second CMake run), so it can be skipped.
+option(TRAJBENCH_TEST_INSTALL "Test find_package(trajbench) from an install" ON)
+if(TRAJBENCH_TEST_INSTALL)
+  add_test(NAME install_consumer
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${CMAKE_COMMAND})
+  set_tests_properties(install_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL ON)
+endif()

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Installs the build tree into a scratch prefix, then builds and runs tests/consumer against it.
+# usage: run.sh BUILD_DIR CONSUMER_SOURCE_DIR CMAKE
+set -euo pipefail
+build=$1 source=$2 cmake=$3
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+"$cmake" --install "$build" --prefix "$scratch/prefix" >/dev/null
+"$cmake" -S "$source" -B "$scratch/build" -DCMAKE_PREFIX_PATH="$scratch/prefix" \
+  -DCMAKE_BUILD_TYPE=Release >/dev/null
+"$cmake" --build "$scratch/build" -j 2 >/dev/null
+"$scratch/build/consumer" | tee /dev/stderr | grep -q "best 8.000 after 1 evaluations"

@@ -1,0 +1,118 @@
+#include "trajbench/core/options.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "trajbench/core/error.h"
+
+namespace trajbench {
+namespace {
+
+struct ExampleOptions {
+  int groups = 2;
+  double mutation = 0.7;
+  bool elitist = true;
+  std::string mode = "gray";
+  std::vector<double> start = {1, 2};
+  std::int64_t population = 1000;
+
+  void Bind(OptionList& list) {
+    list.Add("groups", &groups, "swarm groups", Rule::AtLeast(1))
+        .Add("mutation", &mutation, "mutation probability", Rule::Between(0, 1))
+        .Add("elitist", &elitist, "keep the best")
+        .Add("mode", &mode, "encoding", Rule::OneOf({"gray", "binary"}))
+        .Add("start", &start, "start point", Rule::Size(2))
+        .Add("population", &population, "H", Rule::AtLeast(1))
+        .AddCheck([this]() -> std::optional<std::string> {
+          if (groups > population) return "groups must not exceed population";
+          return std::nullopt;
+        });
+  }
+};
+
+std::string ErrorOf(const std::function<void()>& action) {
+  try {
+    action();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(OptionList, DescribesDefaults) {
+  ExampleOptions options;
+  OptionList list("pso");
+  options.Bind(list);
+  const auto infos = list.Describe();
+  ASSERT_EQ(infos.size(), 6u);
+  EXPECT_EQ(infos[0].name, "groups");
+  EXPECT_EQ(infos[0].type, "int");
+  EXPECT_EQ(infos[0].value, "2");
+  EXPECT_EQ(infos[0].rule, "must be >= 1");
+  EXPECT_EQ(infos[1].value, "0.7");
+  EXPECT_EQ(infos[1].rule, "must be in [0, 1]");
+  EXPECT_EQ(infos[4].value, "[1, 2]");
+}
+
+TEST(OptionList, SetsFromJsonAndFromText) {
+  ExampleOptions options;
+  OptionList list("pso");
+  options.Bind(list);
+  list.SetAll(nlohmann::json{{"groups", 4}, {"mutation", "0.25"}, {"elitist", false}});
+  list.SetFromText("start", "3,4.5");
+  list.SetFromText("population", "1e3");
+  list.Validate();
+  EXPECT_EQ(options.groups, 4);
+  EXPECT_DOUBLE_EQ(options.mutation, 0.25);
+  EXPECT_FALSE(options.elitist);
+  EXPECT_EQ(options.start, (std::vector<double>{3, 4.5}));
+  EXPECT_EQ(options.population, 1000);
+  EXPECT_EQ(list.ToJson()["groups"], 4);
+}
+
+TEST(OptionList, RefusesValuesOutOfRangeNamingTheOption) {
+  ExampleOptions options;
+  OptionList list("pso");
+  options.Bind(list);
+  EXPECT_EQ(ErrorOf([&] { list.Set("groups", 0); }), "pso.groups = 0: must be >= 1");
+  EXPECT_EQ(ErrorOf([&] { list.Set("mutation", 1.5); }), "pso.mutation = 1.5: must be in [0, 1]");
+  EXPECT_EQ(ErrorOf([&] { list.SetFromText("groups", "two"); }),
+            "pso.groups = \"two\": must be an integer");
+  EXPECT_EQ(ErrorOf([&] { list.Set("groups", 2.5); }), "pso.groups = 2.5: must be an integer");
+  EXPECT_EQ(ErrorOf([&] { list.Set("mode", "ternary"); }),
+            "pso.mode = ternary: must be one of {gray, binary}");
+  EXPECT_EQ(ErrorOf([&] { list.SetFromText("start", "1,2,3"); }),
+            "pso.start = [1, 2, 3]: must have 2 values");
+  EXPECT_EQ(ErrorOf([&] { list.SetFromText("elitist", "maybe"); }),
+            "pso.elitist = \"maybe\": must be true or false");
+}
+
+TEST(OptionList, RefusesUnknownNamesListingValidOnes) {
+  ExampleOptions options;
+  OptionList list("pso");
+  options.Bind(list);
+  EXPECT_EQ(ErrorOf([&] { list.Set("grups", 1); }),
+            "unknown option 'grups' for 'pso'; valid options: groups, mutation, elitist, mode, "
+            "start, population");
+}
+
+TEST(OptionList, RunsCrossOptionChecks) {
+  ExampleOptions options;
+  OptionList list("pso");
+  options.Bind(list);
+  list.Set("groups", 5000);
+  EXPECT_EQ(ErrorOf([&] { list.Validate(); }), "pso: groups must not exceed population");
+}
+
+TEST(ParseOptionText, SplitsPairsKeepingListValuesWhole) {
+  const auto json = ParseOptionText("population=50, start=1,2 ,groups=3");
+  EXPECT_EQ(json["population"], "50");
+  EXPECT_EQ(json["start"], "1,2");
+  EXPECT_EQ(json["groups"], "3");
+  EXPECT_TRUE(ParseOptionText("").empty());
+  EXPECT_THROW(ParseOptionText("population"), InputError);
+  EXPECT_THROW(ParseOptionText("=3"), InputError);
+}
+
+}  // namespace
+}  // namespace trajbench
