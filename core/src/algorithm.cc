@@ -44,7 +44,8 @@ RunResult Algorithm::Run(const Problem& problem, const RunSettings& settings, Rn
   if (settings.threads < 1) {
     throw InputError(fmt::format("threads = {}: must be >= 1", settings.threads));
   }
-  Evaluator evaluator(problem, settings.budget, settings.threads, settings.observer);
+  Evaluator evaluator(problem, settings.budget, settings.threads, settings.observer,
+                      settings.stop);
   SearchContext context{evaluator, problem.bounds(), rng};
   RunResult result;
   const auto start = std::chrono::steady_clock::now();
@@ -52,6 +53,8 @@ RunResult Algorithm::Run(const Problem& problem, const RunSettings& settings, Rn
     result.termination = Search(context);
   } catch (const BudgetExhausted&) {
     result.termination = Termination::kBudgetExhausted;
+  } catch (const StopRequested&) {
+    result.termination = Termination::kStopped;
   } catch (const std::exception& error) {
     result.termination = Termination::kFailed;
     result.message = error.what();

@@ -9,12 +9,14 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 }  // namespace
 
-Evaluator::Evaluator(const Problem& problem, std::int64_t budget, int threads, Observer* observer)
+Evaluator::Evaluator(const Problem& problem, std::int64_t budget, int threads, Observer* observer,
+                     const std::atomic<bool>* stop)
     : problem_(problem),
       budget_(std::max<std::int64_t>(budget, 0)),
       limit_(budget_),
       threads_(std::max(threads, 1)),
       observer_(observer),
+      stop_(stop),
       best_value_(kInfinity) {}
 
 void Evaluator::LimitTo(std::int64_t evaluations) {
@@ -35,6 +37,7 @@ void Evaluator::Record(std::span<const double> x, double value) {
 }
 
 double Evaluator::Evaluate(std::span<const double> x) {
+  CheckStop();
   if (exhausted()) throw BudgetExhausted{};
   double value = problem_.Evaluate(x);
   if (std::isnan(value)) value = kInfinity;
@@ -44,6 +47,7 @@ double Evaluator::Evaluate(std::span<const double> x) {
 
 void Evaluator::EvaluateBatch(const Eigen::Ref<const Eigen::MatrixXd>& population,
                               Eigen::Ref<Eigen::VectorXd> values) {
+  CheckStop();
   const Eigen::Index count = population.cols();
   const Eigen::Index fit = std::min<Eigen::Index>(count, remaining());
   if (fit > 0) {

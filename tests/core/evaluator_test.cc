@@ -81,3 +81,22 @@ TEST(Evaluator, StageLimitCapsBelowTheBudget) {
 
 }  // namespace
 }  // namespace trajbench
+
+namespace trajbench {
+namespace {
+
+TEST(Evaluator, StopFlagEndsTheRunBeforeTheNextEvaluation) {
+  LinearProblem problem;
+  std::atomic<bool> stop{false};
+  Evaluator evaluator(problem, 10, 1, nullptr, &stop);
+  evaluator.Evaluate(std::vector<double>{1.0});
+  stop = true;
+  EXPECT_THROW(evaluator.Evaluate(std::vector<double>{2.0}), StopRequested);
+  Eigen::MatrixXd population(1, 2);
+  Eigen::VectorXd values(2);
+  EXPECT_THROW(evaluator.EvaluateBatch(population, values), StopRequested);
+  EXPECT_EQ(evaluator.used(), 1);
+}
+
+}  // namespace
+}  // namespace trajbench

@@ -48,6 +48,7 @@ struct RunSettings {
   std::int64_t budget = 10000;  // evaluations, a hard cap
   int threads = 1;              // OpenMP threads for batch evaluation
   Observer* observer = nullptr;
+  const std::atomic<bool>* stop = nullptr;  // set it (from another thread) to end the run early
 };
 
 // An optimisation algorithm. One object serves one run at a time and may keep its state

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -30,13 +31,18 @@ class Observer {
 // catches it: an algorithm never needs to check the budget to stay within it.
 struct BudgetExhausted {};
 
+// Thrown by Evaluator when the run's stop flag is set (Ctrl-C): the run ends as kStopped.
+struct StopRequested {};
+
 // Every evaluation of a run goes through here: it enforces the evaluation budget as a hard
 // cap, keeps the best point so far and the convergence trace, and runs batches in parallel.
 // NaN costs count as +infinity, so they never become the best.
 class Evaluator {
  public:
+  // `stop`, when given, is polled before each evaluation or batch: once it is true the
+  // evaluator throws StopRequested.
   Evaluator(const Problem& problem, std::int64_t budget, int threads = 1,
-            Observer* observer = nullptr);
+            Observer* observer = nullptr, const std::atomic<bool>* stop = nullptr);
 
   const Problem& problem() const { return problem_; }
   int threads() const { return threads_; }
@@ -67,12 +73,16 @@ class Evaluator {
 
  private:
   void Record(std::span<const double> x, double value);
+  void CheckStop() const {
+    if (stop_ && stop_->load(std::memory_order_relaxed)) throw StopRequested{};
+  }
 
   const Problem& problem_;
   std::int64_t budget_;
   std::int64_t limit_;
   int threads_;
   Observer* observer_;
+  const std::atomic<bool>* stop_;
   std::int64_t used_ = 0;
   double best_value_;
   std::vector<double> best_point_;
