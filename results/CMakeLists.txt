@@ -1,3 +1,3 @@
 trajbench_library(results
-  SOURCES src/summary.cc
+  SOURCES src/summary.cc src/trial_record.cc
   DEPENDS trajbench::core)

@@ -11,8 +11,10 @@ add_executable(trajbench_tests
   core/rng_test.cc
   problems/test_functions_test.cc
   algorithms/random_search_test.cc
-  harness/experiment_test.cc
+  harness/runner_test.cc
+  harness/spec_test.cc
   results/summary_test.cc
+  results/trial_record_test.cc
 )
 target_link_libraries(trajbench_tests PRIVATE trajbench::harness trajbench::results
                                               GTest::gtest GTest::gtest_main)

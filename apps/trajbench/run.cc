@@ -1,81 +1,94 @@
-#include <map>
-
 #include <fmt/format.h>
+#include <fmt/std.h>
 
 #include "commands.h"
+#include "interrupt.h"
 #include "trajbench/core/error.h"
-#include "trajbench/core/options.h"
-#include "trajbench/harness/experiment.h"
+#include "trajbench/harness/runner.h"
 #include "trajbench/results/summary.h"
 
 namespace trajbench::cli {
 namespace {
 
-// "name" or "name:key=value,key=value" (options as on the command line).
-template <typename Spec>
-std::vector<Spec> ParseEntries(const std::vector<std::string>& items) {
-  std::vector<Spec> specs;
-  for (const auto& item : items) {
-    Spec spec;
-    const auto colon = item.find(':');
-    spec.name = item.substr(0, colon);
-    if (colon != std::string::npos) spec.options = ParseOptionText(item.substr(colon + 1));
-    specs.push_back(std::move(spec));
-  }
-  return specs;
-}
+// The flags that build or override a spec.
+struct SpecFlags {
+  std::string spec_file;
+  std::vector<std::string> problems, algorithms;
+  std::optional<int> trials, threads;
+  std::optional<std::uint64_t> seed;
+  std::optional<std::int64_t> budget;
 
-void AddSpecOptions(CLI::App* command, ExperimentSpec& spec, std::vector<std::string>& problems,
-                    std::vector<std::string>& algorithms) {
-  command->add_option("--problems,-p", problems, "problems, as name or name:key=value,...")
-      ->delimiter(' ');
-  command->add_option("--algorithms,-a", algorithms, "algorithms, as name or name:key=value,...")
-      ->delimiter(' ');
-  command->add_option("--trials", spec.trials, "trials per problem and algorithm")
-      ->capture_default_str();
-  command->add_option("--seed", spec.seed, "master seed")->capture_default_str();
-  command->add_option("--budget", spec.budget, "evaluations per trial")->capture_default_str();
-  command->add_option("--threads", spec.threads, "threads")->capture_default_str();
-}
-
-int RunAndPrint(ExperimentSpec spec, const Registries& registries) {
-  const std::vector<TrialRecord> records = RunExperiment(spec, registries);
-  // Group by problem x algorithm in the order of the spec.
-  std::vector<CellSummary> cells;
-  std::map<std::pair<std::string, std::string>, std::vector<const TrialRecord*>> groups;
-  std::vector<std::pair<std::string, std::string>> order;
-  for (const auto& record : records) {
-    auto key = std::make_pair(record.problem, record.algorithm);
-    if (groups[key].empty()) order.push_back(key);
-    groups[key].push_back(&record);
+  void AddTo(CLI::App* command) {
+    command->add_option("spec", spec_file, "experiment spec (JSON); optional with -p and -a")
+        ->check(CLI::ExistingFile);
+    command->add_option("--problems,-p", problems, "problems, as name or name:key=value,...");
+    command->add_option("--algorithms,-a", algorithms, "algorithms, as name or name:key=value,...");
+    command->add_option("--trials", trials, "trials per problem and algorithm");
+    command->add_option("--seed", seed, "master seed");
+    command->add_option("--budget", budget, "evaluations per trial");
+    command->add_option("--threads", threads, "cores to use");
   }
-  for (const auto& key : order) {
-    std::vector<double> values;
-    double evaluations = 0, seconds = 0;
-    for (const auto* record : groups[key]) {
-      values.push_back(record->result.best_value);
-      evaluations += static_cast<double>(record->result.evaluations);
-      seconds += record->result.wall_seconds;
+
+  ExperimentSpec Build() const {
+    ExperimentSpec spec;
+    if (!spec_file.empty()) spec = LoadSpec(spec_file);
+    if (!problems.empty()) {
+      spec.problems.clear();
+      for (const auto& p : problems) spec.problems.push_back(ParseProblemArgument(p));
     }
-    const double n = static_cast<double>(values.size());
-    cells.push_back(Summarize(key.first, key.second, values, evaluations / n, seconds / n));
+    if (!algorithms.empty()) {
+      spec.algorithms.clear();
+      for (const auto& a : algorithms) spec.algorithms.push_back(ParseAlgorithmArgument(a));
+    }
+    if (trials) spec.trials = *trials;
+    if (seed) spec.seed = *seed;
+    if (budget) spec.budget = *budget;
+    if (threads) spec.threads = *threads;
+    if (spec.problems.empty() || spec.algorithms.empty()) {
+      throw InputError("give a spec file, or both --problems and --algorithms");
+    }
+    return spec;
   }
-  fmt::print("{}", FormatSummaryTable(cells));
-  return 0;
-}
+};
 
 }  // namespace
 
 Command AddRunCommand(CLI::App& app, const Registries& registries) {
-  auto* command = app.add_subcommand("run", "run problems x algorithms x trials and print a table");
-  auto spec = std::make_shared<ExperimentSpec>();
-  auto problems = std::make_shared<std::vector<std::string>>();
-  auto algorithms = std::make_shared<std::vector<std::string>>();
-  AddSpecOptions(command, *spec, *problems, *algorithms);
+  auto* command = app.add_subcommand(
+      "run", "run problems x algorithms x trials into a result folder, then print a summary");
+  auto flags = std::make_shared<SpecFlags>();
+  auto output = std::make_shared<std::string>();
+  auto resume = std::make_shared<bool>(false);
+  auto quiet = std::make_shared<bool>(false);
+  flags->AddTo(command);
+  command->add_option("-o,--output", *output, "result folder (created if missing)")->required();
+  command->add_flag("--resume", *resume, "finish the trials missing from the result folder");
+  command->add_flag("--quiet,-q", *quiet, "no progress display");
   return {command, [=, &registries] {
-            spec->problems = ParseEntries<ProblemSpec>(*problems);
-            spec->algorithms = ParseEntries<AlgorithmSpec>(*algorithms);
-            return RunAndPrint(*spec, registries);
+            ExperimentSpec spec;
+            try {
+              spec = flags->Build();
+            } catch (const InputError& e) {
+              throw InputError(flags->spec_file.empty() || std::string(e.what()).starts_with(flags->spec_file)
+                                   ? e.what()
+                                   : fmt::format("{}: {}", flags->spec_file, e.what()));
+            }
+            RunControl control{.resume = *resume, .quiet = *quiet,
+                               .stop = InstallInterruptHandler()};
+            const RunOutcome outcome = RunExperimentToFolder(spec, registries, *output, control);
+            if (outcome.stopped) {
+              fmt::print(stderr,
+                         "stopped: {} of {} trials are in {}; run again with --resume to finish\n",
+                         outcome.already_done + outcome.finished, outcome.total, *output);
+              return kInterruptedExitCode;
+            }
+            const ResultFolder folder = LoadResultFolder(*output);
+            fmt::print("{}", FormatSummaryTable(
+                                 SummarizeTrials(folder.trials, folder.problems, folder.algorithms)));
+            fmt::print("\n{} trials in {} ({} run now, {} already there{})\n", outcome.total,
+                       *output, outcome.finished, outcome.already_done,
+                       outcome.failed ? fmt::format(", {} failed", outcome.failed) : "");
+            return outcome.failed ? 1 : 0;
           }};
 }
 
@@ -87,12 +100,20 @@ Command AddDemoCommand(CLI::App& app, const Registries& registries) {
             spec.name = "demo";
             spec.trials = 3;
             spec.budget = 20000;
+            spec.threads = 2;
             for (const auto& name : registries.problems.Names()) spec.problems.push_back({name});
             for (const auto& name : registries.algorithms.Names())
               spec.algorithms.push_back({name});
-            fmt::print("trajbench demo: {} problems x {} algorithms x {} trials, {} evaluations each\n\n",
+            fmt::print("trajbench demo: {} problems x {} algorithms x {} trials, {} evaluations "
+                       "each\n\n",
                        spec.problems.size(), spec.algorithms.size(), spec.trials, spec.budget);
-            return RunAndPrint(spec, registries);
+            spec.Resolve(registries);
+            const auto records = RunExperiment(spec, registries);
+            std::vector<std::string> problems, algorithms;
+            for (const auto& p : spec.problems) problems.push_back(p.label);
+            for (const auto& a : spec.algorithms) algorithms.push_back(a.label);
+            fmt::print("{}", FormatSummaryTable(SummarizeTrials(records, problems, algorithms)));
+            return 0;
           }};
 }
 

@@ -28,6 +28,28 @@ CellSummary Summarize(std::string problem, std::string algorithm, std::vector<do
   return cell;
 }
 
+std::vector<CellSummary> SummarizeTrials(const std::vector<TrialRecord>& trials,
+                                         const std::vector<std::string>& problems,
+                                         const std::vector<std::string>& algorithms) {
+  std::vector<CellSummary> cells;
+  for (const auto& problem : problems) {
+    for (const auto& algorithm : algorithms) {
+      std::vector<double> values;
+      double evaluations = 0, seconds = 0;
+      for (const auto& record : trials) {
+        if (record.problem != problem || record.algorithm != algorithm) continue;
+        values.push_back(record.result.best_value);
+        evaluations += static_cast<double>(record.result.evaluations);
+        seconds += record.result.wall_seconds;
+      }
+      if (values.empty()) continue;
+      const double n = static_cast<double>(values.size());
+      cells.push_back(Summarize(problem, algorithm, values, evaluations / n, seconds / n));
+    }
+  }
+  return cells;
+}
+
 std::string FormatSummaryTable(const std::vector<CellSummary>& cells) {
   std::size_t problem_width = 7, algorithm_width = 9;
   for (const auto& cell : cells) {

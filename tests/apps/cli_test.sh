@@ -4,6 +4,8 @@
 set -u
 bin=$1
 failures=0
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
 
 # expect CODE PATTERN -- ARGS...: runs trajbench ARGS, checks the exit code and that the
 # combined output matches the extended regular expression PATTERN.
@@ -29,12 +31,54 @@ expect 0 "batch \(int, default 100\)" -- list algorithms
 expect 0 "^sphere" -- list problems
 expect 2 "unknown command 'fly'; valid commands: demo, list, run" -- fly
 expect 2 "robots not in \{problems,algorithms\}" -- list robots
-expect 2 "unknown algorithm 'sa'; valid algorithms: random" -- run -p sphere -a sa
-expect 2 "unknown problem 'moon'" -- run -p moon -a random
-expect 2 "random.batch = 0: must be in \[1, 1000000\]" -- run -p sphere -a random:batch=0
-expect 2 "unknown option 'bach' for 'random'" -- run -p sphere -a random:bach=3
-expect 2 "budget = 0: must be >= 1" -- run -p sphere -a random --budget 0
-expect 0 "sphere +random +2 " -- run -p sphere:dimension=2 -a random --trials 2 --budget 300
+out=$scratch/out
+expect 2 "unknown algorithm 'sa'; valid algorithms: random" -- run -p sphere -a sa -o "$out"
+expect 2 "unknown problem 'moon'" -- run -p moon -a random -o "$out"
+expect 2 "random.batch = 0: must be in \[1, 1000000\]" -- run -p sphere -a random:batch=0 -o "$out"
+expect 2 "unknown option 'bach' for 'random'" -- run -p sphere -a random:bach=3 -o "$out"
+expect 2 "budget = 0: must be >= 1" -- run -p sphere -a random --budget 0 -o "$out"
+expect 2 "give a spec file, or both --problems and --algorithms" -- run -o "$out"
+expect 2 "output is required" -- run -p sphere -a random
+[[ ! -e "$out" ]] || { echo "FAIL: a refused run created $out"; failures=$((failures + 1)); }
+expect 0 "sphere +random +2 " -- run -q -p sphere:dimension=2 -a random --trials 2 --budget 300 -o "$out"
+expect 2 "already holds results; pass --resume" -- run -q -p sphere:dimension=2 -a random --trials 2 --budget 300 -o "$out"
+expect 0 "2 trials in .* \(0 run now, 2 already there\)" -- run -q -p sphere:dimension=2 -a random --trials 2 --budget 300 -o "$out" --resume
+expect 2 "was written by another spec" -- run -q -p sphere:dimension=3 -a random --trials 2 --budget 300 -o "$out" --resume
+[[ $(wc -l <"$out/trials.jsonl") -eq 2 ]] || { echo "FAIL: trials.jsonl changed"; failures=$((failures + 1)); }
+
+# A spec file, with errors that name the file and the field.
+cat >"$scratch/spec.json" <<'JSON'
+{"name": "cli", "trials": 2, "budget": 200, "problems": ["sphere"], "algorithms": ["random"]}
+JSON
+expect 0 "sphere +random +3 " -- run -q "$scratch/spec.json" --trials 3 -o "$scratch/spec-out"
+echo '{"trials": 2, "problems": ["sphere"], "algorithms": [{"name": "random", "optoins": {}}]}' >"$scratch/typo.json"
+expect 2 "typo.json: algorithms\[0\].optoins: unknown field" -- run "$scratch/typo.json" -o "$scratch/typo-out"
+echo '{"trials": 2,' >"$scratch/broken.json"
+expect 2 "broken.json: not valid JSON" -- run "$scratch/broken.json" -o "$scratch/broken-out"
+
+# Ctrl-C: exit code 130, finished trials kept, --resume completes the run.
+"$bin" run -q -p rastrigin -a random --trials 200 --budget 200000 -o "$scratch/int" >/dev/null 2>&1 &
+pid=$!
+sleep 1
+kill -INT $pid
+wait $pid
+status=$?
+if [[ $status -ne 130 ]]; then
+  echo "FAIL: Ctrl-C gave exit $status (want 130)"; failures=$((failures + 1))
+else
+  echo "ok: Ctrl-C exits 130"
+fi
+expect 0 "200 trials in" -- run -q -p rastrigin -a random --trials 200 --budget 200000 -o "$scratch/int" --resume
+
+# kill -9 at an arbitrary moment: every line left is whole or skipped, and --resume finishes.
+"$bin" run -q -p rastrigin -a random --trials 200 --budget 200000 -o "$scratch/kill" >/dev/null 2>&1 &
+pid=$!
+sleep 0.7
+kill -KILL $pid
+wait $pid 2>/dev/null
+expect 0 "200 trials in" -- run -q -p rastrigin -a random --trials 200 --budget 200000 -o "$scratch/kill" --resume
+lines=$(wc -l <"$scratch/kill/trials.jsonl")
+[[ $lines -eq 200 ]] || { echo "FAIL: after kill -9 and resume, $lines lines (want 200)"; failures=$((failures + 1)); }
 
 if [[ $failures -ne 0 ]]; then
   echo "$failures CLI check(s) failed"

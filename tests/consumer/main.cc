@@ -2,7 +2,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "trajbench/harness/experiment.h"
+#include "trajbench/harness/runner.h"
 #include "trajbench/harness/registries.h"
 
 namespace {

@@ -23,6 +23,9 @@ struct RegistryEntry {
   std::string description;
   // The options with their defaults.
   std::function<std::vector<OptionInfo>()> describe_options;
+  // Checks option values and returns every option's final value (defaults filled in),
+  // without creating anything. Throws InputError for a bad option.
+  std::function<nlohmann::json(const nlohmann::json& values)> resolve_options;
   // Creates a product from option values (a JSON object, possibly empty); if `resolved` is
   // given, stores every option's final value there. Throws InputError for a bad option.
   std::function<std::unique_ptr<Product>(const nlohmann::json& values, nlohmann::json* resolved)>
@@ -41,6 +44,14 @@ RegistryEntry<Product> MakeEntry(std::string name, std::string description, Fact
     OptionList list(name);
     options.Bind(list);
     return list.Describe();
+  };
+  entry.resolve_options = [name](const nlohmann::json& values) {
+    Options options;
+    OptionList list(name);
+    options.Bind(list);
+    list.SetAll(values);
+    list.Validate();
+    return list.ToJson();
   };
   entry.create = [name, factory](const nlohmann::json& values, nlohmann::json* resolved) {
     Options options;

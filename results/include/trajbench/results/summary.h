@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "trajbench/results/trial_record.h"
+
 namespace trajbench {
 
 // The final values of one problem x algorithm cell of an experiment.
@@ -18,6 +20,12 @@ struct CellSummary {
 // Sample statistics of `values` (n >= 1; stddev is the n-1 sample standard deviation).
 CellSummary Summarize(std::string problem, std::string algorithm, std::vector<double> values,
                       double mean_evaluations, double mean_seconds);
+
+// One cell per problem x algorithm of `trials`, in the order of `problems` and `algorithms`
+// (cells without trials are left out).
+std::vector<CellSummary> SummarizeTrials(const std::vector<TrialRecord>& trials,
+                                         const std::vector<std::string>& problems,
+                                         const std::vector<std::string>& algorithms);
 
 // A plain-text table, one row per cell, for a terminal.
 std::string FormatSummaryTable(const std::vector<CellSummary>& cells);

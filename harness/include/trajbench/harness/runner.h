@@ -1,0 +1,48 @@
+#pragma once
+
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "trajbench/core/algorithm.h"
+#include "trajbench/harness/registries.h"
+#include "trajbench/harness/spec.h"
+#include "trajbench/results/trial_record.h"
+
+namespace trajbench {
+
+struct RunControl {
+  bool resume = false;  // finish the trials missing from the folder
+  bool quiet = false;   // no progress display
+  std::FILE* progress = stderr;
+  const std::atomic<bool>* stop = nullptr;  // set it (Ctrl-C) to stop at the next evaluation
+};
+
+struct RunOutcome {
+  int total = 0;         // trials in the spec
+  int already_done = 0;  // found finished in the folder
+  int finished = 0;      // run and written now
+  int failed = 0;        // of those, ended with an error (recorded, the run went on)
+  bool stopped = false;  // the stop flag ended the run early; the missing trials can resume
+};
+
+// Runs `spec` into the result folder `dir`: manifest.json first, then one line of trials.jsonl
+// per finished trial, appended and flushed as it ends (results/FORMAT.md). A folder that
+// already holds results is refused unless `control.resume`, which runs only the missing trials
+// and refuses a folder whose spec hash differs. Throws InputError before any trial for a bad
+// spec or folder.
+RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registries,
+                                 const std::filesystem::path& dir, const RunControl& control = {});
+
+// The same in memory, records sorted by (problem, algorithm, trial) in the spec's order.
+std::vector<TrialRecord> RunExperiment(ExperimentSpec spec, const Registries& registries);
+
+// The algorithm of `spec` as it runs on the problem labelled `problem`: its options there,
+// wrapped in staged refinement when the spec asks for it.
+std::unique_ptr<Algorithm> CreateAlgorithm(const Registries& registries, const AlgorithmSpec& spec,
+                                           const std::string& problem);
+
+}  // namespace trajbench

@@ -1,0 +1,86 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "trajbench/harness/registries.h"
+
+namespace trajbench {
+
+struct ProblemSpec {
+  std::string name;   // registry name
+  std::string label;  // unique within the experiment; the name when not given
+  nlohmann::json options = nlohmann::json::object();
+  std::int64_t budget = 0;  // evaluations per trial on this problem; 0: the experiment's
+};
+
+// Staged refinement (paper, section 4.1): K stages, each searching a box shrunk by `shrink`
+// around the best point so far.
+struct StagedSpec {
+  int stages = 4;
+  double shrink = 100.0;
+  friend bool operator==(const StagedSpec&, const StagedSpec&) = default;
+};
+
+// What an algorithm entry changes on one problem (the paper tunes H, W, S and the number of
+// stages per experiment).
+struct AlgorithmOverride {
+  nlohmann::json options = nlohmann::json::object();  // merged over the entry's options
+  std::optional<StagedSpec> staged;
+};
+
+struct AlgorithmSpec {
+  std::string name;
+  std::string label;
+  nlohmann::json options = nlohmann::json::object();
+  std::optional<StagedSpec> staged;
+  std::map<std::string, AlgorithmOverride> per_problem;  // by problem label
+
+  // The options and staging that apply on the problem labelled `problem`.
+  nlohmann::json OptionsFor(const std::string& problem) const;
+  std::optional<StagedSpec> StagedFor(const std::string& problem) const;
+};
+
+// Problems x algorithms x trials. Trial t of (problem P, algorithm A) is seeded with
+// DeriveSeed(seed, P's label, A's label, t), so it does not depend on the other entries, the
+// thread count or the order in which trials finish.
+struct ExperimentSpec {
+  std::string name = "experiment";
+  std::uint64_t seed = 1;
+  int trials = 1;
+  std::int64_t budget = 10000;  // evaluations per trial, unless a problem sets its own
+  int threads = 1;              // at most this many cores busy
+  std::vector<ProblemSpec> problems;
+  std::vector<AlgorithmSpec> algorithms;
+
+  // Fills empty labels, resolves every option to its final value (defaults included) and
+  // checks everything against `registries`, so a bad spec fails before any trial runs.
+  // Throws InputError naming the field.
+  void Resolve(const Registries& registries);
+
+  std::int64_t BudgetFor(const ProblemSpec& problem) const {
+    return problem.budget > 0 ? problem.budget : budget;
+  }
+};
+
+// Reads a spec from JSON; `source` (a file name) prefixes every error, with the field:
+// "paper.json: problems[1].budget: must be an integer >= 1".
+ExperimentSpec SpecFromJson(const nlohmann::json& json, const std::string& source);
+ExperimentSpec LoadSpec(const std::filesystem::path& path);
+nlohmann::json ToJson(const ExperimentSpec& spec);
+
+// The hash of what decides a resolved spec's results (everything but `threads` and `name`),
+// as 16 hex digits. A resumed run must match it.
+std::string SpecHash(const ExperimentSpec& spec);
+
+// "name" or "name:key=value,key=value" as given on the command line.
+ProblemSpec ParseProblemArgument(const std::string& text);
+AlgorithmSpec ParseAlgorithmArgument(const std::string& text);
+
+}  // namespace trajbench

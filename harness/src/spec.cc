@@ -1,0 +1,266 @@
+#include "trajbench/harness/spec.h"
+
+#include <fstream>
+#include <set>
+
+#include <fmt/format.h>
+#include <fmt/std.h>
+
+#include "trajbench/core/error.h"
+#include "trajbench/core/options.h"
+#include "trajbench/core/rng.h"
+
+namespace trajbench {
+namespace {
+
+// Reads JSON fields with errors that say where: "spec.json: algorithms[2].staged.stages: ...".
+class Reader {
+ public:
+  Reader(const nlohmann::json& json, std::string where) : json_(json), where_(std::move(where)) {}
+
+  [[noreturn]] void Fail(const std::string& field, const std::string& rule) const {
+    throw InputError(fmt::format("{}{}: {}", where_, field.empty() ? "" : "." + field, rule));
+  }
+  void RequireObject(const std::set<std::string>& allowed) const {
+    if (!json_.is_object()) Fail("", fmt::format("must be an object, got {}", json_.dump()));
+    for (const auto& [key, value] : json_.items()) {
+      if (!allowed.count(key)) {
+        Fail(key, fmt::format("unknown field; valid fields: {}", fmt::join(allowed, ", ")));
+      }
+    }
+  }
+  bool Has(const std::string& key) const { return json_.contains(key); }
+  const nlohmann::json& operator[](const std::string& key) const { return json_.at(key); }
+  std::string Sub(const std::string& key) const { return where_ + "." + key; }
+
+  std::string String(const std::string& key, std::string fallback) const {
+    if (!Has(key)) return fallback;
+    if (!json_[key].is_string()) Fail(key, "must be a string");
+    return json_[key].get<std::string>();
+  }
+  template <typename Int>
+  Int Integer(const std::string& key, Int fallback, Int min) const {
+    if (!Has(key)) return fallback;
+    const auto& value = json_[key];
+    // Every minimum here is >= 0; nlohmann stores non-negative integers as unsigned.
+    const bool ok = value.is_number_unsigned()
+                        ? value.get<std::uint64_t>() >= static_cast<std::uint64_t>(min)
+                        : value.is_number_integer() &&
+                              value.get<std::int64_t>() >= static_cast<std::int64_t>(min);
+    if (!ok) {
+      Fail(key, fmt::format("{} must be an integer >= {}", value.dump(), min));
+    }
+    return value.get<Int>();
+  }
+  double Real(const std::string& key, double fallback, double above) const {
+    if (!Has(key)) return fallback;
+    const auto& value = json_[key];
+    if (!value.is_number() || !(value.get<double>() > above)) {
+      Fail(key, fmt::format("{} must be a number > {}", value.dump(), above));
+    }
+    return value.get<double>();
+  }
+  nlohmann::json Object(const std::string& key) const {
+    if (!Has(key)) return nlohmann::json::object();
+    if (!json_[key].is_object()) Fail(key, "must be an object of name: value");
+    return json_[key];
+  }
+
+ private:
+  const nlohmann::json& json_;
+  std::string where_;
+};
+
+StagedSpec ReadStaged(const nlohmann::json& json, const std::string& where) {
+  Reader r(json, where);
+  r.RequireObject({"stages", "shrink"});
+  StagedSpec staged;
+  staged.stages = r.Integer<int>("stages", staged.stages, 1);
+  staged.shrink = r.Real("shrink", staged.shrink, 1.0);
+  return staged;
+}
+
+nlohmann::json StagedJson(const StagedSpec& staged) {
+  return {{"stages", staged.stages}, {"shrink", staged.shrink}};
+}
+
+template <typename Spec>
+void ResolveLabels(std::vector<Spec>& specs, const char* field) {
+  if (specs.empty()) throw InputError(fmt::format("{}: the experiment needs at least one", field));
+  std::set<std::string> labels;
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    if (specs[i].label.empty()) specs[i].label = specs[i].name;
+    if (!labels.insert(specs[i].label).second) {
+      throw InputError(fmt::format("{}[{}]: label '{}' is used twice; give each a distinct label",
+                                   field, i, specs[i].label));
+    }
+  }
+}
+
+// "name" or "name:k=v,...".
+template <typename Spec>
+Spec ParseArgument(const std::string& text) {
+  Spec spec;
+  const auto colon = text.find(':');
+  spec.name = text.substr(0, colon);
+  if (spec.name.empty()) throw InputError(fmt::format("'{}': expected name or name:k=v,...", text));
+  if (colon != std::string::npos) spec.options = ParseOptionText(text.substr(colon + 1));
+  return spec;
+}
+
+}  // namespace
+
+nlohmann::json AlgorithmSpec::OptionsFor(const std::string& problem) const {
+  nlohmann::json merged = options;
+  if (const auto it = per_problem.find(problem); it != per_problem.end()) {
+    merged.update(it->second.options);
+  }
+  return merged;
+}
+
+std::optional<StagedSpec> AlgorithmSpec::StagedFor(const std::string& problem) const {
+  if (const auto it = per_problem.find(problem); it != per_problem.end() && it->second.staged) {
+    return it->second.staged;
+  }
+  return staged;
+}
+
+void ExperimentSpec::Resolve(const Registries& registries) {
+  if (trials < 1) throw InputError(fmt::format("trials = {}: must be >= 1", trials));
+  if (budget < 1) throw InputError(fmt::format("budget = {}: must be >= 1", budget));
+  if (threads < 1) throw InputError(fmt::format("threads = {}: must be >= 1", threads));
+  ResolveLabels(problems, "problems");
+  ResolveLabels(algorithms, "algorithms");
+  std::set<std::string> problem_labels;
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    auto& problem = problems[i];
+    // An unknown name lists the valid ones; options are checked without building the problem.
+    problem.options = registries.problems.Get(problem.name).resolve_options(problem.options);
+    if (problem.budget < 0) {
+      throw InputError(fmt::format("problems[{}].budget = {}: must be >= 1", i, problem.budget));
+    }
+    problem_labels.insert(problem.label);
+  }
+  for (std::size_t i = 0; i < algorithms.size(); ++i) {
+    auto& algorithm = algorithms[i];
+    const auto& entry = registries.algorithms.Get(algorithm.name);
+    for (const auto& [label, override_] : algorithm.per_problem) {
+      if (!problem_labels.count(label)) {
+        throw InputError(fmt::format("algorithms[{}].per_problem: no problem is labelled '{}'", i,
+                                     label));
+      }
+      (void)override_;
+    }
+    const nlohmann::json resolved = entry.resolve_options(algorithm.options);
+    for (auto& [label, override_] : algorithm.per_problem) {
+      const nlohmann::json resolved_override = entry.resolve_options(algorithm.OptionsFor(label));
+      nlohmann::json changed = nlohmann::json::object();
+      for (const auto& [key, value] : resolved_override.items()) {
+        if (resolved[key] != value) changed[key] = value;
+      }
+      override_.options = changed;
+    }
+    algorithm.options = resolved;
+  }
+}
+
+ExperimentSpec SpecFromJson(const nlohmann::json& json, const std::string& source) {
+  Reader root(json, source);
+  root.RequireObject({"name", "seed", "trials", "budget", "threads", "problems", "algorithms"});
+  ExperimentSpec spec;
+  spec.name = root.String("name", spec.name);
+  spec.seed = root.Integer<std::uint64_t>("seed", spec.seed, 0);
+  spec.trials = root.Integer<int>("trials", spec.trials, 1);
+  spec.budget = root.Integer<std::int64_t>("budget", spec.budget, 1);
+  spec.threads = root.Integer<int>("threads", spec.threads, 1);
+  for (const char* list : {"problems", "algorithms"}) {
+    if (!root.Has(list) || !root[list].is_array()) root.Fail(list, "must be a list");
+  }
+  const auto& problems = root["problems"];
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    const std::string where = fmt::format("{}: problems[{}]", source, i);
+    if (problems[i].is_string()) {
+      spec.problems.push_back({problems[i].get<std::string>()});
+      continue;
+    }
+    Reader r(problems[i], where);
+    r.RequireObject({"name", "label", "options", "budget"});
+    if (!r.Has("name")) r.Fail("name", "is required");
+    spec.problems.push_back({r.String("name", ""), r.String("label", ""), r.Object("options"),
+                             r.Integer<std::int64_t>("budget", 0, 1)});
+  }
+  const auto& algorithms = root["algorithms"];
+  for (std::size_t i = 0; i < algorithms.size(); ++i) {
+    const std::string where = fmt::format("{}: algorithms[{}]", source, i);
+    if (algorithms[i].is_string()) {
+      spec.algorithms.push_back({algorithms[i].get<std::string>()});
+      continue;
+    }
+    Reader r(algorithms[i], where);
+    r.RequireObject({"name", "label", "options", "staged", "per_problem"});
+    if (!r.Has("name")) r.Fail("name", "is required");
+    AlgorithmSpec algorithm{r.String("name", ""), r.String("label", ""), r.Object("options")};
+    if (r.Has("staged")) algorithm.staged = ReadStaged(r["staged"], r.Sub("staged"));
+    const nlohmann::json per_problem = r.Object("per_problem");
+    for (const auto& [label, value] : per_problem.items()) {
+      Reader o(value, r.Sub("per_problem." + label));
+      o.RequireObject({"options", "staged"});
+      AlgorithmOverride override_{o.Object("options")};
+      if (o.Has("staged")) override_.staged = ReadStaged(o["staged"], o.Sub("staged"));
+      algorithm.per_problem[label] = override_;
+    }
+    spec.algorithms.push_back(std::move(algorithm));
+  }
+  return spec;
+}
+
+ExperimentSpec LoadSpec(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("cannot read spec file {}", path));
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(fmt::format("{}: not valid JSON: {}", path.string(), e.what()));
+  }
+  return SpecFromJson(json, path.string());
+}
+
+nlohmann::json ToJson(const ExperimentSpec& spec) {
+  nlohmann::json problems = nlohmann::json::array();
+  for (const auto& p : spec.problems) {
+    problems.push_back({{"name", p.name}, {"label", p.label}, {"options", p.options},
+                        {"budget", spec.BudgetFor(p)}});
+  }
+  nlohmann::json algorithms = nlohmann::json::array();
+  for (const auto& a : spec.algorithms) {
+    nlohmann::json entry = {{"name", a.name}, {"label", a.label}, {"options", a.options}};
+    if (a.staged) entry["staged"] = StagedJson(*a.staged);
+    if (!a.per_problem.empty()) {
+      nlohmann::json per_problem = nlohmann::json::object();
+      for (const auto& [label, o] : a.per_problem) {
+        per_problem[label] = {{"options", o.options}};
+        if (o.staged) per_problem[label]["staged"] = StagedJson(*o.staged);
+      }
+      entry["per_problem"] = per_problem;
+    }
+    algorithms.push_back(entry);
+  }
+  return {{"name", spec.name},         {"seed", spec.seed},       {"trials", spec.trials},
+          {"budget", spec.budget},     {"threads", spec.threads}, {"problems", problems},
+          {"algorithms", algorithms}};
+}
+
+std::string SpecHash(const ExperimentSpec& spec) {
+  nlohmann::json json = ToJson(spec);
+  json.erase("threads");  // never changes a result
+  json.erase("name");
+  return fmt::format("{:016x}", StableHash(json.dump()));
+}
+
+ProblemSpec ParseProblemArgument(const std::string& text) { return ParseArgument<ProblemSpec>(text); }
+AlgorithmSpec ParseAlgorithmArgument(const std::string& text) {
+  return ParseArgument<AlgorithmSpec>(text);
+}
+
+}  // namespace trajbench

@@ -1,0 +1,145 @@
+#include "trajbench/results/trial_record.h"
+
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "trajbench/core/error.h"
+
+namespace trajbench {
+namespace {
+
+// JSON has no infinity: a cost of +inf (a point never evaluated, a NaN cost) is written as
+// null and read back as +inf.
+nlohmann::json Number(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+double NumberFrom(const nlohmann::json& json) {
+  return json.is_null() ? std::numeric_limits<double>::infinity() : json.get<double>();
+}
+
+const nlohmann::json& Field(const nlohmann::json& json, const char* name) {
+  const auto it = json.find(name);
+  if (it == json.end()) throw InputError(fmt::format("trial record has no field '{}'", name));
+  return *it;
+}
+
+}  // namespace
+
+nlohmann::json ToJson(const TrialRecord& record) {
+  const RunResult& r = record.result;
+  nlohmann::json trace = nlohmann::json::array();
+  for (const auto& point : r.trace) trace.push_back({point.evaluations, Number(point.best_value)});
+  return {
+      {"problem", record.problem},
+      {"problem_name", record.problem_name},
+      {"algorithm", record.algorithm},
+      {"algorithm_name", record.algorithm_name},
+      {"options", record.options},
+      {"trial", record.trial},
+      {"seed", record.seed},
+      {"best_value", Number(r.best_value)},
+      {"best_point", r.best_point},
+      {"feasible", record.feasible},
+      {"evaluations", r.evaluations},
+      {"wall_seconds", r.wall_seconds},
+      {"termination", std::string(ToString(r.termination))},
+      {"message", r.message},
+      {"trace", trace},
+  };
+}
+
+TrialRecord TrialRecordFromJson(const nlohmann::json& json) {
+  if (!json.is_object()) throw InputError("trial record is not a JSON object");
+  TrialRecord record;
+  try {
+    record.problem = Field(json, "problem").get<std::string>();
+    record.problem_name = Field(json, "problem_name").get<std::string>();
+    record.algorithm = Field(json, "algorithm").get<std::string>();
+    record.algorithm_name = Field(json, "algorithm_name").get<std::string>();
+    record.options = Field(json, "options");
+    record.trial = Field(json, "trial").get<int>();
+    record.seed = Field(json, "seed").get<std::uint64_t>();
+    record.feasible = Field(json, "feasible").get<bool>();
+    RunResult& r = record.result;
+    r.best_value = NumberFrom(Field(json, "best_value"));
+    r.best_point = Field(json, "best_point").get<std::vector<double>>();
+    r.evaluations = Field(json, "evaluations").get<std::int64_t>();
+    r.wall_seconds = Field(json, "wall_seconds").get<double>();
+    r.termination = TerminationFromString(Field(json, "termination").get<std::string>());
+    r.message = json.value("message", "");
+    for (const auto& point : Field(json, "trace")) {
+      r.trace.push_back({point.at(0).get<std::int64_t>(), NumberFrom(point.at(1))});
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(fmt::format("malformed trial record: {}", e.what()));
+  }
+  return record;
+}
+
+TrialFile ReadTrialFile(const std::filesystem::path& path) {
+  TrialFile file;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return file;
+  std::string line;
+  std::uintmax_t offset = 0;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (in.eof()) {  // no newline after it: a line cut short by a killed run
+      file.had_partial_line = !line.empty();
+      break;
+    }
+    offset += line.size() + 1;
+    if (line.empty()) {
+      file.valid_bytes = offset;
+      continue;
+    }
+    try {
+      file.records.push_back(TrialRecordFromJson(nlohmann::json::parse(line)));
+    } catch (const std::exception& e) {
+      throw InputError(fmt::format("{}:{}: {}", path.string(), number, e.what()));
+    }
+    file.valid_bytes = offset;
+  }
+  return file;
+}
+
+ResultFolder LoadResultFolder(const std::filesystem::path& dir) {
+  ResultFolder folder;
+  folder.path = dir;
+  const auto manifest_path = dir / "manifest.json";
+  std::ifstream in(manifest_path);
+  if (!in) {
+    throw InputError(fmt::format("{} is not a result folder: it has no manifest.json", dir.string()));
+  }
+  try {
+    folder.manifest = nlohmann::json::parse(in);
+    const int schema = folder.manifest.at("schema_version").get<int>();
+    if (schema > kResultSchemaVersion) {
+      throw InputError(fmt::format("{}: schema_version {} is newer than this trajbench reads ({})",
+                                   manifest_path.string(), schema, kResultSchemaVersion));
+    }
+    for (const auto& problem : folder.manifest.at("spec").at("problems")) {
+      folder.problems.push_back(problem.at("label").get<std::string>());
+    }
+    for (const auto& algorithm : folder.manifest.at("spec").at("algorithms")) {
+      folder.algorithms.push_back(algorithm.at("label").get<std::string>());
+    }
+    const nlohmann::json problem_info =
+        folder.manifest.value("problem_info", nlohmann::json::object());
+    for (const auto& [label, info] : problem_info.items()) {
+      if (info.contains("best_known_value") && !info["best_known_value"].is_null()) {
+        folder.best_known[label] = info["best_known_value"].get<double>();
+      }
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(fmt::format("{}: {}", manifest_path.string(), e.what()));
+  }
+  folder.trials = ReadTrialFile(dir / "trials.jsonl").records;
+  return folder;
+}
+
+}  // namespace trajbench

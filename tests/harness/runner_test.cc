@@ -1,0 +1,182 @@
+#include "trajbench/harness/runner.h"
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "trajbench/core/error.h"
+
+namespace trajbench {
+namespace {
+
+ExperimentSpec SmallSpec() {
+  ExperimentSpec spec;
+  spec.trials = 3;
+  spec.budget = 500;
+  spec.problems = {{"sphere"}, {"rastrigin", "rastrigin3", {{"dimension", 3}}}};
+  spec.algorithms = {{"random"}};
+  return spec;
+}
+
+// A scratch folder removed at the end of the test.
+struct ScratchDir {
+  std::filesystem::path path;
+  ScratchDir() {
+    static int count = 0;
+    path = std::filesystem::temp_directory_path() /
+           ("trajbench_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+            std::to_string(count++));
+    std::filesystem::remove_all(path);
+  }
+  ~ScratchDir() { std::filesystem::remove_all(path); }
+};
+
+std::vector<std::string> Lines(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  std::sort(lines.begin(), lines.end());
+  return lines;
+}
+
+// Wall time differs between runs; everything else must not.
+std::vector<std::string> WithoutTimes(const std::filesystem::path& path) {
+  std::vector<std::string> out;
+  for (const auto& record : ReadTrialFile(path).records) {
+    auto json = ToJson(record);
+    json.erase("wall_seconds");
+    out.push_back(json.dump());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(RunExperiment, RunsEveryTrialWithDerivedSeeds) {
+  const auto records = RunExperiment(SmallSpec(), Registries::Builtin());
+  ASSERT_EQ(records.size(), 6u);
+  EXPECT_EQ(records[3].problem, "rastrigin3");
+  EXPECT_EQ(records[3].result.best_point.size(), 3u);
+  EXPECT_EQ(records[4].seed, DeriveSeed(1, "rastrigin3", "random", 1));
+  for (const auto& record : records) {
+    EXPECT_EQ(record.result.evaluations, 500);
+    EXPECT_TRUE(record.feasible);
+  }
+}
+
+TEST(RunExperiment, ResultsDoNotDependOnTheThreadCount) {
+  auto spec = SmallSpec();
+  const auto one = RunExperiment(spec, Registries::Builtin());
+  spec.threads = 2;
+  const auto two = RunExperiment(spec, Registries::Builtin());
+  ASSERT_EQ(one.size(), two.size());
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    EXPECT_EQ(one[i].result.best_point, two[i].result.best_point);
+    EXPECT_EQ(one[i].result.trace, two[i].result.trace);
+  }
+}
+
+TEST(RunExperiment, AddingAnEntryLeavesOtherResultsUnchanged) {
+  const auto before = RunExperiment(SmallSpec(), Registries::Builtin());
+  ExperimentSpec bigger = SmallSpec();
+  bigger.problems.insert(bigger.problems.begin(), ProblemSpec{"ackley"});
+  const auto after = RunExperiment(bigger, Registries::Builtin());
+  ASSERT_EQ(after.size(), 9u);
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    EXPECT_EQ(before[i].result.best_value, after[i + 3].result.best_value);
+  }
+}
+
+TEST(RunExperiment, RefusesBadSpecsBeforeAnyWork) {
+  auto spec = SmallSpec();
+  spec.algorithms = {{"simulated-annealing"}};
+  EXPECT_THROW(RunExperiment(spec, Registries::Builtin()), InputError);
+  spec = SmallSpec();
+  spec.trials = 0;
+  EXPECT_THROW(RunExperiment(spec, Registries::Builtin()), InputError);
+  spec = SmallSpec();
+  spec.algorithms[0].options = {{"batch", -3}};
+  EXPECT_THROW(RunExperiment(spec, Registries::Builtin()), InputError);
+}
+
+TEST(RunExperimentToFolder, WritesManifestAndOneLinePerTrial) {
+  ScratchDir dir;
+  const RunOutcome outcome =
+      RunExperimentToFolder(SmallSpec(), Registries::Builtin(), dir.path, {.quiet = true});
+  EXPECT_EQ(outcome.total, 6);
+  EXPECT_EQ(outcome.finished, 6);
+  EXPECT_FALSE(outcome.stopped);
+  const ResultFolder folder = LoadResultFolder(dir.path);
+  EXPECT_EQ(folder.trials.size(), 6u);
+  EXPECT_EQ(folder.problems, (std::vector<std::string>{"sphere", "rastrigin3"}));
+  EXPECT_EQ(folder.best_known.at("sphere"), 0.0);
+  EXPECT_EQ(folder.manifest["schema_version"], kResultSchemaVersion);
+  EXPECT_EQ(folder.manifest["problem_info"]["rastrigin3"]["dimension"], 3);
+  EXPECT_EQ(folder.manifest["spec"]["problems"][1]["options"]["dimension"], 3);
+  const auto in_memory = RunExperiment(SmallSpec(), Registries::Builtin());
+  for (const auto& record : folder.trials) {
+    const auto& twin = in_memory[(record.problem == "sphere" ? 0 : 3) + record.trial];
+    EXPECT_EQ(record.result.best_value, twin.result.best_value);
+    EXPECT_EQ(record.result.trace, twin.result.trace);
+  }
+}
+
+TEST(RunExperimentToFolder, RefusesAFolderWithResultsUnlessResuming) {
+  ScratchDir dir;
+  RunExperimentToFolder(SmallSpec(), Registries::Builtin(), dir.path, {.quiet = true});
+  const auto before = Lines(dir.path / "trials.jsonl");
+  EXPECT_THROW(RunExperimentToFolder(SmallSpec(), Registries::Builtin(), dir.path, {.quiet = true}),
+               InputError);
+  auto other = SmallSpec();
+  other.seed = 99;
+  try {
+    RunExperimentToFolder(other, Registries::Builtin(), dir.path, {.resume = true, .quiet = true});
+    FAIL() << "a resume with another spec must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("spec hash"), std::string::npos);
+  }
+  EXPECT_EQ(Lines(dir.path / "trials.jsonl"), before);  // nothing lost or added
+}
+
+TEST(RunExperimentToFolder, ResumeFinishesOnlyTheMissingTrialsAndMatchesAFullRun) {
+  ScratchDir full, resumed;
+  RunExperimentToFolder(SmallSpec(), Registries::Builtin(), full.path, {.quiet = true});
+  // Simulate a run killed mid-write: keep two whole lines and half of a third.
+  RunExperimentToFolder(SmallSpec(), Registries::Builtin(), resumed.path, {.quiet = true});
+  const auto trials = resumed.path / "trials.jsonl";
+  std::vector<std::string> lines;
+  {
+    std::ifstream in(trials);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+  }
+  {
+    std::ofstream out(trials, std::ios::trunc);
+    out << lines[0] << '\n' << lines[1] << '\n' << lines[2].substr(0, lines[2].size() / 2);
+  }
+  EXPECT_EQ(ReadTrialFile(trials).records.size(), 2u);
+  EXPECT_TRUE(ReadTrialFile(trials).had_partial_line);
+  auto spec = SmallSpec();
+  spec.threads = 2;  // another thread count is the same experiment
+  const RunOutcome outcome = RunExperimentToFolder(spec, Registries::Builtin(), resumed.path,
+                                                   {.resume = true, .quiet = true});
+  EXPECT_EQ(outcome.already_done, 2);
+  EXPECT_EQ(outcome.finished, 4);
+  EXPECT_EQ(WithoutTimes(trials), WithoutTimes(full.path / "trials.jsonl"));
+  EXPECT_FALSE(ReadTrialFile(trials).had_partial_line);
+}
+
+TEST(RunExperimentToFolder, StopFlagEndsTheRunAndLeavesOnlyWholeTrials) {
+  ScratchDir dir;
+  std::atomic<bool> stop{true};
+  const RunOutcome outcome = RunExperimentToFolder(SmallSpec(), Registries::Builtin(), dir.path,
+                                                   {.quiet = true, .stop = &stop});
+  EXPECT_TRUE(outcome.stopped);
+  EXPECT_EQ(outcome.finished, 0);
+  stop = false;
+  const RunOutcome resumed = RunExperimentToFolder(SmallSpec(), Registries::Builtin(), dir.path,
+                                                   {.resume = true, .quiet = true, .stop = &stop});
+  EXPECT_EQ(resumed.finished, 6);
+}
+
+}  // namespace
+}  // namespace trajbench

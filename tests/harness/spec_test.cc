@@ -1,0 +1,126 @@
+#include "trajbench/harness/spec.h"
+
+#include <gtest/gtest.h>
+
+#include "trajbench/core/error.h"
+
+namespace trajbench {
+namespace {
+
+std::string ErrorOf(const std::function<void()>& action) {
+  try {
+    action();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kSpec = R"({
+  "name": "small",
+  "seed": 7,
+  "trials": 3,
+  "budget": 500,
+  "threads": 2,
+  "problems": ["sphere", {"name": "rastrigin", "label": "r3", "options": {"dimension": 3},
+                          "budget": 800}],
+  "algorithms": [{"name": "random", "label": "rs", "options": {"batch": 10},
+                  "per_problem": {"r3": {"options": {"batch": 20}}}}]
+})";
+
+TEST(Spec, ReadsEveryFieldAndResolvesDefaults) {
+  ExperimentSpec spec = SpecFromJson(nlohmann::json::parse(kSpec), "small.json");
+  EXPECT_EQ(spec.name, "small");
+  EXPECT_EQ(spec.seed, 7u);
+  EXPECT_EQ(spec.trials, 3);
+  EXPECT_EQ(spec.threads, 2);
+  ASSERT_EQ(spec.problems.size(), 2u);
+  spec.Resolve(Registries::Builtin());
+  EXPECT_EQ(spec.problems[0].label, "sphere");
+  EXPECT_EQ(spec.problems[0].options, (nlohmann::json{{"dimension", 6}}));
+  EXPECT_EQ(spec.BudgetFor(spec.problems[0]), 500);
+  EXPECT_EQ(spec.BudgetFor(spec.problems[1]), 800);
+  EXPECT_EQ(spec.algorithms[0].OptionsFor("sphere")["batch"], 10);
+  EXPECT_EQ(spec.algorithms[0].OptionsFor("r3")["batch"], 20);
+}
+
+TEST(Spec, RoundTripsThroughJsonWithTheSameHash) {
+  ExperimentSpec spec = SpecFromJson(nlohmann::json::parse(kSpec), "small.json");
+  spec.Resolve(Registries::Builtin());
+  ExperimentSpec again = SpecFromJson(ToJson(spec), "again");
+  again.Resolve(Registries::Builtin());
+  EXPECT_EQ(ToJson(spec), ToJson(again));
+  EXPECT_EQ(SpecHash(spec), SpecHash(again));
+}
+
+TEST(Spec, HashIgnoresThreadsButNotSeedsOrOptions) {
+  ExperimentSpec spec = SpecFromJson(nlohmann::json::parse(kSpec), "small.json");
+  spec.Resolve(Registries::Builtin());
+  const std::string hash = SpecHash(spec);
+  EXPECT_EQ(hash.size(), 16u);
+  ExperimentSpec other = spec;
+  other.threads = 1;
+  EXPECT_EQ(SpecHash(other), hash);
+  other.seed = 8;
+  EXPECT_NE(SpecHash(other), hash);
+  other = spec;
+  other.algorithms[0].options["batch"] = 11;
+  EXPECT_NE(SpecHash(other), hash);
+  // Options written out or left to their defaults resolve to the same spec.
+  ExperimentSpec implicit = SpecFromJson(nlohmann::json::parse(kSpec), "small.json");
+  implicit.problems[1].options = nlohmann::json::object();
+  implicit.problems[1].options["dimension"] = 3;
+  implicit.Resolve(Registries::Builtin());
+  EXPECT_EQ(SpecHash(implicit), hash);
+}
+
+TEST(Spec, ErrorsNameTheFileAndTheField) {
+  auto parse = [](const std::string& text) {
+    return SpecFromJson(nlohmann::json::parse(text), "bad.json");
+  };
+  EXPECT_EQ(ErrorOf([&] { parse(R"({"trials": 0, "problems": [], "algorithms": []})"); }),
+            "bad.json.trials: 0 must be an integer >= 1");
+  EXPECT_EQ(ErrorOf([&] { parse(R"({"trails": 3, "problems": [], "algorithms": []})"); }),
+            "bad.json.trails: unknown field; valid fields: algorithms, budget, name, problems, "
+            "seed, threads, trials");
+  EXPECT_EQ(ErrorOf([&] { parse(R"({"problems": [{"label": "x"}], "algorithms": []})"); }),
+            "bad.json: problems[0].name: is required");
+  EXPECT_EQ(ErrorOf([&] { parse(R"({"problems": [], "algorithms": [{"name": "random",
+             "staged": {"stages": 0}}]})"); }),
+            "bad.json: algorithms[0].staged.stages: 0 must be an integer >= 1");
+  EXPECT_EQ(ErrorOf([&] { parse(R"({"problems": {}, "algorithms": []})"); }),
+            "bad.json.problems: must be a list");
+}
+
+TEST(Spec, ResolveRefusesUnknownNamesDuplicatesAndBadOptions) {
+  auto resolve = [](const std::string& text) {
+    ExperimentSpec spec = SpecFromJson(nlohmann::json::parse(text), "s.json");
+    spec.Resolve(Registries::Builtin());
+  };
+  EXPECT_NE(ErrorOf([&] { resolve(R"({"problems": ["sphere"], "algorithms": ["sa"]})"); })
+                .find("unknown algorithm 'sa'; valid algorithms: random"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf([&] { resolve(R"({"problems": ["sphere", "sphere"], "algorithms": ["random"]})"); }),
+            "problems[1]: label 'sphere' is used twice; give each a distinct label");
+  EXPECT_EQ(ErrorOf([&] {
+              resolve(R"({"problems": [{"name": "sphere", "options": {"dimension": 0}}],
+                          "algorithms": ["random"]})");
+            }),
+            "sphere.dimension = 0: must be in [1, 10000]");
+  EXPECT_EQ(ErrorOf([&] {
+              resolve(R"({"problems": ["sphere"], "algorithms": [{"name": "random",
+                          "per_problem": {"moon": {"options": {}}}}]})");
+            }),
+            "algorithms[0].per_problem: no problem is labelled 'moon'");
+}
+
+TEST(Spec, ParsesCommandLineEntries) {
+  const ProblemSpec problem = ParseProblemArgument("rastrigin:dimension=3");
+  EXPECT_EQ(problem.name, "rastrigin");
+  EXPECT_EQ(problem.options["dimension"], "3");
+  EXPECT_EQ(ParseAlgorithmArgument("random").name, "random");
+  EXPECT_THROW(ParseAlgorithmArgument(":batch=3"), InputError);
+}
+
+}  // namespace
+}  // namespace trajbench
