@@ -1,3 +1,3 @@
 trajbench_library(results
-  SOURCES src/summary.cc src/trial_record.cc
+  SOURCES src/ioh_export.cc src/summary.cc src/trial_record.cc
   DEPENDS trajbench::core)

@@ -13,6 +13,7 @@ add_executable(trajbench_tests
   algorithms/random_search_test.cc
   harness/runner_test.cc
   harness/spec_test.cc
+  results/ioh_export_test.cc
   results/summary_test.cc
   results/trial_record_test.cc
 )

@@ -23,5 +23,6 @@ struct Command {
 Command AddListCommand(CLI::App& app, const Registries& registries);
 Command AddRunCommand(CLI::App& app, const Registries& registries);
 Command AddDemoCommand(CLI::App& app, const Registries& registries);
+Command AddExportIohCommand(CLI::App& app);
 
 }  // namespace trajbench::cli

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   const Registries& registries = Registries::Builtin();
   std::vector<cli::Command> commands = {
       cli::AddDemoCommand(app, registries),
+      cli::AddExportIohCommand(app),
       cli::AddListCommand(app, registries),
       cli::AddRunCommand(app, registries),
   };

@@ -29,7 +29,7 @@ expect 0 "list the registered" -- list --help
 expect 0 "^random" -- list algorithms
 expect 0 "batch \(int, default 100\)" -- list algorithms
 expect 0 "^sphere" -- list problems
-expect 2 "unknown command 'fly'; valid commands: demo, list, run" -- fly
+expect 2 "unknown command 'fly'; valid commands: demo, export-ioh, list, run" -- fly
 expect 2 "robots not in \{problems,algorithms\}" -- list robots
 out=$scratch/out
 expect 2 "unknown algorithm 'sa'; valid algorithms: random" -- run -p sphere -a sa -o "$out"
@@ -69,6 +69,9 @@ else
   echo "ok: Ctrl-C exits 130"
 fi
 expect 0 "200 trials in" -- run -q -p rastrigin -a random --trials 200 --budget 200000 -o "$scratch/int" --resume
+expect 0 "wrote 3 runs to" -- export-ioh "$scratch/spec-out" "$scratch/ioh"
+[[ -f "$scratch/ioh/random/IOHprofiler_f1_sphere.json" ]] || { echo "FAIL: no IOH meta-data"; failures=$((failures + 1)); }
+expect 2 "is not a result folder: it has no manifest.json" -- export-ioh "$scratch" "$scratch/ioh2"
 
 # kill -9 at an arbitrary moment: every line left is whole or skipped, and --resume finishes.
 "$bin" run -q -p rastrigin -a random --trials 200 --budget 200000 -o "$scratch/kill" >/dev/null 2>&1 &

@@ -1,0 +1,96 @@
+#include "trajbench/results/ioh_export.h"
+
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "trajbench/core/error.h"
+
+namespace trajbench {
+namespace {
+
+// IOHanalyzer reads names from file paths: keep them to safe characters.
+std::string SafeName(const std::string& name) {
+  std::string safe = name;
+  for (char& c : safe) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '.') c = '_';
+  }
+  return safe;
+}
+
+void WriteFile(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw InputError(fmt::format("cannot write {}", path.string()));
+}
+
+}  // namespace
+
+int ExportIoh(const ResultFolder& folder, const std::filesystem::path& out) {
+  int runs = 0;
+  for (const auto& algorithm : folder.algorithms) {
+    const auto algorithm_dir = out / SafeName(algorithm);
+    for (std::size_t p = 0; p < folder.problems.size(); ++p) {
+      const std::string& problem = folder.problems[p];
+      std::vector<const TrialRecord*> trials;
+      for (const auto& record : folder.trials) {
+        if (record.problem == problem && record.algorithm == algorithm) trials.push_back(&record);
+      }
+      if (trials.empty()) continue;
+      std::sort(trials.begin(), trials.end(),
+                [](const TrialRecord* a, const TrialRecord* b) { return a->trial < b->trial; });
+      const int function_id = static_cast<int>(p) + 1;
+      const std::size_t dimension = trials.front()->result.best_point.size();
+      const std::string data_dir = fmt::format("data_f{}_{}", function_id, SafeName(problem));
+      const std::string data_file = fmt::format("IOHprofiler_f{}_DIM{}.dat", function_id, dimension);
+      std::filesystem::create_directories(algorithm_dir / data_dir);
+
+      // One header line per run, then a row per improvement. The last row repeats the best at
+      // the run's final evaluation count, so the run's length is visible.
+      std::string dat;
+      nlohmann::json run_list = nlohmann::json::array();
+      for (const TrialRecord* record : trials) {
+        const RunResult& r = record->result;
+        dat += "\"function evaluation\" \"current f(x)\" \"best-so-far f(x)\" \"current af(x)+b\" "
+               "\"best af(x)+b\"\n";
+        for (const auto& point : r.trace) {
+          dat += fmt::format("{} {:.10g} {:.10g} {:.10g} {:.10g}\n", point.evaluations,
+                             point.best_value, point.best_value, point.best_value,
+                             point.best_value);
+        }
+        if (!r.trace.empty() && r.trace.back().evaluations < r.evaluations) {
+          dat += fmt::format("{} {:.10g} {:.10g} {:.10g} {:.10g}\n", r.evaluations, r.best_value,
+                             r.best_value, r.best_value, r.best_value);
+        }
+        const std::int64_t best_at = r.trace.empty() ? r.evaluations : r.trace.back().evaluations;
+        run_list.push_back({{"instance", 1},
+                            {"evals", r.evaluations},
+                            {"best", {{"evals", best_at}, {"y", r.best_value}, {"x", r.best_point}}},
+                            {"seed", record->seed},
+                            {"trial", record->trial}});
+        ++runs;
+      }
+      WriteFile(algorithm_dir / data_dir / data_file, dat);
+      const nlohmann::json meta = {
+          {"version", "0.3.3"},
+          {"suite", "trajbench"},
+          {"function_id", function_id},
+          {"function_name", problem},
+          {"maximization", false},
+          {"algorithm", {{"name", algorithm}, {"info", trials.front()->options.dump()}}},
+          {"experiment_attributes",
+           nlohmann::json::array({{{"trajbench_spec_hash", folder.manifest.value("spec_hash", "")}}})},
+          {"run_attributes", nlohmann::json::array({"seed", "trial"})},
+          {"scenarios", nlohmann::json::array({{{"dimension", dimension},
+                                                {"path", data_dir + "/" + data_file},
+                                                {"runs", run_list}}})},
+      };
+      WriteFile(algorithm_dir / fmt::format("IOHprofiler_f{}_{}.json", function_id,
+                                            SafeName(problem)),
+                meta.dump(2) + "\n");
+    }
+  }
+  return runs;
+}
+
+}  // namespace trajbench
