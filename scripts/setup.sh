@@ -7,6 +7,7 @@ packages=(
   cmake g++ make git
   libeigen3-dev libfmt-dev nlohmann-json3-dev libcli11-dev libnlopt-cxx-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libboost-math-dev  # Boost.Math distributions for results/statistics.cc
   python3-scipy python3-matplotlib  # statistics references and figures, for /usr/bin/python3
 )
 

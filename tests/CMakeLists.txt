@@ -12,6 +12,7 @@ add_executable(trajbench_tests
   problems/test_functions_test.cc
   algorithms/random_search_test.cc
   harness/experiment_test.cc
+  results/statistics_test.cc
   results/summary_test.cc
 )
 target_link_libraries(trajbench_tests PRIVATE trajbench::harness trajbench::results

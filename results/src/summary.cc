@@ -1,9 +1,10 @@
 #include "trajbench/results/summary.h"
 
-#include <algorithm>
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <algorithm>
+
+#include "trajbench/results/statistics.h"
 
 namespace trajbench {
 
@@ -14,17 +15,12 @@ CellSummary Summarize(std::string problem, std::string algorithm, std::vector<do
   cell.mean_evaluations = mean_evaluations;
   cell.mean_seconds = mean_seconds;
   if (values.empty()) return cell;
-  std::sort(values.begin(), values.end());
-  double sum = 0;
-  for (double v : values) sum += v;
-  cell.mean = sum / cell.n;
-  double squares = 0;
-  for (double v : values) squares += (v - cell.mean) * (v - cell.mean);
-  cell.stddev = cell.n > 1 ? std::sqrt(squares / (cell.n - 1)) : 0.0;
-  const std::size_t mid = values.size() / 2;
-  cell.median = values.size() % 2 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
-  cell.best = values.front();
-  cell.worst = values.back();
+  const Descriptive d = Describe(values);
+  cell.mean = d.mean;
+  cell.stddev = d.stddev;
+  cell.median = d.median;
+  cell.best = d.min;
+  cell.worst = d.max;
   return cell;
 }
 

@@ -15,7 +15,8 @@ struct CellSummary {
   double mean_seconds = 0;
 };
 
-// Sample statistics of `values` (n >= 1; stddev is the n-1 sample standard deviation).
+// Sample statistics of `values`, from Describe() in statistics.h (NaN is refused there); an
+// empty `values` gives n = 0 and zeros.
 CellSummary Summarize(std::string problem, std::string algorithm, std::vector<double> values,
                       double mean_evaluations, double mean_seconds);
 
