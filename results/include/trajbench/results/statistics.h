@@ -43,7 +43,8 @@ Descriptive Describe(std::span<const double> values);
 // Fan type 7): position (n - 1) q in the sorted sample, linear interpolation between its two
 // neighbours, numpy's interpolation formula. One difference: where numpy gives NaN because a
 // neighbour is infinite (inf * 0), this returns the limit: the lower neighbour at weight 0, the
-// common value of equal neighbours, otherwise the interpolation (inf when the upper one is).
+// common value of equal neighbours, otherwise the interpolation (the infinite neighbour when one
+// is infinite).
 double Quantile(std::span<const double> values, double q);
 
 // Ranks 1..n of `values` (smallest first), ties given the average of their ranks, as
