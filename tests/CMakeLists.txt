@@ -14,6 +14,7 @@ add_executable(trajbench_tests
   harness/runner_test.cc
   harness/spec_test.cc
   results/ioh_export_test.cc
+  results/statistics_test.cc
   results/summary_test.cc
   results/trial_record_test.cc
 )
