@@ -15,7 +15,7 @@ add_executable(trajbench_tests
   harness/spec_test.cc
   results/ioh_export_test.cc
   results/statistics_test.cc
-  results/summary_test.cc
+  results/report_test.cc
   results/trial_record_test.cc
 )
 target_link_libraries(trajbench_tests PRIVATE trajbench::harness trajbench::results

@@ -24,5 +24,6 @@ Command AddListCommand(CLI::App& app, const Registries& registries);
 Command AddRunCommand(CLI::App& app, const Registries& registries);
 Command AddDemoCommand(CLI::App& app, const Registries& registries);
 Command AddExportIohCommand(CLI::App& app);
+Command AddReportCommand(CLI::App& app);
 
 }  // namespace trajbench::cli

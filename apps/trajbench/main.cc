@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
       cli::AddDemoCommand(app, registries),
       cli::AddExportIohCommand(app),
       cli::AddListCommand(app, registries),
+      cli::AddReportCommand(app),
       cli::AddRunCommand(app, registries),
   };
   std::vector<std::string> names;

@@ -5,7 +5,7 @@
 #include "interrupt.h"
 #include "trajbench/core/error.h"
 #include "trajbench/harness/runner.h"
-#include "trajbench/results/summary.h"
+#include "trajbench/results/report.h"
 
 namespace trajbench::cli {
 namespace {
@@ -82,9 +82,7 @@ Command AddRunCommand(CLI::App& app, const Registries& registries) {
                          outcome.already_done + outcome.finished, outcome.total, *output);
               return kInterruptedExitCode;
             }
-            const ResultFolder folder = LoadResultFolder(*output);
-            fmt::print("{}", FormatSummaryTable(
-                                 SummarizeTrials(folder.trials, folder.problems, folder.algorithms)));
+            fmt::print("{}", FormatTerminalTable(BuildReport(LoadResultFolder(*output))));
             fmt::print("\n{} trials in {} ({} run now, {} already there{})\n", outcome.total,
                        *output, outcome.finished, outcome.already_done,
                        outcome.failed ? fmt::format(", {} failed", outcome.failed) : "");
@@ -108,11 +106,12 @@ Command AddDemoCommand(CLI::App& app, const Registries& registries) {
                        "each\n\n",
                        spec.problems.size(), spec.algorithms.size(), spec.trials, spec.budget);
             spec.Resolve(registries);
-            const auto records = RunExperiment(spec, registries);
-            std::vector<std::string> problems, algorithms;
-            for (const auto& p : spec.problems) problems.push_back(p.label);
-            for (const auto& a : spec.algorithms) algorithms.push_back(a.label);
-            fmt::print("{}", FormatSummaryTable(SummarizeTrials(records, problems, algorithms)));
+            ResultFolder folder;
+            folder.path = "(in memory)";
+            folder.trials = RunExperiment(spec, registries);
+            for (const auto& p : spec.problems) folder.problems.push_back(p.label);
+            for (const auto& a : spec.algorithms) folder.algorithms.push_back(a.label);
+            fmt::print("{}", FormatTerminalTable(BuildReport(folder)));
             return 0;
           }};
 }

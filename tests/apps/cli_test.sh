@@ -29,7 +29,7 @@ expect 0 "list the registered" -- list --help
 expect 0 "^random" -- list algorithms
 expect 0 "batch \(int, default 100\)" -- list algorithms
 expect 0 "^sphere" -- list problems
-expect 2 "unknown command 'fly'; valid commands: demo, export-ioh, list, run" -- fly
+expect 2 "unknown command 'fly'; valid commands: demo, export-ioh, list, report, run" -- fly
 expect 2 "robots not in \{problems,algorithms\}" -- list robots
 out=$scratch/out
 expect 2 "unknown algorithm 'sa'; valid algorithms: random" -- run -p sphere -a sa -o "$out"
@@ -69,6 +69,11 @@ else
   echo "ok: Ctrl-C exits 130"
 fi
 expect 0 "200 trials in" -- run -q -p rastrigin -a random --trials 200 --budget 200000 -o "$scratch/int" --resume
+expect 0 "## sphere" -- report "$scratch/spec-out"
+for f in report.md summary.csv report.json convergence.csv; do
+  [[ -s "$scratch/spec-out/$f" ]] || { echo "FAIL: report did not write $f"; failures=$((failures + 1)); }
+done
+expect 2 "alpha: 0.2 not in" -- report "$scratch/spec-out" --alpha 0.2
 expect 0 "wrote 3 runs to" -- export-ioh "$scratch/spec-out" "$scratch/ioh"
 [[ -f "$scratch/ioh/random/IOHprofiler_f1_sphere.json" ]] || { echo "FAIL: no IOH meta-data"; failures=$((failures + 1)); }
 expect 2 "is not a result folder: it has no manifest.json" -- export-ioh "$scratch" "$scratch/ioh2"

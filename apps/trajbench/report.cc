@@ -1,0 +1,35 @@
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "trajbench/results/report.h"
+
+namespace trajbench::cli {
+
+Command AddReportCommand(CLI::App& app) {
+  auto* command = app.add_subcommand(
+      "report", "statistics of a result folder: tables, tests, convergence (Markdown, CSV, JSON)");
+  auto dir = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  auto options = std::make_shared<ReportOptions>();
+  command->add_option("dir", *dir, "result folder")->required();
+  command->add_option("--out", *out, "where to write the report files (default: the folder)");
+  command->add_option("--tolerance", options->success_relative,
+                      "success: relative distance to the reference value")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("--alpha", options->alpha, "significance level (0.05 or 0.10)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({0.05, 0.10}));
+  return {command, [=] {
+            const ResultFolder folder = LoadResultFolder(*dir);
+            const Report report = BuildReport(folder, *options);
+            fmt::print("{}", FormatMarkdown(report));
+            const auto written = WriteReportFiles(report, folder, out->empty() ? *dir : *out);
+            fmt::print("\nwrote");
+            for (const auto& path : written) fmt::print(" {}", path.string());
+            fmt::print("\n");
+            return 0;
+          }};
+}
+
+}  // namespace trajbench::cli

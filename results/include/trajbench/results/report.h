@@ -1,0 +1,99 @@
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "trajbench/results/statistics.h"
+#include "trajbench/results/trial_record.h"
+
+namespace trajbench {
+
+struct ReportOptions {
+  // A trial succeeds when its best value is within max(relative * |reference|, absolute) of
+  // the problem's reference value (its best-known value, or else the best value of any trial).
+  double success_relative = 1e-3;
+  double success_absolute = 1e-8;
+  double alpha = 0.05;  // significance level of the marks, after Holm's adjustment
+};
+
+// Where a problem's reference value comes from.
+enum class ReferenceSource { kBestKnown, kBestFound };
+std::string_view ToString(ReferenceSource source);
+
+// How an algorithm compares with the problem's best one (lowest median), by the Holm-adjusted
+// two-sided Mann-Whitney test.
+enum class VersusBest { kBest, kNotSignificant, kWorse };
+std::string_view ToString(VersusBest versus);
+
+// One problem x algorithm cell: the final best values of its trials.
+struct CellReport {
+  std::string algorithm;
+  Descriptive values;
+  int feasible = 0;
+  int successes = 0;
+  double feasibility_rate = 0;
+  double success_rate = 0;
+  double mean_evaluations = 0;
+  double mean_seconds = 0;
+  VersusBest versus_best = VersusBest::kNotSignificant;
+};
+
+// A two-sided Mann-Whitney test between two algorithms on one problem.
+struct PairComparison {
+  std::string first, second;
+  MannWhitneyResult test;
+  double p_holm = 1;  // adjusted over all pairs of the problem
+  EffectSize effect;  // A12(first, second): > 0.5 means `first` tends to be worse
+};
+
+struct ProblemReport {
+  std::string label;
+  double reference_value = 0;
+  ReferenceSource reference_source = ReferenceSource::kBestFound;
+  std::vector<CellReport> cells;  // in the spec's algorithm order
+  std::vector<PairComparison> comparisons;
+  std::string best_algorithm;  // the lowest median
+};
+
+// Friedman over problems (blocks) x algorithms (treatments) on the median final values.
+struct AcrossProblemsReport {
+  std::vector<std::string> algorithms;
+  FriedmanResult friedman;
+  double critical_difference = 0;  // Nemenyi, at `alpha`
+  double alpha = 0.05;
+};
+
+struct Report {
+  std::string name;
+  std::string folder;
+  int trials = 0;
+  ReportOptions options;
+  std::vector<ProblemReport> problems;
+  std::optional<AcrossProblemsReport> across;  // when there are >= 2 problems and algorithms
+  std::string across_note;                     // why `across` is missing, when it is
+};
+
+// Throws InputError when the folder has no finished trial.
+Report BuildReport(const ResultFolder& folder, const ReportOptions& options = {});
+
+std::string FormatMarkdown(const Report& report);
+// One row per (problem, algorithm, statistic): problem,algorithm,statistic,value.
+std::string FormatCsv(const Report& report);
+nlohmann::json ToJson(const Report& report);
+// A compact table for a terminal: one row per problem x algorithm.
+std::string FormatTerminalTable(const Report& report);
+
+// Median and quartiles of the best-so-far value over trials at log-spaced evaluation counts,
+// per problem and algorithm: problem,algorithm,evaluations,trials,median,q1,q3.
+std::string FormatConvergenceCsv(const ResultFolder& folder, int points = 25);
+
+// Writes report.md, summary.csv, report.json and convergence.csv into `dir`; returns their paths.
+std::vector<std::filesystem::path> WriteReportFiles(const Report& report, const ResultFolder& folder,
+                                                    const std::filesystem::path& dir);
+
+}  // namespace trajbench

@@ -1,0 +1,480 @@
+#include "trajbench/results/report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "trajbench/core/error.h"
+
+namespace trajbench {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+std::string Number(double value) {
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  if (std::isnan(value)) return "nan";
+  return fmt::format("{:.7g}", value);
+}
+
+std::string Probability(double p) { return p < 1e-4 ? fmt::format("{:.1e}", p) : fmt::format("{:.4f}", p); }
+
+nlohmann::json JsonNumber(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+std::vector<const TrialRecord*> TrialsOf(const ResultFolder& folder, const std::string& problem,
+                                         const std::string& algorithm) {
+  std::vector<const TrialRecord*> trials;
+  for (const auto& record : folder.trials) {
+    if (record.problem == problem && record.algorithm == algorithm) trials.push_back(&record);
+  }
+  std::sort(trials.begin(), trials.end(),
+            [](const TrialRecord* a, const TrialRecord* b) { return a->trial < b->trial; });
+  return trials;
+}
+
+std::vector<double> BestValues(const std::vector<const TrialRecord*>& trials) {
+  std::vector<double> values;
+  for (const auto* record : trials) values.push_back(record->result.best_value);
+  return values;
+}
+
+ProblemReport BuildProblem(const ResultFolder& folder, const std::string& label,
+                           const ReportOptions& options) {
+  ProblemReport problem;
+  problem.label = label;
+  std::vector<std::vector<double>> samples;
+  double best_found = kInfinity;
+  for (const auto& algorithm : folder.algorithms) {
+    const auto trials = TrialsOf(folder, label, algorithm);
+    if (trials.empty()) continue;
+    samples.push_back(BestValues(trials));
+    for (double v : samples.back()) best_found = std::min(best_found, v);
+    CellReport cell;
+    cell.algorithm = algorithm;
+    cell.values = Describe(samples.back());
+    double evaluations = 0, seconds = 0;
+    for (const auto* record : trials) {
+      cell.feasible += record->feasible ? 1 : 0;
+      evaluations += static_cast<double>(record->result.evaluations);
+      seconds += record->result.wall_seconds;
+    }
+    const double n = static_cast<double>(trials.size());
+    cell.feasibility_rate = cell.feasible / n;
+    cell.mean_evaluations = evaluations / n;
+    cell.mean_seconds = seconds / n;
+    problem.cells.push_back(cell);
+  }
+  if (const auto it = folder.best_known.find(label); it != folder.best_known.end()) {
+    problem.reference_value = it->second;
+    problem.reference_source = ReferenceSource::kBestKnown;
+  } else {
+    problem.reference_value = best_found;
+    problem.reference_source = ReferenceSource::kBestFound;
+  }
+  const double tolerance = std::max(options.success_relative * std::fabs(problem.reference_value),
+                                    options.success_absolute);
+  for (std::size_t i = 0; i < problem.cells.size(); ++i) {
+    auto& cell = problem.cells[i];
+    for (double v : samples[i]) cell.successes += v <= problem.reference_value + tolerance ? 1 : 0;
+    cell.success_rate = static_cast<double>(cell.successes) / cell.values.n;
+  }
+  if (problem.cells.empty()) return problem;
+
+  // The best algorithm: lowest median, then lowest mean, then the first listed.
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < problem.cells.size(); ++i) {
+    const auto& a = problem.cells[i].values;
+    const auto& b = problem.cells[best].values;
+    if (a.median < b.median || (a.median == b.median && a.mean < b.mean)) best = i;
+  }
+  problem.best_algorithm = problem.cells[best].algorithm;
+
+  std::vector<double> p_values;
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    for (std::size_t j = i + 1; j < samples.size(); ++j) {
+      PairComparison pair;
+      pair.first = problem.cells[i].algorithm;
+      pair.second = problem.cells[j].algorithm;
+      pair.test = MannWhitneyU(samples[i], samples[j]);
+      pair.effect = VarghaDelaneyA12(samples[i], samples[j]);
+      p_values.push_back(pair.test.p_value);
+      pairs.emplace_back(i, j);
+      problem.comparisons.push_back(pair);
+    }
+  }
+  const auto adjusted = HolmAdjust(p_values);
+  for (std::size_t k = 0; k < adjusted.size(); ++k) problem.comparisons[k].p_holm = adjusted[k];
+  for (std::size_t i = 0; i < problem.cells.size(); ++i) {
+    auto& cell = problem.cells[i];
+    if (i == best) {
+      cell.versus_best = VersusBest::kBest;
+      continue;
+    }
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const auto [a, b] = pairs[k];
+      if (!((a == i && b == best) || (a == best && b == i))) continue;
+      const double a12_of_cell = a == i ? problem.comparisons[k].effect.a12
+                                        : 1.0 - problem.comparisons[k].effect.a12;
+      cell.versus_best = problem.comparisons[k].p_holm < options.alpha && a12_of_cell > 0.5
+                             ? VersusBest::kWorse
+                             : VersusBest::kNotSignificant;
+    }
+  }
+  return problem;
+}
+
+void BuildAcross(Report& report) {
+  if (report.problems.size() < 2) {
+    report.across_note = "one problem only: no comparison across problems";
+    return;
+  }
+  // Algorithms present on every problem.
+  std::vector<std::string> algorithms;
+  for (const auto& cell : report.problems.front().cells) {
+    const bool everywhere = std::all_of(report.problems.begin(), report.problems.end(), [&](const ProblemReport& p) {
+      return std::any_of(p.cells.begin(), p.cells.end(),
+                         [&](const CellReport& c) { return c.algorithm == cell.algorithm; });
+    });
+    if (everywhere) algorithms.push_back(cell.algorithm);
+  }
+  if (algorithms.size() < 2) {
+    report.across_note = "fewer than two algorithms ran on every problem";
+    return;
+  }
+  Eigen::MatrixXd medians(report.problems.size(), algorithms.size());
+  for (std::size_t p = 0; p < report.problems.size(); ++p) {
+    for (std::size_t a = 0; a < algorithms.size(); ++a) {
+      for (const auto& cell : report.problems[p].cells) {
+        if (cell.algorithm == algorithms[a]) medians(p, a) = cell.values.median;
+      }
+    }
+  }
+  AcrossProblemsReport across;
+  across.algorithms = algorithms;
+  across.friedman = FriedmanTest(medians);
+  across.alpha = report.options.alpha == 0.10 ? 0.10 : 0.05;
+  if (algorithms.size() <= 20) {
+    across.critical_difference = NemenyiCriticalDifference(static_cast<int>(algorithms.size()),
+                                                           static_cast<int>(report.problems.size()),
+                                                           across.alpha);
+  } else {
+    across.critical_difference = std::numeric_limits<double>::quiet_NaN();
+    report.across_note = "more than 20 algorithms: no Nemenyi critical difference";
+  }
+  report.across = across;
+}
+
+}  // namespace
+
+std::string_view ToString(ReferenceSource source) {
+  return source == ReferenceSource::kBestKnown ? "best_known" : "best_found";
+}
+
+std::string_view ToString(VersusBest versus) {
+  switch (versus) {
+    case VersusBest::kBest:
+      return "best";
+    case VersusBest::kNotSignificant:
+      return "not_significant";
+    case VersusBest::kWorse:
+      return "worse";
+  }
+  return "unknown";
+}
+
+Report BuildReport(const ResultFolder& folder, const ReportOptions& options) {
+  if (folder.trials.empty()) {
+    throw InputError(fmt::format("{}: no finished trial to report on", folder.path.string()));
+  }
+  Report report;
+  report.name = folder.manifest.contains("spec") ? folder.manifest["spec"].value("name", "") : "";
+  report.folder = folder.path.string();
+  report.trials = static_cast<int>(folder.trials.size());
+  report.options = options;
+  for (const auto& label : folder.problems) {
+    ProblemReport problem = BuildProblem(folder, label, options);
+    if (!problem.cells.empty()) report.problems.push_back(std::move(problem));
+  }
+  BuildAcross(report);
+  return report;
+}
+
+std::string FormatMarkdown(const Report& report) {
+  std::string out = fmt::format("# trajbench report: {}\n\n", report.name.empty() ? "experiment" : report.name);
+  out += fmt::format(
+      "{} trials from `{}`. A trial succeeds within max({:g} x |reference|, {:g}) of the "
+      "problem's reference value. Marks compare each algorithm with the problem's best (lowest "
+      "median) by a two-sided Mann-Whitney U test, Holm-adjusted over the problem's pairs, at "
+      "alpha = {:g}.\n",
+      report.trials, report.folder, report.options.success_relative,
+      report.options.success_absolute, report.options.alpha);
+  for (const auto& problem : report.problems) {
+    out += fmt::format("\n## {}\n\nReference value {} ({}).\n\n", problem.label,
+                       Number(problem.reference_value),
+                       problem.reference_source == ReferenceSource::kBestKnown
+                           ? "the problem's best-known value"
+                           : "the best value found in these trials");
+    out += "| algorithm | n | mean | std | median | q1 | q3 | best | worst | feasible | success | "
+           "evaluations | seconds | vs best |\n";
+    out += "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+    double min_mean = kInfinity, min_median = kInfinity, min_best = kInfinity;
+    for (const auto& cell : problem.cells) {
+      min_mean = std::min(min_mean, cell.values.mean);
+      min_median = std::min(min_median, cell.values.median);
+      min_best = std::min(min_best, cell.values.min);
+    }
+    const auto bold = [](double value, double best) {
+      return value == best ? "**" + Number(value) + "**" : Number(value);
+    };
+    for (const auto& cell : problem.cells) {
+      const auto& v = cell.values;
+      const char* mark = cell.versus_best == VersusBest::kBest    ? "best"
+                         : cell.versus_best == VersusBest::kWorse ? "worse"
+                                                                  : "≈";
+      out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.0f}% | {:.0f}% | {:.0f} | "
+                         "{:.3f} | {} |\n",
+                         cell.algorithm, v.n, bold(v.mean, min_mean), Number(v.stddev),
+                         bold(v.median, min_median), Number(v.q1), Number(v.q3),
+                         bold(v.min, min_best), Number(v.max), 100 * cell.feasibility_rate,
+                         100 * cell.success_rate, cell.mean_evaluations, cell.mean_seconds, mark);
+    }
+    if (!problem.comparisons.empty()) {
+      out += "\n| A | B | U | p | p (Holm) | A12 | effect |\n|---|---|---:|---:|---:|---:|---|\n";
+      for (const auto& pair : problem.comparisons) {
+        out += fmt::format("| {} | {} | {:g} | {} | {}{} | {:.3f} | {} |\n", pair.first,
+                           pair.second, pair.test.u, Probability(pair.test.p_value),
+                           Probability(pair.p_holm), pair.p_holm < report.options.alpha ? " *" : "",
+                           pair.effect.a12, ToString(pair.effect.magnitude));
+      }
+    }
+  }
+  out += "\n## Across problems\n\n";
+  if (report.across) {
+    const auto& a = *report.across;
+    out += fmt::format("Friedman test over {} problems on the median final values (rank 1 = "
+                       "best).\n\n| algorithm | mean rank |\n|---|---:|\n",
+                       a.friedman.blocks);
+    std::vector<std::size_t> order(a.algorithms.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+      return a.friedman.mean_ranks[x] < a.friedman.mean_ranks[y];
+    });
+    for (std::size_t i : order) {
+      out += fmt::format("| {} | {:.3f} |\n", a.algorithms[i], a.friedman.mean_ranks[i]);
+    }
+    out += fmt::format(
+        "\nFriedman chi2 = {:.4f}, p = {}; Iman-Davenport F = {:.4f}, p = {}; Nemenyi critical "
+        "difference (alpha {:g}) = {:.3f}.\n",
+        a.friedman.chi_square, Probability(a.friedman.p_value), a.friedman.iman_davenport_f,
+        Probability(a.friedman.iman_davenport_p_value), a.alpha, a.critical_difference);
+    std::vector<std::string> different;
+    for (std::size_t i = 0; i < a.algorithms.size(); ++i) {
+      for (std::size_t j = i + 1; j < a.algorithms.size(); ++j) {
+        if (std::fabs(a.friedman.mean_ranks[i] - a.friedman.mean_ranks[j]) >= a.critical_difference)
+          different.push_back(a.algorithms[i] + " vs " + a.algorithms[j]);
+      }
+    }
+    out += different.empty()
+               ? "No pair of algorithms differs by the critical difference.\n"
+               : fmt::format("Pairs that differ by at least the critical difference: {}.\n",
+                             fmt::join(different, ", "));
+  }
+  if (!report.across_note.empty()) out += report.across_note + ".\n";
+  out += "\n### Legend\n\n"
+         "- **bold**: the lowest mean, median or best value of the problem.\n"
+         "- vs best: `best` has the lowest median; `≈` is not significantly different from it; "
+         "`worse` is significantly worse (Holm-adjusted p < alpha).\n"
+         "- `*`: Holm-adjusted p < alpha. A12 is the Vargha-Delaney effect size of A against B: "
+         "above 0.5, A tends to the larger (worse) costs; effect labels after Vargha and Delaney "
+         "(2000).\n"
+         "- feasible: trials whose best point meets the problem's constraints; success: trials "
+         "within the tolerance of the reference value.\n";
+  return out;
+}
+
+std::string FormatCsv(const Report& report) {
+  std::string out = "problem,algorithm,statistic,value\n";
+  for (const auto& problem : report.problems) {
+    for (const auto& cell : problem.cells) {
+      const auto& v = cell.values;
+      const std::pair<const char*, double> rows[] = {
+          {"n", v.n},
+          {"mean", v.mean},
+          {"stddev", v.stddev},
+          {"min", v.min},
+          {"q1", v.q1},
+          {"median", v.median},
+          {"q3", v.q3},
+          {"max", v.max},
+          {"feasibility_rate", cell.feasibility_rate},
+          {"success_rate", cell.success_rate},
+          {"mean_evaluations", cell.mean_evaluations},
+          {"mean_seconds", cell.mean_seconds},
+      };
+      for (const auto& [statistic, value] : rows) {
+        out += fmt::format("{},{},{},{}\n", problem.label, cell.algorithm, statistic,
+                           std::isfinite(value) ? fmt::format("{}", value) : Number(value));
+      }
+    }
+  }
+  return out;
+}
+
+nlohmann::json ToJson(const Report& report) {
+  nlohmann::json problems = nlohmann::json::array();
+  for (const auto& problem : report.problems) {
+    nlohmann::json cells = nlohmann::json::array();
+    for (const auto& cell : problem.cells) {
+      const auto& v = cell.values;
+      cells.push_back({{"algorithm", cell.algorithm},
+                       {"n", v.n},
+                       {"mean", JsonNumber(v.mean)},
+                       {"stddev", JsonNumber(v.stddev)},
+                       {"min", JsonNumber(v.min)},
+                       {"q1", JsonNumber(v.q1)},
+                       {"median", JsonNumber(v.median)},
+                       {"q3", JsonNumber(v.q3)},
+                       {"max", JsonNumber(v.max)},
+                       {"feasible", cell.feasible},
+                       {"feasibility_rate", cell.feasibility_rate},
+                       {"successes", cell.successes},
+                       {"success_rate", cell.success_rate},
+                       {"mean_evaluations", cell.mean_evaluations},
+                       {"mean_seconds", cell.mean_seconds},
+                       {"versus_best", std::string(ToString(cell.versus_best))}});
+    }
+    nlohmann::json comparisons = nlohmann::json::array();
+    for (const auto& pair : problem.comparisons) {
+      comparisons.push_back({{"first", pair.first},
+                             {"second", pair.second},
+                             {"u", pair.test.u},
+                             {"p_value", pair.test.p_value},
+                             {"p_holm", pair.p_holm},
+                             {"method", std::string(ToString(pair.test.method))},
+                             {"a12", pair.effect.a12},
+                             {"magnitude", std::string(ToString(pair.effect.magnitude))}});
+    }
+    problems.push_back({{"label", problem.label},
+                        {"reference_value", JsonNumber(problem.reference_value)},
+                        {"reference_source", std::string(ToString(problem.reference_source))},
+                        {"best_algorithm", problem.best_algorithm},
+                        {"cells", cells},
+                        {"comparisons", comparisons}});
+  }
+  nlohmann::json across = nullptr;
+  if (report.across) {
+    const auto& a = *report.across;
+    across = {{"algorithms", a.algorithms},
+              {"blocks", a.friedman.blocks},
+              {"mean_ranks", a.friedman.mean_ranks},
+              {"chi_square", a.friedman.chi_square},
+              {"p_value", a.friedman.p_value},
+              {"iman_davenport_f", JsonNumber(a.friedman.iman_davenport_f)},
+              {"iman_davenport_p_value", a.friedman.iman_davenport_p_value},
+              {"critical_difference", JsonNumber(a.critical_difference)},
+              {"alpha", a.alpha}};
+  }
+  return {{"name", report.name},
+          {"folder", report.folder},
+          {"trials", report.trials},
+          {"options",
+           {{"success_relative", report.options.success_relative},
+            {"success_absolute", report.options.success_absolute},
+            {"alpha", report.options.alpha}}},
+          {"problems", problems},
+          {"across", across},
+          {"across_note", report.across_note}};
+}
+
+std::string FormatTerminalTable(const Report& report) {
+  std::size_t problem_width = 7, algorithm_width = 9;
+  for (const auto& problem : report.problems) {
+    problem_width = std::max(problem_width, problem.label.size());
+    for (const auto& cell : problem.cells)
+      algorithm_width = std::max(algorithm_width, cell.algorithm.size());
+  }
+  std::string out = fmt::format(
+      "{:<{}}  {:<{}}  {:>3}  {:>12}  {:>10}  {:>12}  {:>12}  {:>8}  {:>8}  {:>10}  {:>8}  {}\n",
+      "problem", problem_width, "algorithm", algorithm_width, "n", "mean", "std", "median", "best",
+      "feasible", "success", "evals", "seconds", "vs best");
+  for (const auto& problem : report.problems) {
+    for (const auto& c : problem.cells) {
+      out += fmt::format(
+          "{:<{}}  {:<{}}  {:>3}  {:>12}  {:>10}  {:>12}  {:>12}  {:>7.0f}%  {:>7.0f}%  {:>10.0f}  "
+          "{:>8.3f}  {}\n",
+          problem.label, problem_width, c.algorithm, algorithm_width, c.values.n,
+          Number(c.values.mean), Number(c.values.stddev), Number(c.values.median),
+          Number(c.values.min), 100 * c.feasibility_rate, 100 * c.success_rate, c.mean_evaluations,
+          c.mean_seconds,
+          c.versus_best == VersusBest::kBest    ? "best"
+          : c.versus_best == VersusBest::kWorse ? "worse"
+                                                : "~");
+    }
+  }
+  return out;
+}
+
+std::string FormatConvergenceCsv(const ResultFolder& folder, int points) {
+  std::string out = "problem,algorithm,evaluations,trials,median,q1,q3\n";
+  for (const auto& problem : folder.problems) {
+    std::int64_t longest = 1;
+    for (const auto& record : folder.trials) {
+      if (record.problem == problem) longest = std::max(longest, record.result.evaluations);
+    }
+    // Log-spaced counts from 1 to the longest run, each once.
+    std::vector<std::int64_t> counts;
+    for (int i = 0; i < points; ++i) {
+      const double exponent = points > 1 ? std::log10(static_cast<double>(longest)) * i / (points - 1) : 0;
+      const auto count = static_cast<std::int64_t>(std::llround(std::pow(10.0, exponent)));
+      if (counts.empty() || count > counts.back()) counts.push_back(count);
+    }
+    counts.back() = longest;
+    for (const auto& algorithm : folder.algorithms) {
+      const auto trials = TrialsOf(folder, problem, algorithm);
+      if (trials.empty()) continue;
+      std::vector<double> best(trials.size());
+      for (const std::int64_t count : counts) {
+        for (std::size_t t = 0; t < trials.size(); ++t) {
+          // The best-so-far after `count` evaluations: the last improvement at or before it.
+          best[t] = kInfinity;
+          for (const auto& point : trials[t]->result.trace) {
+            if (point.evaluations > count) break;
+            best[t] = point.best_value;
+          }
+        }
+        out += fmt::format("{},{},{},{},{},{},{}\n", problem, algorithm, count, trials.size(),
+                           Number(Quantile(best, 0.5)), Number(Quantile(best, 0.25)),
+                           Number(Quantile(best, 0.75)));
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<std::filesystem::path> WriteReportFiles(const Report& report, const ResultFolder& folder,
+                                                    const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  const std::pair<const char*, std::string> files[] = {
+      {"report.md", FormatMarkdown(report)},
+      {"summary.csv", FormatCsv(report)},
+      {"report.json", ToJson(report).dump(2) + "\n"},
+      {"convergence.csv", FormatConvergenceCsv(folder)},
+  };
+  std::vector<std::filesystem::path> written;
+  for (const auto& [name, text] : files) {
+    const auto path = dir / name;
+    std::ofstream out(path);
+    out << text;
+    if (!out) throw InputError(fmt::format("cannot write {}", path.string()));
+    written.push_back(path);
+  }
+  return written;
+}
+
+}  // namespace trajbench

@@ -1,0 +1,150 @@
+#include "trajbench/results/report.h"
+
+#include <gtest/gtest.h>
+
+#include "trajbench/core/error.h"
+
+namespace trajbench {
+namespace {
+
+TrialRecord Trial(const std::string& problem, const std::string& algorithm, int trial,
+                  double value, bool feasible = true) {
+  TrialRecord record;
+  record.problem = problem;
+  record.algorithm = algorithm;
+  record.trial = trial;
+  record.feasible = feasible;
+  record.result.best_value = value;
+  record.result.best_point = {value};
+  record.result.evaluations = 1000;
+  record.result.wall_seconds = 0.25;
+  record.result.trace = {{1, value + 100}, {10, value + 1}, {500, value}};
+  return record;
+}
+
+// Two problems; "good" beats "bad" on both, clearly on p1.
+ResultFolder Folder() {
+  ResultFolder folder;
+  folder.path = "test-folder";
+  folder.manifest = {{"spec", {{"name", "unit"}}}};
+  folder.problems = {"p1", "p2"};
+  folder.algorithms = {"bad", "good"};
+  folder.best_known["p2"] = 0.0;
+  for (int t = 0; t < 10; ++t) {
+    folder.trials.push_back(Trial("p1", "good", t, 1.0 + 0.01 * t));
+    folder.trials.push_back(Trial("p1", "bad", t, 2.0 + 0.01 * t, t < 5));
+    folder.trials.push_back(Trial("p2", "good", t, t == 0 ? 0.0 : 0.5 * t));
+    folder.trials.push_back(Trial("p2", "bad", t, 0.6 * t + 0.1));
+  }
+  return folder;
+}
+
+TEST(BuildReport, DescribesEachCell) {
+  const Report report = BuildReport(Folder());
+  EXPECT_EQ(report.name, "unit");
+  EXPECT_EQ(report.trials, 40);
+  ASSERT_EQ(report.problems.size(), 2u);
+  const ProblemReport& p1 = report.problems[0];
+  ASSERT_EQ(p1.cells.size(), 2u);
+  const CellReport& bad = p1.cells[0];
+  EXPECT_EQ(bad.algorithm, "bad");
+  EXPECT_EQ(bad.values.n, 10);
+  EXPECT_DOUBLE_EQ(bad.values.mean, 2.045);
+  EXPECT_DOUBLE_EQ(bad.values.min, 2.0);
+  EXPECT_EQ(bad.feasible, 5);
+  EXPECT_DOUBLE_EQ(bad.feasibility_rate, 0.5);
+  EXPECT_DOUBLE_EQ(bad.mean_evaluations, 1000);
+  EXPECT_DOUBLE_EQ(bad.mean_seconds, 0.25);
+}
+
+TEST(BuildReport, SuccessIsMeasuredAgainstTheReferenceValue) {
+  const Report report = BuildReport(Folder());
+  // p1 has no best-known value: the reference is the best found, 1.0; within 0.1% means
+  // <= 1.001, which only good's first trial is.
+  const ProblemReport& p1 = report.problems[0];
+  EXPECT_EQ(p1.reference_source, ReferenceSource::kBestFound);
+  EXPECT_DOUBLE_EQ(p1.reference_value, 1.0);
+  EXPECT_EQ(p1.cells[1].successes, 1);
+  EXPECT_EQ(p1.cells[0].successes, 0);
+  // p2 has a best-known 0: the absolute tolerance applies.
+  const ProblemReport& p2 = report.problems[1];
+  EXPECT_EQ(p2.reference_source, ReferenceSource::kBestKnown);
+  EXPECT_EQ(p2.cells[1].successes, 1);
+  ReportOptions loose;
+  loose.success_absolute = 1.0;
+  EXPECT_EQ(BuildReport(Folder(), loose).problems[1].cells[1].successes, 3);  // 0, 0.5, 1.0
+}
+
+TEST(BuildReport, MarksTheBestAndTheSignificantlyWorse) {
+  const Report report = BuildReport(Folder());
+  const ProblemReport& p1 = report.problems[0];
+  EXPECT_EQ(p1.best_algorithm, "good");
+  EXPECT_EQ(p1.cells[1].versus_best, VersusBest::kBest);
+  EXPECT_EQ(p1.cells[0].versus_best, VersusBest::kWorse);
+  ASSERT_EQ(p1.comparisons.size(), 1u);
+  const PairComparison& pair = p1.comparisons[0];
+  EXPECT_EQ(pair.first, "bad");
+  EXPECT_EQ(pair.second, "good");
+  EXPECT_DOUBLE_EQ(pair.effect.a12, 1.0);  // every bad value is larger
+  EXPECT_EQ(pair.test.u, 100.0);
+  EXPECT_LT(pair.p_holm, 0.05);
+  // p2 overlaps: bad's values 0.1 .. 5.5 against good's 0 .. 4.5.
+  EXPECT_EQ(report.problems[1].cells[0].versus_best, VersusBest::kNotSignificant);
+}
+
+TEST(BuildReport, ComparesAcrossProblems) {
+  const Report report = BuildReport(Folder());
+  ASSERT_TRUE(report.across.has_value());
+  EXPECT_EQ(report.across->algorithms, (std::vector<std::string>{"bad", "good"}));
+  EXPECT_EQ(report.across->friedman.mean_ranks, (std::vector<double>{2.0, 1.0}));
+  EXPECT_EQ(report.across->friedman.blocks, 2);
+  // k = 2, N = 2: CD = q_0.05 sqrt(2 * 3 / 12), q_0.05 = 1.959964 as tabulated (7 digits).
+  EXPECT_NEAR(report.across->critical_difference, 1.959964 * std::sqrt(0.5), 1e-6);
+  ResultFolder one = Folder();
+  one.problems = {"p1"};
+  EXPECT_FALSE(BuildReport(one).across.has_value());
+  EXPECT_FALSE(BuildReport(one).across_note.empty());
+}
+
+TEST(BuildReport, RefusesAnEmptyFolder) {
+  ResultFolder empty;
+  empty.path = "nowhere";
+  EXPECT_THROW(BuildReport(empty), InputError);
+}
+
+TEST(FormatMarkdown, HasATablePerProblemBoldBestAndALegend) {
+  const std::string md = FormatMarkdown(BuildReport(Folder()));
+  EXPECT_NE(md.find("## p1"), std::string::npos);
+  EXPECT_NE(md.find("## p2"), std::string::npos);
+  EXPECT_NE(md.find("| good | 10 | **1.045** |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| worse |"), std::string::npos);
+  EXPECT_NE(md.find("### Legend"), std::string::npos);
+  EXPECT_NE(md.find("Nemenyi critical difference"), std::string::npos);
+}
+
+TEST(FormatCsv, IsTidyLongForm) {
+  const std::string csv = FormatCsv(BuildReport(Folder()));
+  EXPECT_EQ(csv.rfind("problem,algorithm,statistic,value\n", 0), 0u);
+  EXPECT_NE(csv.find("p1,bad,mean,2.045\n"), std::string::npos);
+  EXPECT_NE(csv.find("p1,bad,feasibility_rate,0.5\n"), std::string::npos);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 4 * 12);
+}
+
+TEST(ReportJson, CarriesCellsComparisonsAndRanks) {
+  const auto json = ToJson(BuildReport(Folder()));
+  EXPECT_EQ(json["problems"][0]["cells"][1]["versus_best"], "best");
+  EXPECT_EQ(json["problems"][0]["comparisons"][0]["a12"], 1.0);
+  EXPECT_EQ(json["across"]["mean_ranks"][1], 1.0);
+}
+
+TEST(FormatConvergenceCsv, GivesQuartilesOfBestSoFarAtLogSpacedCounts) {
+  const std::string csv = FormatConvergenceCsv(Folder(), 4);  // counts 1, 10, 100, 1000
+  EXPECT_NE(csv.find("p1,good,1,10,101.045,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("p1,good,10,10,2.045,"), std::string::npos);
+  EXPECT_NE(csv.find("p1,good,100,10,2.045,"), std::string::npos);
+  EXPECT_NE(csv.find("p1,good,1000,10,1.045,"), std::string::npos);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 2 * 4);
+}
+
+}  // namespace
+}  // namespace trajbench
