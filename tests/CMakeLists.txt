@@ -10,6 +10,7 @@ add_executable(trajbench_tests
   core/registry_test.cc
   core/rng_test.cc
   problems/test_functions_test.cc
+  algorithms/conformance_test.cc
   algorithms/random_search_test.cc
   harness/experiment_test.cc
   results/summary_test.cc

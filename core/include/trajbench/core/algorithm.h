@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -64,6 +65,11 @@ class Algorithm {
   // Searches within an existing context (wrappers such as staged refinement call this on
   // the algorithm they wrap). BudgetExhausted propagates to the caller.
   Termination Minimize(SearchContext& context) { return Search(context); }
+
+  // The evaluations one run uses on its own in `dimension` variables (GA: H + W * 2S), so
+  // that a harness can give every algorithm of a comparison the same budget; nothing when
+  // the algorithm simply runs until the budget is spent (random search, NLopt).
+  virtual std::optional<std::int64_t> EvaluationsPerRun(int /*dimension*/) const { return {}; }
 
  protected:
   virtual Termination Search(SearchContext& context) = 0;

@@ -1,0 +1,82 @@
+#include "trajbench/algorithms/pso.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "trajbench/algorithms/detail/population.h"
+
+namespace trajbench {
+
+ParticleSwarm::ParticleSwarm(const PsoOptions& options)
+    : IterativeAlgorithm(options.iterations), options_(options) {}
+
+std::optional<std::int64_t> ParticleSwarm::EvaluationsPerRun(int /*dimension*/) const {
+  return std::int64_t{options_.population} * (std::int64_t{options_.iterations} + 1);
+}
+
+Eigen::Index ParticleSwarm::GroupOf(Eigen::Index particle) const {
+  return particle * options_.groups / positions_.cols();
+}
+
+void ParticleSwarm::Initialize(SearchContext& context) {
+  const Eigen::Index dimension = context.bounds.dimension();
+  const Eigen::Index size = options_.population;
+  positions_.resize(dimension, size);
+  velocities_.setZero(dimension, size);
+  values_.resize(size);
+  group_best_.resize(dimension, options_.groups);
+  group_best_values_.setConstant(options_.groups, std::numeric_limits<double>::infinity());
+  swarm_best_.resize(dimension);
+  swarm_best_value_ = std::numeric_limits<double>::infinity();
+
+  detail::SampleUniform(context.bounds, context.rng, positions_);
+  if (!context.start_point.empty()) {
+    positions_.col(0) = Eigen::Map<const Eigen::VectorXd>(context.start_point.data(), dimension);
+  }
+  // Every group gets a best before the first move, even if the budget ends mid-batch.
+  swarm_best_ = positions_.col(0);
+  for (Eigen::Index g = 0; g < options_.groups; ++g) {
+    group_best_.col(g) = positions_.col(g * size / options_.groups);
+  }
+  context.evaluator.EvaluateBatch(positions_, values_);
+  UpdateBests();
+}
+
+void ParticleSwarm::UpdateBests() {
+  // In particle order, after the parallel batch: the result does not depend on threads.
+  for (Eigen::Index i = 0; i < positions_.cols(); ++i) {
+    const Eigen::Index group = GroupOf(i);
+    if (values_[i] < group_best_values_[group]) {
+      group_best_values_[group] = values_[i];
+      group_best_.col(group) = positions_.col(i);
+    }
+    if (values_[i] < swarm_best_value_) {
+      swarm_best_value_ = values_[i];
+      swarm_best_ = positions_.col(i);
+    }
+  }
+}
+
+bool ParticleSwarm::Step(SearchContext& context, std::int64_t /*iteration*/) {
+  const Bounds& box = context.bounds;
+  Rng& rng = context.rng;
+  for (Eigen::Index p = 0; p < positions_.cols(); ++p) {
+    const Eigen::Index group = GroupOf(p);
+    for (Eigen::Index i = 0; i < positions_.rows(); ++i) {
+      const double width = box.upper[i] - box.lower[i];
+      const double q = positions_(i, p);
+      // Eq. (9), then (8).
+      double v = options_.alpha * velocities_(i, p) +
+                 rng.Uniform(0, options_.beta) * (group_best_(i, group) - q) +
+                 rng.Uniform(0, options_.gamma) * (swarm_best_[i] - q);
+      v = std::clamp(v, -width, width);
+      velocities_(i, p) = v;
+      positions_(i, p) = std::clamp(q + v, box.lower[i], box.upper[i]);
+    }
+  }
+  context.evaluator.EvaluateBatch(positions_, values_);
+  UpdateBests();
+  return true;
+}
+
+}  // namespace trajbench
