@@ -11,7 +11,13 @@ add_executable(trajbench_tests
   core/rng_test.cc
   problems/test_functions_test.cc
   algorithms/conformance_test.cc
+  algorithms/ga_test.cc
+  algorithms/gwo_test.cc
+  algorithms/nlopt_baselines_test.cc
+  algorithms/population_test.cc
+  algorithms/pso_test.cc
   algorithms/random_search_test.cc
+  algorithms/staged_test.cc
   harness/experiment_test.cc
   results/summary_test.cc
 )

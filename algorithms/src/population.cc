@@ -13,12 +13,6 @@ void SampleUniform(const Bounds& box, Rng& rng, Eigen::Ref<Eigen::MatrixXd> poin
   }
 }
 
-void ClampToBox(const Bounds& box, Eigen::Ref<Eigen::VectorXd> point) {
-  for (Eigen::Index i = 0; i < point.size(); ++i) {
-    point[i] = std::clamp(point[i], box.lower[i], box.upper[i]);
-  }
-}
-
 void WorstTracker::Build(const Eigen::Ref<const Eigen::VectorXd>& values) {
   heap_.clear();
   for (Eigen::Index i = 0; i < values.size(); ++i) heap_.emplace_back(values[i], i);

@@ -78,6 +78,7 @@ struct Subject {
   bool staged = false;
   std::string Label() const { return staged ? "staged_" + name : name; }
 };
+void PrintTo(const Subject& subject, std::ostream* out) { *out << subject.Label(); }
 
 std::vector<Subject> AllSubjects() {
   AlgorithmRegistry registry("algorithm");
@@ -311,8 +312,12 @@ TEST_P(Conformance, AllocatesNothingInTheSteadyState) {
     return allocations.load();
   };
   // Twice the evaluations, many more generations; the same allocations (those of the setup and
-  // of the result).
-  EXPECT_EQ(count(1500), count(3000));
+  // of the result). A first run pays the one-time ones (OpenMP's first parallel region).
+  count(500);
+  const long shorter = count(1500);
+  const long longer = count(3000);
+  EXPECT_GT(shorter, 0) << "the counter counts nothing";
+  EXPECT_EQ(shorter, longer);
 #else
   GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
 #endif

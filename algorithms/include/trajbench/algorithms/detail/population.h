@@ -18,9 +18,6 @@ namespace trajbench::detail {
 // order is part of the result, so it is fixed).
 void SampleUniform(const Bounds& box, Rng& rng, Eigen::Ref<Eigen::MatrixXd> points);
 
-// Clamps `point` into `box`, component by component.
-void ClampToBox(const Bounds& box, Eigen::Ref<Eigen::VectorXd> point);
-
 // The steady-state rule of the paper's GA and GWO: "a candidate replaces the worst individual
 // when it is better". A max-heap over (value, index) finds the worst in O(log H), so offering
 // 2S candidates to H individuals costs O(H + S log H) rather than O(S H). Ties are broken by
