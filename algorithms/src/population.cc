@@ -4,6 +4,15 @@
 #include <limits>
 
 namespace trajbench::detail {
+namespace {
+
+// (value, index) pairs in lexicographic order, as std::less on pairs, but evaluated without
+// short-circuit branches.
+bool Worse(const std::pair<double, Eigen::Index>& a, const std::pair<double, Eigen::Index>& b) {
+  return (a.first > b.first) | ((a.first == b.first) & (a.second > b.second));
+}
+
+}  // namespace
 
 void SampleUniform(const Bounds& box, Rng& rng, Eigen::Ref<Eigen::MatrixXd> points) {
   for (Eigen::Index j = 0; j < points.cols(); ++j) {
@@ -23,9 +32,19 @@ void WorstTracker::Build(const Eigen::Ref<const Eigen::VectorXd>& values) {
 Eigen::Index WorstTracker::Offer(double value) {
   if (heap_.empty() || !(value < heap_.front().first)) return -1;
   const Eigen::Index replaced = heap_.front().second;
-  std::pop_heap(heap_.begin(), heap_.end());
-  heap_.back().first = value;
-  std::push_heap(heap_.begin(), heap_.end());
+  // Replace the top and sift it down: one pass, about half the work of pop_heap + push_heap.
+  const std::pair<double, Eigen::Index> entry{value, replaced};
+  const std::size_t size = heap_.size();
+  std::size_t hole = 0;
+  for (std::size_t child = 1; child < size; child = 2 * hole + 1) {
+    // The worse child, without branches: their outcome is unpredictable, and mispredictions
+    // were most of the cost.
+    child += static_cast<std::size_t>(child + 1 < size && Worse(heap_[child + 1], heap_[child]));
+    if (!Worse(heap_[child], entry)) break;
+    heap_[hole] = heap_[child];
+    hole = child;
+  }
+  heap_[hole] = entry;
   return replaced;
 }
 
