@@ -5,7 +5,7 @@
 // (core_bench.cc), the same evaluations without an algorithm: the difference is the
 // algorithm's own cost per evaluation (selection, crossover, moves, replacement, random draws).
 //
-// BM_ExpensiveBatch: a batch of 1000 evaluations of a costly synthetic function (about 10 us
+// BM_ExpensiveBatch: a batch of 1000 evaluations of a costly synthetic function (about 25 us
 // each) with 1 and 2 OpenMP threads, to show the parallel batch evaluation scales.
 // TODO(after the delta3d merge): the same on delta3d, the cost this is meant for.
 #include <benchmark/benchmark.h>
@@ -59,7 +59,7 @@ BENCHMARK(BM_AlgorithmOnSphere)
     ->DenseRange(0, 2)
     ->Unit(benchmark::kMillisecond);
 
-// A sphere with an artificial inner loop: about 10 us per evaluation, pure and thread-safe.
+// A sphere with an artificial inner loop: about 25 us per evaluation, pure and thread-safe.
 class ExpensiveSphere final : public Problem {
  public:
   ExpensiveSphere()
