@@ -19,6 +19,7 @@
 
 #include "trajbench/core/error.h"
 #include "trajbench/core/rng.h"
+#include "trajbench/algorithms/staged.h"
 #include "trajbench/core/version.h"
 #include "trajbench/harness/progress.h"
 
@@ -229,10 +230,7 @@ class LineAppender {
 std::unique_ptr<Algorithm> CreateAlgorithm(const Registries& registries, const AlgorithmSpec& spec,
                                            const std::string& problem) {
   auto algorithm = registries.algorithms.Create(spec.name, spec.OptionsFor(problem));
-  if (const auto staged = spec.StagedFor(problem)) {
-    throw InputError(fmt::format("{}: staged refinement is not available in this build",
-                                 spec.label));
-  }
+  if (const auto staged = spec.StagedFor(problem)) return MakeStaged(std::move(algorithm), *staged);
   return algorithm;
 }
 

@@ -52,14 +52,6 @@ class Reader {
     }
     return value.get<Int>();
   }
-  double Real(const std::string& key, double fallback, double above) const {
-    if (!Has(key)) return fallback;
-    const auto& value = json_[key];
-    if (!value.is_number() || !(value.get<double>() > above)) {
-      Fail(key, fmt::format("{} must be a number > {}", value.dump(), above));
-    }
-    return value.get<double>();
-  }
   nlohmann::json Object(const std::string& key) const {
     if (!Has(key)) return nlohmann::json::object();
     if (!json_[key].is_object()) Fail(key, "must be an object of name: value");
@@ -71,16 +63,21 @@ class Reader {
   std::string where_;
 };
 
-StagedSpec ReadStaged(const nlohmann::json& json, const std::string& where) {
-  Reader r(json, where);
-  r.RequireObject({"stages", "shrink"});
-  StagedSpec staged;
-  staged.stages = r.Integer<int>("stages", staged.stages, 1);
-  staged.shrink = r.Real("shrink", staged.shrink, 1.0);
+// Staged refinement's options, checked by their own rules ("staged.stages = 0: ...").
+StagedOptions ReadStaged(const nlohmann::json& json, const std::string& where) {
+  StagedOptions staged;
+  OptionList list("staged");
+  staged.Bind(list);
+  try {
+    list.SetAll(json);
+    list.Validate();
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", where, e.what()));
+  }
   return staged;
 }
 
-nlohmann::json StagedJson(const StagedSpec& staged) {
+nlohmann::json StagedJson(const StagedOptions& staged) {
   return {{"stages", staged.stages}, {"shrink", staged.shrink}};
 }
 
@@ -118,7 +115,7 @@ nlohmann::json AlgorithmSpec::OptionsFor(const std::string& problem) const {
   return merged;
 }
 
-std::optional<StagedSpec> AlgorithmSpec::StagedFor(const std::string& problem) const {
+std::optional<StagedOptions> AlgorithmSpec::StagedFor(const std::string& problem) const {
   if (const auto it = per_problem.find(problem); it != per_problem.end() && it->second.staged) {
     return it->second.staged;
   }

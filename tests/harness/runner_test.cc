@@ -180,3 +180,24 @@ TEST(RunExperimentToFolder, StopFlagEndsTheRunAndLeavesOnlyWholeTrials) {
 
 }  // namespace
 }  // namespace trajbench
+
+namespace trajbench {
+namespace {
+
+TEST(RunExperiment, StagedEntriesRunStagedAndRecordTheirStaging) {
+  ExperimentSpec spec;
+  spec.budget = 4000;
+  spec.problems = {{"sphere"}};
+  AlgorithmSpec pso{"pso", "PSO staged", {{"population", 20}, {"iterations", 24}}};
+  pso.staged = StagedOptions{.stages = 2, .shrink = 10};
+  spec.algorithms = {pso};
+  const auto records = RunExperiment(spec, Registries::Builtin());
+  ASSERT_EQ(records.size(), 1u);
+  // Two stages of one PSO run each: 2 x H (W + 1) = 1000 evaluations.
+  EXPECT_EQ(records[0].result.evaluations, 1000);
+  EXPECT_EQ(records[0].options["staged"]["stages"], 2);
+  EXPECT_EQ(records[0].options["population"], 20);
+}
+
+}  // namespace
+}  // namespace trajbench

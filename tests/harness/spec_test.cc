@@ -87,7 +87,7 @@ TEST(Spec, ErrorsNameTheFileAndTheField) {
             "bad.json: problems[0].name: is required");
   EXPECT_EQ(ErrorOf([&] { parse(R"({"problems": [], "algorithms": [{"name": "random",
              "staged": {"stages": 0}}]})"); }),
-            "bad.json: algorithms[0].staged.stages: 0 must be an integer >= 1");
+            "bad.json: algorithms[0].staged: staged.stages = 0: must be in [1, 100]");
   EXPECT_EQ(ErrorOf([&] { parse(R"({"problems": {}, "algorithms": []})"); }),
             "bad.json.problems: must be a list");
 }

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "trajbench/algorithms/staged.h"
 #include "trajbench/harness/registries.h"
 
 namespace trajbench {
@@ -20,31 +21,23 @@ struct ProblemSpec {
   std::int64_t budget = 0;  // evaluations per trial on this problem; 0: the experiment's
 };
 
-// Staged refinement (paper, section 4.1): K stages, each searching a box shrunk by `shrink`
-// around the best point so far.
-struct StagedSpec {
-  int stages = 4;
-  double shrink = 100.0;
-  friend bool operator==(const StagedSpec&, const StagedSpec&) = default;
-};
-
 // What an algorithm entry changes on one problem (the paper tunes H, W, S and the number of
 // stages per experiment).
 struct AlgorithmOverride {
   nlohmann::json options = nlohmann::json::object();  // merged over the entry's options
-  std::optional<StagedSpec> staged;
+  std::optional<StagedOptions> staged;
 };
 
 struct AlgorithmSpec {
   std::string name;
   std::string label;
   nlohmann::json options = nlohmann::json::object();
-  std::optional<StagedSpec> staged;
+  std::optional<StagedOptions> staged;
   std::map<std::string, AlgorithmOverride> per_problem;  // by problem label
 
   // The options and staging that apply on the problem labelled `problem`.
   nlohmann::json OptionsFor(const std::string& problem) const;
-  std::optional<StagedSpec> StagedFor(const std::string& problem) const;
+  std::optional<StagedOptions> StagedFor(const std::string& problem) const;
 };
 
 // Problems x algorithms x trials. Trial t of (problem P, algorithm A) is seeded with
