@@ -1,3 +1,3 @@
 trajbench_library(harness
-  SOURCES src/progress.cc src/registries.cc src/runner.cc src/spec.cc
+  SOURCES src/paper.cc src/progress.cc src/registries.cc src/runner.cc src/spec.cc
   DEPENDS trajbench::core trajbench::problems trajbench::algorithms trajbench::results Threads::Threads)

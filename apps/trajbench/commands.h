@@ -22,7 +22,7 @@ struct Command {
 
 Command AddListCommand(CLI::App& app, const Registries& registries);
 Command AddRunCommand(CLI::App& app, const Registries& registries);
-Command AddDemoCommand(CLI::App& app, const Registries& registries);
+Command AddReproduceCommand(CLI::App& app, const Registries& registries);
 Command AddExportIohCommand(CLI::App& app);
 Command AddReportCommand(CLI::App& app);
 

@@ -24,10 +24,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const Registries& registries = Registries::Builtin();
   std::vector<cli::Command> commands = {
-      cli::AddDemoCommand(app, registries),
       cli::AddExportIohCommand(app),
       cli::AddListCommand(app, registries),
       cli::AddReportCommand(app),
+      cli::AddReproduceCommand(app, registries),
       cli::AddRunCommand(app, registries),
   };
   std::vector<std::string> names;

@@ -90,30 +90,4 @@ Command AddRunCommand(CLI::App& app, const Registries& registries) {
           }};
 }
 
-Command AddDemoCommand(CLI::App& app, const Registries& registries) {
-  auto* command =
-      app.add_subcommand("demo", "the built-in default: every algorithm on every problem, briefly");
-  return {command, [&registries] {
-            ExperimentSpec spec;
-            spec.name = "demo";
-            spec.trials = 3;
-            spec.budget = 20000;
-            spec.threads = 2;
-            for (const auto& name : registries.problems.Names()) spec.problems.push_back({name});
-            for (const auto& name : registries.algorithms.Names())
-              spec.algorithms.push_back({name});
-            fmt::print("trajbench demo: {} problems x {} algorithms x {} trials, {} evaluations "
-                       "each\n\n",
-                       spec.problems.size(), spec.algorithms.size(), spec.trials, spec.budget);
-            spec.Resolve(registries);
-            ResultFolder folder;
-            folder.path = "(in memory)";
-            folder.trials = RunExperiment(spec, registries);
-            for (const auto& p : spec.problems) folder.problems.push_back(p.label);
-            for (const auto& a : spec.algorithms) folder.algorithms.push_back(a.label);
-            fmt::print("{}", FormatTerminalTable(BuildReport(folder)));
-            return 0;
-          }};
-}
-
 }  // namespace trajbench::cli

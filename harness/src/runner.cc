@@ -16,6 +16,7 @@
 #include <tuple>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "trajbench/core/error.h"
 #include "trajbench/core/rng.h"
@@ -47,6 +48,24 @@ std::vector<std::unique_ptr<Problem>> BuildProblems(const ExperimentSpec& spec,
     }
   }
   return problems;
+}
+
+// Sets each problem's budget from `spec.budget_from`'s own evaluation count there.
+void ResolveBudgets(ExperimentSpec& spec, const std::vector<std::unique_ptr<Problem>>& problems,
+                    const Registries& registries) {
+  if (spec.budget_from.empty()) return;
+  const auto& source = *std::find_if(spec.algorithms.begin(), spec.algorithms.end(),
+                                     [&](const AlgorithmSpec& a) { return a.label == spec.budget_from; });
+  for (std::size_t i = 0; i < spec.problems.size(); ++i) {
+    const auto algorithm = CreateAlgorithm(registries, source, spec.problems[i].label);
+    const auto count = algorithm->EvaluationsPerRun(problems[i]->dimension());
+    if (!count) {
+      throw InputError(fmt::format("budget_from: '{}' runs until its budget is spent and has no "
+                                   "evaluation count of its own",
+                                   spec.budget_from));
+    }
+    spec.problems[i].budget = *count;
+  }
 }
 
 TrialRecord RunTrial(const ExperimentSpec& spec, const Problem& problem, const Registries& registries,
@@ -122,6 +141,26 @@ std::vector<Task> AllTasks(const ExperimentSpec& spec) {
   for (std::size_t p = 0; p < spec.problems.size(); ++p)
     for (std::size_t a = 0; a < spec.algorithms.size(); ++a)
       for (int t = 0; t < spec.trials; ++t) tasks.push_back({p, a, t});
+  return tasks;
+}
+
+// The tasks of the algorithms labelled in `only` (all when empty).
+std::vector<Task> ChosenTasks(const ExperimentSpec& spec, const std::vector<std::string>& only) {
+  std::vector<std::string> labels;
+  for (const auto& algorithm : spec.algorithms) labels.push_back(algorithm.label);
+  for (const auto& label : only) {
+    if (std::find(labels.begin(), labels.end(), label) == labels.end()) {
+      throw InputError(fmt::format("no algorithm labelled '{}' in the spec; valid: {}", label,
+                                   fmt::join(labels, ", ")));
+    }
+  }
+  std::vector<Task> tasks;
+  for (const Task& task : AllTasks(spec)) {
+    if (only.empty() || std::find(only.begin(), only.end(),
+                                  spec.algorithms[task.algorithm].label) != only.end()) {
+      tasks.push_back(task);
+    }
+  }
   return tasks;
 }
 
@@ -247,9 +286,10 @@ RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registri
         "folder (nothing was changed)",
         dir.string()));
   }
+  const auto problems = BuildProblems(spec, registries);
+  ResolveBudgets(spec, problems, registries);
   std::set<TrialKey> done;
   RunOutcome outcome;
-  outcome.total = static_cast<int>(spec.problems.size() * spec.algorithms.size()) * spec.trials;
   if (has_manifest) {
     const std::string hash = SpecHash(spec);
     nlohmann::json manifest;
@@ -271,15 +311,16 @@ RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registri
     }
   }
 
+  const std::vector<Task> chosen = ChosenTasks(spec, control.only_algorithms);
+  outcome.total = static_cast<int>(chosen.size());
   std::vector<Task> tasks;
-  for (const Task& task : AllTasks(spec)) {
+  for (const Task& task : chosen) {
     if (!done.count({spec.problems[task.problem].label, spec.algorithms[task.algorithm].label,
                      task.trial})) {
       tasks.push_back(task);
     }
   }
   outcome.already_done = outcome.total - static_cast<int>(tasks.size());
-  const auto problems = BuildProblems(spec, registries);
   std::filesystem::create_directories(dir);
   if (!has_manifest) WriteJsonAtomically(manifest_path, Manifest(spec, problems));
 
@@ -298,6 +339,7 @@ RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registri
 std::vector<TrialRecord> RunExperiment(ExperimentSpec spec, const Registries& registries) {
   spec.Resolve(registries);
   const auto problems = BuildProblems(spec, registries);
+  ResolveBudgets(spec, problems, registries);
   std::vector<TrialRecord> records;
   RunTasks(spec, problems, registries, AllTasks(spec), nullptr,
            [&](TrialRecord record) { records.push_back(std::move(record)); });

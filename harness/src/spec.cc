@@ -1,5 +1,6 @@
 #include "trajbench/harness/spec.h"
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 
@@ -138,6 +139,11 @@ void ExperimentSpec::Resolve(const Registries& registries) {
     }
     problem_labels.insert(problem.label);
   }
+  if (!budget_from.empty() &&
+      std::none_of(algorithms.begin(), algorithms.end(),
+                   [&](const AlgorithmSpec& a) { return a.label == budget_from; })) {
+    throw InputError(fmt::format("budget_from: no algorithm is labelled '{}'", budget_from));
+  }
   for (std::size_t i = 0; i < algorithms.size(); ++i) {
     auto& algorithm = algorithms[i];
     const auto& entry = registries.algorithms.Get(algorithm.name);
@@ -163,13 +169,15 @@ void ExperimentSpec::Resolve(const Registries& registries) {
 
 ExperimentSpec SpecFromJson(const nlohmann::json& json, const std::string& source) {
   Reader root(json, source);
-  root.RequireObject({"name", "seed", "trials", "budget", "threads", "problems", "algorithms"});
+  root.RequireObject(
+      {"name", "seed", "trials", "budget", "budget_from", "threads", "problems", "algorithms"});
   ExperimentSpec spec;
   spec.name = root.String("name", spec.name);
   spec.seed = root.Integer<std::uint64_t>("seed", spec.seed, 0);
   spec.trials = root.Integer<int>("trials", spec.trials, 1);
   spec.budget = root.Integer<std::int64_t>("budget", spec.budget, 1);
   spec.threads = root.Integer<int>("threads", spec.threads, 1);
+  spec.budget_from = root.String("budget_from", "");
   for (const char* list : {"problems", "algorithms"}) {
     if (!root.Has(list) || !root[list].is_array()) root.Fail(list, "must be a list");
   }
@@ -243,9 +251,12 @@ nlohmann::json ToJson(const ExperimentSpec& spec) {
     }
     algorithms.push_back(entry);
   }
-  return {{"name", spec.name},         {"seed", spec.seed},       {"trials", spec.trials},
-          {"budget", spec.budget},     {"threads", spec.threads}, {"problems", problems},
-          {"algorithms", algorithms}};
+  nlohmann::json json = {{"name", spec.name},     {"seed", spec.seed},
+                         {"trials", spec.trials}, {"budget", spec.budget},
+                         {"threads", spec.threads}, {"problems", problems},
+                         {"algorithms", algorithms}};
+  if (!spec.budget_from.empty()) json["budget_from"] = spec.budget_from;
+  return json;
 }
 
 std::string SpecHash(const ExperimentSpec& spec) {

@@ -29,7 +29,7 @@ expect 0 "list the registered" -- list --help
 expect 0 "^random" -- list algorithms
 expect 0 "batch \(int, default 100\)" -- list algorithms
 expect 0 "^sphere" -- list problems
-expect 2 "unknown command 'fly'; valid commands: demo, export-ioh, list, report, run" -- fly
+expect 2 "unknown command 'fly'; valid commands: export-ioh, list, report, reproduce, run" -- fly
 expect 2 "robots not in \{problems,algorithms\}" -- list robots
 out=$scratch/out
 expect 2 "unknown algorithm 'sa'; valid algorithms: random" -- run -p sphere -a sa -o "$out"

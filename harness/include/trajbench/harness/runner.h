@@ -19,10 +19,13 @@ struct RunControl {
   bool quiet = false;   // no progress display
   std::FILE* progress = stderr;
   const std::atomic<bool>* stop = nullptr;  // set it (Ctrl-C) to stop at the next evaluation
+  // Run only the trials of these algorithm labels (empty: all). The folder still holds the
+  // whole spec, so a later run without the filter, with `resume`, completes it.
+  std::vector<std::string> only_algorithms;
 };
 
 struct RunOutcome {
-  int total = 0;         // trials in the spec
+  int total = 0;         // trials in the spec (of the chosen algorithms)
   int already_done = 0;  // found finished in the folder
   int finished = 0;      // run and written now
   int failed = 0;        // of those, ended with an error (recorded, the run went on)

@@ -48,6 +48,11 @@ struct ExperimentSpec {
   std::uint64_t seed = 1;
   int trials = 1;
   std::int64_t budget = 10000;  // evaluations per trial, unless a problem sets its own
+  // When set, the label of an algorithm whose own evaluation count on each problem (one run
+  // of it, e.g. H + 2 S W for the GA, times its stages) becomes that problem's budget for
+  // every algorithm: the paper's equal-budget comparison. The runner fills ProblemSpec::budget
+  // with it once the problems are built.
+  std::string budget_from;
   int threads = 1;              // at most this many cores busy
   std::vector<ProblemSpec> problems;
   std::vector<AlgorithmSpec> algorithms;

@@ -1,0 +1,67 @@
+#include <chrono>
+
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "interrupt.h"
+#include "trajbench/harness/paper.h"
+#include "trajbench/harness/runner.h"
+#include "trajbench/results/report.h"
+
+namespace trajbench::cli {
+
+Command AddReproduceCommand(CLI::App& app, const Registries& registries) {
+  auto* command = app.add_subcommand(
+      "reproduce", "the paper's three experiments (Tables 1 and 2, the maze) with the report");
+  struct Flags {
+    std::string output;
+    bool quick = false, resume = false, quiet = false;
+    int threads = 2;
+    std::vector<std::string> algorithms;
+  };
+  auto flags = std::make_shared<Flags>();
+  command->add_option("-o,--output", flags->output, "result folder")->required();
+  command->add_flag("--quick", flags->quick, "reduced scale (CI, quick start): under a minute");
+  command->add_flag("--resume", flags->resume, "finish the trials missing from the folder");
+  command->add_flag("--quiet,-q", flags->quiet, "no progress display");
+  command->add_option("--threads", flags->threads, "cores to use")->capture_default_str();
+  command->add_option("--algorithms,-a", flags->algorithms,
+                      "run only the trials of these labels (GA GWO PSO CRS2 ISRES ESCH); "
+                      "--resume later runs the rest");
+  return {command, [flags, &registries] {
+            ExperimentSpec spec = PaperSpec(flags->quick);
+            spec.threads = flags->threads;
+            const auto start = std::chrono::steady_clock::now();
+            const RunOutcome outcome = RunExperimentToFolder(
+                spec, registries, flags->output,
+                {.resume = flags->resume,
+                 .quiet = flags->quiet,
+                 .stop = InstallInterruptHandler(),
+                 .only_algorithms = flags->algorithms});
+            const double elapsed =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            if (outcome.stopped) {
+              fmt::print(stderr, "stopped: {} of {} trials are in {}; rerun with --resume\n",
+                         outcome.already_done + outcome.finished, outcome.total, flags->output);
+              return kInterruptedExitCode;
+            }
+            const ResultFolder folder = LoadResultFolder(flags->output);
+            const Report report = BuildReport(folder);
+            WriteReportFiles(report, folder, flags->output);
+            fmt::print("{}\n{}\n", FormatPaperComparison(folder), FormatTerminalTable(report));
+            // Trial time summed per group: the in-house algorithms against the NLopt baselines.
+            double in_house = 0, baselines = 0;
+            for (const auto& record : folder.trials) {
+              const bool ours = record.algorithm == "GA" || record.algorithm == "GWO" ||
+                                record.algorithm == "PSO";
+              (ours ? in_house : baselines) += record.result.wall_seconds;
+            }
+            fmt::print("{} trials ({} run now) in {:.1f} s on {} threads; trial time: GA/GWO/PSO "
+                       "{:.1f} s, CRS2/ISRES/ESCH {:.1f} s\nreport: {}/report.md\n",
+                       outcome.total, outcome.finished, elapsed, spec.threads, in_house, baselines,
+                       flags->output);
+            return outcome.failed ? 1 : 0;
+          }};
+}
+
+}  // namespace trajbench::cli
