@@ -81,8 +81,8 @@ TEST(Spec, ErrorsNameTheFileAndTheField) {
   EXPECT_EQ(ErrorOf([&] { parse(R"({"trials": 0, "problems": [], "algorithms": []})"); }),
             "bad.json.trials: 0 must be an integer >= 1");
   EXPECT_EQ(ErrorOf([&] { parse(R"({"trails": 3, "problems": [], "algorithms": []})"); }),
-            "bad.json.trails: unknown field; valid fields: algorithms, budget, name, problems, "
-            "seed, threads, trials");
+            "bad.json.trails: unknown field; valid fields: algorithms, budget, budget_from, name, "
+            "problems, seed, threads, trials");
   EXPECT_EQ(ErrorOf([&] { parse(R"({"problems": [{"label": "x"}], "algorithms": []})"); }),
             "bad.json: problems[0].name: is required");
   EXPECT_EQ(ErrorOf([&] { parse(R"({"problems": [], "algorithms": [{"name": "random",
