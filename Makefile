@@ -8,8 +8,10 @@ CMAKE_FLAGS ?=
 
 .PHONY: demo test sanitize bench build setup format clean
 
+# The main job: the paper's three experiments at the quick scale (replaces out/paper-quick).
 demo: build
-	$(BUILD)/apps/trajbench demo
+	rm -rf out/paper-quick
+	$(BUILD)/apps/trajbench reproduce --quick -o out/paper-quick
 
 test: build
 	ctest --test-dir $(BUILD) -j $(JOBS) --output-on-failure
