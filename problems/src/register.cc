@@ -1,9 +1,15 @@
 #include "trajbench/problems/register.h"
 
+#include "trajbench/problems/delta_tasks.h"
+#include "trajbench/problems/maze.h"
 #include "trajbench/problems/test_functions.h"
 
 namespace trajbench {
 
-void RegisterBuiltinProblems(ProblemRegistry& registry) { RegisterTestFunctions(registry); }
+void RegisterBuiltinProblems(ProblemRegistry& registry) {
+  RegisterTestFunctions(registry);
+  RegisterDeltaTasks(registry);
+  RegisterMaze(registry);
+}
 
 }  // namespace trajbench

@@ -1,0 +1,108 @@
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "trajbench/problems/cell_grid.h"
+
+namespace trajbench {
+
+// The cell set B of one segment (the paper's first stage, its modified Bresenham algorithm):
+// calls visit(cell) once for every closed cell [i, i + 1] x ... that the closed segment from
+// `from` to `to` intersects, the endpoints real-valued grid coordinates (eq. (4)). A cell that
+// the segment only touches, at a face, an edge or a corner, is included: the set is
+// conservative. Cells come in order along the segment; `visit` returns false to stop early
+// (at the first cell outside the workspace), and then TraverseSegment returns false.
+//
+// A voxel walk after Amanatides and Woo ("A Fast Voxel Traversal Algorithm", 1987): between two
+// boundary crossings the segment stays in one cell, so the cells are those at t = 0 and those
+// on either side of each crossing. Where several axes cross at the same t (through an edge or
+// a corner), every cell around that point is visited; an endpoint on a boundary adds the cell
+// behind it, and an axis that does not move and lies on a boundary doubles every cell into
+// both layers. Crossing times are computed as (boundary - from) / delta for every boundary,
+// not accumulated, so exact ties are recognised as ties, the same floating-point values the
+// slab test of a cell gives: the walk returns exactly the cells that a brute-force
+// segment-box test over the bounding box returns (tests/problems/segment_cells_test.cc).
+//
+// Precondition: finite coordinates of magnitude below 2^30 (cell indices fit an int).
+// Cost: O(number of cells), one division per cell, no allocation.
+template <int Dim, typename Visit>
+bool TraverseSegment(const std::array<double, Dim>& from, const std::array<double, Dim>& to,
+                     Visit&& visit) {
+  static_assert(Dim >= 1 && Dim <= 3);
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  Cell<Dim> cell{};
+  int step[Dim];         // +1, -1, or 0 for an axis that does not move
+  double delta[Dim];     // to - from
+  double boundary[Dim];  // the next cell boundary ahead on a moving axis
+  double t_cross[Dim];   // the segment parameter in [0, 1] at which it reaches that boundary
+  unsigned start_pairs = 0;   // moving axes starting on a boundary: the cell behind touches at 0
+  unsigned static_pairs = 0;  // still axes on a boundary: both layers touch all along
+  for (int axis = 0; axis < Dim; ++axis) {
+    const double lower = std::floor(from[axis]);
+    const bool on_boundary = lower == from[axis];
+    cell[axis] = static_cast<int>(lower);
+    delta[axis] = to[axis] - from[axis];
+    if (delta[axis] > 0.0) {
+      step[axis] = 1;
+      boundary[axis] = lower + 1.0;
+      if (on_boundary) start_pairs |= 1u << axis;
+    } else if (delta[axis] < 0.0) {
+      step[axis] = -1;
+      if (on_boundary) {
+        cell[axis] -= 1;  // moving down from a boundary: the current cell is the lower one
+        boundary[axis] = lower - 1.0;
+        start_pairs |= 1u << axis;
+      } else {
+        boundary[axis] = lower;
+      }
+    } else {
+      step[axis] = 0;
+      boundary[axis] = 0.0;
+      t_cross[axis] = kNever;
+      if (on_boundary) static_pairs |= 1u << axis;
+      continue;
+    }
+    t_cross[axis] = (boundary[axis] - from[axis]) / delta[axis];
+  }
+
+  // Visits every cell that takes, on each axis of `pairs`, the current index or the other one
+  // (the one behind on a moving axis, the one below on a still axis), except those that take
+  // the other index on every axis of `crossing`: those were visited at the previous event.
+  const auto visit_around = [&](unsigned pairs, unsigned crossing) {
+    for (unsigned subset = pairs;; subset = (subset - 1) & pairs) {
+      if (crossing == 0 || (subset & crossing) != crossing) {
+        Cell<Dim> around = cell;
+        for (int axis = 0; axis < Dim; ++axis) {
+          if ((subset >> axis) & 1u) around[axis] += step[axis] != 0 ? -step[axis] : -1;
+        }
+        if (!visit(around)) return false;
+      }
+      if (subset == 0) return true;
+    }
+  };
+
+  if (!visit_around(start_pairs | static_pairs, 0)) return false;
+  while (true) {
+    double t = kNever;
+    for (int axis = 0; axis < Dim; ++axis) t = std::min(t, t_cross[axis]);
+    if (!(t <= 1.0)) return true;
+    unsigned crossing = 0;
+    for (int axis = 0; axis < Dim; ++axis) {
+      if (t_cross[axis] != t) continue;
+      crossing |= 1u << axis;
+      cell[axis] += step[axis];
+      boundary[axis] += step[axis];
+      t_cross[axis] = (boundary[axis] - from[axis]) / delta[axis];
+    }
+    if (static_pairs == 0 && (crossing & (crossing - 1)) == 0) {
+      if (!visit(cell)) return false;  // the common case: one face crossed, one new cell
+    } else if (!visit_around(crossing | static_pairs, crossing)) {
+      return false;
+    }
+  }
+}
+
+}  // namespace trajbench

@@ -1,0 +1,201 @@
+#include "trajbench/problems/segment_cells.h"
+
+#include <algorithm>
+#include <set>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "trajbench/core/rng.h"
+
+namespace trajbench {
+namespace {
+
+template <int Dim>
+using Point = std::array<double, Dim>;
+
+// The reference: does the closed segment meet the closed cell? The slab test, with the
+// crossing times computed by the same expression, (boundary - from) / delta, as the walk.
+template <int Dim>
+bool SegmentMeetsCell(const Point<Dim>& from, const Point<Dim>& to, const Cell<Dim>& cell) {
+  double enter = 0.0, exit = 1.0;
+  for (int axis = 0; axis < Dim; ++axis) {
+    const double low = cell[axis], high = cell[axis] + 1.0;
+    const double delta = to[axis] - from[axis];
+    if (delta == 0.0) {
+      if (from[axis] < low || from[axis] > high) return false;
+      continue;
+    }
+    double t0 = (low - from[axis]) / delta, t1 = (high - from[axis]) / delta;
+    if (t0 > t1) std::swap(t0, t1);
+    enter = std::max(enter, t0);
+    exit = std::min(exit, t1);
+  }
+  return enter <= exit;
+}
+
+// Every cell of the bounding box (grown by one cell) tested against the segment.
+template <int Dim>
+std::set<Cell<Dim>> BruteForceCells(const Point<Dim>& from, const Point<Dim>& to) {
+  Cell<Dim> low{}, high{};
+  for (int axis = 0; axis < Dim; ++axis) {
+    low[axis] = static_cast<int>(std::floor(std::min(from[axis], to[axis]))) - 1;
+    high[axis] = static_cast<int>(std::floor(std::max(from[axis], to[axis]))) + 1;
+  }
+  std::set<Cell<Dim>> cells;
+  Cell<Dim> cell = low;
+  while (true) {
+    if (SegmentMeetsCell<Dim>(from, to, cell)) cells.insert(cell);
+    int axis = 0;  // odometer step: the next cell of the box, axis 0 fastest
+    while (axis < Dim && ++cell[axis] > high[axis]) {
+      cell[axis] = low[axis];
+      ++axis;
+    }
+    if (axis == Dim) break;
+  }
+  return cells;
+}
+
+template <int Dim>
+std::vector<Cell<Dim>> WalkCells(const Point<Dim>& from, const Point<Dim>& to) {
+  std::vector<Cell<Dim>> cells;
+  const bool finished = TraverseSegment<Dim>(from, to, [&](const Cell<Dim>& cell) {
+    cells.push_back(cell);
+    return true;
+  });
+  EXPECT_TRUE(finished);
+  return cells;
+}
+
+// The walk gives the brute-force set, each cell once.
+template <int Dim>
+void ExpectSameAsBruteForce(const Point<Dim>& from, const Point<Dim>& to) {
+  const std::vector<Cell<Dim>> walked = WalkCells<Dim>(from, to);
+  const std::set<Cell<Dim>> walked_set(walked.begin(), walked.end());
+  const std::set<Cell<Dim>> expected = BruteForceCells<Dim>(from, to);
+  EXPECT_EQ(walked.size(), walked_set.size()) << "a cell was visited twice";
+  EXPECT_EQ(walked_set, expected) << ::testing::PrintToString(from) << " -> "
+                                  << ::testing::PrintToString(to);
+}
+
+TEST(SegmentCells, HandCountedCases2d) {
+  using P = Point<2>;
+  // Inside one cell.
+  EXPECT_EQ(WalkCells<2>(P{0.2, 0.3}, P{0.7, 0.9}).size(), 1u);
+  // A generic diagonal: (0.5, 0.2) -> (2.5, 1.2) crosses x = 1, x = 2 and y = 1 (at x = 2.1).
+  EXPECT_EQ(WalkCells<2>(P{0.5, 0.2}, P{2.5, 1.2}),
+            (std::vector<Cell<2>>{{0, 0}, {1, 0}, {2, 0}, {2, 1}}));
+  // Through the corners (1, 1) and (2, 2): the three cells on the diagonal plus the four that
+  // touch it only at a corner.
+  const auto diagonal = WalkCells<2>(P{0.5, 0.5}, P{2.5, 2.5});
+  EXPECT_EQ(std::set<Cell<2>>(diagonal.begin(), diagonal.end()),
+            (std::set<Cell<2>>{{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 0}, {1, 2}, {2, 1}}));
+  // Along the boundary y = 1: both rows.
+  EXPECT_EQ(WalkCells<2>(P{0.5, 1.0}, P{2.5, 1.0}).size(), 6u);
+  // A zero-length segment on a corner touches the four cells around it.
+  EXPECT_EQ(WalkCells<2>(P{3.0, -2.0}, P{3.0, -2.0}).size(), 4u);
+  // An endpoint on a boundary adds the cell beyond it; a start on one, the cell behind.
+  EXPECT_EQ(WalkCells<2>(P{0.5, 0.5}, P{1.0, 0.5}), (std::vector<Cell<2>>{{0, 0}, {1, 0}}));
+  EXPECT_EQ(WalkCells<2>(P{1.0, 0.5}, P{0.5, 0.5}), (std::vector<Cell<2>>{{1, 0}, {0, 0}}));
+  // Negative direction, negative cells.
+  EXPECT_EQ(WalkCells<2>(P{-0.5, -0.5}, P{-2.5, -0.5}),
+            (std::vector<Cell<2>>{{-1, -1}, {-2, -1}, {-3, -1}}));
+}
+
+TEST(SegmentCells, HandCountedCases3d) {
+  using P = Point<3>;
+  // Zero length on a grid vertex: the eight cells around it.
+  EXPECT_EQ(WalkCells<3>(P{1, 1, 1}, P{1, 1, 1}).size(), 8u);
+  // The main diagonal of cell (0,0,0) through the vertex (1,1,1) into (1,1,1): every cell
+  // around that vertex is touched, so 8.
+  EXPECT_EQ(WalkCells<3>(P{0.5, 0.5, 0.5}, P{1.5, 1.5, 1.5}).size(), 8u);
+  // Along an edge line x = 1, y = 1: four columns of cells, three layers in z.
+  EXPECT_EQ(WalkCells<3>(P{1, 1, 0.5}, P{1, 1, 2.5}).size(), 12u);
+  // In a face plane z = 2, diagonal in x and y through the edge x = 1, y = 1.
+  EXPECT_EQ(WalkCells<3>(P{0.5, 0.5, 2}, P{1.5, 1.5, 2}).size(), 8u);
+  // Axis-aligned inside a row of cells.
+  EXPECT_EQ(WalkCells<3>(P{0.5, 0.5, 0.5}, P{4.5, 0.5, 0.5}).size(), 5u);
+}
+
+TEST(SegmentCells, HardCasesMatchBruteForce) {
+  using P2 = Point<2>;
+  using P3 = Point<3>;
+  const std::vector<std::pair<P2, P2>> cases2 = {
+      {{0.5, 0.5}, {3.5, 0.5}},  {{0.5, 2.0}, {4.5, 2.0}},  {{2.0, 0.5}, {2.0, -3.5}},
+      {{1.0, 1.0}, {3.0, 3.0}},  {{0.0, 0.0}, {4.0, 2.0}},  {{3.0, 1.0}, {1.0, 2.0}},
+      {{1.0, 1.0}, {1.0, 1.0}},  {{0.5, 1.0}, {0.5, 1.0}},  {{1.5, 1.5}, {1.5, 1.5}},
+      {{-1.0, -1.0}, {2.0, 5.0}}, {{0.25, 0.75}, {1.75, 0.25}}, {{2.0, 2.0}, {0.0, 3.0}},
+      {{-3.5, 2.0}, {4.0, 2.0}},  {{5.0, 5.0}, {-5.0, -5.0}}, {{0.1, 0.0}, {0.9, 0.0}},
+  };
+  for (const auto& [from, to] : cases2) ExpectSameAsBruteForce<2>(from, to);
+  const std::vector<std::pair<P3, P3>> cases3 = {
+      {{0.5, 0.5, 0.5}, {3.5, 0.5, 0.5}}, {{1, 1, 0.5}, {1, 1, 3.5}},
+      {{0, 0, 0}, {3, 3, 3}},             {{0, 0, 0}, {2, 4, 6}},
+      {{1, 1, 1}, {1, 1, 1}},             {{0.5, 1, 1}, {0.5, 1, 1}},
+      {{2, 0.5, 1}, {0, 2.5, 1}},         {{-1.5, 2, -0.5}, {3, 2, 4}},
+      {{3, 3, 3}, {-2, -2, -2}},          {{0.5, 0.5, 0.5}, {1, 1, 1}},
+      {{1, 0.25, 0.75}, {1, 2.75, 0.75}}, {{4, 1.5, 2}, {1.5, 4, 2}},
+  };
+  for (const auto& [from, to] : cases3) ExpectSameAsBruteForce<3>(from, to);
+}
+
+// Random segments: real-valued endpoints (no ties), and endpoints on a grid of quarters, where
+// ties (corners, edges, boundaries, axis-aligned and zero-length segments) are frequent and
+// exact in floating point.
+template <int Dim>
+void RandomSegmentsMatchBruteForce(std::uint64_t seed, int count) {
+  Rng rng(seed);
+  for (int i = 0; i < count; ++i) {
+    const bool snapped = i % 2 == 1;
+    Point<Dim> from{}, to{};
+    for (int axis = 0; axis < Dim; ++axis) {
+      from[axis] = rng.Uniform(-6.0, 6.0);
+      to[axis] = rng.Uniform(-6.0, 6.0);
+      if (snapped) {
+        from[axis] = std::round(from[axis] * 4.0) / 4.0;
+        to[axis] = std::round(to[axis] * 4.0) / 4.0;
+        if (rng.Bernoulli(0.2)) to[axis] = from[axis];  // axis-aligned pieces
+      }
+    }
+    ExpectSameAsBruteForce<Dim>(from, to);
+    if (::testing::Test::HasFailure()) return;  // one report is enough
+  }
+}
+
+TEST(SegmentCells, RandomSegments2dMatchBruteForce) { RandomSegmentsMatchBruteForce<2>(11, 4000); }
+TEST(SegmentCells, RandomSegments3dMatchBruteForce) { RandomSegmentsMatchBruteForce<3>(12, 4000); }
+
+TEST(SegmentCells, StopsAtTheFirstRefusedCell) {
+  int visits = 0;
+  const bool finished =
+      TraverseSegment<2>(Point<2>{0.5, 0.5}, Point<2>{9.5, 0.5}, [&](const Cell<2>& cell) {
+        ++visits;
+        return cell[0] < 3;
+      });
+  EXPECT_FALSE(finished);
+  EXPECT_EQ(visits, 4);  // cells 0, 1, 2 accepted, cell 3 refused, 4..9 never visited
+}
+
+TEST(SegmentCells, CellsComeInOrderAlongTheSegment) {
+  // Consecutive cells of a generic segment share a face.
+  Rng rng(5);
+  for (int i = 0; i < 200; ++i) {
+    Point<3> from{}, to{};
+    for (int axis = 0; axis < 3; ++axis) {
+      from[axis] = rng.Uniform(-5, 5);
+      to[axis] = rng.Uniform(-5, 5);
+    }
+    const auto cells = WalkCells<3>(from, to);
+    for (std::size_t k = 1; k < cells.size(); ++k) {
+      int distance = 0;
+      for (int axis = 0; axis < 3; ++axis) distance += std::abs(cells[k][axis] - cells[k - 1][axis]);
+      ASSERT_EQ(distance, 1);
+    }
+    EXPECT_EQ(cells.front(), (Cell<3>{static_cast<int>(std::floor(from[0])),
+                                      static_cast<int>(std::floor(from[1])),
+                                      static_cast<int>(std::floor(from[2]))}));
+  }
+}
+
+}  // namespace
+}  // namespace trajbench
