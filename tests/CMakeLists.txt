@@ -9,7 +9,16 @@ add_executable(trajbench_tests
   core/problem_test.cc
   core/registry_test.cc
   core/rng_test.cc
+  problems/cell_grid_test.cc
+  problems/delta_robot_test.cc
+  problems/delta_tasks_test.cc
+  problems/delta_workspace_test.cc
+  problems/export_test.cc
+  problems/maze_test.cc
+  problems/reference_cost_test.cc
+  problems/segment_cells_test.cc
   problems/test_functions_test.cc
+  problems/trajectory_problem_test.cc
   algorithms/random_search_test.cc
   harness/experiment_test.cc
   results/summary_test.cc

@@ -153,8 +153,10 @@ DeltaJacobian DeltaRobot::Jacobian(const Eigen::Vector3d& angles,
   for (int leg = 0; leg < 3; ++leg) {
     const double theta = angles[leg];
     const Eigen::Vector3d forearm = position + platform_offset_[leg] - Knee(leg, theta);
+    const Eigen::Vector3d knee_velocity = KneeVelocity(leg, theta);
     jacobian.forearms.row(leg) = forearm.transpose();
-    jacobian.drives[leg] = forearm.dot(KneeVelocity(leg, theta));
+    jacobian.knee_velocities.row(leg) = knee_velocity.transpose();
+    jacobian.drives[leg] = forearm.dot(knee_velocity);
   }
   return jacobian;
 }
@@ -164,6 +166,20 @@ std::optional<Eigen::Matrix3d> DeltaJacobian::Forward() const {
   const double determinant = forearms.determinant();
   if (!(std::abs(determinant) > 1e-12 * volume)) return std::nullopt;
   return Eigen::Matrix3d(forearms.inverse() * drives.asDiagonal());
+}
+
+double DeltaJacobian::SerialMeasure() const {
+  double measure = 1.0;
+  for (int leg = 0; leg < 3; ++leg) {
+    const double lengths = forearms.row(leg).norm() * knee_velocities.row(leg).norm();
+    measure = std::min(measure, lengths > 0.0 ? std::abs(drives[leg]) / lengths : 0.0);
+  }
+  return measure;
+}
+
+double DeltaJacobian::ParallelMeasure() const {
+  const double lengths = forearms.row(0).norm() * forearms.row(1).norm() * forearms.row(2).norm();
+  return lengths > 0.0 ? std::abs(forearms.determinant()) / lengths : 0.0;
 }
 
 double DeltaJacobian::Conditioning() const {

@@ -43,8 +43,8 @@ void DeltaCommonOptions::Bind(OptionList& list) {
   list.Add("forearm", &forearm, "mm, e = l: forearm length", Rule::Above(0));
   list.Add("theta_min", &theta_min, "deg, lower drive limit", Rule::Between(-179, 179));
   list.Add("theta_max", &theta_max, "deg, upper drive limit", Rule::Between(-179, 180));
-  list.Add("min_conditioning", &min_conditioning,
-           "singularity threshold: least sigma_min/sigma_max of dP/dtheta", Rule::Between(0, 0.99));
+  list.Add("min_singularity", &min_singularity,
+           "least singularity measure min(serial, parallel) of a pose", Rule::Between(0, 0.99));
   list.Add("cell_mm", &cell_mm, "mm, cell size of A_P and A'_P", Rule::Between(2, 100));
   list.Add("output_box", &output_box,
            "mm, x_min,y_min,z_min,x_max,y_max,z_max of the modelled output space", Rule::Size(6));
@@ -72,7 +72,7 @@ DeltaWorkspaceSpec DeltaCommonOptions::ToSpec() const {
   spec.cell_size = cell_mm;
   spec.theta_min = theta_min;
   spec.theta_max = theta_max;
-  spec.min_conditioning = min_conditioning;
+  spec.min_singularity = min_singularity;
   spec.obstacle = ToBox(obstacle);
   return spec;
 }

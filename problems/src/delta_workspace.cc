@@ -13,6 +13,7 @@ constexpr std::pair<PoseStatus, std::string_view> kPoseNames[] = {
     {PoseStatus::kFree, "free"},
     {PoseStatus::kOutsideBox, "outside_box"},
     {PoseStatus::kUnreachable, "unreachable"},
+    {PoseStatus::kOtherAssembly, "other_assembly"},
     {PoseStatus::kDriveLimit, "drive_limit"},
     {PoseStatus::kNearSingular, "near_singular"},
     {PoseStatus::kInObstacle, "in_obstacle"},
@@ -24,6 +25,9 @@ constexpr std::pair<JointStatus, std::string_view> kJointNames[] = {
     {JointStatus::kOtherWorkingMode, "other_working_mode"},
     {JointStatus::kPoseNotFree, "pose_not_free"},
 };
+
+// A pose is the forward kinematics' own when FK(IK(p)) returns p (to rounding: 1e-9 reached).
+constexpr double kAssemblyTolerance = 1e-6;  // mm
 
 std::string FormatPoint(const Eigen::Vector3d& p) {
   return fmt::format("({:.6g}, {:.6g}, {:.6g})", p.x(), p.y(), p.z());
@@ -86,8 +90,8 @@ DeltaWorkspace::DeltaWorkspace(const DeltaWorkspaceSpec& spec, int threads)
                                  "theta_max <= 180 (deg)",
                                  spec.theta_min, spec.theta_max));
   }
-  if (!(spec.min_conditioning >= 0.0 && spec.min_conditioning < 1.0))
-    throw InputError(fmt::format("min_conditioning = {}: must be in [0, 1)", spec.min_conditioning));
+  if (!(spec.min_singularity >= 0.0 && spec.min_singularity < 1.0))
+    throw InputError(fmt::format("min_singularity = {}: must be in [0, 1)", spec.min_singularity));
   const double size = spec.cell_size;
   reachable_ = CellGrid<3>::Covering({spec.output_box.lower.x(), spec.output_box.lower.y(),
                                       spec.output_box.lower.z()},
@@ -121,11 +125,16 @@ PoseStatus DeltaWorkspace::Classify(const Eigen::Vector3d& position,
   const auto solution = robot_.InverseKinematics(position);
   if (!solution) return PoseStatus::kUnreachable;
   if (angles) *angles = *solution;
+  // The forward kinematics takes the lower of its two solutions (the platform below the plane of
+  // the knees); a pose at the upper one is another assembly, which A_theta cannot hold.
+  const auto assembled = robot_.ForwardKinematics(*solution);
+  if (!assembled || (*assembled - position).norm() > kAssemblyTolerance)
+    return PoseStatus::kOtherAssembly;
   const double low = DegreesToRadians(spec_.theta_min), high = DegreesToRadians(spec_.theta_max);
   for (int leg = 0; leg < 3; ++leg) {
     if ((*solution)[leg] < low || (*solution)[leg] > high) return PoseStatus::kDriveLimit;
   }
-  if (robot_.Jacobian(*solution, position).Conditioning() < spec_.min_conditioning)
+  if (robot_.Jacobian(*solution, position).SingularityMeasure() < spec_.min_singularity)
     return PoseStatus::kNearSingular;
   if (spec_.obstacle.Contains(position)) return PoseStatus::kInObstacle;
   return PoseStatus::kFree;
@@ -146,10 +155,15 @@ std::string DeltaWorkspace::Explain(const Eigen::Vector3d& position) const {
       return fmt::format("a drive angle of ({:.4g}, {:.4g}, {:.4g}) deg is outside [{}, {}] deg",
                          RadiansToDegrees(angles[0]), RadiansToDegrees(angles[1]),
                          RadiansToDegrees(angles[2]), spec_.theta_min, spec_.theta_max);
-    case PoseStatus::kNearSingular:
-      return fmt::format("near a singularity: Jacobian conditioning {:.3g} < {}",
-                         robot_.Jacobian(angles, position).Conditioning(),
-                         spec_.min_conditioning);
+    case PoseStatus::kOtherAssembly:
+      return "the platform is above the plane of the knees: the other assembly of the forward "
+             "kinematics";
+    case PoseStatus::kNearSingular: {
+      const DeltaJacobian jacobian = robot_.Jacobian(angles, position);
+      return fmt::format("near a singularity: measure {:.3g} < {} (serial {:.3g}, parallel {:.3g})",
+                         jacobian.SingularityMeasure(), spec_.min_singularity,
+                         jacobian.SerialMeasure(), jacobian.ParallelMeasure());
+    }
     case PoseStatus::kInObstacle:
       return "inside the obstacle C = " + spec_.obstacle.ToString() + " mm";
   }

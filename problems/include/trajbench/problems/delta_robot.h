@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <optional>
 #include <string>
 
@@ -26,15 +27,23 @@ struct DeltaGeometry {
 // s_i = P + P_i - A_i (mm) and drives_i = s_i . dA_i/dtheta_i (mm^2/rad).
 struct DeltaJacobian {
   Eigen::Matrix3d forearms;
+  Eigen::Matrix3d knee_velocities;  // row i: dA_i/dtheta_i (mm/rad)
   Eigen::Vector3d drives;
 
   // dP/dtheta (mm/rad), or nothing where the forearms are (numerically) coplanar.
   std::optional<Eigen::Matrix3d> Forward() const;
-  // The singularity measure: sigma_min / sigma_max of dP/dtheta, in [0, 1]. It is 0 at a
-  // serial singularity (a drive's column vanishes: forearm at right angles to the knee's
-  // path) and at a parallel singularity (coplanar forearms: dP/dtheta unbounded), and it is
-  // dimensionless because dP/dtheta has one unit (mm/rad) throughout.
+  // Distance from a serial (type 1) singularity: min_i |cos| of the angle between forearm i
+  // and its knee's velocity, drives_i / (|s_i| |dA_i/dtheta_i|). In [0, 1]; 0 where a forearm
+  // lines up with its upper arm (the edge of the reach: the drive loses control of P).
+  double SerialMeasure() const;
+  // Distance from a parallel (type 2) singularity: |u_1 . (u_2 x u_3)| of the unit forearms.
+  // In [0, 1]; 0 where the forearms are coplanar (the platform gains a free motion).
+  double ParallelMeasure() const;
+  // sigma_min / sigma_max of dP/dtheta, in [0, 1] (dimensionless: one unit, mm/rad): 0 at both
+  // kinds of singularity, but blind to a serial one that all three legs reach together.
   double Conditioning() const;
+  // The workspace's singularity measure: min(SerialMeasure(), ParallelMeasure()).
+  double SingularityMeasure() const { return std::min(SerialMeasure(), ParallelMeasure()); }
   // Whether every knee points outward, the working mode of the IK's root: drives_i > 0. (The
   // loop-closure function of leg i has derivative -2 drives_i in theta_i; its two roots have
   // derivatives of opposite signs, and the knee-out one the positive drives_i.)

@@ -22,11 +22,11 @@ struct DeltaCommonOptions {
   double forearm = 700.0;        // mm, e = l
   double theta_min = -80.0;      // deg, drive range
   double theta_max = 100.0;      // deg
-  double min_conditioning = 0.1;  // singularity threshold on sigma_min / sigma_max of dP/dtheta
+  double min_singularity = 0.15;  // threshold on min(serial, parallel) singularity measures
   double cell_mm = 10.0;          // mm, resolution of A_P and A'_P
   // mm, x_min, y_min, z_min, x_max, y_max, z_max of the modelled output box and the obstacle C.
   std::vector<double> output_box = {-700.0, -700.0, -1000.0, 700.0, 700.0, -100.0};
-  std::vector<double> obstacle = {-60.0, -80.0, -700.0, 100.0, 60.0, -500.0};
+  std::vector<double> obstacle = {-200.0, -250.0, -1000.0, 250.0, 200.0, -300.0};
   double resolution = 1.0;  // deg, Delta_j of A_theta (eq. (4)); k_j = -theta_min
   double epsilon = 0.1;     // eq. (3)
   double p1 = 5.0;          // eq. (6)

@@ -32,8 +32,9 @@ enum class PoseStatus {
   kFree,          // in A'_P
   kOutsideBox,    // outside the modelled box (its top face keeps the platform below the base)
   kUnreachable,   // eq. (1) has no real root for some leg
+  kOtherAssembly,  // the platform above the knees: the forward kinematics' other solution
   kDriveLimit,    // a drive angle outside [theta_min, theta_max]
-  kNearSingular,  // the Jacobian's conditioning below the threshold
+  kNearSingular,  // the singularity measure below the threshold
   kInObstacle,    // inside the obstacle C: in A_P but not in A'_P
 };
 std::string_view ToString(PoseStatus status);
@@ -60,11 +61,15 @@ struct DeltaWorkspaceSpec {
   // Drive range (deg): -80 lifts an upper arm nearly upright, 100 lowers it just past vertical.
   double theta_min = -80.0;
   double theta_max = 100.0;
-  // sigma_min / sigma_max of dP/dtheta must stay at or above this: 0.1 keeps the platform's
-  // speed within a factor 10 across directions; 80 % of the reachable poses pass.
-  double min_conditioning = 0.1;
-  // The obstacle C (mm): a block in front of both tasks' straight joint-space lines.
-  Box3 obstacle{{-60.0, -80.0, -700.0}, {100.0, 60.0, -500.0}};
+  // DeltaJacobian::SingularityMeasure must stay at or above this: 0.15 = sin(8.6 deg) keeps
+  // every forearm at least 8.6 deg from lining up with its upper arm (serial singularity) and
+  // the forearms that far from coplanar (parallel singularity); 91 % of the poses within the
+  // drive limits pass.
+  double min_singularity = 0.15;
+  // The obstacle C (mm): a block standing on the floor of the modelled space under the robot,
+  // 450 x 450 x 700 mm. It blocks the straight joint-space line of both tasks; the platform
+  // gets past by lifting over its top (z = -300) or going round its sides.
+  Box3 obstacle{{-200.0, -250.0, -1000.0}, {250.0, 200.0, -300.0}};
 };
 
 // The output workspace A_P and A'_P = A_P \ C as cell sets (cell centres tested), and the
