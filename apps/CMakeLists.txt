@@ -1,4 +1,5 @@
-add_executable(trajbench trajbench/main.cc trajbench/list.cc trajbench/run.cc)
+add_executable(trajbench trajbench/main.cc trajbench/eval.cc trajbench/export.cc trajbench/list.cc
+                         trajbench/robot.cc trajbench/run.cc)
 target_link_libraries(trajbench PRIVATE trajbench::harness trajbench::results CLI11::CLI11)
 trajbench_warnings(trajbench)
 install(TARGETS trajbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

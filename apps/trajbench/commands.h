@@ -23,5 +23,15 @@ struct Command {
 Command AddListCommand(CLI::App& app, const Registries& registries);
 Command AddRunCommand(CLI::App& app, const Registries& registries);
 Command AddDemoCommand(CLI::App& app, const Registries& registries);
+Command AddEvalCommand(CLI::App& app, const Registries& registries);
+Command AddRobotCommand(CLI::App& app);
+Command AddExportCommand(CLI::App& app, const Registries& registries);
+
+// Shared by the commands that take one problem: `name` or `name:k=v,...`, plus the options of
+// --set "k=v,..." (which win).
+std::unique_ptr<Problem> CreateProblem(const Registries& registries, const std::string& spec,
+                                       const std::string& set);
+// "v1,v2,..." as numbers; InputError naming `what` for anything else.
+std::vector<double> ParseNumbers(const std::string& text, const std::string& what);
 
 }  // namespace trajbench::cli

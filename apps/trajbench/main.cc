@@ -25,7 +25,10 @@ int main(int argc, char** argv) {
   const Registries& registries = Registries::Builtin();
   std::vector<cli::Command> commands = {
       cli::AddDemoCommand(app, registries),
+      cli::AddEvalCommand(app, registries),
+      cli::AddExportCommand(app, registries),
       cli::AddListCommand(app, registries),
+      cli::AddRobotCommand(app),
       cli::AddRunCommand(app, registries),
   };
   std::vector<std::string> names;

@@ -27,7 +27,7 @@ expect 0 "list the registered" -- list --help
 expect 0 "^random" -- list algorithms
 expect 0 "batch \(int, default 100\)" -- list algorithms
 expect 0 "^sphere" -- list problems
-expect 2 "unknown command 'fly'; valid commands: demo, list, run" -- fly
+expect 2 "unknown command 'fly'; valid commands: demo, eval, export, list, robot, run" -- fly
 expect 2 "robots not in \{problems,algorithms\}" -- list robots
 expect 2 "unknown algorithm 'sa'; valid algorithms: random" -- run -p sphere -a sa
 expect 2 "unknown problem 'moon'" -- run -p moon -a random
@@ -35,6 +35,44 @@ expect 2 "random.batch = 0: must be in \[1, 1000000\]" -- run -p sphere -a rando
 expect 2 "unknown option 'bach' for 'random'" -- run -p sphere -a random:bach=3
 expect 2 "budget = 0: must be >= 1" -- run -p sphere -a random --budget 0
 expect 0 "sphere +random +2 " -- run -p sphere:dimension=2 -a random --trials 2 --budget 300
+
+# The delta robot (mm, degrees); "no solution" is an answer, exit 1.
+expect 0 "^theta = \(32.782342, -39.779344, 14.587570\) deg" -- robot ik 250 250 -500
+expect 0 "^theta = \(-20.547278, -20.547278, -20.547278\) deg" -- robot ik 0 0 -900 --geometry 567,76,524,1244
+expect 0 "^P = \(108.135408, -180.348352, -1243.541253\) mm" -- robot fk 10 20 30 --geometry 567,76,524,1244
+expect 0 "knees out" -- robot fk 0 0 0
+expect 1 "^unreachable" -- robot ik 0 0 -200
+expect 2 "position: At least 3 required" -- robot ik 1 2
+expect 2 "--geometry = \"1,2\": needs 4 lengths" -- robot fk 0 0 0 --geometry 1,2
+expect 2 "geometry.forearm = -7: must be > 0" -- robot fk 0 0 0 --geometry 400,100,300,-7
+expect 2 "A subcommand is required" -- robot
+
+# Evaluating one decision vector (a coarse delta2d keeps the suite fast).
+d2=(--set resolution=2,cell_mm=20)
+expect 0 "^delta2d: F' = 2745.525799, F = 132.265212, infeasible \(0 of 4 segments inside\)" -- eval delta2d --x -40,10,0,10,20,5 "${d2[@]}"
+expect 0 "  4  \(20.00, 5.00\) +\(50.00, 0.00\) +30.0000 +30.4138 +[0-9]+  no" -- eval delta2d --x -40,10,0,10,20,5 "${d2[@]}"
+expect 0 "\"penalised_cost\": 2745.5257" -- eval delta2d --x -40,10,0,10,20,5 --json "${d2[@]}"
+expect 0 "duration t = sum rho / omega_max = 120 / 60 = 2 s" -- eval delta2d --x -40,10,0,10,20,5 --omega-max 60 "${d2[@]}"
+expect 0 "^sphere: f = 5, feasible" -- eval sphere --x 1,2 --set dimension=2
+expect 0 "^maze2d: F' = [0-9.]+, F = [0-9.]+, infeasible" -- eval maze2d --x 0,0,1,1,2,2,3,3,4,4,5,5,6,6
+expect 2 "--x has 2 values; delta2d needs 6" -- eval delta2d --x 1,2 "${d2[@]}"
+expect 2 "--x = \"1,a\": 'a' is not a number" -- eval sphere --x 1,a
+expect 2 "delta2d.n = 0: must be in \[1, 100\]" -- eval delta2d --x 1 --set n=0
+expect 2 "delta3d.start = \(0, 0, -600\) mm: inside the obstacle C" -- eval delta3d --x 1 --set start=0,0,-600,cell_mm=20
+expect 2 "delta3d.end = \(0, 0, -50\) mm: outside the modelled output box" -- eval delta3d --x 1 --set end=0,0,-50,cell_mm=20
+expect 2 "maze2d.start = \(-120, 0\) mm: outside the domain" -- eval maze2d --x 1 --set start=-120,0
+
+# Exports: JSON for every cell set, STL for the 3D ones, one JSON per trajectory.
+out=$(mktemp -d)
+expect 0 "A_P.stl  A_P: boundary, [0-9]+ triangles \(mm\)" -- export delta2d -o "$out/d2" "${d2[@]}" --x -40,10,0,10,20,5
+for f in task.json A_theta.json A_P.json A_P.stl A_P_free.json A_P_free.stl trajectory_0.json; do
+  if [[ ! -s "$out/d2/$f" ]]; then echo "FAIL: export did not write $f"; failures=$((failures + 1)); fi
+done
+if [[ -e "$out/d2/A_theta.stl" ]]; then echo "FAIL: a 2D set exported as STL"; failures=$((failures + 1)); fi
+expect 0 "free.json  free: [0-9]+ cells" -- export maze2d -o "$out/maze"
+expect 2 "export: 'sphere' is not a trajectory problem" -- export sphere -o "$out/s"
+expect 2 "export: trajectory 0 has 2 values; maze2d needs 14" -- export maze2d -o "$out/maze" --x 1,2
+rm -rf "$out"
 
 if [[ $failures -ne 0 ]]; then
   echo "$failures CLI check(s) failed"

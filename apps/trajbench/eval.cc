@@ -1,0 +1,128 @@
+#include <charconv>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "trajbench/core/error.h"
+#include "trajbench/core/options.h"
+#include "trajbench/problems/export.h"
+#include "trajbench/problems/trajectory_problem.h"
+
+namespace trajbench::cli {
+
+std::unique_ptr<Problem> CreateProblem(const Registries& registries, const std::string& spec,
+                                       const std::string& set) {
+  const auto colon = spec.find(':');
+  nlohmann::json options = colon == std::string::npos ? nlohmann::json::object()
+                                                      : ParseOptionText(spec.substr(colon + 1));
+  const nlohmann::json overrides = ParseOptionText(set);
+  for (const auto& [name, value] : overrides.items()) options[name] = value;
+  return registries.problems.Create(spec.substr(0, colon), options);
+}
+
+std::vector<double> ParseNumbers(const std::string& text, const std::string& what) {
+  std::vector<double> values;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find(',', start), text.size());
+    std::string item = text.substr(start, end - start);
+    item.erase(0, item.find_first_not_of(' '));
+    item.erase(item.find_last_not_of(' ') + 1);
+    double value = 0;
+    const auto [stop, error] = std::from_chars(item.data(), item.data() + item.size(), value);
+    if (item.empty() || error != std::errc() || stop != item.data() + item.size())
+      throw InputError(fmt::format("{} = \"{}\": '{}' is not a number", what, text, item));
+    values.push_back(value);
+    start = end + 1;
+  }
+  return values;
+}
+
+namespace {
+
+struct EvalArguments {
+  std::string problem;
+  std::string x;
+  std::string set;
+  bool json = false;
+  double omega_max = 100.0;  // units per second, for eq. (2)
+};
+
+std::string FormatVertex(const std::vector<double>& v) {
+  std::vector<std::string> items;
+  for (double value : v) items.push_back(fmt::format("{:.2f}", value));
+  return fmt::format("({})", fmt::join(items, ", "));
+}
+
+int Evaluate(const EvalArguments& args, const Registries& registries) {
+  const auto problem = CreateProblem(registries, args.problem, args.set);
+  const std::vector<double> x = ParseNumbers(args.x, "--x");
+  if (static_cast<int>(x.size()) != problem->dimension()) {
+    throw InputError(fmt::format("--x has {} values; {} needs {}", x.size(), problem->name(),
+                                 problem->dimension()));
+  }
+  const auto* trajectory = dynamic_cast<const TrajectoryProblem*>(problem.get());
+  if (!trajectory) {
+    const double value = problem->Evaluate(x);
+    const bool feasible = problem->IsFeasible(x);
+    if (args.json) {
+      fmt::print("{}\n", nlohmann::json{{"problem", problem->name()},
+                                        {"value", value},
+                                        {"feasible", feasible}}
+                             .dump(1));
+    } else {
+      fmt::print("{}: f = {:.10g}, {}\n", problem->name(), value,
+                 feasible ? "feasible" : "infeasible");
+    }
+    return 0;
+  }
+  const TrajectoryReport report = trajectory->EvaluateDetailed(x);
+  if (args.json) {
+    nlohmann::json out = TrajectoryToJson(*trajectory, x);
+    out["omega_max"] = args.omega_max;
+    out["duration"] = report.Duration(args.omega_max);
+    fmt::print("{}\n", out.dump(1));
+    return 0;
+  }
+  int inside = 0;
+  for (const auto& segment : report.segments) inside += segment.inside ? 1 : 0;
+  fmt::print("{}: F' = {:.6f}, F = {:.6f}, {} ({} of {} segments inside)\n", problem->name(),
+             report.penalised_cost, report.cost, report.feasible ? "feasible" : "infeasible",
+             inside, report.segments.size());
+  fmt::print("duration t = sum rho / omega_max = {:.4g} / {} = {:.4g} s (eq. (2))\n",
+             report.chebyshev_sum, args.omega_max, report.Duration(args.omega_max));
+  const std::string& unit = trajectory->unit();
+  fmt::print("{:>3}  {:<28} {:<28} {:>10} {:>10} {:>6}  {}\n", "#", "from (" + unit + ")",
+             "to (" + unit + ")", "rho", "length", "cells", "inside");
+  for (std::size_t i = 0; i < report.segments.size(); ++i) {
+    const auto& s = report.segments[i];
+    fmt::print("{:>3}  {:<28} {:<28} {:>10.4f} {:>10.4f} {:>6}  {}\n", i + 1,
+               FormatVertex(report.vertices[i]), FormatVertex(report.vertices[i + 1]), s.chebyshev,
+               s.euclidean, s.cells, s.inside ? "yes" : "no");
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command AddEvalCommand(CLI::App& app, const Registries& registries) {
+  auto* command = app.add_subcommand(
+      "eval", "evaluate one decision vector: F', F, feasibility and the per-segment table");
+  auto args = std::make_shared<EvalArguments>();
+  command->add_option("problem", args->problem, "problem, as name or name:key=value,...")
+      ->required();
+  command->add_option("--x", args->x, "the decision vector, v1,v2,... (the n free vertices)")
+      ->required()
+      ->allow_extra_args(false);
+  command->add_option("--set", args->set, "problem options, key=value,...");
+  command->add_flag("--json", args->json, "machine-readable output");
+  command->add_option("--omega-max", args->omega_max,
+                      "maximum drive speed for the duration of eq. (2), units per second")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  return {command, [args, &registries] { return Evaluate(*args, registries); }};
+}
+
+}  // namespace trajbench::cli

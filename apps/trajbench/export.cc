@@ -1,0 +1,48 @@
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "trajbench/core/error.h"
+#include "trajbench/problems/export.h"
+
+namespace trajbench::cli {
+namespace {
+
+struct ExportArguments {
+  std::string problem;
+  std::string directory;
+  std::string set;
+  std::vector<std::string> trajectories;  // each "v1,v2,..."
+};
+
+int Export(const ExportArguments& args, const Registries& registries) {
+  const auto problem = CreateProblem(registries, args.problem, args.set);
+  const auto* trajectory = dynamic_cast<const TrajectoryProblem*>(problem.get());
+  if (!trajectory) {
+    throw InputError(fmt::format("export: '{}' is not a trajectory problem; try delta2d, "
+                                 "delta3d or maze2d",
+                                 problem->name()));
+  }
+  std::vector<std::vector<double>> vectors;
+  for (const auto& text : args.trajectories) vectors.push_back(ParseNumbers(text, "--x"));
+  for (const auto& file : ExportTask(*trajectory, args.directory, vectors))
+    fmt::print("{}  {}\n", file.path, file.description);
+  return 0;
+}
+
+}  // namespace
+
+Command AddExportCommand(CLI::App& app, const Registries& registries) {
+  auto* command = app.add_subcommand(
+      "export", "write a task's cell sets (JSON; STL boundaries for 3D sets) and trajectories");
+  auto args = std::make_shared<ExportArguments>();
+  command->add_option("problem", args->problem, "problem, as name or name:key=value,...")
+      ->required();
+  command->add_option("-o,--output", args->directory, "directory to write into")->required();
+  command->add_option("--set", args->set, "problem options, key=value,...");
+  command->add_option("--x", args->trajectories, "a decision vector v1,v2,... (repeatable)")
+      ->take_all()
+      ->delimiter(' ');
+  return {command, [args, &registries] { return Export(*args, registries); }};
+}
+
+}  // namespace trajbench::cli
