@@ -101,8 +101,8 @@ Maze GenerateMaze(const MazeOptions& options) {
           maze.free.Set({i, j}, false);
       }
     }
+    if (!StraightLineBlocked(maze.free, start, end)) continue;  // the cheap test first
     if (!Connected<2>(maze.free, maze.free.CellOf(start), maze.free.CellOf(end))) continue;
-    if (!StraightLineBlocked(maze.free, start, end)) continue;
     return maze;
   }
   throw InputError(fmt::format("maze2d.seed = {}: no instance with a free path and a blocked "
