@@ -24,10 +24,13 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const Registries& registries = Registries::Builtin();
   std::vector<cli::Command> commands = {
+      cli::AddEvalCommand(app, registries),
+      cli::AddExportCommand(app, registries),
       cli::AddExportIohCommand(app),
       cli::AddListCommand(app, registries),
       cli::AddReportCommand(app),
       cli::AddReproduceCommand(app, registries),
+      cli::AddRobotCommand(app),
       cli::AddRunCommand(app, registries),
   };
   std::vector<std::string> names;
