@@ -94,7 +94,8 @@ void BM_TrajectoryCost(benchmark::State& state) {
       sum += evaluate({population.col(j).data(), static_cast<std::size_t>(dim)});
     benchmark::DoNotOptimize(sum);
   }
-  state.SetLabel(std::string(kTasks[state.range(0)]) + (near_optimal ? " near-optimal" : " uniform") +
+  state.SetLabel(std::string(kTasks[state.range(0)]) +
+                 (near_optimal ? " near-optimal" : " uniform") +
                  (reference ? " reference(std::set)" : " fast"));
   // Seconds per evaluation, printed with an SI prefix ("1.4u" = 1.4 microseconds).
   state.counters["per_eval"] =
@@ -120,7 +121,11 @@ void BM_BuildTask(benchmark::State& state) {
   state.SetLabel(name + (name == "maze2d" ? "" : ", threads " + std::to_string(state.range(1))));
 }
 BENCHMARK(BM_BuildTask)
-    ->Args({0, 1})->Args({0, 2})->Args({1, 1})->Args({1, 2})->Args({2, 1})
+    ->Args({0, 1})
+    ->Args({0, 2})
+    ->Args({1, 1})
+    ->Args({1, 2})
+    ->Args({2, 1})
     ->ArgNames({"task", "threads"})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);

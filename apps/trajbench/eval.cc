@@ -1,7 +1,7 @@
-#include <charconv>
-
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+
+#include <charconv>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
@@ -68,10 +68,10 @@ int Evaluate(const EvalArguments& args, const Registries& registries) {
     const double value = problem->Evaluate(x);
     const bool feasible = problem->IsFeasible(x);
     if (args.json) {
-      fmt::print("{}\n", nlohmann::json{{"problem", problem->name()},
-                                        {"value", value},
-                                        {"feasible", feasible}}
-                             .dump(1));
+      fmt::print(
+          "{}\n",
+          nlohmann::json{{"problem", problem->name()}, {"value", value}, {"feasible", feasible}}
+              .dump(1));
     } else {
       fmt::print("{}: f = {:.10g}, {}\n", problem->name(), value,
                  feasible ? "feasible" : "infeasible");
@@ -118,8 +118,9 @@ Command AddEvalCommand(CLI::App& app, const Registries& registries) {
       ->allow_extra_args(false);
   command->add_option("--set", args->set, "problem options, key=value,...");
   command->add_flag("--json", args->json, "machine-readable output");
-  command->add_option("--omega-max", args->omega_max,
-                      "maximum drive speed for the duration of eq. (2), units per second")
+  command
+      ->add_option("--omega-max", args->omega_max,
+                   "maximum drive speed for the duration of eq. (2), units per second")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   return {command, [args, &registries] { return Evaluate(*args, registries); }};

@@ -1,8 +1,9 @@
+#include "trajbench/problems/export.h"
+
 #include <fmt/format.h>
 
 #include "commands.h"
 #include "trajbench/core/error.h"
-#include "trajbench/problems/export.h"
 
 namespace trajbench::cli {
 namespace {
@@ -18,9 +19,10 @@ int Export(const ExportArguments& args, const Registries& registries) {
   const auto problem = CreateProblem(registries, args.problem, args.set);
   const auto* trajectory = dynamic_cast<const TrajectoryProblem*>(problem.get());
   if (!trajectory) {
-    throw InputError(fmt::format("export: '{}' is not a trajectory problem; try delta2d, "
-                                 "delta3d or maze2d",
-                                 problem->name()));
+    throw InputError(
+        fmt::format("export: '{}' is not a trajectory problem; try delta2d, "
+                    "delta3d or maze2d",
+                    problem->name()));
   }
   std::vector<std::vector<double>> vectors;
   for (const auto& text : args.trajectories) vectors.push_back(ParseNumbers(text, "--x"));

@@ -19,8 +19,8 @@ DeltaRobot MakeRobot(const RobotArguments& args) {
   if (!args.geometry.empty()) {
     const auto lengths = ParseNumbers(args.geometry, "--geometry");
     if (lengths.size() != 4)
-      throw InputError(fmt::format("--geometry = \"{}\": needs 4 lengths s_B,s_P,L,l (mm)",
-                                   args.geometry));
+      throw InputError(
+          fmt::format("--geometry = \"{}\": needs 4 lengths s_B,s_P,L,l (mm)", args.geometry));
     geometry = {lengths[0], lengths[1], lengths[2], lengths[3]};
   }
   geometry.Validate("--geometry");
@@ -30,10 +30,11 @@ DeltaRobot MakeRobot(const RobotArguments& args) {
 void PrintMeasures(const DeltaRobot& robot, const Eigen::Vector3d& angles,
                    const Eigen::Vector3d& position) {
   const DeltaJacobian jacobian = robot.Jacobian(angles, position);
-  fmt::print("singularity measure {:.4f} (serial {:.4f}, parallel {:.4f}); conditioning {:.4f}; "
-             "knees {}\n",
-             jacobian.SingularityMeasure(), jacobian.SerialMeasure(), jacobian.ParallelMeasure(),
-             jacobian.Conditioning(), jacobian.KneesOut() ? "out" : "in (another working mode)");
+  fmt::print(
+      "singularity measure {:.4f} (serial {:.4f}, parallel {:.4f}); conditioning {:.4f}; "
+      "knees {}\n",
+      jacobian.SingularityMeasure(), jacobian.SerialMeasure(), jacobian.ParallelMeasure(),
+      jacobian.Conditioning(), jacobian.KneesOut() ? "out" : "in (another working mode)");
 }
 
 int Inverse(const RobotArguments& args) {

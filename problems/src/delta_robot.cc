@@ -1,10 +1,10 @@
 #include "trajbench/problems/delta_robot.h"
 
-#include <cmath>
-#include <numbers>
+#include <fmt/format.h>
 
 #include <Eigen/Dense>
-#include <fmt/format.h>
+#include <cmath>
+#include <numbers>
 
 #include "trajbench/core/error.h"
 
@@ -108,7 +108,8 @@ Eigen::Vector3d DeltaRobot::Knee(int leg, double theta) const {
 
 Eigen::Vector3d DeltaRobot::KneeVelocity(int leg, double theta) const {
   const double arm = geometry_.upper_arm;
-  return arm * (-std::sin(theta) * leg_direction_[leg] - Eigen::Vector3d(0.0, 0.0, std::cos(theta)));
+  return arm *
+         (-std::sin(theta) * leg_direction_[leg] - Eigen::Vector3d(0.0, 0.0, std::cos(theta)));
 }
 
 std::optional<Eigen::Vector3d> LowerSphereIntersection(const Eigen::Vector3d& c0,

@@ -1,10 +1,10 @@
 #include "trajbench/problems/delta_tasks.h"
 
-#include <cmath>
-#include <limits>
-
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+
+#include <cmath>
+#include <limits>
 
 #include "trajbench/core/error.h"
 #include "trajbench/problems/segment_cells.h"
@@ -21,8 +21,8 @@ std::optional<std::string> CheckBox(const std::vector<double>& box, const char* 
   if (box.size() != 6) return std::nullopt;  // the size rule reports it
   for (int axis = 0; axis < 3; ++axis) {
     if (!(box[axis] < box[axis + 3])) {
-      return fmt::format("{} = [{}]: needs x_min < x_max, y_min < y_max, z_min < z_max (mm)",
-                         name, fmt::join(box, ", "));
+      return fmt::format("{} = [{}]: needs x_min < x_max, y_min < y_max, z_min < z_max (mm)", name,
+                         fmt::join(box, ", "));
     }
   }
   return std::nullopt;
@@ -144,17 +144,17 @@ void RequireInside(const CellGrid<Dim>& grid, const std::array<double, Dim>& poi
     why = fmt::format("it touches a cell outside the workspace, centre {} {}: {}",
                       FormatPoint<Dim>(centre), unit, explain(centre));
   }
-  throw InputError(fmt::format("{}.{} = {} {}: {}", owner, field, FormatPoint<Dim>(point), unit,
-                               why));
+  throw InputError(
+      fmt::format("{}.{} = {} {}: {}", owner, field, FormatPoint<Dim>(point), unit, why));
 }
 
 template Bounds MemberBounds<2>(const CellGrid<2>&, int);
 template Bounds MemberBounds<3>(const CellGrid<3>&, int);
-template void RequireInside<2>(const CellGrid<2>&, const std::array<double, 2>&,
-                               const std::string&, const std::string&, const std::string&,
+template void RequireInside<2>(const CellGrid<2>&, const std::array<double, 2>&, const std::string&,
+                               const std::string&, const std::string&,
                                const std::function<std::string(const std::array<double, 2>&)>&);
-template void RequireInside<3>(const CellGrid<3>&, const std::array<double, 3>&,
-                               const std::string&, const std::string&, const std::string&,
+template void RequireInside<3>(const CellGrid<3>&, const std::array<double, 3>&, const std::string&,
+                               const std::string&, const std::string&,
                                const std::function<std::string(const std::array<double, 3>&)>&);
 
 // delta2d
@@ -247,11 +247,12 @@ std::vector<NamedGrid> Delta3dProblem::Grids() const {
 
 std::vector<ProblemParameter> Delta3dProblem::Describe() const {
   auto parameters = GridTrajectoryProblem<3>::Describe();
-  parameters.push_back({"start_position", FormatPoint<3>({start_position_.x(), start_position_.y(),
-                                                          start_position_.z()}),
-                        "mm", "platform position at the start"});
-  parameters.push_back({"end_position", FormatPoint<3>({end_position_.x(), end_position_.y(),
-                                                        end_position_.z()}),
+  parameters.push_back(
+      {"start_position",
+       FormatPoint<3>({start_position_.x(), start_position_.y(), start_position_.z()}), "mm",
+       "platform position at the start"});
+  parameters.push_back({"end_position",
+                        FormatPoint<3>({end_position_.x(), end_position_.y(), end_position_.z()}),
                         "mm", "platform position at the end"});
   parameters.push_back({"obstacle", output_->spec().obstacle.ToString(), "mm", "the obstacle C"});
   return parameters;

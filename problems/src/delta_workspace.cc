@@ -1,8 +1,8 @@
 #include "trajbench/problems/delta_workspace.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "trajbench/core/error.h"
 
@@ -37,8 +37,8 @@ void ValidateBox(const Box3& box, const std::string& name) {
   for (int axis = 0; axis < 3; ++axis) {
     if (!(std::isfinite(box.lower[axis]) && std::isfinite(box.upper[axis]) &&
           box.lower[axis] < box.upper[axis])) {
-      throw InputError(fmt::format("{} = {}: needs finite lower < upper on every axis", name,
-                                   box.ToString()));
+      throw InputError(
+          fmt::format("{} = {}: needs finite lower < upper on every axis", name, box.ToString()));
     }
   }
 }
@@ -86,18 +86,18 @@ DeltaWorkspace::DeltaWorkspace(const DeltaWorkspaceSpec& spec, int threads)
   if (!(spec.cell_size > 0.0 && std::isfinite(spec.cell_size)))
     throw InputError(fmt::format("cell_mm = {}: must be > 0", spec.cell_size));
   if (!(spec.theta_min < spec.theta_max && spec.theta_min > -180.0 && spec.theta_max <= 180.0)) {
-    throw InputError(fmt::format("theta_min = {}, theta_max = {}: need -180 < theta_min < "
-                                 "theta_max <= 180 (deg)",
-                                 spec.theta_min, spec.theta_max));
+    throw InputError(
+        fmt::format("theta_min = {}, theta_max = {}: need -180 < theta_min < "
+                    "theta_max <= 180 (deg)",
+                    spec.theta_min, spec.theta_max));
   }
   if (!(spec.min_singularity >= 0.0 && spec.min_singularity < 1.0))
     throw InputError(fmt::format("min_singularity = {}: must be in [0, 1)", spec.min_singularity));
   const double size = spec.cell_size;
-  reachable_ = CellGrid<3>::Covering({spec.output_box.lower.x(), spec.output_box.lower.y(),
-                                      spec.output_box.lower.z()},
-                                     {spec.output_box.upper.x(), spec.output_box.upper.y(),
-                                      spec.output_box.upper.z()},
-                                     {size, size, size});
+  reachable_ = CellGrid<3>::Covering(
+      {spec.output_box.lower.x(), spec.output_box.lower.y(), spec.output_box.lower.z()},
+      {spec.output_box.upper.x(), spec.output_box.upper.y(), spec.output_box.upper.z()},
+      {size, size, size});
   // A_P: the constraints at each cell's centre.
   reachable_.Fill(
       [&](const Cell<3>& cell) {
@@ -144,9 +144,9 @@ std::string DeltaWorkspace::Explain(const Eigen::Vector3d& position) const {
   Eigen::Vector3d angles = Eigen::Vector3d::Zero();
   switch (Classify(position, &angles)) {
     case PoseStatus::kFree:
-      return InFreeCell(position) ? "in the free workspace A'_P"
-                                  : "in a cell of A_P that touches the obstacle C = " +
-                                        spec_.obstacle.ToString();
+      return InFreeCell(position)
+                 ? "in the free workspace A'_P"
+                 : "in a cell of A_P that touches the obstacle C = " + spec_.obstacle.ToString();
     case PoseStatus::kOutsideBox:
       return "outside the modelled output box " + spec_.output_box.ToString() + " mm";
     case PoseStatus::kUnreachable:
@@ -248,14 +248,13 @@ CellGrid<3> DeltaWorkspace::JointWorkspace(double resolution, int threads) const
 }
 
 CellGrid<2> DeltaWorkspace::JointSlice(double theta1, double resolution, int threads) const {
-  CellGrid<2> grid = CellGrid<2>::Covering({spec_.theta_min, spec_.theta_min},
-                                           {spec_.theta_max, spec_.theta_max},
-                                           {resolution, resolution});
+  CellGrid<2> grid =
+      CellGrid<2>::Covering({spec_.theta_min, spec_.theta_min}, {spec_.theta_max, spec_.theta_max},
+                            {resolution, resolution});
   const double theta1_radians = DegreesToRadians(theta1);
   grid.Fill(
       [&](const Cell<2>& cell) {
-        const Eigen::Vector3d angles(theta1_radians,
-                                     DegreesToRadians(grid.CellCentre(0, cell[0])),
+        const Eigen::Vector3d angles(theta1_radians, DegreesToRadians(grid.CellCentre(0, cell[0])),
                                      DegreesToRadians(grid.CellCentre(1, cell[1])));
         return ClassifyJoints(angles) == JointStatus::kFree;
       },

@@ -1,12 +1,12 @@
 #include "trajbench/problems/export.h"
 
+#include <fmt/format.h>
+
 #include <array>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "trajbench/core/error.h"
 
@@ -101,8 +101,9 @@ nlohmann::json GridToJson(const CellGrid<Dim>& grid) {
           {"resolution", grid.resolution()},
           {"cells", grid.Count()},
           {"index", "i_0 + size_0 * (i_1 + size_1 * i_2), axis 0 fastest"},
-          {"cell_span", "cell i of axis j covers [i * resolution_j - offset_j, "
-                        "(i + 1) * resolution_j - offset_j] (eq. (4))"},
+          {"cell_span",
+           "cell i of axis j covers [i * resolution_j - offset_j, "
+           "(i + 1) * resolution_j - offset_j] (eq. (4))"},
           {"runs", runs}};
 }
 
@@ -149,8 +150,9 @@ nlohmann::json TaskToJson(const TrajectoryProblem& problem) {
           {"end", problem.end()},
           {"bounds", {{"lower", problem.bounds().lower}, {"upper", problem.bounds().upper}}},
           {"weights", {{"epsilon", w.epsilon}, {"p1", w.p1}, {"p2", w.p2}}},
-          {"cost", "F' = sum_i rho_i + epsilon |s_i| + [B_i not in workspace] (p1 |s_i| + p2), "
-                   "B_i = closed cells the segment s_i touches (eqs. (3), (6), (7))"},
+          {"cost",
+           "F' = sum_i rho_i + epsilon |s_i| + [B_i not in workspace] (p1 |s_i| + p2), "
+           "B_i = closed cells the segment s_i touches (eqs. (3), (6), (7))"},
           {"workspace_grid", grids.empty() ? "" : grids[0]["file"].get<std::string>()},
           {"grids", grids},
           {"parameters", parameters}};
@@ -197,14 +199,14 @@ std::vector<ExportedFile> ExportTask(const TrajectoryProblem& problem, const std
     std::visit(
         [&](const auto* grid) {
           WriteText(path(named.name + ".json"), GridToJson(*grid).dump());
-          files.push_back({path(named.name + ".json"),
-                           fmt::format("{}: {} cells, {}", named.name, grid->Count(),
-                                       named.description)});
+          files.push_back(
+              {path(named.name + ".json"),
+               fmt::format("{}: {} cells, {}", named.name, grid->Count(), named.description)});
           if constexpr (std::is_same_v<std::decay_t<decltype(*grid)>, CellGrid<3>>) {
             const auto triangles = WriteBoundaryStl(*grid, path(named.name + ".stl"));
-            files.push_back({path(named.name + ".stl"),
-                             fmt::format("{}: boundary, {} triangles ({})", named.name, triangles,
-                                         named.unit)});
+            files.push_back(
+                {path(named.name + ".stl"), fmt::format("{}: boundary, {} triangles ({})",
+                                                        named.name, triangles, named.unit)});
           }
         },
         named.grid);

@@ -1,9 +1,9 @@
 #include "trajbench/problems/maze.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <fmt/format.h>
 
 #include "trajbench/core/error.h"
 #include "trajbench/core/rng.h"
@@ -105,9 +105,10 @@ Maze GenerateMaze(const MazeOptions& options) {
     if (!Connected<2>(maze.free, maze.free.CellOf(start), maze.free.CellOf(end))) continue;
     return maze;
   }
-  throw InputError(fmt::format("maze2d.seed = {}: no instance with a free path and a blocked "
-                               "straight line in {} draws; change the seed or the obstacles",
-                               options.seed, kMaxAttempts));
+  throw InputError(
+      fmt::format("maze2d.seed = {}: no instance with a free path and a blocked "
+                  "straight line in {} draws; change the seed or the obstacles",
+                  options.seed, kMaxAttempts));
 }
 
 std::unique_ptr<MazeProblem> MazeProblem::Create(const MazeOptions& options) {
@@ -127,12 +128,12 @@ std::unique_ptr<MazeProblem> MazeProblem::Create(const MazeOptions& options) {
 }
 
 MazeProblem::MazeProblem(Maze maze, const MazeOptions& options)
-    : GridTrajectoryProblem<2>(
-          "maze2d", maze.free, {options.start[0], options.start[1]},
-          {options.end[0], options.end[1]}, options.n, {options.epsilon, options.p1, options.p2},
-          Bounds{std::vector<double>(2 * options.n, -options.half_width),
-                 std::vector<double>(2 * options.n, options.half_width)},
-          "mm"),
+    : GridTrajectoryProblem<2>("maze2d", maze.free, {options.start[0], options.start[1]},
+                               {options.end[0], options.end[1]}, options.n,
+                               {options.epsilon, options.p1, options.p2},
+                               Bounds{std::vector<double>(2 * options.n, -options.half_width),
+                                      std::vector<double>(2 * options.n, options.half_width)},
+                               "mm"),
       obstacles_(std::move(maze.obstacles)),
       seed_(options.seed),
       attempts_(maze.attempts) {}
@@ -145,9 +146,9 @@ std::vector<ProblemParameter> MazeProblem::Describe() const {
   auto parameters = GridTrajectoryProblem<2>::Describe();
   const double blocked = 1.0 - static_cast<double>(workspace().Count()) /
                                    static_cast<double>(workspace().cell_count());
-  parameters.push_back({"seed", std::to_string(seed_), "-",
-                        fmt::format("instance (drawn {} time(s) to meet the guarantees)",
-                                    attempts_)});
+  parameters.push_back(
+      {"seed", std::to_string(seed_), "-",
+       fmt::format("instance (drawn {} time(s) to meet the guarantees)", attempts_)});
   parameters.push_back({"obstacles", std::to_string(obstacles_.size()), "-",
                         fmt::format("rectangles, {:.1f} % of the area blocked", 100.0 * blocked)});
   return parameters;

@@ -44,7 +44,8 @@ std::set<Cell<Dim>> CollectSegmentCells(const std::array<double, Dim>& from,
     for (double plane = std::ceil(low); plane <= high; plane += 1.0) {
       const double t = (plane - from[axis]) / delta;
       std::array<double, Dim> crossing{};
-      for (int j = 0; j < Dim; ++j) crossing[j] = j == axis ? plane : from[j] + t * (to[j] - from[j]);
+      for (int j = 0; j < Dim; ++j)
+        crossing[j] = j == axis ? plane : from[j] + t * (to[j] - from[j]);
       InsertAround<Dim>(crossing, cells);
     }
   }
@@ -81,7 +82,8 @@ double ReferencePenalisedCost(const GridTrajectoryProblem<Dim>& problem,
     const double euclidean = std::sqrt(squares);
     total += chebyshev + w.epsilon * euclidean;
     bool inside = true;
-    for (const auto& cell : CollectSegmentCells<Dim>(u_from, u_to)) inside = inside && grid.Contains(cell);
+    for (const auto& cell : CollectSegmentCells<Dim>(u_from, u_to))
+      inside = inside && grid.Contains(cell);
     if (!inside) total += w.p1 * euclidean + w.p2;
   }
   return total;

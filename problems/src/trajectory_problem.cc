@@ -1,10 +1,10 @@
 #include "trajbench/problems/trajectory_problem.h"
 
-#include <cmath>
-#include <limits>
-
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+
+#include <cmath>
+#include <limits>
 
 #include "trajbench/core/error.h"
 #include "trajbench/problems/segment_cells.h"
@@ -21,7 +21,8 @@ struct SegmentLengths {
 };
 
 template <int Dim>
-SegmentLengths<Dim> Lengths(const std::array<double, Dim>& from, const std::array<double, Dim>& to) {
+SegmentLengths<Dim> Lengths(const std::array<double, Dim>& from,
+                            const std::array<double, Dim>& to) {
   SegmentLengths<Dim> lengths;
   double squares = 0.0;
   for (int axis = 0; axis < Dim; ++axis) {
@@ -62,7 +63,8 @@ typename GridTrajectoryProblem<Dim>::Point GridTrajectoryProblem<Dim>::Vertex(
   if (i == 0) return start_;
   if (i == free_vertices_ + 1) return end_;
   Point vertex;
-  for (int axis = 0; axis < Dim; ++axis) vertex[axis] = x[static_cast<std::size_t>((i - 1) * Dim + axis)];
+  for (int axis = 0; axis < Dim; ++axis)
+    vertex[axis] = x[static_cast<std::size_t>((i - 1) * Dim + axis)];
   return vertex;
 }
 

@@ -1,9 +1,9 @@
 #include "trajbench/problems/delta_robot.h"
 
-#include <cmath>
+#include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-#include <gtest/gtest.h>
+#include <cmath>
 
 #include "trajbench/core/error.h"
 #include "trajbench/core/rng.h"
@@ -94,7 +94,8 @@ TEST(DeltaRobot, InverseTakesTheKneeOutRoot) {
   Rng rng(3);
   int checked = 0;
   for (int i = 0; i < 2000; ++i) {
-    const Eigen::Vector3d p(rng.Uniform(-500, 500), rng.Uniform(-500, 500), rng.Uniform(-950, -150));
+    const Eigen::Vector3d p(rng.Uniform(-500, 500), rng.Uniform(-500, 500),
+                            rng.Uniform(-950, -150));
     for (int leg = 0; leg < 3; ++leg) {
       const auto out = robot.LegAngle(leg, p);
       const auto in = robot.LegAngle(leg, p, /*other_root=*/true);
@@ -133,8 +134,8 @@ TEST(DeltaRobot, JacobianMatchesFiniteDifferences) {
   Rng rng(4);
   int checked = 0;
   for (int i = 0; i < 200; ++i) {
-    const Eigen::Vector3d angles = Radians({rng.Uniform(-40, 60), rng.Uniform(-40, 60),
-                                            rng.Uniform(-40, 60)});
+    const Eigen::Vector3d angles =
+        Radians({rng.Uniform(-40, 60), rng.Uniform(-40, 60), rng.Uniform(-40, 60)});
     const auto p = robot.ForwardKinematics(angles);
     if (!p) continue;
     const auto forward = robot.Jacobian(angles, *p).Forward();
@@ -204,8 +205,8 @@ TEST(DeltaRobot, KneesOutIsTheInverseKinematicsRoot) {
   Rng rng(6);
   int out = 0, in = 0;
   for (int i = 0; i < 3000; ++i) {
-    const Eigen::Vector3d angles = Radians({rng.Uniform(-100, 130), rng.Uniform(-100, 130),
-                                            rng.Uniform(-100, 130)});
+    const Eigen::Vector3d angles =
+        Radians({rng.Uniform(-100, 130), rng.Uniform(-100, 130), rng.Uniform(-100, 130)});
     const auto p = robot.ForwardKinematics(angles);
     if (!p) continue;
     const auto back = robot.InverseKinematics(*p);

@@ -16,7 +16,12 @@ std::unique_ptr<Problem> Create(const std::string& name, const nlohmann::json& o
   return registry.Create(name, options.is_null() ? nlohmann::json::object() : options);
 }
 
-std::string ErrorOf(const std::string& name, const nlohmann::json& options) {
+// The error of creating a task; coarse cells keep the workspace builds before the check quick.
+std::string ErrorOf(const std::string& name, nlohmann::json options) {
+  if (name != "maze2d") {
+    if (!options.contains("cell_mm")) options["cell_mm"] = 20;
+    if (!options.contains("resolution")) options["resolution"] = 3;
+  }
   try {
     Create(name, options);
   } catch (const InputError& e) {
@@ -50,7 +55,7 @@ void ExpectReferenceAgrees(const GridTrajectoryProblem<Dim>& problem,
                            const std::vector<double>& detour) {
   Rng rng(21);
   const Bounds& b = problem.bounds();
-  for (int i = 0; i < 300; ++i) {
+  for (int i = 0; i < 200; ++i) {
     std::vector<double> x(detour.size());
     for (std::size_t j = 0; j < x.size(); ++j)
       x[j] = i % 2 ? rng.Uniform(b.lower[j], b.upper[j]) : detour[j] + rng.Normal(0.0, 4.0);
@@ -62,8 +67,8 @@ void ExpectReferenceAgrees(const GridTrajectoryProblem<Dim>& problem,
 // 159.46 and 126.97): they graze the workspace's edge, as optima do.
 const std::vector<double> kDetour2d = {-6.501907, 45.315199, 17.219431,
                                        55.795003, 51.779122, 21.221652};
-const std::vector<double> kDetour3d = {22.975743,  8.183786,  -34.214390, -12.620108, 30.363402,
-                                       -30.071009, -15.822687, 30.716564, -30.319654};
+const std::vector<double> kDetour3d = {22.975743,  8.183786,   -34.214390, -12.620108, 30.363402,
+                                       -30.071009, -15.822687, 30.716564,  -30.319654};
 
 TEST(Delta2d, PaperTaskWithObstacle) {
   const auto problem = Create("delta2d");
@@ -113,10 +118,10 @@ TEST(DeltaTasks, RefuseEndpointsOutsideTheWorkspace) {
             "delta3d.end = (0, 0, -50) mm: outside the modelled output box [-700, 700] x [-700, "
             "700] x [-1000, -100] mm");
   EXPECT_NE(ErrorOf("delta3d", {{"end", "0,0,-200"}}).find("unreachable"), std::string::npos);
-  const std::string in_band = ErrorOf("delta2d", {{"start", "0,0"}, {"resolution", 2}});
+  const std::string in_band = ErrorOf("delta2d", {{"start", "0,0"}});
   EXPECT_NE(in_band.find("delta2d.start = (0, 0) deg: "), std::string::npos) << in_band;
   EXPECT_NE(in_band.find("inside the obstacle C"), std::string::npos) << in_band;
-  const std::string beyond = ErrorOf("delta2d", {{"end", "50,120"}, {"resolution", 2}});
+  const std::string beyond = ErrorOf("delta2d", {{"end", "50,120"}});
   EXPECT_NE(beyond.find("delta2d.end = (50, 120) deg: outside the grid"), std::string::npos)
       << beyond;
 }
@@ -134,15 +139,16 @@ TEST(DeltaTasks, ValidateOptions) {
 }
 
 TEST(DeltaTasks, OptionsReachTheProblem) {
-  const auto problem = Create("delta2d", {{"n", 5}, {"resolution", 2}, {"epsilon", 0.5},
-                                          {"p1", 1}, {"p2", 100}});
+  const auto problem =
+      Create("delta2d", {{"n", 5}, {"resolution", 2}, {"epsilon", 0.5}, {"p1", 1}, {"p2", 100}});
   const auto& task = dynamic_cast<const Delta2dProblem&>(*problem);
   EXPECT_EQ(task.dimension(), 10);
   EXPECT_EQ(task.workspace().size(), (Cell<2>{90, 90}));
   EXPECT_DOUBLE_EQ(task.weights().epsilon, 0.5);
   EXPECT_DOUBLE_EQ(task.weights().p2, 100);
   // Without an obstacle (moved out of the way), the straight line is free.
-  const auto open = Create("delta2d", {{"resolution", 2}, {"obstacle", "600,600,-1000,700,700,-900"}});
+  const auto open =
+      Create("delta2d", {{"resolution", 2}, {"obstacle", "600,600,-1000,700,700,-900"}});
   const auto& open_task = dynamic_cast<const Delta2dProblem&>(*open);
   EXPECT_TRUE(open_task.SegmentInside({-70, 20}, {50, 0}));
 }

@@ -52,7 +52,8 @@ TEST(DeltaWorkspace, FreeSetIsTheReachableSetMinusTheObstacleCells) {
   grid.ForEachMember([&](const Cell<3>& cell) {
     bool overlaps = true;
     for (int axis = 0; axis < 3; ++axis) {
-      const double low = grid.FromGrid(axis, cell[axis]), high = grid.FromGrid(axis, cell[axis] + 1);
+      const double low = grid.FromGrid(axis, cell[axis]),
+                   high = grid.FromGrid(axis, cell[axis] + 1);
       overlaps = overlaps && low < c.upper[axis] && high > c.lower[axis];
     }
     expected += overlaps ? 0 : 1;
@@ -116,8 +117,8 @@ TEST(DeltaWorkspace, JointTransferMatchesTheDefinitionCellByCell) {
 
 TEST(DeltaWorkspace, StatusNamesRoundTrip) {
   for (auto s : {PoseStatus::kFree, PoseStatus::kOutsideBox, PoseStatus::kUnreachable,
-                 PoseStatus::kOtherAssembly,
-                 PoseStatus::kDriveLimit, PoseStatus::kNearSingular, PoseStatus::kInObstacle})
+                 PoseStatus::kOtherAssembly, PoseStatus::kDriveLimit, PoseStatus::kNearSingular,
+                 PoseStatus::kInObstacle})
     EXPECT_EQ(PoseStatusFromString(ToString(s)), s);
   for (auto s : {JointStatus::kFree, JointStatus::kNoAssembly, JointStatus::kOtherWorkingMode,
                  JointStatus::kPoseNotFree})

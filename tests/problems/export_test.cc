@@ -1,12 +1,11 @@
 #include "trajbench/problems/export.h"
 
-#include <filesystem>
-#include <fstream>
-
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <Eigen/Geometry>
-#include <gtest/gtest.h>
+#include <filesystem>
+#include <fstream>
 
 #include "trajbench/problems/maze.h"
 

@@ -30,9 +30,12 @@ TEST(ReferenceCost, PlaneSweepFindsTheWalksCells) {
   }
   // Ties in exact arithmetic: through corners, along boundaries, zero length.
   using P = std::array<double, 3>;
-  for (const auto& [a, b] : {std::pair<P, P>{{0, 0, 0}, {4, 4, 4}}, {{1, 1, 0.5}, {1, 1, 3.5}},
-                             {{0.5, 2, 2}, {3.5, 2, 2}}, {{1, 1, 1}, {1, 1, 1}},
-                             {{0, 0, 0}, {2, 4, 8}}, {{0.5, 0.5, 1}, {2.5, 2.5, 1}}})
+  for (const auto& [a, b] : {std::pair<P, P>{{0, 0, 0}, {4, 4, 4}},
+                             {{1, 1, 0.5}, {1, 1, 3.5}},
+                             {{0.5, 2, 2}, {3.5, 2, 2}},
+                             {{1, 1, 1}, {1, 1, 1}},
+                             {{0, 0, 0}, {2, 4, 8}},
+                             {{0.5, 0.5, 1}, {2.5, 2.5, 1}}})
     EXPECT_EQ(CollectSegmentCells<3>(a, b), Walk<3>(a, b));
 }
 

@@ -1,10 +1,10 @@
 #include "trajbench/problems/segment_cells.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <set>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "trajbench/core/rng.h"
 
@@ -121,20 +121,26 @@ TEST(SegmentCells, HardCasesMatchBruteForce) {
   using P2 = Point<2>;
   using P3 = Point<3>;
   const std::vector<std::pair<P2, P2>> cases2 = {
-      {{0.5, 0.5}, {3.5, 0.5}},  {{0.5, 2.0}, {4.5, 2.0}},  {{2.0, 0.5}, {2.0, -3.5}},
-      {{1.0, 1.0}, {3.0, 3.0}},  {{0.0, 0.0}, {4.0, 2.0}},  {{3.0, 1.0}, {1.0, 2.0}},
-      {{1.0, 1.0}, {1.0, 1.0}},  {{0.5, 1.0}, {0.5, 1.0}},  {{1.5, 1.5}, {1.5, 1.5}},
+      {{0.5, 0.5}, {3.5, 0.5}},   {{0.5, 2.0}, {4.5, 2.0}},     {{2.0, 0.5}, {2.0, -3.5}},
+      {{1.0, 1.0}, {3.0, 3.0}},   {{0.0, 0.0}, {4.0, 2.0}},     {{3.0, 1.0}, {1.0, 2.0}},
+      {{1.0, 1.0}, {1.0, 1.0}},   {{0.5, 1.0}, {0.5, 1.0}},     {{1.5, 1.5}, {1.5, 1.5}},
       {{-1.0, -1.0}, {2.0, 5.0}}, {{0.25, 0.75}, {1.75, 0.25}}, {{2.0, 2.0}, {0.0, 3.0}},
-      {{-3.5, 2.0}, {4.0, 2.0}},  {{5.0, 5.0}, {-5.0, -5.0}}, {{0.1, 0.0}, {0.9, 0.0}},
+      {{-3.5, 2.0}, {4.0, 2.0}},  {{5.0, 5.0}, {-5.0, -5.0}},   {{0.1, 0.0}, {0.9, 0.0}},
   };
   for (const auto& [from, to] : cases2) ExpectSameAsBruteForce<2>(from, to);
   const std::vector<std::pair<P3, P3>> cases3 = {
-      {{0.5, 0.5, 0.5}, {3.5, 0.5, 0.5}}, {{1, 1, 0.5}, {1, 1, 3.5}},
-      {{0, 0, 0}, {3, 3, 3}},             {{0, 0, 0}, {2, 4, 6}},
-      {{1, 1, 1}, {1, 1, 1}},             {{0.5, 1, 1}, {0.5, 1, 1}},
-      {{2, 0.5, 1}, {0, 2.5, 1}},         {{-1.5, 2, -0.5}, {3, 2, 4}},
-      {{3, 3, 3}, {-2, -2, -2}},          {{0.5, 0.5, 0.5}, {1, 1, 1}},
-      {{1, 0.25, 0.75}, {1, 2.75, 0.75}}, {{4, 1.5, 2}, {1.5, 4, 2}},
+      {{0.5, 0.5, 0.5}, {3.5, 0.5, 0.5}},
+      {{1, 1, 0.5}, {1, 1, 3.5}},
+      {{0, 0, 0}, {3, 3, 3}},
+      {{0, 0, 0}, {2, 4, 6}},
+      {{1, 1, 1}, {1, 1, 1}},
+      {{0.5, 1, 1}, {0.5, 1, 1}},
+      {{2, 0.5, 1}, {0, 2.5, 1}},
+      {{-1.5, 2, -0.5}, {3, 2, 4}},
+      {{3, 3, 3}, {-2, -2, -2}},
+      {{0.5, 0.5, 0.5}, {1, 1, 1}},
+      {{1, 0.25, 0.75}, {1, 2.75, 0.75}},
+      {{4, 1.5, 2}, {1.5, 4, 2}},
   };
   for (const auto& [from, to] : cases3) ExpectSameAsBruteForce<3>(from, to);
 }
@@ -188,12 +194,13 @@ TEST(SegmentCells, CellsComeInOrderAlongTheSegment) {
     const auto cells = WalkCells<3>(from, to);
     for (std::size_t k = 1; k < cells.size(); ++k) {
       int distance = 0;
-      for (int axis = 0; axis < 3; ++axis) distance += std::abs(cells[k][axis] - cells[k - 1][axis]);
+      for (int axis = 0; axis < 3; ++axis)
+        distance += std::abs(cells[k][axis] - cells[k - 1][axis]);
       ASSERT_EQ(distance, 1);
     }
-    EXPECT_EQ(cells.front(), (Cell<3>{static_cast<int>(std::floor(from[0])),
-                                      static_cast<int>(std::floor(from[1])),
-                                      static_cast<int>(std::floor(from[2]))}));
+    EXPECT_EQ(cells.front(),
+              (Cell<3>{static_cast<int>(std::floor(from[0])), static_cast<int>(std::floor(from[1])),
+                       static_cast<int>(std::floor(from[2]))}));
   }
 }
 

@@ -1,12 +1,12 @@
 #include "trajbench/problems/trajectory_problem.h"
 
+#include <gtest/gtest.h>
+
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <new>
-
-#include <gtest/gtest.h>
 
 #include "trajbench/core/error.h"
 #include "trajbench/core/rng.h"
@@ -36,9 +36,9 @@ namespace {
 GridTrajectoryProblem<2> WallProblem(int n = 1) {
   auto grid = CellGrid<2>::Covering({0, 0}, {10, 10}, {1, 1});
   grid.Fill([](const Cell<2>& c) { return !(c[0] >= 4 && c[0] < 6 && c[1] < 5); }, 1);
-  return GridTrajectoryProblem<2>("wall", grid, {1, 1}, {9, 1}, n, CostWeights{},
-                                  Bounds{std::vector<double>(2 * n, 0), std::vector<double>(2 * n, 10)},
-                                  "mm");
+  return GridTrajectoryProblem<2>(
+      "wall", grid, {1, 1}, {9, 1}, n, CostWeights{},
+      Bounds{std::vector<double>(2 * n, 0), std::vector<double>(2 * n, 10)}, "mm");
 }
 
 TEST(GridTrajectoryProblem, CostFollowsEquationsThreeAndSix) {
@@ -70,10 +70,10 @@ TEST(GridTrajectoryProblem, CostFollowsEquationsThreeAndSix) {
 
 TEST(GridTrajectoryProblem, CellsOutsideTheGridAreOutsideTheWorkspace) {
   const auto problem = WallProblem();
-  EXPECT_FALSE(problem.SegmentInside({1, 1}, {1, 12}));   // leaves through the top
-  EXPECT_FALSE(problem.SegmentInside({1, 1}, {1, 10}));   // ends on the grid's edge
+  EXPECT_FALSE(problem.SegmentInside({1, 1}, {1, 12}));  // leaves through the top
+  EXPECT_FALSE(problem.SegmentInside({1, 1}, {1, 10}));  // ends on the grid's edge
   EXPECT_TRUE(problem.SegmentInside({1, 1}, {1, 9.99}));
-  EXPECT_FALSE(problem.SegmentInside({0, 5}, {3, 5}));    // starts on the edge x = 0
+  EXPECT_FALSE(problem.SegmentInside({0, 5}, {3, 5}));  // starts on the edge x = 0
   EXPECT_FALSE(problem.IsFeasible(std::vector<double>{-3, 5}));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(problem.Evaluate(std::vector<double>{nan, 5}), std::numeric_limits<double>::infinity());

@@ -1,10 +1,9 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <optional>
 #include <string>
-
-#include <Eigen/Core>
 
 namespace trajbench {
 

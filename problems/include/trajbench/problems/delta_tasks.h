@@ -16,12 +16,12 @@ namespace trajbench {
 // The robot, its workspace constraints and the cost weights, shared by delta2d and delta3d.
 // Defaults are DeltaWorkspaceSpec's and CostWeights'.
 struct DeltaCommonOptions {
-  double base_side = 400.0;      // mm, a = s_B
-  double platform_side = 100.0;  // mm, c = s_P
-  double upper_arm = 300.0;      // mm, d = L
-  double forearm = 700.0;        // mm, e = l
-  double theta_min = -80.0;      // deg, drive range
-  double theta_max = 100.0;      // deg
+  double base_side = 400.0;       // mm, a = s_B
+  double platform_side = 100.0;   // mm, c = s_P
+  double upper_arm = 300.0;       // mm, d = L
+  double forearm = 700.0;         // mm, e = l
+  double theta_min = -80.0;       // deg, drive range
+  double theta_max = 100.0;       // deg
   double min_singularity = 0.15;  // threshold on min(serial, parallel) singularity measures
   double cell_mm = 10.0;          // mm, resolution of A_P and A'_P
   // mm, x_min, y_min, z_min, x_max, y_max, z_max of the modelled output box and the obstacle C.
@@ -39,7 +39,7 @@ struct DeltaCommonOptions {
 };
 
 struct Delta2dOptions : DeltaCommonOptions {
-  int n = 3;                                 // free vertices (the paper's n = 3, p = 2n = 6)
+  int n = 3;                                  // free vertices (the paper's n = 3, p = 2n = 6)
   std::vector<double> start = {-70.0, 20.0};  // deg, (theta2, theta3), Section 4.1
   std::vector<double> end = {50.0, 0.0};      // deg
   double theta1 = 0.0;                        // deg, the slice
@@ -48,7 +48,7 @@ struct Delta2dOptions : DeltaCommonOptions {
 };
 
 struct Delta3dOptions : DeltaCommonOptions {
-  int n = 3;                                        // free vertices (p = 3n = 9)
+  int n = 3;                                           // free vertices (p = 3n = 9)
   std::vector<double> start = {250.0, 250.0, -500.0};  // mm, platform position, Section 4.2
   std::vector<double> end = {-270.0, -270.0, -450.0};  // mm
 

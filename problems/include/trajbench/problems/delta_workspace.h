@@ -1,10 +1,9 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <string_view>
-
-#include <Eigen/Core>
 
 #include "trajbench/problems/cell_grid.h"
 #include "trajbench/problems/delta_robot.h"
@@ -29,13 +28,13 @@ struct Box3 {
 // Why a platform position is, or is not, in the free output workspace A'_P; the constraints in
 // the order they are tested.
 enum class PoseStatus {
-  kFree,          // in A'_P
-  kOutsideBox,    // outside the modelled box (its top face keeps the platform below the base)
-  kUnreachable,   // eq. (1) has no real root for some leg
+  kFree,           // in A'_P
+  kOutsideBox,     // outside the modelled box (its top face keeps the platform below the base)
+  kUnreachable,    // eq. (1) has no real root for some leg
   kOtherAssembly,  // the platform above the knees: the forward kinematics' other solution
-  kDriveLimit,    // a drive angle outside [theta_min, theta_max]
-  kNearSingular,  // the singularity measure below the threshold
-  kInObstacle,    // inside the obstacle C: in A_P but not in A'_P
+  kDriveLimit,     // a drive angle outside [theta_min, theta_max]
+  kNearSingular,   // the singularity measure below the threshold
+  kInObstacle,     // inside the obstacle C: in A_P but not in A'_P
 };
 std::string_view ToString(PoseStatus status);
 std::optional<PoseStatus> PoseStatusFromString(std::string_view text);
@@ -85,15 +84,15 @@ class DeltaWorkspace {
   const CellGrid<3>& free() const { return free_; }            // A'_P
 
   // The constraints at one position (not its cell); with `angles`, the IK found (if any).
-  PoseStatus Classify(const Eigen::Vector3d& position,
-                      Eigen::Vector3d* angles = nullptr) const;
+  PoseStatus Classify(const Eigen::Vector3d& position, Eigen::Vector3d* angles = nullptr) const;
   // A sentence on why `position` fails, e.g. "inside the obstacle C = [...]".
   std::string Explain(const Eigen::Vector3d& position) const;
   // Whether the cell of `position` is in A'_P.
   bool InFreeCell(const Eigen::Vector3d& position) const;
 
   // The transfer A'_P -> A_theta at one drive configuration (radians).
-  JointStatus ClassifyJoints(const Eigen::Vector3d& angles, Eigen::Vector3d* position = nullptr) const;
+  JointStatus ClassifyJoints(const Eigen::Vector3d& angles,
+                             Eigen::Vector3d* position = nullptr) const;
   std::string ExplainJoints(const Eigen::Vector3d& angles) const;
 
   // A_theta over [theta_min, theta_max]^3 in cells of `resolution` degrees (offset

@@ -20,19 +20,19 @@ struct Rect {
 // Section 4.3: a 2D domain with many random rectangular obstacles. The default seed gives the
 // canonical instance; other seeds give a family of instances of the same kind.
 struct MazeOptions {
-  int n = 7;                                  // free vertices (the paper's n = 7, p = 14)
-  std::int64_t seed = 1;                      // the instance; 1 is the canonical one
-  int obstacles = 40;                         // rectangles per instance ("tens")
-  double min_size = 8.0;                      // mm, least side of a rectangle
-  double max_size = 30.0;                     // mm, largest side
-  double clearance = 4.0;                     // mm, kept free around start and end
-  double half_width = 100.0;                  // mm, the domain is [-half_width, half_width]^2
-  double resolution = 1.0;                    // mm, cell size (eq. (4), k = half_width)
+  int n = 7;                                   // free vertices (the paper's n = 7, p = 14)
+  std::int64_t seed = 1;                       // the instance; 1 is the canonical one
+  int obstacles = 40;                          // rectangles per instance ("tens")
+  double min_size = 8.0;                       // mm, least side of a rectangle
+  double max_size = 30.0;                      // mm, largest side
+  double clearance = 4.0;                      // mm, kept free around start and end
+  double half_width = 100.0;                   // mm, the domain is [-half_width, half_width]^2
+  double resolution = 1.0;                     // mm, cell size (eq. (4), k = half_width)
   std::vector<double> start = {-95.0, -95.0};  // mm
   std::vector<double> end = {85.0, 85.0};      // mm
-  double epsilon = 0.1;                       // eq. (3)
-  double p1 = 5.0;                            // eq. (6)
-  double p2 = 500.0;                          // eq. (6)
+  double epsilon = 0.1;                        // eq. (3)
+  double p1 = 5.0;                             // eq. (6)
+  double p2 = 500.0;                           // eq. (6)
 
   void Bind(OptionList& list);
 };

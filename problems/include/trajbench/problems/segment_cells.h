@@ -34,10 +34,10 @@ bool TraverseSegment(const std::array<double, Dim>& from, const std::array<doubl
   static_assert(Dim >= 1 && Dim <= 3);
   constexpr double kNever = std::numeric_limits<double>::infinity();
   Cell<Dim> cell{};
-  int step[Dim];         // +1, -1, or 0 for an axis that does not move
-  double delta[Dim];     // to - from
-  double boundary[Dim];  // the next cell boundary ahead on a moving axis
-  double t_cross[Dim];   // the segment parameter in [0, 1] at which it reaches that boundary
+  int step[Dim];              // +1, -1, or 0 for an axis that does not move
+  double delta[Dim];          // to - from
+  double boundary[Dim];       // the next cell boundary ahead on a moving axis
+  double t_cross[Dim];        // the segment parameter in [0, 1] at which it reaches that boundary
   unsigned start_pairs = 0;   // moving axes starting on a boundary: the cell behind touches at 0
   unsigned static_pairs = 0;  // still axes on a boundary: both layers touch all along
   for (int axis = 0; axis < Dim; ++axis) {

@@ -54,7 +54,8 @@ struct NamedGrid {
 // The decision vector's box is the overall size of the workspace (Section 2).
 class TrajectoryProblem : public Problem {
  public:
-  TrajectoryProblem(std::string name, Bounds bounds) : Problem(std::move(name), std::move(bounds)) {}
+  TrajectoryProblem(std::string name, Bounds bounds)
+      : Problem(std::move(name), std::move(bounds)) {}
 
   virtual int space_dimension() const = 0;  // m
   virtual int free_vertices() const = 0;    // n

@@ -22,7 +22,6 @@ std::set<Cell<Dim>> CollectSegmentCells(const std::array<double, Dim>& from,
 
 // F' of eq. (6) computed that way.
 template <int Dim>
-double ReferencePenalisedCost(const GridTrajectoryProblem<Dim>& problem,
-                              std::span<const double> x);
+double ReferencePenalisedCost(const GridTrajectoryProblem<Dim>& problem, std::span<const double> x);
 
 }  // namespace trajbench::detail
