@@ -102,7 +102,7 @@ ExperimentSpec PaperSpec(bool quick) {
   ExperimentSpec spec;
   spec.name = quick ? "paper-quick" : "paper";
   spec.seed = 2022;
-  spec.trials = quick ? 5 : 10;
+  spec.trials = 10;
   spec.threads = 2;
   spec.problems = {{"delta2d"}, {"delta3d"}, {"maze2d"}};
   AlgorithmSpec ga{"ga", "GA"}, gwo{"gwo", "GWO"}, pso{"pso", "PSO"};

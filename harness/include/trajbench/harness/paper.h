@@ -11,7 +11,7 @@ namespace trajbench {
 // delta2d, delta3d and maze2d, each with GA, GWO and PSO at the paper's parameters for that
 // experiment (H, W, S, p_m, G, alpha, beta, gamma; staged refinement with 4 stages, 2 for the
 // maze, shrink 10^2), and CRS2, ISRES and ESCH at the same evaluation budget; 10 trials.
-// `quick` keeps the structure at a reduced scale (smaller H, W and S; fewer trials) for CI
+// `quick` keeps the structure at a reduced scale (smaller H, W and S; the same 10 trials) for CI
 // and the quick start.
 ExperimentSpec PaperSpec(bool quick);
 
