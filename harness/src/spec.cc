@@ -129,14 +129,25 @@ void ExperimentSpec::Resolve(const Registries& registries) {
   if (threads < 1) throw InputError(fmt::format("threads = {}: must be >= 1", threads));
   ResolveLabels(problems, "problems");
   ResolveLabels(algorithms, "algorithms");
+  // Errors from the registries name the entry: "algorithms[1] (PSO): pso.groups = 0: ...".
+  const auto in_entry = [](const char* field, std::size_t i, const std::string& label,
+                           const auto& check) {
+    try {
+      check();
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}[{}] ({}): {}", field, i, label, e.what()));
+    }
+  };
   std::set<std::string> problem_labels;
   for (std::size_t i = 0; i < problems.size(); ++i) {
     auto& problem = problems[i];
-    // An unknown name lists the valid ones; options are checked without building the problem.
-    problem.options = registries.problems.Get(problem.name).resolve_options(problem.options);
     if (problem.budget < 0) {
       throw InputError(fmt::format("problems[{}].budget = {}: must be >= 1", i, problem.budget));
     }
+    // An unknown name lists the valid ones; options are checked without building the problem.
+    in_entry("problems", i, problem.label, [&] {
+      problem.options = registries.problems.Get(problem.name).resolve_options(problem.options);
+    });
     problem_labels.insert(problem.label);
   }
   if (!budget_from.empty() &&
@@ -146,24 +157,26 @@ void ExperimentSpec::Resolve(const Registries& registries) {
   }
   for (std::size_t i = 0; i < algorithms.size(); ++i) {
     auto& algorithm = algorithms[i];
-    const auto& entry = registries.algorithms.Get(algorithm.name);
-    for (const auto& [label, override_] : algorithm.per_problem) {
-      if (!problem_labels.count(label)) {
+    for (const auto& entry : algorithm.per_problem) {
+      if (!problem_labels.count(entry.first)) {
         throw InputError(fmt::format("algorithms[{}].per_problem: no problem is labelled '{}'", i,
-                                     label));
+                                     entry.first));
       }
-      (void)override_;
     }
-    const nlohmann::json resolved = entry.resolve_options(algorithm.options);
-    for (auto& [label, override_] : algorithm.per_problem) {
-      const nlohmann::json resolved_override = entry.resolve_options(algorithm.OptionsFor(label));
-      nlohmann::json changed = nlohmann::json::object();
-      for (const auto& [key, value] : resolved_override.items()) {
-        if (resolved[key] != value) changed[key] = value;
+    in_entry("algorithms", i, algorithm.label, [&] {
+      const auto& entry = registries.algorithms.Get(algorithm.name);
+      const nlohmann::json resolved = entry.resolve_options(algorithm.options);
+      // Keep in each override only what differs from the entry's own options.
+      for (auto& [label, override_] : algorithm.per_problem) {
+        const nlohmann::json on_problem = entry.resolve_options(algorithm.OptionsFor(label));
+        nlohmann::json changed = nlohmann::json::object();
+        for (const auto& [key, value] : on_problem.items()) {
+          if (resolved[key] != value) changed[key] = value;
+        }
+        override_.options = changed;
       }
-      override_.options = changed;
-    }
-    algorithm.options = resolved;
+      algorithm.options = resolved;
+    });
   }
 }
 

@@ -98,7 +98,7 @@ TEST(Spec, ResolveRefusesUnknownNamesDuplicatesAndBadOptions) {
     spec.Resolve(Registries::Builtin());
   };
   EXPECT_NE(ErrorOf([&] { resolve(R"({"problems": ["sphere"], "algorithms": ["sa"]})"); })
-                .find("unknown algorithm 'sa'; valid algorithms: random"),
+                .find("algorithms[0] (sa): unknown algorithm 'sa'; valid algorithms: random"),
             std::string::npos);
   EXPECT_EQ(ErrorOf([&] { resolve(R"({"problems": ["sphere", "sphere"], "algorithms": ["random"]})"); }),
             "problems[1]: label 'sphere' is used twice; give each a distinct label");
@@ -106,7 +106,7 @@ TEST(Spec, ResolveRefusesUnknownNamesDuplicatesAndBadOptions) {
               resolve(R"({"problems": [{"name": "sphere", "options": {"dimension": 0}}],
                           "algorithms": ["random"]})");
             }),
-            "sphere.dimension = 0: must be in [1, 10000]");
+            "problems[0] (sphere): sphere.dimension = 0: must be in [1, 10000]");
   EXPECT_EQ(ErrorOf([&] {
               resolve(R"({"problems": ["sphere"], "algorithms": [{"name": "random",
                           "per_problem": {"moon": {"options": {}}}}]})");
