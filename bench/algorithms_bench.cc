@@ -7,7 +7,7 @@
 //
 // BM_ExpensiveBatch: a batch of 1000 evaluations of a costly synthetic function (about 25 us
 // each) with 1 and 2 OpenMP threads, to show the parallel batch evaluation scales.
-// TODO(after the delta3d merge): the same on delta3d, the cost this is meant for.
+// The same on delta3d, the cost this is meant for: BM_Delta3dBatchThreads (delta_bench.cc).
 #include <benchmark/benchmark.h>
 
 #include <cmath>

@@ -130,5 +130,19 @@ BENCHMARK(BM_BuildTask)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 
+// Batch evaluation of delta3d with 1 and 2 OpenMP threads (wall time): how a population's
+// evaluation scales on the real cost. arg: threads.
+void BM_Delta3dBatchThreads(benchmark::State& state) {
+  const TrajectoryProblem& task = Task("delta3d");
+  static const Eigen::MatrixXd population = Candidates(task, /*near_optimal=*/false);
+  Eigen::VectorXd values(population.cols());
+  for (auto _ : state) {
+    task.EvaluateBatch(population, values, static_cast<int>(state.range(0)));
+    benchmark::DoNotOptimize(values.data());
+  }
+  state.SetItemsProcessed(state.iterations() * population.cols());
+}
+BENCHMARK(BM_Delta3dBatchThreads)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime();
+
 }  // namespace
 }  // namespace trajbench
