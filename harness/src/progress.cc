@@ -38,12 +38,18 @@ void ProgressDisplay::Advance() {
 
 void ProgressDisplay::Finish() {
   std::lock_guard lock(mutex_);
+  if (enabled_ && terminal_ && last_printed_ == done_) {
+    fmt::print(out_, "\n");  // the bar already shows the final count
+    std::fflush(out_);
+    return;
+  }
   Print(true);
 }
 
 void ProgressDisplay::Print(bool final_line) {
   if (!enabled_) return;
   last_print_ = std::chrono::steady_clock::now();
+  last_printed_ = done_;
   const double elapsed = std::chrono::duration<double>(last_print_ - start_).count();
   const int ran = done_ - done_at_start_;
   const std::string eta =

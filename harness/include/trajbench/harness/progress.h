@@ -19,6 +19,7 @@ class ProgressDisplay {
 
   std::mutex mutex_;
   int total_, done_, done_at_start_;
+  int last_printed_ = -1;  // trials done at the last line printed
   std::FILE* out_;
   bool enabled_, terminal_;
   std::chrono::steady_clock::time_point start_, last_print_;
