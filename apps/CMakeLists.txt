@@ -1,4 +1,4 @@
-add_executable(trajbench trajbench/main.cc trajbench/export_ioh.cc trajbench/interrupt.cc trajbench/list.cc trajbench/report.cc trajbench/reproduce.cc trajbench/run.cc)
+add_executable(trajbench trajbench/main.cc trajbench/compare.cc trajbench/export_ioh.cc trajbench/interrupt.cc trajbench/list.cc trajbench/report.cc trajbench/reproduce.cc trajbench/run.cc)
 target_link_libraries(trajbench PRIVATE trajbench::harness trajbench::results CLI11::CLI11)
 trajbench_warnings(trajbench)
 install(TARGETS trajbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -20,6 +20,7 @@ add_executable(trajbench_tests
   algorithms/staged_test.cc
   harness/runner_test.cc
   harness/spec_test.cc
+  results/compare_test.cc
   results/ioh_export_test.cc
   results/statistics_test.cc
   results/report_test.cc

@@ -23,6 +23,7 @@ struct Command {
 Command AddListCommand(CLI::App& app, const Registries& registries);
 Command AddRunCommand(CLI::App& app, const Registries& registries);
 Command AddReproduceCommand(CLI::App& app, const Registries& registries);
+Command AddCompareCommand(CLI::App& app);
 Command AddExportIohCommand(CLI::App& app);
 Command AddReportCommand(CLI::App& app);
 

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const Registries& registries = Registries::Builtin();
   std::vector<cli::Command> commands = {
+      cli::AddCompareCommand(app),
       cli::AddExportIohCommand(app),
       cli::AddListCommand(app, registries),
       cli::AddReportCommand(app),

@@ -29,7 +29,7 @@ expect 0 "list the registered" -- list --help
 expect 0 "^random" -- list algorithms
 expect 0 "batch \(int, default 100\)" -- list algorithms
 expect 0 "^sphere" -- list problems
-expect 2 "unknown command 'fly'; valid commands: export-ioh, list, report, reproduce, run" -- fly
+expect 2 "unknown command 'fly'; valid commands: compare, export-ioh, list, report, reproduce, run" -- fly
 expect 2 "robots not in \{problems,algorithms\}" -- list robots
 out=$scratch/out
 expect 2 "unknown algorithm 'sa'; valid algorithms: random" -- run -p sphere -a sa -o "$out"
@@ -77,6 +77,36 @@ expect 2 "alpha: 0.2 not in" -- report "$scratch/spec-out" --alpha 0.2
 expect 0 "wrote 3 runs to" -- export-ioh "$scratch/spec-out" "$scratch/ioh"
 [[ -f "$scratch/ioh/random/IOHprofiler_f1_sphere.json" ]] || { echo "FAIL: no IOH meta-data"; failures=$((failures + 1)); }
 expect 2 "is not a result folder: it has no manifest.json" -- export-ioh "$scratch" "$scratch/ioh2"
+
+# compare: 0 no regression, 1 regression or behaviour changed, 2 unusable input.
+cmp=$scratch/cmp
+small=(run -q -p sphere:dimension=2 -a random --trials 8)
+"$bin" "${small[@]}" --budget 2000 -o "$cmp/base" >/dev/null
+"$bin" "${small[@]}" --budget 2000 --threads 2 -o "$cmp/same" >/dev/null
+"$bin" "${small[@]}" --budget 50 -o "$cmp/worse" >/dev/null
+expect 0 "no behaviour change.*|8 identical, 0 changed" -- compare "$cmp/base" "$cmp/same" --out "$cmp/summary.md"
+grep -q "8 identical, 0 changed, 0 only in base, 0 only in new" "$cmp/summary.md" ||
+  { echo "FAIL: compare --out did not write the summary"; failures=$((failures + 1)); }
+expect 1 "REGRESSION in 1 of 1 cells" -- compare "$cmp/base" "$cmp/worse"
+expect 1 "\| sphere \| random \| 8/8 \| .*\*\*REGRESSION\*\*: quality" -- compare "$cmp/base" "$cmp/worse"
+expect 0 "no regression" -- compare "$cmp/worse" "$cmp/base"
+expect 0 "no regression" -- compare "$cmp/base" "$cmp/worse" --alpha 1e-6
+expect 0 "Mode: statistical \(asked for, on the same spec\)" -- compare "$cmp/base" "$cmp/same" --mode statistical
+# One trial's evaluation count edited, the last trial dropped: both listed.
+cp -r "$cmp/same" "$cmp/edited"
+sed -i '1s/"evaluations":2000/"evaluations":1999/' "$cmp/edited/trials.jsonl"
+sed -i '$d' "$cmp/edited/trials.jsonl"
+expect 1 "BEHAVIOUR CHANGED" -- compare "$cmp/base" "$cmp/edited" --mode exact
+expect 1 "\| sphere \| random \| [0-9]+ \| changed \| evaluations \|" -- compare "$cmp/base" "$cmp/edited"
+expect 1 "6 identical, 1 changed, 1 only in base, 0 only in new" -- compare "$cmp/base" "$cmp/edited"
+expect 2 "exact mode needs both folders to have run the same spec: .*base/manifest.json has spec_hash" -- compare "$cmp/base" "$cmp/worse" --mode exact
+expect 2 "nothing to compare: .*base/trials.jsonl has sphere / random; .* has rastrigin / random" -- compare "$cmp/base" "$scratch/int"
+expect 2 "nowhere: no such folder" -- compare "$cmp/base" "$cmp/nowhere"
+mkdir -p "$cmp/manifest-only" && cp "$cmp/base/manifest.json" "$cmp/manifest-only/"
+expect 2 "manifest-only/trials.jsonl: missing" -- compare "$cmp/base" "$cmp/manifest-only"
+expect 2 "a12: Value 0.3 not in range" -- compare "$cmp/base" "$cmp/same" --a12 0.3
+expect 2 "compare.alpha = 0: must be in \(0, 1\)" -- compare "$cmp/base" "$cmp/same" --alpha 0
+expect 2 "mode: fuzzy not in" -- compare "$cmp/base" "$cmp/same" --mode fuzzy
 
 # kill -9 at an arbitrary moment: every line left is whole or skipped, and --resume finishes.
 "$bin" run -q -p rastrigin -a random --trials 200 --budget 200000 -o "$scratch/kill" >/dev/null 2>&1 &
