@@ -2,3 +2,15 @@ find_package(benchmark REQUIRED)
 add_executable(trajbench_bench core_bench.cc algorithms_bench.cc)
 target_link_libraries(trajbench_bench PRIVATE trajbench::harness benchmark::benchmark)
 trajbench_warnings(trajbench_bench)
+
+# The fixed workload of the instruction-count gate (scripts/instruction_gate.sh): one section
+# per invocation, counted by callgrind. No Google Benchmark: it must do the same work each time.
+add_executable(trajbench_workload instruction_workload.cc)
+target_link_libraries(trajbench_workload PRIVATE trajbench::harness)
+trajbench_warnings(trajbench_workload)
+if(TRAJBENCH_BUILD_TESTS)
+  add_test(NAME instruction_gate
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/scripts/instruction_gate_test.sh
+                   ${PROJECT_SOURCE_DIR}/scripts/instruction_gate.sh
+                   $<TARGET_FILE:trajbench_workload>)
+endif()

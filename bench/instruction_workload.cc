@@ -1,0 +1,140 @@
+// A fixed, deterministic workload for the instruction-count gate (scripts/instruction_gate.sh):
+// each section is a set amount of work, run one per invocation so that callgrind can count the
+// instructions of that section alone (--toggle-collect=trajbench_measured_section).
+//
+//   trajbench_workload --list        the sections, one per line
+//   trajbench_workload --compiler    the compiler that built it (counts depend on it)
+//   trajbench_workload SECTION       runs it; prints the section and a checksum of its results
+//
+// Instruction counts do not depend on the machine's load, so unlike wall-clock timings they
+// can gate CI without flaking. Everything a section needs (registries, problem, candidates,
+// algorithm) is built before the measured function, so only the work itself is counted.
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "trajbench/core/rng.h"
+#include "trajbench/harness/registries.h"
+
+namespace {
+
+using trajbench::Algorithm;
+using trajbench::Problem;
+using trajbench::Registries;
+using trajbench::Rng;
+
+struct Section {
+  std::string name;
+  std::string problem;
+  nlohmann::json problem_options;
+  // Evaluation sections: `count` evaluations over `candidates` fixed points. Run sections
+  // (algorithm set): one run of the algorithm with these options.
+  std::string algorithm;
+  nlohmann::json algorithm_options;
+  int count = 0;
+  int candidates = 64;
+};
+
+// Sizes aim at 10 to 60 million instructions a section: a second or two under callgrind,
+// large enough that start-up noise is nothing. Runs use 6-D Rastrigin so that they measure the
+// algorithm's own work (selection, moves, random draws, bookkeeping), which the evaluation
+// sections do not.
+// TODO(after the task merge): evaluation sections for delta2d, delta3d and maze2d.
+std::vector<Section> Sections() {
+  const nlohmann::json rastrigin6 = {{"dimension", 6}};
+  return {
+      {"eval:sphere", "sphere", rastrigin6, "", {}, 1000000},
+      {"eval:rastrigin", "rastrigin", rastrigin6, "", {}, 200000},
+      {"run:ga",
+       "rastrigin",
+       rastrigin6,
+       "ga",
+       {{"population", 200}, {"generations", 50}, {"crossovers", 100}}},
+      {"run:pso", "rastrigin", rastrigin6, "pso", {{"population", 200}, {"iterations", 50}}},
+      {"run:gwo",
+       "rastrigin",
+       rastrigin6,
+       "gwo",
+       {{"population", 200}, {"iterations", 50}, {"offspring", 200}}},
+  };
+}
+
+// The measured work. Not inlined and with C linkage, so that callgrind's --toggle-collect
+// finds it by this exact name.
+extern "C" __attribute__((noinline)) double trajbench_measured_section(
+    const std::function<double()>* work) {
+  return (*work)();
+}
+
+std::function<double()> Prepare(const Section& section, const Registries& registries,
+                                std::shared_ptr<Problem>& problem,
+                                std::shared_ptr<Algorithm>& algorithm,
+                                std::vector<std::vector<double>>& points) {
+  problem = registries.problems.Create(section.problem, section.problem_options);
+  if (!section.algorithm.empty()) {
+    algorithm = registries.algorithms.Create(section.algorithm, section.algorithm_options);
+    return [&problem, &algorithm] {
+      Rng rng(2022);
+      // One thread: OpenMP's worker start-up and spinning would add instructions that vary.
+      const auto result = algorithm->Run(*problem, {.budget = 1000000000, .threads = 1}, rng);
+      return result.best_value + static_cast<double>(result.evaluations);
+    };
+  }
+  Rng rng(7);
+  const auto& bounds = problem->bounds();
+  for (int i = 0; i < section.candidates; ++i) {
+    std::vector<double> x(problem->dimension());
+    for (int d = 0; d < problem->dimension(); ++d) {
+      x[d] = rng.Uniform(bounds.lower[d], bounds.upper[d]);
+    }
+    points.push_back(std::move(x));
+  }
+  const int count = section.count;
+  return [&problem, &points, count] {
+    double sum = 0;
+    for (int i = 0; i < count; ++i) sum += problem->Evaluate(points[i % points.size()]);
+    return sum;
+  };
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<Section> sections = Sections();
+  if (argc != 2 || std::strcmp(argv[1], "--help") == 0) {
+    std::fprintf(stderr, "usage: trajbench_workload --list | --compiler | SECTION\n");
+    return 2;
+  }
+  if (std::strcmp(argv[1], "--compiler") == 0) {
+#if defined(__clang__)
+    std::printf("clang %s\n", __clang_version__);
+#elif defined(__GNUC__)
+    std::printf("gcc %s\n", __VERSION__);
+#else
+    std::printf("unknown\n");
+#endif
+    return 0;
+  }
+  if (std::strcmp(argv[1], "--list") == 0) {
+    for (const auto& section : sections) std::printf("%s\n", section.name.c_str());
+    return 0;
+  }
+  for (const auto& section : sections) {
+    if (section.name != argv[1]) continue;
+    std::shared_ptr<Problem> problem;
+    std::shared_ptr<Algorithm> algorithm;
+    std::vector<std::vector<double>> points;
+    const std::function<double()> work =
+        Prepare(section, Registries::Builtin(), problem, algorithm, points);
+    const double checksum = trajbench_measured_section(&work);
+    std::printf("%s %.17g\n", section.name.c_str(), checksum);
+    return 0;
+  }
+  std::fprintf(stderr, "error: unknown section '%s'; run trajbench_workload --list\n", argv[1]);
+  return 2;
+}
