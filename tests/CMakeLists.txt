@@ -43,3 +43,8 @@ if(TRAJBENCH_TEST_INSTALL)
                    ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${CMAKE_COMMAND})
   set_tests_properties(install_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL ON)
 endif()
+
+# scripts/compare_benchmarks.py on synthetic Google Benchmark JSON files.
+add_test(NAME compare_benchmarks
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/compare_benchmarks_test.sh
+                 ${PROJECT_SOURCE_DIR}/scripts/compare_benchmarks.py)
