@@ -25,10 +25,13 @@ int main(int argc, char** argv) {
   const Registries& registries = Registries::Builtin();
   std::vector<cli::Command> commands = {
       cli::AddCompareCommand(app),
+      cli::AddEvalCommand(app, registries),
+      cli::AddExportCommand(app, registries),
       cli::AddExportIohCommand(app),
       cli::AddListCommand(app, registries),
       cli::AddReportCommand(app),
       cli::AddReproduceCommand(app, registries),
+      cli::AddRobotCommand(app),
       cli::AddRunCommand(app, registries),
   };
   std::vector<std::string> names;
