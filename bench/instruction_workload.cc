@@ -1,6 +1,9 @@
 // A fixed, deterministic workload for the instruction-count gate (scripts/instruction_gate.sh):
 // each section is a set amount of work, run one per invocation so that callgrind can count the
 // instructions of that section alone (--toggle-collect=trajbench_measured_section).
+// Under `valgrind --instr-atstart=no` the set-up runs uninstrumented (building a task's cell
+// sets is most of the run time and is not measured): the program switches callgrind's
+// instrumentation on just before the section and off after it.
 //
 //   trajbench_workload --list        the sections, one per line
 //   trajbench_workload --compiler    the compiler that built it (counts depend on it)
@@ -15,6 +18,14 @@
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>  // from Debian's valgrind package
+#define TRAJBENCH_CALLGRIND_START() CALLGRIND_START_INSTRUMENTATION
+#define TRAJBENCH_CALLGRIND_STOP() CALLGRIND_STOP_INSTRUMENTATION
+#else
+#define TRAJBENCH_CALLGRIND_START() ((void)0)
+#define TRAJBENCH_CALLGRIND_STOP() ((void)0)
+#endif
 #include <string>
 #include <vector>
 
@@ -40,16 +51,24 @@ struct Section {
   int candidates = 64;
 };
 
-// Sizes aim at 10 to 60 million instructions a section: a second or two under callgrind,
+// Sizes aim at 15 to 120 million instructions a section: a few seconds under callgrind,
 // large enough that start-up noise is nothing. Runs use 6-D Rastrigin so that they measure the
 // algorithm's own work (selection, moves, random draws, bookkeeping), which the evaluation
 // sections do not.
-// TODO(after the task merge): evaluation sections for delta2d, delta3d and maze2d.
 std::vector<Section> Sections() {
   const nlohmann::json rastrigin6 = {{"dimension", 6}};
+  const nlohmann::json defaults = nlohmann::json::object();
+  const nlohmann::json coarse = {{"cell_mm", 20}, {"resolution", 2}, {"threads", 1}};
   return {
-      {"eval:sphere", "sphere", rastrigin6, "", {}, 1000000},
-      {"eval:rastrigin", "rastrigin", rastrigin6, "", {}, 200000},
+      // The paper's tasks on uniform candidates of the box (mostly infeasible, as in an
+      // algorithm's first generations). Cells of 20 mm and 2 deg instead of 10 mm and 1 deg:
+      // the same cost code on sets 8 times quicker to build, which valgrind would otherwise
+      // spend most of a minute per task on.
+      {"eval:delta2d", "delta2d", coarse, "", {}, 20000},
+      {"eval:delta3d", "delta3d", coarse, "", {}, 10000},
+      {"eval:maze2d", "maze2d", defaults, "", {}, 10000},
+      {"eval:sphere", "sphere", rastrigin6, "", {}, 500000},
+      {"eval:rastrigin", "rastrigin", rastrigin6, "", {}, 100000},
       {"run:ga",
        "rastrigin",
        rastrigin6,
@@ -131,7 +150,9 @@ int main(int argc, char** argv) {
     std::vector<std::vector<double>> points;
     const std::function<double()> work =
         Prepare(section, Registries::Builtin(), problem, algorithm, points);
+    TRAJBENCH_CALLGRIND_START();
     const double checksum = trajbench_measured_section(&work);
+    TRAJBENCH_CALLGRIND_STOP();
     std::printf("%s %.17g\n", section.name.c_str(), checksum);
     return 0;
   }

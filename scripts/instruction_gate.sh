@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The speed gate of CI: instructions, not seconds. Runs each section of the fixed workload
 # (bench/instruction_workload.cc) under valgrind's callgrind, counting the instructions
-# executed inside the section only (Ir), writes them as JSON and compares them with the
-# committed baseline. Instruction counts do not change with the machine's load, so the gate
+# executed inside the section only (Ir, the `totals:` line; set-up runs uninstrumented), writes
+# them as JSON and compares them with the committed baseline. Instruction counts do not change with the machine's load, so the gate
 # does not flake; they change with the code, the compiler and the C library.
 #
 # usage: scripts/instruction_gate.sh [--refresh] [--workload PATH] [--baseline FILE]
@@ -57,14 +57,14 @@ else
   counts='{}'
   for section in $("$workload" --list); do
     file=$scratch/callgrind.out
-    if ! valgrind --tool=callgrind --toggle-collect=trajbench_measured_section \
+    if ! valgrind --tool=callgrind --instr-atstart=no --toggle-collect=trajbench_measured_section \
         --callgrind-out-file="$file" "$workload" "$section" >"$scratch/stdout" 2>"$scratch/stderr"; then
       echo "instruction_gate: error: section $section failed under valgrind:" >&2
       tail -5 "$scratch/stderr" >&2
       exit 2
     fi
-    ir=$(sed -n 's/^summary: \([0-9]*\).*/\1/p' "$file")
-    [[ -n $ir && $ir -gt 0 ]] || { echo "instruction_gate: error: no instruction count for $section in $file" >&2; exit 2; }
+    ir=$(sed -n 's/^totals: \([0-9]*\).*/\1/p' "$file")
+    [[ -n $ir && $ir -gt 0 ]] || { echo "instruction_gate: error: no instruction count for $section in $file (was the workload built without valgrind/callgrind.h?)" >&2; exit 2; }
     checksum=$(awk '{print $2}' "$scratch/stdout")
     counts=$(jq --arg s "$section" --argjson ir "$ir" --arg c "$checksum" \
       '. + {($s): {instructions: $ir, checksum: $c}}' <<<"$counts")
