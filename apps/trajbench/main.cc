@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const Registries& registries = Registries::Builtin();
   std::vector<cli::Command> commands = {
+      cli::AddCompareCommand(app),
       cli::AddEvalCommand(app, registries),
       cli::AddExportCommand(app, registries),
       cli::AddExportIohCommand(app),
