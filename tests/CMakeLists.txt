@@ -28,6 +28,7 @@ add_executable(trajbench_tests
   algorithms/random_search_test.cc
   algorithms/staged_test.cc
   harness/runner_test.cc
+  harness/task_export_test.cc
   harness/spec_test.cc
   results/ioh_export_test.cc
   results/statistics_test.cc
@@ -41,6 +42,11 @@ gtest_discover_tests(trajbench_tests DISCOVERY_TIMEOUT 60)
 
 # The command line: exit codes and messages (tests/apps/cli_test.sh).
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:trajbench>)
+
+# report --figures (tests/apps/figures_test.sh); skipped (77) without a matplotlib interpreter.
+add_test(NAME figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/figures_test.sh
+                              $<TARGET_FILE:trajbench> ${PROJECT_SOURCE_DIR}/scripts/find_python.sh)
+set_tests_properties(figures PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
 # A user's project against the installed package: install, then configure and build
 # tests/consumer with find_package(trajbench). Slow (a second CMake run), so it can be skipped.

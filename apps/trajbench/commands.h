@@ -24,7 +24,7 @@ Command AddListCommand(CLI::App& app, const Registries& registries);
 Command AddRunCommand(CLI::App& app, const Registries& registries);
 Command AddReproduceCommand(CLI::App& app, const Registries& registries);
 Command AddExportIohCommand(CLI::App& app);
-Command AddReportCommand(CLI::App& app);
+Command AddReportCommand(CLI::App& app, const Registries& registries);
 Command AddEvalCommand(CLI::App& app, const Registries& registries);
 Command AddRobotCommand(CLI::App& app);
 Command AddExportCommand(CLI::App& app, const Registries& registries);

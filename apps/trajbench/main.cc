@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
       cli::AddExportCommand(app, registries),
       cli::AddExportIohCommand(app),
       cli::AddListCommand(app, registries),
-      cli::AddReportCommand(app),
+      cli::AddReportCommand(app, registries),
       cli::AddReproduceCommand(app, registries),
       cli::AddRobotCommand(app),
       cli::AddRunCommand(app, registries),

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "figures.h"
 #include "interrupt.h"
 #include "trajbench/harness/paper.h"
 #include "trajbench/harness/runner.h"
@@ -15,7 +16,7 @@ Command AddReproduceCommand(CLI::App& app, const Registries& registries) {
       "reproduce", "the paper's three experiments (Tables 1 and 2, the maze) with the report");
   struct Flags {
     std::string output;
-    bool quick = false, resume = false, quiet = false;
+    bool quick = false, resume = false, quiet = false, figures = false;
     int threads = 2;
     std::vector<std::string> algorithms;
   };
@@ -24,6 +25,8 @@ Command AddReproduceCommand(CLI::App& app, const Registries& registries) {
   command->add_flag("--quick", flags->quick, "reduced scale (CI, quick start): under a minute");
   command->add_flag("--resume", flags->resume, "finish the trials missing from the folder");
   command->add_flag("--quiet,-q", flags->quiet, "no progress display");
+  command->add_flag("--figures", flags->figures,
+                    "also the figures, the tasks' exports and report.html (as report --figures)");
   command->add_option("--threads", flags->threads, "cores to use")->capture_default_str();
   command->add_option("--algorithms,-a", flags->algorithms,
                       "run only the trials of these labels (GA GWO PSO CRS2 ISRES ESCH); "
@@ -60,7 +63,8 @@ Command AddReproduceCommand(CLI::App& app, const Registries& registries) {
                        "{:.1f} s, CRS2/ISRES/ESCH {:.1f} s\nreport: {}/report.md\n",
                        outcome.total, outcome.finished, elapsed, spec.threads, in_house, baselines,
                        flags->output);
-            return outcome.failed ? 1 : 0;
+            const int figures = flags->figures ? MakeFigures(folder, flags->output, registries) : 0;
+            return outcome.failed ? 1 : figures;
           }};
 }
 

@@ -222,7 +222,15 @@ std::string DeltaWorkspace::ExplainJoints(const Eigen::Vector3d& angles) const {
   return "unknown";
 }
 
-CellGrid<3> DeltaWorkspace::JointWorkspace(double resolution, int threads) const {
+bool DeltaWorkspace::Keeps(JointSet set, JointStatus status,
+                           const Eigen::Vector3d& position) const {
+  if (set == JointSet::kWorkspace) return status == JointStatus::kFree;
+  return status == JointStatus::kPoseNotFree && position.allFinite() &&
+         reachable_.Contains(reachable_.CellOf({position.x(), position.y(), position.z()})) &&
+         !InFreeCell(position);
+}
+
+CellGrid<3> DeltaWorkspace::JointWorkspace(double resolution, int threads, JointSet set) const {
   CellGrid<3> grid = CellGrid<3>::Covering({spec_.theta_min, spec_.theta_min, spec_.theta_min},
                                            {spec_.theta_max, spec_.theta_max, spec_.theta_max},
                                            {resolution, resolution, resolution});
@@ -241,13 +249,16 @@ CellGrid<3> DeltaWorkspace::JointWorkspace(double resolution, int threads) const
         const Eigen::Vector3d knee[3] = {knees[0][cell[0]], knees[1][cell[1]], knees[2][cell[2]]};
         const Eigen::Vector3d velocity[3] = {velocities[0][cell[0]], velocities[1][cell[1]],
                                              velocities[2][cell[2]]};
-        return ClassifyKnees(knee, velocity, nullptr) == JointStatus::kFree;
+        Eigen::Vector3d position = Eigen::Vector3d::Zero();
+        const JointStatus status = ClassifyKnees(knee, velocity, &position);
+        return Keeps(set, status, position);
       },
       threads);
   return grid;
 }
 
-CellGrid<2> DeltaWorkspace::JointSlice(double theta1, double resolution, int threads) const {
+CellGrid<2> DeltaWorkspace::JointSlice(double theta1, double resolution, int threads,
+                                       JointSet set) const {
   CellGrid<2> grid =
       CellGrid<2>::Covering({spec_.theta_min, spec_.theta_min}, {spec_.theta_max, spec_.theta_max},
                             {resolution, resolution});
@@ -256,7 +267,9 @@ CellGrid<2> DeltaWorkspace::JointSlice(double theta1, double resolution, int thr
       [&](const Cell<2>& cell) {
         const Eigen::Vector3d angles(theta1_radians, DegreesToRadians(grid.CellCentre(0, cell[0])),
                                      DegreesToRadians(grid.CellCentre(1, cell[1])));
-        return ClassifyJoints(angles) == JointStatus::kFree;
+        Eigen::Vector3d position = Eigen::Vector3d::Zero();
+        const JointStatus status = ClassifyJoints(angles, &position);
+        return Keeps(set, status, position);
       },
       threads);
   return grid;

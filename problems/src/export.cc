@@ -7,8 +7,10 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <variant>
 
 #include "trajbench/core/error.h"
+#include "trajbench/problems/delta_tasks.h"
 
 namespace trajbench {
 namespace {
@@ -38,6 +40,21 @@ void ForEachBoundaryFace(const CellGrid<3>& grid, Face&& face) {
       }
     }
   });
+}
+
+// The obstacle's image in joint space, at the resolution of the task's A_theta: not part of the
+// cost, so only exports build it (it takes as long as A_theta). Empty for other tasks.
+using AnyGrid = std::variant<std::monostate, CellGrid<2>, CellGrid<3>>;
+AnyGrid ObstacleImage(const TrajectoryProblem& problem, int threads) {
+  if (const auto* d2 = dynamic_cast<const Delta2dProblem*>(&problem)) {
+    return d2->output_workspace().JointSlice(d2->theta1(), d2->workspace().resolution()[0], threads,
+                                             JointSet::kObstacleImage);
+  }
+  if (const auto* d3 = dynamic_cast<const Delta3dProblem*>(&problem)) {
+    return d3->output_workspace().JointWorkspace(d3->workspace().resolution()[0], threads,
+                                                 JointSet::kObstacleImage);
+  }
+  return std::monostate{};
 }
 
 }  // namespace
@@ -179,7 +196,8 @@ nlohmann::json TrajectoryToJson(const TrajectoryProblem& problem, std::span<cons
 }
 
 std::vector<ExportedFile> ExportTask(const TrajectoryProblem& problem, const std::string& directory,
-                                     const std::vector<std::vector<double>>& trajectories) {
+                                     const std::vector<std::vector<double>>& trajectories,
+                                     int threads) {
   namespace fs = std::filesystem;
   std::error_code error;
   fs::create_directories(directory, error);
@@ -193,9 +211,27 @@ std::vector<ExportedFile> ExportTask(const TrajectoryProblem& problem, const std
   }
   std::vector<ExportedFile> files;
   const auto path = [&](const std::string& name) { return (fs::path(directory) / name).string(); };
-  WriteText(path("task.json"), TaskToJson(problem).dump(1));
+  std::vector<NamedGrid> grids = problem.Grids();
+  nlohmann::json task = TaskToJson(problem);
+  const AnyGrid image = ObstacleImage(problem, threads);
+  std::visit(
+      [&](const auto& grid) {
+        if constexpr (!std::is_same_v<std::decay_t<decltype(grid)>, std::monostate>) {
+          const NamedGrid named{"C_theta", "deg",
+                                "the obstacle's image: drive angles that put the platform in a "
+                                "cell of A_P touching C (not in the cost's workspace)",
+                                &grid};
+          grids.push_back(named);
+          task["grids"].push_back({{"name", named.name},
+                                   {"unit", named.unit},
+                                   {"description", named.description},
+                                   {"file", named.name + ".json"}});
+        }
+      },
+      image);
+  WriteText(path("task.json"), task.dump(1));
   files.push_back({path("task.json"), "start, end, bounds, weights, parameters"});
-  for (const auto& named : problem.Grids()) {
+  for (const auto& named : grids) {
     std::visit(
         [&](const auto* grid) {
           WriteText(path(named.name + ".json"), GridToJson(*grid).dump());

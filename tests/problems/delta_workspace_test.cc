@@ -115,6 +115,44 @@ TEST(DeltaWorkspace, JointTransferMatchesTheDefinitionCellByCell) {
     }
 }
 
+// The obstacle's image and A_theta are disjoint and together make A_theta of the same robot
+// with the obstacle moved out of A_P (to a corner of the modelled box, which no A_P cell
+// reaches); every image cell's FK point is in a cell of A_P that touches C.
+TEST(DeltaWorkspace, ObstacleImageIsWhatTheObstacleTakesFromJointSpace) {
+  const DeltaWorkspace& ws = Default();
+  DeltaWorkspaceSpec spec;
+  spec.obstacle = {{-700.0, -700.0, -1000.0}, {-690.0, -690.0, -990.0}};
+  const DeltaWorkspace open(spec, 2);
+  for (const double resolution : {5.0, 3.0}) {
+    const CellGrid<3> joint = ws.JointWorkspace(resolution, 2);
+    const CellGrid<3> image = ws.JointWorkspace(resolution, 2, JointSet::kObstacleImage);
+    const CellGrid<3> without = open.JointWorkspace(resolution, 2);
+    std::int64_t in_image = 0;
+    without.ForEachMember([&](const Cell<3>& cell) {
+      ASSERT_NE(joint.Contains(cell), image.Contains(cell)) << cell[0] << " " << cell[1];
+    });
+    image.ForEachMember([&](const Cell<3>& cell) {
+      ++in_image;
+      ASSERT_TRUE(without.Contains(cell));
+      Eigen::Vector3d p;
+      ws.ClassifyJoints(Radians(image.CellCentre(0, cell[0]), image.CellCentre(1, cell[1]),
+                                image.CellCentre(2, cell[2])),
+                        &p);
+      const auto& c = ws.spec().obstacle;
+      const double h = ws.spec().cell_size;  // the FK point's cell touches C
+      ASSERT_TRUE((p.array() > c.lower.array() - h).all() &&
+                  (p.array() < c.upper.array() + h).all());
+    });
+    EXPECT_EQ(joint.Count() + image.Count(), without.Count());
+    EXPECT_GT(in_image, without.Count() / 20);  // the block takes a visible share
+  }
+  const CellGrid<2> slice = ws.JointSlice(0.0, 2.0, 2);
+  const CellGrid<2> slice_image = ws.JointSlice(0.0, 2.0, 2, JointSet::kObstacleImage);
+  const CellGrid<2> slice_without = open.JointSlice(0.0, 2.0, 2);
+  EXPECT_EQ(slice.Count() + slice_image.Count(), slice_without.Count());
+  EXPECT_GT(slice_image.Count(), 0);
+}
+
 TEST(DeltaWorkspace, StatusNamesRoundTrip) {
   for (auto s : {PoseStatus::kFree, PoseStatus::kOutsideBox, PoseStatus::kUnreachable,
                  PoseStatus::kOtherAssembly, PoseStatus::kDriveLimit, PoseStatus::kNearSingular,

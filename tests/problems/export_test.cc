@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "trajbench/problems/delta_tasks.h"
 #include "trajbench/problems/maze.h"
 
 namespace trajbench {
@@ -80,6 +81,35 @@ TEST(Export, TaskFilesLetAToolRecomputeTheCost) {
   EXPECT_DOUBLE_EQ(trajectory["penalised_cost"].get<double>(), problem->Evaluate(x));
   EXPECT_EQ(trajectory["vertices"].size(), 9u);
   EXPECT_THROW(ExportTask(*problem, dir.string(), {{1.0, 2.0}}), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+// The delta tasks also export the obstacle's image in joint space, listed with the other sets,
+// disjoint from A_theta (a coarse delta2d keeps the test fast).
+TEST(Export, DeltaTasksExportTheObstaclesImage) {
+  const auto dir = TempDirectory("image");
+  Delta2dOptions options;
+  options.resolution = 2;
+  options.cell_mm = 20;
+  const auto problem = Delta2dProblem::Create(options);
+  const auto files = ExportTask(*problem, dir.string());
+  EXPECT_EQ(files.size(), 7u);  // task, A_theta, A_P (+ stl), A_P_free (+ stl), C_theta
+  std::ifstream task_file(dir / "task.json");
+  const nlohmann::json task = nlohmann::json::parse(task_file);
+  ASSERT_EQ(task["grids"].size(), 4u);
+  EXPECT_EQ(task["grids"][3]["name"], "C_theta");
+  EXPECT_EQ(task["grids"][3]["file"], "C_theta.json");
+  std::ifstream image_file(dir / "C_theta.json");
+  const CellGrid<2> image = GridFromJson<2>(nlohmann::json::parse(image_file));
+  const CellGrid<2> expected =
+      problem->output_workspace().JointSlice(0.0, 2.0, 1, JointSet::kObstacleImage);
+  EXPECT_EQ(image.Count(), expected.Count());
+  EXPECT_GT(image.Count(), 0);
+  image.ForEachMember([&](const Cell<2>& cell) {
+    EXPECT_TRUE(expected.Contains(cell));
+    EXPECT_FALSE(problem->workspace().Contains(cell));
+  });
+  EXPECT_FALSE(std::filesystem::exists(dir / "C_theta.stl"));
   std::filesystem::remove_all(dir);
 }
 

@@ -49,6 +49,12 @@ enum class JointStatus {
 std::string_view ToString(JointStatus status);
 std::optional<JointStatus> JointStatusFromString(std::string_view text);
 
+// Which drive configurations a transfer into joint space keeps.
+enum class JointSet {
+  kWorkspace,      // A_theta: the FK point's cell is in A'_P
+  kObstacleImage,  // the obstacle's image: the FK point's cell is in A_P but not in A'_P
+};
+
 // The constraints that define the workspace, with the values chosen for the paper's tasks.
 struct DeltaWorkspaceSpec {
   DeltaGeometry geometry;
@@ -97,15 +103,22 @@ class DeltaWorkspace {
 
   // A_theta over [theta_min, theta_max]^3 in cells of `resolution` degrees (offset
   // k_j = -theta_min, eq. (4)): a cell belongs when ClassifyJoints of its centre is kFree.
-  CellGrid<3> JointWorkspace(double resolution, int threads = 1) const;
-  // The slice theta_1 = `theta1` (deg) of A_theta, over (theta_2, theta_3).
-  CellGrid<2> JointSlice(double theta1, double resolution, int threads = 1) const;
+  // With JointSet::kObstacleImage, the cells whose FK point lies in a cell of A_P that touches
+  // C instead (for figures: disjoint from A_theta, which it would join without the obstacle).
+  CellGrid<3> JointWorkspace(double resolution, int threads = 1,
+                             JointSet set = JointSet::kWorkspace) const;
+  // The slice theta_1 = `theta1` (deg) of A_theta (or of the obstacle's image), over
+  // (theta_2, theta_3).
+  CellGrid<2> JointSlice(double theta1, double resolution, int threads = 1,
+                         JointSet set = JointSet::kWorkspace) const;
 
  private:
   // ClassifyJoints from each leg's knee A_i and knee velocity dA_i/dtheta_i, which depend on
   // theta_i alone (so the transfer can tabulate them per cell index).
   JointStatus ClassifyKnees(const Eigen::Vector3d knee[3], const Eigen::Vector3d velocity[3],
                             Eigen::Vector3d* position) const;
+  // Whether a transfer that keeps `set` keeps a configuration with this status and FK point.
+  bool Keeps(JointSet set, JointStatus status, const Eigen::Vector3d& position) const;
 
   DeltaWorkspaceSpec spec_;
   DeltaRobot robot_;

@@ -37,8 +37,11 @@ struct ExportedFile {
   std::string description;
 };
 // Writes into `directory` (created if missing): task.json, one GRID.json per cell set,
-// GRID.stl for each 3D one, and trajectory_K.json for each decision vector given.
+// GRID.stl for each 3D one, and trajectory_K.json for each decision vector given. For the
+// delta tasks also C_theta.json (and .stl in 3D): the obstacle's image in joint space, built
+// on `threads` threads (listed in task.json's grids; the cost does not use it).
 std::vector<ExportedFile> ExportTask(const TrajectoryProblem& problem, const std::string& directory,
-                                     const std::vector<std::vector<double>>& trajectories = {});
+                                     const std::vector<std::vector<double>>& trajectories = {},
+                                     int threads = 2);
 
 }  // namespace trajbench

@@ -1,0 +1,85 @@
+#include "trajbench/harness/task_export.h"
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <map>
+
+#include "trajbench/core/error.h"
+#include "trajbench/harness/spec.h"
+#include "trajbench/problems/export.h"
+
+namespace trajbench {
+namespace {
+
+// A label as a folder name: letters, digits, '.', '_' and '-' kept, anything else '_' (labels
+// are free text; "..", "/" must not leave `dir`).
+std::string FolderName(const std::string& label) {
+  std::string name = label;
+  for (char& c : name) {
+    const bool keep =
+        std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+    if (!keep) c = '_';
+  }
+  if (name.empty() || name.find_first_not_of('.') == std::string::npos) name = "_" + name;
+  return name;
+}
+
+void WriteJson(const std::filesystem::path& path, const nlohmann::json& json) {
+  std::ofstream out(path);
+  out << json.dump(1) << '\n';
+  if (!out) throw InputError(fmt::format("cannot write {}", path.string()));
+}
+
+}  // namespace
+
+std::vector<TaskExport> ExportFolderTasks(const ResultFolder& folder, const Registries& registries,
+                                          const std::filesystem::path& dir, int threads) {
+  const ExperimentSpec spec = SpecFromJson(folder.manifest.at("spec"), "manifest.json: spec");
+  std::vector<TaskExport> exports;
+  for (const ProblemSpec& p : spec.problems) {
+    const auto problem = registries.problems.Create(p.name, p.options);
+    const auto* task = dynamic_cast<const TrajectoryProblem*>(problem.get());
+    if (!task) continue;
+    // Each algorithm's best trial on this problem; a failed trial has no usable point.
+    std::map<std::string, const TrialRecord*> best;
+    for (const TrialRecord& record : folder.trials) {
+      const RunResult& r = record.result;
+      if (record.problem != p.label || !std::isfinite(r.best_value) ||
+          static_cast<int>(r.best_point.size()) != task->dimension())
+        continue;
+      const TrialRecord*& current = best[record.algorithm];
+      if (!current || r.best_value < current->result.best_value ||
+          (r.best_value == current->result.best_value && record.trial < current->trial))
+        current = &record;
+    }
+    std::vector<std::vector<double>> points;
+    nlohmann::json index = nlohmann::json::array();
+    for (const std::string& algorithm : folder.algorithms) {
+      const auto found = best.find(algorithm);
+      if (found == best.end()) continue;
+      const TrialRecord& record = *found->second;
+      index.push_back({{"algorithm", algorithm},
+                       {"trial", record.trial},
+                       {"seed", record.seed},
+                       {"best_value", record.result.best_value},
+                       {"feasible", record.feasible},
+                       {"file", fmt::format("trajectory_{}.json", points.size())}});
+      points.push_back(record.result.best_point);
+    }
+    const std::filesystem::path directory = dir / FolderName(p.label);
+    ExportTask(*task, directory.string(), points, threads);
+    WriteJson(directory / "best.json", index);
+    exports.push_back({p.label, directory, static_cast<int>(points.size())});
+  }
+  nlohmann::json tasks = nlohmann::json::array();
+  for (const TaskExport& e : exports)
+    tasks.push_back({{"problem", e.problem}, {"directory", e.directory.filename().string()}});
+  std::filesystem::create_directories(dir);
+  WriteJson(dir / "tasks.json", tasks);
+  return exports;
+}
+
+}  // namespace trajbench

@@ -1,0 +1,724 @@
+#!/usr/bin/env python3
+"""Figures and report.html for a trajbench result folder.
+
+usage: make_figures.py RESULT_DIR [--out DIR] [--formats png,svg]
+
+Reads only files: RESULT_DIR/manifest.json and trials.jsonl (the results), and from the
+output folder (default RESULT_DIR) report.json and convergence.csv (`trajbench report`) and
+export/ (the tasks' cell sets and best trajectories, `trajbench report --figures`). Writes
+OUT/figures/*.png and *.svg and OUT/report.html. `trajbench report DIR --figures` runs it;
+run it yourself to restyle the figures. Needs matplotlib and numpy (Debian's
+python3-matplotlib) and nothing else. The output is deterministic: the same inputs give the
+same bytes.
+"""
+
+import argparse
+import csv
+import html
+import json
+import math
+import pathlib
+import sys
+
+try:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+    from matplotlib.colors import ListedColormap
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+except ImportError as missing:
+    sys.exit(
+        f"make_figures.py: {missing.name} is not installed for {sys.executable}.\n"
+        "Install Debian's python3-matplotlib (sudo apt-get install python3-matplotlib) and run "
+        "this script with /usr/bin/python3, or set TRAJBENCH_PYTHON for trajbench."
+    )
+
+STYLE = {
+    "figure.dpi": 100,
+    "savefig.dpi": 100,
+    "font.size": 9,
+    "axes.titlesize": 10,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "legend.fontsize": 8,
+    "legend.framealpha": 0.9,
+    "svg.hashsalt": "trajbench",  # fixed ids: the same inputs give the same SVG
+    "svg.fonttype": "path",
+}
+# Colours of the algorithms, in the spec's order, the same in every figure (Okabe-Ito, then
+# matplotlib's tab10 for more than eight).
+PALETTE = ["#0072B2", "#E69F00", "#009E73", "#D55E00", "#CC79A7", "#56B4E9", "#F0E442",
+           "#000000"]
+# Cell sets: outside the workspace, free, and the obstacle's image.
+BLOCKED_COLOUR = "#bdbdbd"
+FREE_COLOUR = "#ffffff"
+OBSTACLE_COLOUR = "#c0504d"
+START_STYLE = dict(marker="o", color="#1a9850", markersize=9, markeredgecolor="black", zorder=6)
+END_STYLE = dict(marker="*", color="#d73027", markersize=14, markeredgecolor="black", zorder=6)
+METADATA = {"png": {"Software": None}, "svg": {"Date": None}}
+
+
+def read_json(path):
+    """Parses a JSON file."""
+    with open(path, encoding="utf-8") as f:
+        return json.load(f)
+
+
+def read_trials(path):
+    """The trial records of trials.jsonl, skipping a last line cut short by a killed run."""
+    trials = []
+    with open(path, encoding="utf-8") as f:
+        for line in f:
+            if line.endswith("\n") and line.strip():
+                trials.append(json.loads(line))
+    return trials
+
+
+def read_convergence(path):
+    """convergence.csv as {(problem, algorithm): arrays of evaluations, median, q1, q3}."""
+    series = {}
+    with open(path, encoding="utf-8", newline="") as f:
+        for row in csv.DictReader(f):
+            key = (row["problem"], row["algorithm"])
+            series.setdefault(key, []).append(
+                [float(row[k]) for k in ("evaluations", "median", "q1", "q3")])
+    return {key: np.array(rows) for key, rows in series.items()}
+
+
+def slug(label):
+    """A label as a file name: letters, digits, '.', '_' and '-' kept, the rest '_'."""
+    name = "".join(c if c.isalnum() or c in "._-" else "_" for c in label)
+    return name if name.strip(".") else "_" + name
+
+
+def algorithm_colours(algorithms):
+    """Colour per algorithm label, by its position in the spec."""
+    extra = plt.get_cmap("tab10").colors
+    return {a: PALETTE[i] if i < len(PALETTE) else extra[i % len(extra)]
+            for i, a in enumerate(algorithms)}
+
+
+def save(fig, out_dir, name, formats):
+    """Writes `fig` as OUT_DIR/NAME.FORMAT for each format; returns the paths."""
+    paths = []
+    for fmt in formats:
+        path = out_dir / f"{name}.{fmt}"
+        fig.savefig(path, format=fmt, metadata=METADATA.get(fmt), bbox_inches="tight")
+        paths.append(path)
+    plt.close(fig)
+    return paths
+
+
+def unit_of(manifest, label):
+    """The unit of a problem's cost, from its parameters in the manifest (empty if unknown)."""
+    info = manifest.get("problem_info", {}).get(label, {})
+    for p in info.get("parameters", []):
+        if p.get("name") in ("start", "end") and p.get("unit"):
+            return p["unit"]
+    return ""
+
+
+def cost_label(unit):
+    """The y-axis label of a cost; a trajectory's F' is in its coordinates' unit."""
+    return f"F' (penalised cost, {unit})" if unit else "f (cost)"
+
+
+def wants_log(values):
+    """Whether positive values spread over enough decades to read better on a log axis."""
+    values = [v for v in values if math.isfinite(v)]
+    return bool(values) and min(values) > 0 and max(values) / min(values) > 30
+
+
+def reference_line(ax, problem):
+    """Marks the problem's reference value (best known, or best found by any trial)."""
+    value = problem.get("reference_value")
+    if value is None:
+        return
+    source = "best known" if problem.get("reference_source") == "best_known" else "best found"
+    ax.axhline(value, color="black", linestyle="--", linewidth=1, zorder=1,
+               label=f"{source}: {value:.6g}")
+
+
+def plot_convergence(label, algorithms, series, problem, unit, colours):
+    """Best-so-far against evaluations: median line and interquartile band per algorithm."""
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    values = []
+    for algorithm in algorithms:
+        data = series.get((label, algorithm))
+        if data is None:
+            continue
+        finite = np.isfinite(data[:, 1])
+        data = data[finite]
+        if not len(data):
+            continue
+        colour = colours[algorithm]
+        ax.plot(data[:, 0], data[:, 1], color=colour, linewidth=1.8, label=algorithm,
+                drawstyle="steps-post")
+        low, high = data[:, 2], np.where(np.isfinite(data[:, 3]), data[:, 3], np.nan)
+        ax.fill_between(data[:, 0], low, high, color=colour, alpha=0.18, linewidth=0,
+                        step="post")
+        values.extend(data[:, 1].tolist())
+    reference_line(ax, problem)
+    if problem.get("reference_value") is not None:
+        values.append(problem["reference_value"])
+    ax.set_xscale("log")
+    if wants_log(values):
+        ax.set_yscale("log")
+    ax.set_xlabel("evaluations (log scale)")
+    ax.set_ylabel(f"best so far, {cost_label(unit)}")
+    ax.set_title(f"{label}: convergence (median and interquartile range over trials)")
+    ax.legend(loc="upper right", ncol=2)
+    return fig
+
+
+def plot_final(label, algorithms, trials, problem, unit, colours):
+    """Every trial's final best value per algorithm: a box plot with the trials on top."""
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    samples, names, missing = [], [], 0
+    for algorithm in algorithms:
+        mine = [t for t in trials if t["problem"] == label and t["algorithm"] == algorithm]
+        if not mine:
+            continue
+        missing += sum(1 for t in mine if t["best_value"] is None)
+        samples.append([t for t in mine if t["best_value"] is not None])
+        names.append(algorithm)
+    positions = np.arange(1, len(names) + 1)
+    ax.boxplot([[t["best_value"] for t in s] or [np.nan] for s in samples], positions=positions,
+               widths=0.55, showfliers=False, medianprops=dict(color="black"))
+    all_values = []
+    for k, (sample, name) in enumerate(zip(samples, names)):
+        # A fixed jitter from the trial index keeps the figure deterministic.
+        for t in sample:
+            x = positions[k] + 0.32 * (((t["trial"] * 0.6180339887) % 1.0) - 0.5)
+            filled = t.get("feasible", True)
+            ax.plot(x, t["best_value"], marker="o", markersize=4.5, linestyle="none",
+                    color=colours[name], markerfacecolor=colours[name] if filled else "none",
+                    alpha=0.85, zorder=3)
+            all_values.append(t["best_value"])
+    reference_line(ax, problem)
+    if wants_log(all_values):
+        ax.set_yscale("log")
+    ax.set_xticks(positions, names)
+    ax.set_xlabel("algorithm")
+    ax.set_ylabel(f"final best value, {cost_label(unit)}")
+    title = f"{label}: final values of every trial"
+    if missing:
+        title += f" ({missing} trial(s) without a value left out)"
+    ax.set_title(title)
+    handles = [Line2D([], [], marker="o", linestyle="none", color="grey", label="feasible"),
+               Line2D([], [], marker="o", linestyle="none", color="grey",
+                      markerfacecolor="none", label="infeasible")]
+    handles += ax.get_legend_handles_labels()[0]
+    ax.legend(handles=handles, loc="upper right")
+    return fig
+
+
+def read_grid(path):
+    """A cell set exported by trajbench: (members as a bool array indexed [i0, i1(, i2)],
+    lower corner, resolution), from its runs of the linear index (axis 0 fastest)."""
+    grid = read_json(path)
+    size = grid["size"]
+    total = int(np.prod(size))
+    change = np.zeros(total + 1, dtype=np.int32)
+    runs = np.array(grid["runs"], dtype=np.int64).reshape(-1, 2)
+    np.add.at(change, runs[:, 0], 1)
+    np.add.at(change, runs[:, 1], -1)
+    members = np.cumsum(change[:-1]) > 0
+    # Linear index i0 + s0 (i1 + s1 i2): C order over reversed axes, then transposed.
+    members = members.reshape(size[::-1]).transpose()
+    lower = [-o for o in grid["offset"]]
+    return members, np.array(lower, dtype=float), np.array(grid["resolution"], dtype=float)
+
+
+def extent(lower, resolution, shape, axes):
+    """imshow's extent for the plane of grid axes (horizontal, vertical)."""
+    h, v = axes
+    return [lower[h], lower[h] + resolution[h] * shape[h],
+            lower[v], lower[v] + resolution[v] * shape[v]]
+
+
+def draw_cells(ax, free, obstacle, ext):
+    """A 2D cell set: free cells white, the rest grey, the obstacle's image red.
+
+    `free` and `obstacle` are indexed [horizontal, vertical]."""
+    codes = np.where(free, 1, 0)
+    if obstacle is not None:
+        codes = np.where(obstacle, 2, codes)
+    cmap = ListedColormap([BLOCKED_COLOUR, FREE_COLOUR, OBSTACLE_COLOUR])
+    ax.imshow(codes.T, origin="lower", extent=ext, cmap=cmap, vmin=0, vmax=2,
+              interpolation="nearest", aspect="equal")
+
+
+def cell_legend(obstacle_name):
+    """Legend patches for draw_cells."""
+    handles = [Patch(facecolor=FREE_COLOUR, edgecolor="black", linewidth=0.5, label="free"),
+               Patch(facecolor=BLOCKED_COLOUR, label="outside the workspace")]
+    if obstacle_name:
+        handles.append(Patch(facecolor=OBSTACLE_COLOUR, label=obstacle_name))
+    return handles
+
+
+def load_task(export_dir):
+    """task.json, the best trajectories (best.json with each trajectory's vertices) and the
+    grids by name."""
+    task = read_json(export_dir / "task.json")
+    best = read_json(export_dir / "best.json")
+    for entry in best:
+        entry["vertices"] = np.array(read_json(export_dir / entry["file"])["vertices"], float)
+    grids = {g["name"]: export_dir / g["file"] for g in task["grids"]}
+    return task, best, grids
+
+
+def trajectory_label(entry):
+    """Legend text of a best trajectory."""
+    state = "" if entry["feasible"] else ", infeasible"
+    return f"{entry['algorithm']} (trial {entry['trial']}, F' = {entry['best_value']:.2f}{state})"
+
+
+def plot_trajectories_2d(label, task, best, grids, colours):
+    """The workspace cells with start, end and each algorithm's best trajectory."""
+    workspace = task["workspace_grid"].removesuffix(".json")
+    free, lower, resolution = read_grid(grids[workspace])
+    obstacle = read_grid(grids["C_theta"])[0] if "C_theta" in grids else None
+    fig, ax = plt.subplots(figsize=(6.6, 6.2))
+    draw_cells(ax, free, obstacle, extent(lower, resolution, free.shape, (0, 1)))
+    handles = cell_legend("obstacle's image" if obstacle is not None else None)
+    for entry in best:
+        v = entry["vertices"]
+        line, = ax.plot(v[:, 0], v[:, 1], color=colours[entry["algorithm"]], linewidth=1.8,
+                        marker="o", markersize=3.5, label=trajectory_label(entry), zorder=5,
+                        linestyle="-" if entry["feasible"] else ":")
+        handles.append(line)
+    ax.plot(*task["start"], **START_STYLE)
+    ax.plot(*task["end"], **END_STYLE)
+    handles += [Line2D([], [], linestyle="none", label="start", **START_STYLE),
+                Line2D([], [], linestyle="none", label="end", **END_STYLE)]
+    unit = task["unit"]
+    names = axis_names(task)
+    ax.set_xlabel(f"{names[0]} ({unit})")
+    ax.set_ylabel(f"{names[1]} ({unit})")
+    ax.grid(False)
+    ax.set_title(f"{label}: each algorithm's best trajectory over the workspace")
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
+    return fig
+
+
+def axis_names(task):
+    """Names of the task's coordinates."""
+    if task["unit"] == "deg":
+        if task["space_dimension"] == 3:
+            return ["theta1", "theta2", "theta3"]
+        return ["theta2", "theta3"]  # delta2d: the slice theta1 = const
+    return ["x", "y", "z"][: task["space_dimension"]]
+
+
+def plot_trajectories_3d(label, task, best, grids, colours):
+    """Projections of the best joint-space trajectories over A_theta and the obstacle's image:
+    grey where no drive configuration along the third axis is free, shading for the share that
+    is, the obstacle's image in red."""
+    free, lower, resolution = read_grid(grids["A_theta"])
+    obstacle = read_grid(grids["C_theta"])[0] if "C_theta" in grids else None
+    names = axis_names(task)
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4.9))
+    for ax, (h, v) in zip(axes, [(0, 1), (0, 2), (1, 2)]):
+        depth = 3 - h - v
+        share = free.mean(axis=depth)  # indexed [h, v]
+        ext = extent(lower, resolution, free.shape, (h, v))
+        shade = np.ma.masked_where(share == 0, share)
+        ax.imshow(np.full(share.T.shape, 0.0), origin="lower", extent=ext,
+                  cmap=ListedColormap([BLOCKED_COLOUR]), aspect="equal")
+        image = ax.imshow(shade.T, origin="lower", extent=ext, cmap="Blues", vmin=0, vmax=1,
+                          alpha=0.55, interpolation="nearest", aspect="equal")
+        if obstacle is not None:
+            hit = obstacle.any(axis=depth)
+            ax.imshow(np.ma.masked_where(~hit, hit).T.astype(float), origin="lower", extent=ext,
+                      cmap=ListedColormap([OBSTACLE_COLOUR]), alpha=0.45,
+                      interpolation="nearest", aspect="equal")
+        for entry in best:
+            vert = entry["vertices"]
+            ax.plot(vert[:, h], vert[:, v], color=colours[entry["algorithm"]], linewidth=1.6,
+                    marker="o", markersize=3, zorder=5,
+                    linestyle="-" if entry["feasible"] else ":")
+        ax.plot(task["start"][h], task["start"][v], **START_STYLE)
+        ax.plot(task["end"][h], task["end"][v], **END_STYLE)
+        ax.set_xlabel(f"{names[h]} (deg)")
+        ax.set_ylabel(f"{names[v]} (deg)")
+        ax.set_title(f"projection on ({names[h]}, {names[v]})")
+        ax.grid(False)
+    bar = fig.colorbar(image, ax=axes, shrink=0.8, pad=0.01)
+    bar.set_label("share of A_theta along the third axis")
+    handles = [Line2D([], [], color=colours[e["algorithm"]], marker="o", markersize=3,
+                      linestyle="-" if e["feasible"] else ":", label=trajectory_label(e))
+               for e in best]
+    handles += [Patch(facecolor=BLOCKED_COLOUR, label="no free configuration"),
+                Patch(facecolor=OBSTACLE_COLOUR, alpha=0.45, label="obstacle's image"),
+                Line2D([], [], linestyle="none", label="start", **START_STYLE),
+                Line2D([], [], linestyle="none", label="end", **END_STYLE)]
+    fig.legend(handles=handles, loc="lower center", ncol=3, bbox_to_anchor=(0.45, -0.13))
+    fig.suptitle(f"{label}: each algorithm's best trajectory in joint space (projections)")
+    return fig
+
+
+def plot_workspace(label, task, grids):
+    """A_P and the obstacle C in slices through C's centre, and A_theta with the obstacle's
+    image (the slice of a 2D task; slices theta_k = 0 in 3D)."""
+    reachable, lower, resolution = read_grid(grids["A_P"])
+    free_out = read_grid(grids["A_P_free"])[0]
+    in_obstacle = reachable & ~free_out
+    centre = np.argwhere(in_obstacle).mean(axis=0).round().astype(int) if in_obstacle.any() \
+        else np.array(reachable.shape) // 2
+    joint, j_lower, j_resolution = read_grid(grids["A_theta"])
+    j_obstacle = read_grid(grids["C_theta"])[0] if "C_theta" in grids else None
+    fig, axes = plt.subplots(2, 3, figsize=(12, 8.4))
+    names = ["x", "y", "z"]
+    for ax, depth in zip(axes[0], [2, 1, 0]):
+        h, v = [a for a in range(3) if a != depth]
+        index = [slice(None)] * 3
+        index[depth] = centre[depth]
+        at = lower[depth] + resolution[depth] * (centre[depth] + 0.5)
+        draw_cells(ax, reachable[tuple(index)], in_obstacle[tuple(index)],
+                   extent(lower, resolution, reachable.shape, (h, v)))
+        ax.set_xlabel(f"{names[h]} (mm)")
+        ax.set_ylabel(f"{names[v]} (mm)")
+        ax.set_title(f"A_P, slice {names[depth]} = {at:g} mm")
+        ax.grid(False)
+    if joint.ndim == 2:
+        slices = [(joint, j_obstacle, (0, 1), "A_theta, the task's slice", ["theta2", "theta3"])]
+    else:
+        slices = []
+        zero = [int(round((0 - j_lower[k]) / j_resolution[k] - 0.5)) for k in range(3)]
+        for depth in range(3):
+            h, v = [a for a in range(3) if a != depth]
+            index = [slice(None)] * 3
+            index[depth] = zero[depth]
+            at = j_lower[depth] + j_resolution[depth] * (zero[depth] + 0.5)
+            slices.append((joint[tuple(index)],
+                           None if j_obstacle is None else j_obstacle[tuple(index)], (h, v),
+                           f"A_theta, slice theta{depth + 1} = {at:g} deg",
+                           [f"theta{h + 1}", f"theta{v + 1}"]))
+    for ax in axes[1][len(slices):]:
+        ax.axis("off")
+    for ax, (cells, obstacle, (h, v), title, axis) in zip(axes[1], slices):
+        draw_cells(ax, cells, obstacle, extent(j_lower, j_resolution, joint.shape, (h, v)))
+        ax.set_xlabel(f"{axis[0]} (deg)")
+        ax.set_ylabel(f"{axis[1]} (deg)")
+        ax.set_title(title)
+        ax.grid(False)
+    if joint.ndim == 2:
+        ax = axes[1][0]
+        ax.plot(*task["start"], **START_STYLE)
+        ax.plot(*task["end"], **END_STYLE)
+    handles = [Patch(facecolor=FREE_COLOUR, edgecolor="black", linewidth=0.5,
+                     label="free: A'_P (top), A_theta (bottom)"),
+               Patch(facecolor=BLOCKED_COLOUR, label="outside the workspace"),
+               Patch(facecolor=OBSTACLE_COLOUR,
+                     label="obstacle C (top), its image in joint space (bottom)")]
+    fig.legend(handles=handles, loc="lower center", ncol=3, bbox_to_anchor=(0.5, -0.02))
+    fig.suptitle(f"{label}: the workspace in output space (mm) and joint space (deg)")
+    fig.tight_layout(rect=(0, 0.03, 1, 0.97))
+    return fig
+
+
+def cliques(ranks, cd):
+    """Maximal groups of algorithms (indices sorted by rank) whose mean ranks lie within the
+    critical difference: no pair inside differs significantly."""
+    order = sorted(range(len(ranks)), key=lambda i: ranks[i])
+    groups = []
+    for start in range(len(order)):
+        end = start
+        while end + 1 < len(order) and ranks[order[end + 1]] - ranks[order[start]] < cd:
+            end += 1
+        if end > start and not any(s <= start and end <= e for s, e in groups):
+            groups.append((start, end))
+    return order, groups
+
+
+def plot_critical_difference(across, colours):
+    """Demšar's critical-difference diagram: mean ranks over problems, the Nemenyi CD, and bars
+    joining algorithms that do not differ significantly."""
+    algorithms, ranks = across["algorithms"], across["mean_ranks"]
+    cd = across.get("critical_difference")
+    k = len(algorithms)
+    order, groups = cliques(ranks, cd if cd is not None else 0.0)
+    height = 1.6 + 0.32 * (k // 2 + 1) + 0.2 * len(groups)
+    fig, ax = plt.subplots(figsize=(7.5, height))
+    ax.set_xlim(0.5, k + 0.5)
+    rows = (k + 1) // 2
+    ax.set_ylim(-(rows + 1.2 + 0.35 * len(groups)), 1.6)
+    ax.axis("off")
+    ax.plot([1, k], [0, 0], color="black", linewidth=1)
+    for r in range(1, k + 1):
+        ax.plot([r, r], [0, 0.15], color="black", linewidth=1)
+        ax.text(r, 0.25, str(r), ha="center", va="bottom")
+    ax.text((1 + k) / 2, 0.8, "mean rank over problems (1 = best)", ha="center")
+    for position, i in enumerate(order):
+        left = position < (k + 1) // 2
+        row = position if left else k - 1 - position
+        y = -(row + 1) * 0.55 - 0.35 * len(groups)
+        x_text = 0.6 if left else k + 0.4
+        ax.plot([ranks[i], ranks[i], x_text], [0, y, y], color=colours.get(algorithms[i], "k"),
+                linewidth=1.4)
+        ax.text(x_text + (-0.05 if left else 0.05), y, f"{algorithms[i]} ({ranks[i]:.2f})",
+                ha="right" if left else "left", va="center")
+    for g, (s, e) in enumerate(groups):
+        y = -0.25 - 0.35 * g
+        ax.plot([ranks[order[s]] - 0.03, ranks[order[e]] + 0.03], [y, y], color="black",
+                linewidth=3, solid_capstyle="butt")
+    if cd is not None:
+        ax.plot([1, 1 + cd], [1.3, 1.3], color="black", linewidth=1.5)
+        for x in (1, 1 + cd):
+            ax.plot([x, x], [1.2, 1.4], color="black", linewidth=1.5)
+        ax.text(1 + cd + 0.1, 1.3, f"CD = {cd:.3f} (Nemenyi, alpha = {across['alpha']:g})",
+                va="center")
+    ax.set_title(f"Critical-difference diagram over {across['blocks']} problems: "
+                 f"Friedman p = {across['p_value']:.3g}, "
+                 f"Iman-Davenport p = {across['iman_davenport_p_value']:.3g}", pad=2)
+    ax.set_xlim(-0.9, k + 1.9)
+    return fig
+
+
+def number(value, digits=6):
+    """A table cell for a number (an em dash for a missing one)."""
+    if value is None:
+        return "&mdash;"
+    if isinstance(value, int):
+        return str(value)
+    return f"{value:.{digits}g}"
+
+
+CSS = """
+body { font: 15px/1.5 system-ui, -apple-system, "Segoe UI", sans-serif; color: #222;
+       max-width: 1100px; margin: 2em auto; padding: 0 1em; }
+h1 { font-size: 1.6em; margin-bottom: 0.2em; } h2 { border-bottom: 1px solid #ddd;
+     padding-bottom: 0.2em; margin-top: 2em; } h3 { margin-top: 1.5em; }
+.meta { color: #666; } figure { margin: 1.2em 0; } figure img { max-width: 100%;
+        border: 1px solid #eee; } figcaption { color: #555; font-size: 0.92em; }
+table { border-collapse: collapse; font-size: 0.88em; margin: 0.8em 0; }
+th, td { padding: 0.25em 0.6em; border-bottom: 1px solid #e5e5e5; text-align: right; }
+th { background: #f6f6f6; } td:first-child, th:first-child { text-align: left; }
+tr.best td { font-weight: 600; } .swatch { display: inline-block; width: 0.8em; height: 0.8em;
+       border-radius: 2px; margin-right: 0.4em; vertical-align: baseline; }
+nav a { margin-right: 1em; } code { background: #f3f3f3; padding: 0 0.2em; }
+details { margin: 0.5em 0; }
+"""
+
+
+def cell_table(problem, colours):
+    """The per-algorithm statistics of one problem as an HTML table."""
+    head = ["algorithm", "n", "mean", "std", "median", "q1", "q3", "best", "worst",
+            "feasible", "success", "evaluations", "seconds", "vs best"]
+    rows = ["<tr>" + "".join(f"<th>{h}</th>" for h in head) + "</tr>"]
+    for c in problem["cells"]:
+        name = html.escape(c["algorithm"])
+        swatch = f'<span class="swatch" style="background:{colours.get(c["algorithm"], "#000")}">' \
+                 "</span>"
+        cells = [swatch + name, number(c["n"]), number(c["mean"]), number(c["stddev"], 3),
+                 number(c["median"]), number(c["q1"]), number(c["q3"]), number(c["min"]),
+                 number(c["max"]), f"{100 * c['feasibility_rate']:.0f}%",
+                 f"{100 * c['success_rate']:.0f}%", f"{c['mean_evaluations']:.0f}",
+                 f"{c['mean_seconds']:.3g}", c["versus_best"].replace("_", " ")]
+        css = ' class="best"' if c["versus_best"] == "best" else ""
+        rows.append(f"<tr{css}>" + "".join(f"<td>{x}</td>" for x in cells) + "</tr>")
+    return "<table>\n" + "\n".join(rows) + "\n</table>"
+
+
+def comparison_table(problem):
+    """The pairwise Mann-Whitney tests of one problem, in a collapsed section."""
+    if not problem["comparisons"]:
+        return ""
+    head = ["first", "second", "U", "p", "p (Holm)", "A12", "effect"]
+    rows = ["<tr>" + "".join(f"<th>{h}</th>" for h in head) + "</tr>"]
+    for c in problem["comparisons"]:
+        cells = [html.escape(c["first"]), html.escape(c["second"]), number(c["u"]),
+                 number(c["p_value"], 3), number(c["p_holm"], 3), number(c["a12"], 3),
+                 c["magnitude"]]
+        rows.append("<tr>" + "".join(f"<td>{x}</td>" for x in cells) + "</tr>")
+    return ("<details><summary>Pairwise Mann-Whitney U tests (two-sided, Holm-adjusted); "
+            "A12 &gt; 0.5: the first tends to be worse</summary>\n<table>\n" + "\n".join(rows)
+            + "\n</table></details>")
+
+
+def across_table(across, colours):
+    """Mean ranks over problems and the Friedman statistics."""
+    order = sorted(range(len(across["algorithms"])), key=lambda i: across["mean_ranks"][i])
+    rows = ["<tr><th>algorithm</th><th>mean rank</th></tr>"]
+    for i in order:
+        a = across["algorithms"][i]
+        rows.append(f'<tr><td><span class="swatch" style="background:{colours.get(a, "#000")}">'
+                    f"</span>{html.escape(a)}</td><td>{across['mean_ranks'][i]:.3f}</td></tr>")
+    stats = (f"Friedman chi&sup2; = {across['chi_square']:.4g}, p = {across['p_value']:.3g}; "
+             f"Iman-Davenport F = {number(across['iman_davenport_f'], 4)}, "
+             f"p = {across['iman_davenport_p_value']:.3g}; Nemenyi critical difference "
+             f"{number(across['critical_difference'], 4)} at alpha = {across['alpha']:g}, "
+             f"over {across['blocks']} problems.")
+    return "<table>\n" + "\n".join(rows) + "\n</table>\n<p>" + stats + "</p>"
+
+
+CAPTIONS = {
+    "convergence": "Best-so-far value against evaluations (log scale): the median over trials "
+                   "(line) and the interquartile range (band); dashed: the reference value.",
+    "final": "The final best value of every trial (filled: feasible, hollow: infeasible) over "
+             "a box of the quartiles; dashed: the reference value.",
+    "trajectories": "Each algorithm's best trial as a polyline from start (circle) to end "
+                    "(star) over the cells of the workspace: free white, outside grey, the "
+                    "obstacle's image red; dotted: an infeasible trajectory.",
+    "trajectories3d": "Each algorithm's best trial in joint space, projected on each pair of "
+                      "drive angles: blue shading is the share of free configurations along the "
+                      "third angle (grey: none), red the image of the obstacle.",
+    "workspace": "Top: the output workspace A_P in slices through the obstacle C (red); "
+                 "bottom: the joint workspace A_theta with the obstacle's image (red).",
+    "cd": "Mean ranks of the algorithms' median final values over problems; algorithms joined "
+          "by a bar do not differ significantly by the Nemenyi test (their ranks are closer "
+          "than the critical difference, CD).",
+}
+
+
+def figure_html(out, path, caption):
+    """A figure with its caption, or nothing when the image was not made."""
+    if path is None or not path.is_file():
+        return ""
+    rel = path.relative_to(out).as_posix()
+    return (f'<figure><a href="{html.escape(rel)}"><img src="{html.escape(rel)}" '
+            f'alt="{html.escape(path.stem)}"></a><figcaption>{caption}</figcaption></figure>')
+
+
+def export_links(out, export_dir):
+    """Links to a task's exported files (JSON cell sets, STL boundaries) for other tools."""
+    if export_dir is None:
+        return ""
+    files = sorted(p for p in export_dir.iterdir() if p.suffix in (".json", ".stl"))
+    links = ", ".join(f'<a href="{html.escape(p.relative_to(out).as_posix())}">{p.name}</a>'
+                      for p in files)
+    return (f"<p>Exports (cell sets as JSON, 3D boundaries as STL for Blender or ParaView, the "
+            f"best trajectories): {links}</p>")
+
+
+def write_page(out, manifest, report, figures, exports, colours):
+    """report.html: the tables of report.json and the figures, one self-contained page."""
+    spec = manifest.get("spec", {})
+    title = html.escape(f"trajbench report: {report['name']}")
+    parts = [f"<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+             f"<title>{title}</title>\n<style>{CSS}</style></head><body>",
+             f"<h1>{title}</h1>",
+             f"<p class=\"meta\">{report['trials']} trials of {len(report['problems'])} "
+             f"problem(s) &times; {len(spec.get('algorithms', []))} algorithm(s); seed "
+             f"{spec.get('seed', '?')}; started {html.escape(manifest.get('started_at', '?'))}; "
+             f"trajbench {html.escape(manifest.get('trajbench_version', '?'))} "
+             f"({html.escape(manifest.get('git_commit', '?'))}). A trial succeeds within "
+             f"{100 * report['options']['success_relative']:g}% of the reference value; marks "
+             f"at alpha = {report['options']['alpha']:g} after Holm's adjustment.</p>"]
+    nav = [f'<a href="#{html.escape(slug(p["label"]))}">{html.escape(p["label"])}</a>'
+           for p in report["problems"]]
+    nav.append('<a href="#across">across problems</a>')
+    parts.append("<nav>" + "".join(nav) + "</nav>")
+    for problem in report["problems"]:
+        label = problem["label"]
+        got = figures.get(label, {})
+        source = "best known" if problem["reference_source"] == "best_known" else \
+            "best found by any trial"
+        parts.append(f'<h2 id="{html.escape(slug(label))}">{html.escape(label)}</h2>')
+        parts.append(f"<p>Reference value {number(problem['reference_value'])} ({source}); "
+                     f"lowest median: {html.escape(problem['best_algorithm'])}.</p>")
+        parts.append(cell_table(problem, colours))
+        parts.append(comparison_table(problem))
+        parts.append(figure_html(out, got.get("convergence"), CAPTIONS["convergence"]))
+        parts.append(figure_html(out, got.get("final"), CAPTIONS["final"]))
+        parts.append(figure_html(out, got.get("trajectories"), CAPTIONS[got.get("trajectory_kind",
+                                                                        "trajectories")]))
+        parts.append(figure_html(out, got.get("workspace"), CAPTIONS["workspace"]))
+        parts.append(export_links(out, exports.get(label)))
+    parts.append('<h2 id="across">Across problems</h2>')
+    if report.get("across"):
+        parts.append(across_table(report["across"], colours))
+        parts.append(figure_html(out, figures.get("", {}).get("cd"), CAPTIONS["cd"]))
+    else:
+        parts.append(f"<p>{html.escape(report.get('across_note') or 'Not computed.')}</p>")
+    parts.append("<p class=\"meta\">Made by scripts/plots/make_figures.py from manifest.json, "
+                 "trials.jsonl, report.json, convergence.csv and export/; rerun it to restyle."
+                 "</p></body></html>")
+    page = out / "report.html"
+    page.write_text("\n".join(p for p in parts if p) + "\n", encoding="utf-8")
+    return page
+
+
+def make_all(result_dir, out, formats):
+    """Every figure and the page; returns the paths written."""
+    manifest = read_json(result_dir / "manifest.json")
+    trials = read_trials(result_dir / "trials.jsonl")
+    report = read_json(out / "report.json")
+    series = read_convergence(out / "convergence.csv")
+    algorithms = [a["label"] for a in manifest["spec"]["algorithms"]]
+    colours = algorithm_colours(algorithms)
+    export_root = out / "export"
+    exports = {}
+    if (export_root / "tasks.json").is_file():
+        exports = {t["problem"]: export_root / t["directory"]
+                   for t in read_json(export_root / "tasks.json")}
+    fig_dir = out / "figures"
+    fig_dir.mkdir(parents=True, exist_ok=True)
+    written, figures = [], {}
+    for problem in report["problems"]:
+        label = problem["label"]
+        unit = unit_of(manifest, label)
+        got = figures.setdefault(label, {})
+        for kind, fig in [
+            ("convergence", plot_convergence(label, algorithms, series, problem, unit, colours)),
+            ("final", plot_final(label, algorithms, trials, problem, unit, colours)),
+        ]:
+            paths = save(fig, fig_dir, f"{kind}-{slug(label)}", formats)
+            written += paths
+            got[kind] = paths[0]
+        if label not in exports:
+            continue
+        task, best, grids = load_task(exports[label])
+        if task["space_dimension"] == 2:
+            fig = plot_trajectories_2d(label, task, best, grids, colours)
+        else:
+            fig = plot_trajectories_3d(label, task, best, grids, colours)
+            got["trajectory_kind"] = "trajectories3d"
+        paths = save(fig, fig_dir, f"trajectories-{slug(label)}", formats)
+        written += paths
+        got["trajectories"] = paths[0]
+        if "A_P" in grids and "A_P_free" in grids and "A_theta" in grids:
+            paths = save(plot_workspace(label, task, grids), fig_dir,
+                         f"workspace-{slug(label)}", formats)
+            written += paths
+            got["workspace"] = paths[0]
+    if report.get("across"):
+        paths = save(plot_critical_difference(report["across"], colours), fig_dir,
+                     "critical-difference", formats)
+        written += paths
+        figures[""] = {"cd": paths[0]}
+    written.append(write_page(out, manifest, report, figures, exports, colours))
+    return written
+
+
+def main():
+    """Parses the arguments and makes everything."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("result_dir", type=pathlib.Path, help="result folder")
+    parser.add_argument("--out", type=pathlib.Path,
+                        help="where report.json, convergence.csv and export/ are, and the "
+                             "figures go (default: the result folder)")
+    parser.add_argument("--formats", default="png,svg",
+                        help="comma-separated image formats (default: png,svg; the page shows "
+                             "the first)")
+    args = parser.parse_args()
+    out = args.out or args.result_dir
+    formats = [f for f in args.formats.split(",") if f]
+    for needed in [args.result_dir / "manifest.json", args.result_dir / "trials.jsonl",
+                   out / "report.json", out / "convergence.csv"]:
+        if not needed.is_file():
+            sys.exit(f"make_figures.py: {needed} is missing; run `trajbench report "
+                     f"{args.result_dir}` first")
+    plt.rcParams.update(STYLE)
+    written = make_all(args.result_dir, out, formats)
+    print(f"figures: wrote {len(written) - 1} image files into {out / 'figures'} and "
+          f"{out / 'report.html'}")
+
+
+if __name__ == "__main__":
+    main()
