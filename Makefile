@@ -11,7 +11,7 @@ CMAKE_FLAGS ?=
 # The main job: the paper's three experiments at the quick scale (replaces out/paper-quick).
 demo: build
 	rm -rf out/paper-quick
-	$(BUILD)/apps/trajbench reproduce --quick -o out/paper-quick
+	$(BUILD)/apps/trajbench reproduce --quick --figures -o out/paper-quick
 
 test: build
 	ctest --test-dir $(BUILD) -j $(JOBS) --output-on-failure

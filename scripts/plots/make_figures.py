@@ -18,13 +18,16 @@ import html
 import json
 import math
 import pathlib
+import re
 import sys
 
 try:
     import matplotlib
 
     matplotlib.use("Agg")
+    import matplotlib.patches
     import matplotlib.pyplot as plt
+    import matplotlib.ticker
     import numpy as np
     from matplotlib.colors import ListedColormap
     from matplotlib.lines import Line2D
@@ -46,7 +49,7 @@ STYLE = {
     "legend.fontsize": 8,
     "legend.framealpha": 0.9,
     "svg.hashsalt": "trajbench",  # fixed ids: the same inputs give the same SVG
-    "svg.fonttype": "path",
+    "svg.fonttype": "none",  # text stays text: editable, and smaller
 }
 # Colours of the algorithms, in the spec's order, the same in every figure (Okabe-Ito, then
 # matplotlib's tab10 for more than eight).
@@ -126,10 +129,19 @@ def cost_label(unit):
     return f"F' (penalised cost, {unit})" if unit else "f (cost)"
 
 
-def wants_log(values):
-    """Whether positive values spread over enough decades to read better on a log axis."""
+def wants_log(values, ratio=30):
+    """Whether positive values spread widely enough (max / min > ratio) to read better on a
+    log axis."""
     values = [v for v in values if math.isfinite(v)]
-    return bool(values) and min(values) > 0 and max(values) / min(values) > 30
+    return bool(values) and min(values) > 0 and max(values) / min(values) > ratio
+
+
+def log_y(ax):
+    """A log y axis with plain numbers at 1, 2 and 5 times the powers of ten."""
+    ax.set_yscale("log")
+    ax.yaxis.set_major_locator(matplotlib.ticker.LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+    ax.yaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(lambda v, _: f"{v:g}"))
+    ax.yaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
 
 
 def reference_line(ax, problem):
@@ -165,12 +177,12 @@ def plot_convergence(label, algorithms, series, problem, unit, colours):
     if problem.get("reference_value") is not None:
         values.append(problem["reference_value"])
     ax.set_xscale("log")
-    if wants_log(values):
-        ax.set_yscale("log")
+    if wants_log(values, ratio=10):
+        log_y(ax)
     ax.set_xlabel("evaluations (log scale)")
     ax.set_ylabel(f"best so far, {cost_label(unit)}")
     ax.set_title(f"{label}: convergence (median and interquartile range over trials)")
-    ax.legend(loc="upper right", ncol=2)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
     return fig
 
 
@@ -200,7 +212,7 @@ def plot_final(label, algorithms, trials, problem, unit, colours):
             all_values.append(t["best_value"])
     reference_line(ax, problem)
     if wants_log(all_values):
-        ax.set_yscale("log")
+        log_y(ax)
     ax.set_xticks(positions, names)
     ax.set_xlabel("algorithm")
     ax.set_ylabel(f"final best value, {cost_label(unit)}")
@@ -212,7 +224,7 @@ def plot_final(label, algorithms, trials, problem, unit, colours):
                Line2D([], [], marker="o", linestyle="none", color="grey",
                       markerfacecolor="none", label="infeasible")]
     handles += ax.get_legend_handles_labels()[0]
-    ax.legend(handles=handles, loc="upper right")
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
     return fig
 
 
@@ -255,7 +267,7 @@ def draw_cells(ax, free, obstacle, ext):
 def cell_legend(obstacle_name):
     """Legend patches for draw_cells."""
     handles = [Patch(facecolor=FREE_COLOUR, edgecolor="black", linewidth=0.5, label="free"),
-               Patch(facecolor=BLOCKED_COLOUR, label="outside the workspace")]
+               Patch(facecolor=BLOCKED_COLOUR, label="blocked (not in the workspace)")]
     if obstacle_name:
         handles.append(Patch(facecolor=OBSTACLE_COLOUR, label=obstacle_name))
     return handles
@@ -315,28 +327,33 @@ def axis_names(task):
     return ["x", "y", "z"][: task["space_dimension"]]
 
 
+def mixed_projection(free, obstacle, depth):
+    """An RGB image of a 3D cell set projected along axis `depth`, indexed [vertical,
+    horizontal]: each pixel mixes the free, obstacle's-image and blocked colours in the shares
+    of the cells along the projected axis."""
+    share_free = free.mean(axis=depth)
+    share_obstacle = obstacle.mean(axis=depth) if obstacle is not None else 0 * share_free
+    share_blocked = 1.0 - share_free - share_obstacle
+    colours = [np.array(matplotlib.colors.to_rgb(c))
+               for c in (FREE_COLOUR, OBSTACLE_COLOUR, BLOCKED_COLOUR)]
+    rgb = sum(share[..., None] * colour for share, colour in
+              zip((share_free, share_obstacle, share_blocked), colours))
+    return np.clip(rgb, 0, 1).transpose(1, 0, 2)
+
+
 def plot_trajectories_3d(label, task, best, grids, colours):
-    """Projections of the best joint-space trajectories over A_theta and the obstacle's image:
-    grey where no drive configuration along the third axis is free, shading for the share that
-    is, the obstacle's image in red."""
+    """Projections of the best joint-space trajectories over A_theta and the obstacle's image,
+    each pixel coloured by the shares of free, obstacle's-image and blocked cells along the
+    third angle."""
     free, lower, resolution = read_grid(grids["A_theta"])
     obstacle = read_grid(grids["C_theta"])[0] if "C_theta" in grids else None
     names = axis_names(task)
-    fig, axes = plt.subplots(1, 3, figsize=(13, 4.9))
+    fig, axes = plt.subplots(1, 3, figsize=(13, 5.4))
     for ax, (h, v) in zip(axes, [(0, 1), (0, 2), (1, 2)]):
         depth = 3 - h - v
-        share = free.mean(axis=depth)  # indexed [h, v]
-        ext = extent(lower, resolution, free.shape, (h, v))
-        shade = np.ma.masked_where(share == 0, share)
-        ax.imshow(np.full(share.T.shape, 0.0), origin="lower", extent=ext,
-                  cmap=ListedColormap([BLOCKED_COLOUR]), aspect="equal")
-        image = ax.imshow(shade.T, origin="lower", extent=ext, cmap="Blues", vmin=0, vmax=1,
-                          alpha=0.55, interpolation="nearest", aspect="equal")
-        if obstacle is not None:
-            hit = obstacle.any(axis=depth)
-            ax.imshow(np.ma.masked_where(~hit, hit).T.astype(float), origin="lower", extent=ext,
-                      cmap=ListedColormap([OBSTACLE_COLOUR]), alpha=0.45,
-                      interpolation="nearest", aspect="equal")
+        ax.imshow(mixed_projection(free, obstacle, depth), origin="lower",
+                  extent=extent(lower, resolution, free.shape, (h, v)),
+                  interpolation="nearest", aspect="equal")
         for entry in best:
             vert = entry["vertices"]
             ax.plot(vert[:, h], vert[:, v], color=colours[entry["algorithm"]], linewidth=1.6,
@@ -348,48 +365,76 @@ def plot_trajectories_3d(label, task, best, grids, colours):
         ax.set_ylabel(f"{names[v]} (deg)")
         ax.set_title(f"projection on ({names[h]}, {names[v]})")
         ax.grid(False)
-    bar = fig.colorbar(image, ax=axes, shrink=0.8, pad=0.01)
-    bar.set_label("share of A_theta along the third axis")
     handles = [Line2D([], [], color=colours[e["algorithm"]], marker="o", markersize=3,
                       linestyle="-" if e["feasible"] else ":", label=trajectory_label(e))
                for e in best]
-    handles += [Patch(facecolor=BLOCKED_COLOUR, label="no free configuration"),
-                Patch(facecolor=OBSTACLE_COLOUR, alpha=0.45, label="obstacle's image"),
+    handles += [Patch(facecolor=FREE_COLOUR, edgecolor="black", linewidth=0.5,
+                      label="free (A_theta)"),
+                Patch(facecolor=OBSTACLE_COLOUR, label="obstacle's image"),
+                Patch(facecolor=BLOCKED_COLOUR, label="blocked (no configuration)"),
                 Line2D([], [], linestyle="none", label="start", **START_STYLE),
                 Line2D([], [], linestyle="none", label="end", **END_STYLE)]
-    fig.legend(handles=handles, loc="lower center", ncol=3, bbox_to_anchor=(0.45, -0.13))
-    fig.suptitle(f"{label}: each algorithm's best trajectory in joint space (projections)")
+    fig.suptitle(f"{label}: each algorithm's best trajectory in joint space, projected "
+                 "(colours mix the cells along the third angle)")
+    fig.tight_layout(rect=(0, 0.16, 1, 1))
+    fig.legend(handles=handles, loc="lower center", ncol=4, bbox_to_anchor=(0.5, 0.0))
     return fig
+
+
+def obstacle_box(task):
+    """The obstacle C (mm) as [[x0, y0, z0], [x1, y1, z1]] from the task's parameters
+    ("[x0, x1] x [y0, y1] x [z0, z1]"), or None."""
+    for p in task.get("parameters", []):
+        if p["name"] == "obstacle":
+            numbers = [float(n) for n in re.findall(r"-?\d+(?:\.\d+)?(?:e-?\d+)?", p["value"])]
+            if len(numbers) == 6:
+                return [numbers[0::2], numbers[1::2]]
+    return None
 
 
 def plot_workspace(label, task, grids):
     """A_P and the obstacle C in slices through C's centre, and A_theta with the obstacle's
-    image (the slice of a 2D task; slices theta_k = 0 in 3D)."""
+    image: the task's slice in 2D, the slices theta_k = 0 in 3D."""
     reachable, lower, resolution = read_grid(grids["A_P"])
     free_out = read_grid(grids["A_P_free"])[0]
     in_obstacle = reachable & ~free_out
-    centre = np.argwhere(in_obstacle).mean(axis=0).round().astype(int) if in_obstacle.any() \
-        else np.array(reachable.shape) // 2
+    if in_obstacle.any():
+        centre = np.argwhere(in_obstacle).mean(axis=0).round().astype(int)
+    else:
+        centre = np.array(reachable.shape) // 2
     joint, j_lower, j_resolution = read_grid(grids["A_theta"])
     j_obstacle = read_grid(grids["C_theta"])[0] if "C_theta" in grids else None
-    fig, axes = plt.subplots(2, 3, figsize=(12, 8.4))
+    box = obstacle_box(task)
+    if joint.ndim == 2:
+        fig, row = plt.subplots(1, 4, figsize=(16, 4.6))
+        output_axes, joint_axes = row[:3], row[3:]
+    else:
+        fig, rows = plt.subplots(2, 3, figsize=(12, 8.4))
+        output_axes, joint_axes = rows[0], rows[1]
     names = ["x", "y", "z"]
-    for ax, depth in zip(axes[0], [2, 1, 0]):
+    for ax, depth in zip(output_axes, [2, 1, 0]):
         h, v = [a for a in range(3) if a != depth]
         index = [slice(None)] * 3
         index[depth] = centre[depth]
         at = lower[depth] + resolution[depth] * (centre[depth] + 0.5)
         draw_cells(ax, reachable[tuple(index)], in_obstacle[tuple(index)],
                    extent(lower, resolution, reachable.shape, (h, v)))
+        if box is not None:
+            ax.add_patch(matplotlib.patches.Rectangle(
+                (box[0][h], box[0][v]), box[1][h] - box[0][h], box[1][v] - box[0][v],
+                fill=False, edgecolor="black", linestyle="--", linewidth=1))
         ax.set_xlabel(f"{names[h]} (mm)")
         ax.set_ylabel(f"{names[v]} (mm)")
         ax.set_title(f"A_P, slice {names[depth]} = {at:g} mm")
         ax.grid(False)
     if joint.ndim == 2:
-        slices = [(joint, j_obstacle, (0, 1), "A_theta, the task's slice", ["theta2", "theta3"])]
+        theta1 = next((p["value"] for p in task.get("parameters", [])
+                       if p["name"] == "theta1"), "?")
+        slices = [(joint, j_obstacle, (0, 1), f"A_theta, slice theta1 = {theta1} deg",
+                   ["theta2", "theta3"])]
     else:
         slices = []
-        zero = [int(round((0 - j_lower[k]) / j_resolution[k] - 0.5)) for k in range(3)]
+        zero = [int(np.floor((0 - j_lower[k]) / j_resolution[k])) for k in range(3)]
         for depth in range(3):
             h, v = [a for a in range(3) if a != depth]
             index = [slice(None)] * 3
@@ -397,28 +442,29 @@ def plot_workspace(label, task, grids):
             at = j_lower[depth] + j_resolution[depth] * (zero[depth] + 0.5)
             slices.append((joint[tuple(index)],
                            None if j_obstacle is None else j_obstacle[tuple(index)], (h, v),
-                           f"A_theta, slice theta{depth + 1} = {at:g} deg",
+                           f"A_theta, slice theta{depth + 1} = {at:g} deg (cell centre)",
                            [f"theta{h + 1}", f"theta{v + 1}"]))
-    for ax in axes[1][len(slices):]:
-        ax.axis("off")
-    for ax, (cells, obstacle, (h, v), title, axis) in zip(axes[1], slices):
+    for ax, (cells, obstacle, (h, v), title, axis) in zip(joint_axes, slices):
         draw_cells(ax, cells, obstacle, extent(j_lower, j_resolution, joint.shape, (h, v)))
         ax.set_xlabel(f"{axis[0]} (deg)")
         ax.set_ylabel(f"{axis[1]} (deg)")
         ax.set_title(title)
         ax.grid(False)
     if joint.ndim == 2:
-        ax = axes[1][0]
-        ax.plot(*task["start"], **START_STYLE)
-        ax.plot(*task["end"], **END_STYLE)
+        joint_axes[0].plot(*task["start"], **START_STYLE)
+        joint_axes[0].plot(*task["end"], **END_STYLE)
     handles = [Patch(facecolor=FREE_COLOUR, edgecolor="black", linewidth=0.5,
-                     label="free: A'_P (top), A_theta (bottom)"),
-               Patch(facecolor=BLOCKED_COLOUR, label="outside the workspace"),
+                     label="free: A'_P (mm), A_theta (deg)"),
+               Patch(facecolor=BLOCKED_COLOUR, label="blocked (not in the workspace)"),
                Patch(facecolor=OBSTACLE_COLOUR,
-                     label="obstacle C (top), its image in joint space (bottom)")]
-    fig.legend(handles=handles, loc="lower center", ncol=3, bbox_to_anchor=(0.5, -0.02))
+                     label="A_P cells touching the obstacle C; their image in joint space"),
+               Line2D([], [], color="black", linestyle="--", label="the obstacle box C")]
+    if joint.ndim == 2:
+        handles += [Line2D([], [], linestyle="none", label="start", **START_STYLE),
+                    Line2D([], [], linestyle="none", label="end", **END_STYLE)]
     fig.suptitle(f"{label}: the workspace in output space (mm) and joint space (deg)")
-    fig.tight_layout(rect=(0, 0.03, 1, 0.97))
+    fig.tight_layout(rect=(0, 0.06 if joint.ndim == 3 else 0.1, 1, 1))
+    fig.legend(handles=handles, loc="lower center", ncol=len(handles), bbox_to_anchor=(0.5, 0))
     return fig
 
 
@@ -437,46 +483,48 @@ def cliques(ranks, cd):
 
 
 def plot_critical_difference(across, colours):
-    """Demšar's critical-difference diagram: mean ranks over problems, the Nemenyi CD, and bars
-    joining algorithms that do not differ significantly."""
+    """Demšar's critical-difference diagram: mean ranks over problems on an axis (1 = best,
+    left), the Nemenyi CD as a scale bar, and thick bars joining algorithms that do not differ
+    significantly."""
     algorithms, ranks = across["algorithms"], across["mean_ranks"]
     cd = across.get("critical_difference")
     k = len(algorithms)
     order, groups = cliques(ranks, cd if cd is not None else 0.0)
-    height = 1.6 + 0.32 * (k // 2 + 1) + 0.2 * len(groups)
-    fig, ax = plt.subplots(figsize=(7.5, height))
-    ax.set_xlim(0.5, k + 0.5)
-    rows = (k + 1) // 2
-    ax.set_ylim(-(rows + 1.2 + 0.35 * len(groups)), 1.6)
+    left = (k + 1) // 2  # the better half is labelled on the left
+    clique_y = [-0.22 - 0.2 * g for g in range(len(groups))]
+    first_row = min(clique_y, default=0.0) - 0.35
+    row_y = [first_row - 0.32 * r for r in range(left)]
+    bottom, top = row_y[-1] - 0.3, 1.15
+    fig, ax = plt.subplots(figsize=(7.5, 0.8 + 1.35 * (top - bottom)))
+    ax.set_xlim(-1.2, k + 2.2)
+    ax.set_ylim(bottom, top)
     ax.axis("off")
     ax.plot([1, k], [0, 0], color="black", linewidth=1)
     for r in range(1, k + 1):
-        ax.plot([r, r], [0, 0.15], color="black", linewidth=1)
-        ax.text(r, 0.25, str(r), ha="center", va="bottom")
-    ax.text((1 + k) / 2, 0.8, "mean rank over problems (1 = best)", ha="center")
+        ax.plot([r, r], [0, 0.08], color="black", linewidth=1)
+        ax.text(r, 0.12, str(r), ha="center", va="bottom")
+    ax.text((1 + k) / 2, 0.42, "mean rank over problems (1 = best)", ha="center")
     for position, i in enumerate(order):
-        left = position < (k + 1) // 2
-        row = position if left else k - 1 - position
-        y = -(row + 1) * 0.55 - 0.35 * len(groups)
-        x_text = 0.6 if left else k + 0.4
+        on_left = position < left
+        y = row_y[position if on_left else k - 1 - position]
+        x_text = 0.5 if on_left else k + 0.5
         ax.plot([ranks[i], ranks[i], x_text], [0, y, y], color=colours.get(algorithms[i], "k"),
                 linewidth=1.4)
-        ax.text(x_text + (-0.05 if left else 0.05), y, f"{algorithms[i]} ({ranks[i]:.2f})",
-                ha="right" if left else "left", va="center")
-    for g, (s, e) in enumerate(groups):
-        y = -0.25 - 0.35 * g
-        ax.plot([ranks[order[s]] - 0.03, ranks[order[e]] + 0.03], [y, y], color="black",
-                linewidth=3, solid_capstyle="butt")
+        ax.text(x_text + (-0.08 if on_left else 0.08), y, f"{algorithms[i]} ({ranks[i]:.2f})",
+                ha="right" if on_left else "left", va="center")
+    for (s, e), y in zip(groups, clique_y):
+        ax.plot([ranks[order[s]] - 0.04, ranks[order[e]] + 0.04], [y, y], color="black",
+                linewidth=3.5, solid_capstyle="butt")
     if cd is not None:
-        ax.plot([1, 1 + cd], [1.3, 1.3], color="black", linewidth=1.5)
+        y = 0.8
+        ax.plot([1, 1 + cd], [y, y], color="black", linewidth=1.5)
         for x in (1, 1 + cd):
-            ax.plot([x, x], [1.2, 1.4], color="black", linewidth=1.5)
-        ax.text(1 + cd + 0.1, 1.3, f"CD = {cd:.3f} (Nemenyi, alpha = {across['alpha']:g})",
+            ax.plot([x, x], [y - 0.06, y + 0.06], color="black", linewidth=1.5)
+        ax.text(1 + cd + 0.12, y, f"CD = {cd:.3f} (Nemenyi, alpha = {across['alpha']:g})",
                 va="center")
-    ax.set_title(f"Critical-difference diagram over {across['blocks']} problems: "
+    ax.set_title(f"Critical differences over {across['blocks']} problems: "
                  f"Friedman p = {across['p_value']:.3g}, "
-                 f"Iman-Davenport p = {across['iman_davenport_p_value']:.3g}", pad=2)
-    ax.set_xlim(-0.9, k + 1.9)
+                 f"Iman-Davenport p = {across['iman_davenport_p_value']:.3g}")
     return fig
 
 

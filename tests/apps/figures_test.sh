@@ -120,6 +120,11 @@ if parser.tables < 4 or "Friedman" not in page:
 sys.exit(1 if bad else 0)
 PY
 
+# The script the binary carries and wrote into the folder is the repository's.
+source_script=$(dirname "$find_python")/plots/make_figures.py
+cmp -s "$dir/figures/make_figures.py" "$source_script" ||
+  fail "figures/make_figures.py differs from $source_script (rebuild trajbench)"
+
 # Deterministic: the script, rerun on the same files, writes the same bytes.
 cp -r "$dir/figures" "$scratch/first"
 "$python" "$dir/figures/make_figures.py" "$dir" >/dev/null || fail "rerunning make_figures.py"
