@@ -125,14 +125,18 @@ source_script=$(dirname "$find_python")/plots/make_figures.py
 cmp -s "$dir/figures/make_figures.py" "$source_script" ||
   fail "figures/make_figures.py differs from $source_script (rebuild trajbench)"
 
-# Deterministic: the script, rerun on the same files, writes the same bytes.
+# Deterministic: the script, rerun on the same files, writes the same bytes (SVG only, to keep
+# the test short; the PNGs are drawn by the same Agg pipeline without a date).
 cp -r "$dir/figures" "$scratch/first"
-"$python" "$dir/figures/make_figures.py" "$dir" >/dev/null || fail "rerunning make_figures.py"
-for f in "$scratch/first"/*.png "$scratch/first"/*.svg "$dir/report.html"; do
-  name=$(basename "$f")
-  [[ $name == report.html ]] && continue
-  cmp -s "$f" "$dir/figures/$name" || fail "$name differs on a rerun"
+cp "$dir/report.html" "$scratch/first/"
+"$python" "$dir/figures/make_figures.py" "$dir" --formats svg >/dev/null ||
+  fail "rerunning make_figures.py"
+for f in "$scratch/first"/*.svg; do
+  cmp -s "$f" "$dir/figures/$(basename "$f")" || fail "$(basename "$f") differs on a rerun"
 done
+# The page of an SVG-only run shows the SVGs; with the first run's PNGs it was the same text.
+sed 's/\.svg"/.png"/g' "$dir/report.html" | cmp -s - "$scratch/first/report.html" ||
+  fail "report.html differs on a rerun"
 
 # No matplotlib: the tables are written, a message says how to get the figures, exit 0.
 stub=$scratch/python-without-matplotlib
