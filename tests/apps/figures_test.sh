@@ -10,7 +10,8 @@ find_python=$2
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
-python=$(env -u TRAJBENCH_PYTHON bash "$find_python" matplotlib numpy) || {
+python=$(env -u TRAJBENCH_PYTHON bash "$find_python" matplotlib numpy)
+[[ $? -eq 0 && -n "$python" ]] || {
   echo "SKIP: no Python interpreter with matplotlib (bash scripts/setup.sh installs it)"
   exit 77
 }
