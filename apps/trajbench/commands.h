@@ -25,7 +25,7 @@ Command AddRunCommand(CLI::App& app, const Registries& registries);
 Command AddReproduceCommand(CLI::App& app, const Registries& registries);
 Command AddCompareCommand(CLI::App& app);
 Command AddExportIohCommand(CLI::App& app);
-Command AddReportCommand(CLI::App& app);
+Command AddReportCommand(CLI::App& app, const Registries& registries);
 Command AddEvalCommand(CLI::App& app, const Registries& registries);
 Command AddRobotCommand(CLI::App& app);
 Command AddExportCommand(CLI::App& app, const Registries& registries);
