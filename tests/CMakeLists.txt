@@ -10,6 +10,7 @@ add_executable(trajbench_tests
   core/registry_test.cc
   core/rng_test.cc
   problems/cell_grid_test.cc
+  problems/clearance_test.cc
   problems/delta_robot_test.cc
   problems/delta_tasks_test.cc
   problems/delta_workspace_test.cc

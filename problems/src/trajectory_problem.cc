@@ -43,6 +43,7 @@ GridTrajectoryProblem<Dim>::GridTrajectoryProblem(std::string name, CellGrid<Dim
                                                   Bounds bounds, std::string unit)
     : TrajectoryProblem(std::move(name), std::move(bounds)),
       workspace_(std::move(workspace)),
+      clearance_(workspace_),
       start_(start),
       end_(end),
       start_vector_(start.begin(), start.end()),
@@ -85,8 +86,10 @@ bool GridTrajectoryProblem<Dim>::SegmentInside(const Point& from, const Point& t
   Cell<Dim> last;
   for (int axis = 0; axis < Dim; ++axis) last[axis] = static_cast<int>(std::floor(u_to[axis]));
   if (!workspace_.Contains(last)) return false;
-  return TraverseSegment<Dim>(u_from, u_to,
-                              [this](const Cell<Dim>& cell) { return workspace_.Contains(cell); });
+  // The walk steps over cells that the clearance grid shows to be inside (segment_cells.h):
+  // the answer is that of testing every cell of B, with fewer tests.
+  return WalkSegment<Dim>(u_from, u_to,
+                          [this](const Cell<Dim>& cell) { return clearance_.Radius(cell); });
 }
 
 template <int Dim>

@@ -204,5 +204,67 @@ TEST(SegmentCells, CellsComeInOrderAlongTheSegment) {
   }
 }
 
+// WalkSegment with arbitrary promises: every cell it probes is in B, and every cell of B is
+// probed or lies within the promise of a probed cell. Promises are drawn at random per probe
+// (large ones make the walk jump often, also past the far end), on the same random and
+// snapped segments as above.
+template <int Dim>
+void JumpsCoverEveryCell(std::uint64_t seed, int count) {
+  Rng rng(seed);
+  for (int i = 0; i < count; ++i) {
+    const bool snapped = i % 2 == 1;
+    Point<Dim> from{}, to{};
+    for (int axis = 0; axis < Dim; ++axis) {
+      from[axis] = rng.Uniform(-12.0, 12.0);
+      to[axis] = rng.Uniform(-12.0, 12.0);
+      if (snapped) {
+        from[axis] = std::round(from[axis] * 4.0) / 4.0;
+        to[axis] = std::round(to[axis] * 4.0) / 4.0;
+        if (rng.Bernoulli(0.2)) to[axis] = from[axis];
+      }
+    }
+    const std::set<Cell<Dim>> expected = BruteForceCells<Dim>(from, to);
+    std::vector<std::pair<Cell<Dim>, int>> probed;
+    const int largest = 1 + static_cast<int>(rng.UniformInt(std::uint64_t{8}));
+    const bool finished = WalkSegment<Dim>(from, to, [&](const Cell<Dim>& cell) {
+      const int radius = static_cast<int>(rng.UniformInt(std::uint64_t(largest + 1)));
+      probed.emplace_back(cell, radius);
+      return radius;
+    });
+    ASSERT_TRUE(finished);
+    for (const auto& [cell, radius] : probed) {
+      ASSERT_TRUE(expected.count(cell)) << "probed a cell outside B";
+    }
+    for (const Cell<Dim>& cell : expected) {
+      const bool covered = std::any_of(probed.begin(), probed.end(), [&](const auto& probe) {
+        for (int axis = 0; axis < Dim; ++axis) {
+          if (std::abs(cell[axis] - probe.first[axis]) > probe.second) return false;
+        }
+        return true;
+      });
+      ASSERT_TRUE(covered) << ::testing::PrintToString(cell) << " of "
+                           << ::testing::PrintToString(from) << " -> "
+                           << ::testing::PrintToString(to) << " neither probed nor promised";
+    }
+  }
+}
+
+TEST(SegmentCells, Jumps2dCoverEveryCell) { JumpsCoverEveryCell<2>(21, 4000); }
+TEST(SegmentCells, Jumps3dCoverEveryCell) { JumpsCoverEveryCell<3>(22, 3000); }
+
+TEST(SegmentCells, JumpsSkipProbes) {
+  // A promise of 4 everywhere: along 101 cells the walk probes one cell in five.
+  int probes = 0;
+  EXPECT_TRUE(WalkSegment<2>(Point<2>{0.5, 0.5}, Point<2>{100.5, 0.7}, [&](const Cell<2>&) {
+    ++probes;
+    return 4;
+  }));
+  EXPECT_EQ(probes, 21);
+  // A refusal anywhere is found: promises stop short of a refused cell.
+  EXPECT_FALSE(WalkSegment<2>(Point<2>{0.5, 0.5}, Point<2>{100.5, 0.7}, [&](const Cell<2>& cell) {
+    return cell[0] >= 50 ? -1 : std::max(0, 50 - cell[0] - 1);
+  }));
+}
+
 }  // namespace
 }  // namespace trajbench

@@ -30,7 +30,25 @@ namespace trajbench {
 // Cost: O(number of cells), one division per cell, no allocation.
 template <int Dim, typename Visit>
 bool TraverseSegment(const std::array<double, Dim>& from, const std::array<double, Dim>& to,
-                     Visit&& visit) {
+                     Visit&& visit);
+
+// The same walk, able to step over cells known to be accepted: probe(cell) returns -1 to refuse
+// the cell (the walk stops and returns false), or r >= 0 to accept it and promise that every
+// cell within Chebyshev distance r of it would be accepted too. After a promise of r >= 1
+// about the walk's current cell, the walk jumps to the state it would reach by itself after
+// every event (boundary crossing) before T, the time of the r-th next crossing of the soonest
+// axis. Before T no axis crosses more than r boundaries, so every cell those events would
+// visit (the current cell, a cell behind it on an axis just crossed, or beside it on a still
+// axis that lies on a boundary) lies within r of the cell promised about: skipping them
+// changes nothing but the work. The state after the jump is the one the walk computes itself,
+// crossing times from the same expression, so the walk goes on exactly as it would have:
+// WalkSegment returns what TraverseSegment with visit = (probe(cell) >= 0) returns.
+// (ClearanceGrid gives such promises.)
+// Cost: as TraverseSegment, but about 3 divisions per axis for a jump over up to r crossings
+// per axis; when T is past the far end, the walk ends there.
+template <int Dim, typename Probe>
+bool WalkSegment(const std::array<double, Dim>& from, const std::array<double, Dim>& to,
+                 Probe&& probe) {
   static_assert(Dim >= 1 && Dim <= 3);
   constexpr double kNever = std::numeric_limits<double>::infinity();
   Cell<Dim> cell{};
@@ -68,9 +86,16 @@ bool TraverseSegment(const std::array<double, Dim>& from, const std::array<doubl
     t_cross[axis] = (boundary[axis] - from[axis]) / delta[axis];
   }
 
+  // The crossing time of boundary + k * step on a moving axis: the expression the walk itself
+  // uses after k more crossings (boundary values are small integers, so the sum is exact).
+  const auto crossing_time = [&](int axis, int k) {
+    return (boundary[axis] + static_cast<double>(k * step[axis]) - from[axis]) / delta[axis];
+  };
+
   // Visits every cell that takes, on each axis of `pairs`, the current index or the other one
   // (the one behind on a moving axis, the one below on a still axis), except those that take
   // the other index on every axis of `crossing`: those were visited at the previous event.
+  // Returns the probe's answer for the last cell, the current one (subset 0), or -1.
   const auto visit_around = [&](unsigned pairs, unsigned crossing) {
     for (unsigned subset = pairs;; subset = (subset - 1) & pairs) {
       if (crossing == 0 || (subset & crossing) != crossing) {
@@ -78,14 +103,49 @@ bool TraverseSegment(const std::array<double, Dim>& from, const std::array<doubl
         for (int axis = 0; axis < Dim; ++axis) {
           if ((subset >> axis) & 1u) around[axis] += step[axis] != 0 ? -step[axis] : -1;
         }
-        if (!visit(around)) return false;
+        const int radius = probe(around);
+        if (radius < 0 || subset == 0) return radius;
       }
-      if (subset == 0) return true;
     }
   };
 
-  if (!visit_around(start_pairs | static_pairs, 0)) return false;
+  // The jump described above, with r = radius: false when T is past the far end (then every
+  // remaining cell lies within the promise and the walk is done).
+  const auto jump = [&](int radius) {
+    const int most = radius;  // crossings allowed per axis
+    double t_end = kNever;    // T
+    for (int axis = 0; axis < Dim; ++axis) {
+      if (step[axis] != 0) t_end = std::min(t_end, crossing_time(axis, most));
+    }
+    if (!(t_end <= 1.0)) return false;
+    for (int axis = 0; axis < Dim; ++axis) {
+      if (step[axis] == 0) continue;
+      // k = the number of this axis' crossings before T: crossing_time(k - 1) < T <=
+      // crossing_time(k), k in [0, most] (crossing times grow with k). A guess from the
+      // straight line, then corrected by the exact times, so only the work depends on it.
+      const double ahead = (from[axis] + t_end * delta[axis] - boundary[axis]) * step[axis];
+      int k = static_cast<int>(std::clamp(std::floor(ahead) + 1.0, 0.0, double(most)));
+      double t_k = crossing_time(axis, k);
+      while (k < most && t_k < t_end) t_k = crossing_time(axis, ++k);
+      while (k > 0) {
+        const double before = crossing_time(axis, k - 1);
+        if (before < t_end) break;
+        --k;
+        t_k = before;
+      }
+      cell[axis] += k * step[axis];
+      boundary[axis] += k * step[axis];
+      t_cross[axis] = t_k;
+    }
+    return true;
+  };
+
+  // Shorter jumps cost more divisions than the crossings they skip.
+  constexpr int kLeastJump = 2;
+  int radius = visit_around(start_pairs | static_pairs, 0);
+  if (radius < 0) return false;
   while (true) {
+    if (radius >= kLeastJump && !jump(radius)) return true;
     double t = kNever;
     for (int axis = 0; axis < Dim; ++axis) t = std::min(t, t_cross[axis]);
     if (!(t <= 1.0)) return true;
@@ -98,11 +158,19 @@ bool TraverseSegment(const std::array<double, Dim>& from, const std::array<doubl
       t_cross[axis] = (boundary[axis] - from[axis]) / delta[axis];
     }
     if (static_pairs == 0 && (crossing & (crossing - 1)) == 0) {
-      if (!visit(cell)) return false;  // the common case: one face crossed, one new cell
-    } else if (!visit_around(crossing | static_pairs, crossing)) {
-      return false;
+      radius = probe(cell);  // the common case: one face crossed, one new cell
+    } else {
+      radius = visit_around(crossing | static_pairs, crossing);
     }
+    if (radius < 0) return false;
   }
+}
+
+template <int Dim, typename Visit>
+bool TraverseSegment(const std::array<double, Dim>& from, const std::array<double, Dim>& to,
+                     Visit&& visit) {
+  // Promises nothing (0), so the walk never jumps and visits every cell.
+  return WalkSegment<Dim>(from, to, [&](const Cell<Dim>& cell) { return visit(cell) ? 0 : -1; });
 }
 
 }  // namespace trajbench

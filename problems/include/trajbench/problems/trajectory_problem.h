@@ -9,6 +9,7 @@
 
 #include "trajbench/core/problem.h"
 #include "trajbench/problems/cell_grid.h"
+#include "trajbench/problems/clearance.h"
 
 namespace trajbench {
 
@@ -112,6 +113,7 @@ class GridTrajectoryProblem : public TrajectoryProblem {
   bool ToGrid(const Point& q, Point& u) const;
 
   CellGrid<Dim> workspace_;
+  ClearanceGrid<Dim> clearance_;  // of workspace_, for SegmentInside's jumps
   Point start_, end_;
   std::vector<double> start_vector_, end_vector_;
   int free_vertices_;

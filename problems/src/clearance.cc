@@ -1,0 +1,86 @@
+#include "trajbench/problems/clearance.h"
+
+#include <algorithm>
+
+namespace trajbench {
+namespace {
+
+// The next cell of the box in linear order (axis 0 fastest), or the previous one.
+template <int Dim>
+void Advance(Cell<Dim>& cell, const Cell<Dim>& size, int direction) {
+  for (int axis = 0; axis < Dim; ++axis) {
+    cell[axis] += direction;
+    if (cell[axis] >= 0 && cell[axis] < size[axis]) return;
+    cell[axis] = direction > 0 ? 0 : size[axis] - 1;
+  }
+}
+
+}  // namespace
+
+template <int Dim>
+ClearanceGrid<Dim>::ClearanceGrid(const CellGrid<Dim>& grid) : size_(grid.size()) {
+  const std::int64_t count = grid.cell_count();
+  distance_.resize(static_cast<std::size_t>(count));
+  for (std::int64_t i = 0; i < count; ++i) distance_[i] = grid.Contains(grid.CellAt(i)) ? 255 : 0;
+
+  // The 3^Dim - 1 neighbour offsets with their linear-index offsets, split by whether the
+  // neighbour comes before the cell in linear order (the forward pass reads those) or after.
+  struct Neighbour {
+    Cell<Dim> offset;
+    std::int64_t linear;
+  };
+  std::vector<Neighbour> before, after;
+  Cell<Dim> offset;
+  offset.fill(-1);
+  while (true) {
+    std::int64_t linear = 0;
+    int sign = 0;  // of the offset in linear order: that of its last nonzero component
+    for (int axis = Dim - 1; axis >= 0; --axis) {
+      linear = linear * size_[axis] + offset[axis];
+      if (sign == 0) sign = offset[axis];
+    }
+    if (sign < 0) before.push_back({offset, linear});
+    if (sign > 0) after.push_back({offset, linear});
+    int axis = 0;
+    while (axis < Dim && ++offset[axis] > 1) offset[axis++] = -1;
+    if (axis == Dim) break;
+  }
+
+  // distance(c) = min over neighbours n of distance(n) + 1, a neighbour outside the box
+  // counting as 0, relaxed in forward and backward raster passes until nothing changes. The
+  // fixed point is the shortest-path distance in the 3^Dim-neighbour graph to a cell outside
+  // the set, which is the Chebyshev distance (the box is convex, so a shortest path to a cell
+  // inside it stays inside it). Two passes usually suffice; the last one only confirms.
+  const auto relax = [&](std::int64_t i, const Cell<Dim>& cell,
+                         const std::vector<Neighbour>& neighbours) {
+    if (distance_[i] == 0) return false;
+    int best = distance_[i];
+    for (const Neighbour& n : neighbours) {
+      bool in_box = true;
+      for (int axis = 0; axis < Dim; ++axis) {
+        const int index = cell[axis] + n.offset[axis];
+        in_box = in_box && index >= 0 && index < size_[axis];
+      }
+      best = std::min(best, (in_box ? int{distance_[i + n.linear]} : 0) + 1);
+    }
+    if (best == distance_[i]) return false;
+    distance_[i] = static_cast<std::uint8_t>(best);
+    return true;
+  };
+  for (bool changed = true; changed;) {
+    changed = false;
+    Cell<Dim> cell{};
+    for (std::int64_t i = 0; i < count; ++i, Advance<Dim>(cell, size_, 1)) {
+      changed |= relax(i, cell, before);
+    }
+    for (int axis = 0; axis < Dim; ++axis) cell[axis] = size_[axis] - 1;
+    for (std::int64_t i = count - 1; i >= 0; --i, Advance<Dim>(cell, size_, -1)) {
+      changed |= relax(i, cell, after);
+    }
+  }
+}
+
+template class ClearanceGrid<2>;
+template class ClearanceGrid<3>;
+
+}  // namespace trajbench
