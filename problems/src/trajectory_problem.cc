@@ -84,7 +84,7 @@ bool GridTrajectoryProblem<Dim>::SegmentInside(const Point& from, const Point& t
   if (!ToGrid(from, u_from) || !ToGrid(to, u_to)) return false;
   // The far end's cell first: a cheap refusal of most segments that end outside.
   Cell<Dim> last;
-  for (int axis = 0; axis < Dim; ++axis) last[axis] = static_cast<int>(std::floor(u_to[axis]));
+  for (int axis = 0; axis < Dim; ++axis) last[axis] = FloorToInt(u_to[axis]);
   if (!workspace_.Contains(last)) return false;
   // The walk steps over cells that the clearance grid shows to be inside (segment_cells.h):
   // the answer is that of testing every cell of B, with fewer tests.

@@ -9,6 +9,13 @@
 
 namespace trajbench {
 
+// floor(x) for |x| < 2^31, as an int: the same value as std::floor, which without SSE4.1 is
+// a call into libm. Truncation rounds toward zero, so a negative non-integer is one too high.
+inline int FloorToInt(double x) {
+  const int truncated = static_cast<int>(x);
+  return truncated - (static_cast<double>(truncated) > x);
+}
+
 // The cell set B of one segment (the paper's first stage, its modified Bresenham algorithm):
 // calls visit(cell) once for every closed cell [i, i + 1] x ... that the closed segment from
 // `from` to `to` intersects, the endpoints real-valued grid coordinates (eq. (4)). A cell that
@@ -56,10 +63,12 @@ bool WalkSegment(const std::array<double, Dim>& from, const std::array<double, D
   double delta[Dim];          // to - from
   double boundary[Dim];       // the next cell boundary ahead on a moving axis
   double t_cross[Dim];        // the segment parameter in [0, 1] at which it reaches that boundary
+  double t_next[Dim];         // and the boundary after it: computed a crossing ahead, so the
+                              // division is off the loop's critical path
   unsigned start_pairs = 0;   // moving axes starting on a boundary: the cell behind touches at 0
   unsigned static_pairs = 0;  // still axes on a boundary: both layers touch all along
   for (int axis = 0; axis < Dim; ++axis) {
-    const double lower = std::floor(from[axis]);
+    const double lower = FloorToInt(from[axis]);
     const bool on_boundary = lower == from[axis];
     cell[axis] = static_cast<int>(lower);
     delta[axis] = to[axis] - from[axis];
@@ -80,10 +89,12 @@ bool WalkSegment(const std::array<double, Dim>& from, const std::array<double, D
       step[axis] = 0;
       boundary[axis] = 0.0;
       t_cross[axis] = kNever;
+      t_next[axis] = kNever;
       if (on_boundary) static_pairs |= 1u << axis;
       continue;
     }
     t_cross[axis] = (boundary[axis] - from[axis]) / delta[axis];
+    t_next[axis] = (boundary[axis] + step[axis] - from[axis]) / delta[axis];
   }
 
   // The crossing time of boundary + k * step on a moving axis: the expression the walk itself
@@ -114,17 +125,29 @@ bool WalkSegment(const std::array<double, Dim>& from, const std::array<double, D
   const auto jump = [&](int radius) {
     const int most = radius;  // crossings allowed per axis
     double t_end = kNever;    // T
+    int soonest = -1;         // the axis whose crossing it is
     for (int axis = 0; axis < Dim; ++axis) {
-      if (step[axis] != 0) t_end = std::min(t_end, crossing_time(axis, most));
+      if (step[axis] == 0) continue;
+      const double t = crossing_time(axis, most);
+      if (t < t_end) t_end = t, soonest = axis;
     }
     if (!(t_end <= 1.0)) return false;
     for (int axis = 0; axis < Dim; ++axis) {
       if (step[axis] == 0) continue;
+      if (axis == soonest) {
+        // Exactly `most` crossings before T, the next one at T: crossing times strictly grow
+        // (boundaries 1 apart, coordinates below 2^30, so no two round to the same t <= 1).
+        cell[axis] += most * step[axis];
+        boundary[axis] += most * step[axis];
+        t_cross[axis] = t_end;
+        t_next[axis] = crossing_time(axis, 1);
+        continue;
+      }
       // k = the number of this axis' crossings before T: crossing_time(k - 1) < T <=
       // crossing_time(k), k in [0, most] (crossing times grow with k). A guess from the
       // straight line, then corrected by the exact times, so only the work depends on it.
       const double ahead = (from[axis] + t_end * delta[axis] - boundary[axis]) * step[axis];
-      int k = static_cast<int>(std::clamp(std::floor(ahead) + 1.0, 0.0, double(most)));
+      int k = std::clamp(static_cast<int>(ahead) + 1, 0, most);  // (truncation: a guess)
       double t_k = crossing_time(axis, k);
       while (k < most && t_k < t_end) t_k = crossing_time(axis, ++k);
       while (k > 0) {
@@ -136,12 +159,13 @@ bool WalkSegment(const std::array<double, Dim>& from, const std::array<double, D
       cell[axis] += k * step[axis];
       boundary[axis] += k * step[axis];
       t_cross[axis] = t_k;
+      t_next[axis] = crossing_time(axis, 1);
     }
     return true;
   };
 
   // Shorter jumps cost more divisions than the crossings they skip.
-  constexpr int kLeastJump = 2;
+  constexpr int kLeastJump = 3;
   int radius = visit_around(start_pairs | static_pairs, 0);
   if (radius < 0) return false;
   while (true) {
@@ -155,7 +179,8 @@ bool WalkSegment(const std::array<double, Dim>& from, const std::array<double, D
       crossing |= 1u << axis;
       cell[axis] += step[axis];
       boundary[axis] += step[axis];
-      t_cross[axis] = (boundary[axis] - from[axis]) / delta[axis];
+      t_cross[axis] = t_next[axis];  // (boundary[axis] - from[axis]) / delta[axis]
+      t_next[axis] = crossing_time(axis, 1);
     }
     if (static_pairs == 0 && (crossing & (crossing - 1)) == 0) {
       radius = probe(cell);  // the common case: one face crossed, one new cell
