@@ -9,8 +9,6 @@ namespace {
 // GCC and Clang's 128-bit integer, for the one wide multiply below.
 __extension__ using Uint128 = unsigned __int128;
 
-constexpr std::uint64_t RotateLeft(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-
 // The SplitMix64 output function, also a good 64-bit mixer on its own.
 constexpr std::uint64_t Mix(std::uint64_t z) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
@@ -29,20 +27,6 @@ Rng::Rng(std::uint64_t seed) {
   SplitMix64 seeder(seed);
   for (auto& word : s_) word = seeder.Next();
 }
-
-std::uint64_t Rng::NextU64() {
-  const std::uint64_t result = RotateLeft(s_[1] * 5, 7) * 9;
-  const std::uint64_t t = s_[1] << 17;
-  s_[2] ^= s_[0];
-  s_[3] ^= s_[1];
-  s_[1] ^= s_[2];
-  s_[0] ^= s_[3];
-  s_[2] ^= t;
-  s_[3] = RotateLeft(s_[3], 45);
-  return result;
-}
-
-double Rng::Uniform() { return static_cast<double>(NextU64() >> 11) * 0x1.0p-53; }
 
 std::uint64_t Rng::UniformInt(std::uint64_t n) {
   assert(n > 0);

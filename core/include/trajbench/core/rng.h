@@ -24,9 +24,21 @@ class Rng {
  public:
   explicit Rng(std::uint64_t seed);
 
-  std::uint64_t NextU64();
+  // Defined here so that the algorithms' inner loops inline them (GWO draws 6 numbers per
+  // coordinate); the stream is the same wherever the code lives.
+  std::uint64_t NextU64() {
+    const std::uint64_t result = RotateLeft(s_[1] * 5, 7) * 9;
+    const std::uint64_t t = s_[1] << 17;
+    s_[2] ^= s_[0];
+    s_[3] ^= s_[1];
+    s_[1] ^= s_[2];
+    s_[0] ^= s_[3];
+    s_[2] ^= t;
+    s_[3] = RotateLeft(s_[3], 45);
+    return result;
+  }
   // Uniform in [0, 1) with 53 random bits.
-  double Uniform();
+  double Uniform() { return static_cast<double>(NextU64() >> 11) * 0x1.0p-53; }
   // Uniform in [lo, hi).
   double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
   // Uniform integer in [0, n), unbiased (Lemire 2019). n must be > 0.
@@ -40,6 +52,10 @@ class Rng {
   bool Bernoulli(double p) { return Uniform() < p; }
 
  private:
+  static constexpr std::uint64_t RotateLeft(std::uint64_t x, int k) {
+    return (x << k) | (x >> (64 - k));
+  }
+
   std::uint64_t s_[4];
   double spare_normal_ = 0.0;
   bool has_spare_normal_ = false;
