@@ -13,6 +13,15 @@ endif()
 option(TRAJBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TRAJBENCH_BUILD_BENCHMARKS "Build the Google Benchmark program" ON)
 option(TRAJBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TRAJBENCH_CCACHE "Compile through ccache when it is installed" ON)
+
+# Rebuilds of several checkouts (worktrees, CI's fresh clone) share one compiler cache.
+if(TRAJBENCH_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(TRAJBENCH_CCACHE_PROGRAM ccache)
+  if(TRAJBENCH_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${TRAJBENCH_CCACHE_PROGRAM})
+  endif()
+endif()
 
 include(GNUInstallDirs)
 include(cmake/TrajbenchHelpers.cmake)

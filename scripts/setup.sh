@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libboost-math-dev  # Boost.Math distributions for results/statistics.cc
   valgrind jq  # the instruction-count gate (scripts/instruction_gate.sh)
+  ccache  # a compiler cache that rebuilds of other checkouts share (CMake uses it when found)
   python3-scipy python3-matplotlib  # statistics references and figures, for /usr/bin/python3
 )
 

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace trajbench {
+
+class TrajectoryProblem;
+
+// What a reference solver proves about a trajectory task: LB <= F'* <= UB.
+//
+// The upper bound is a real trajectory: `x` has exactly the task's n free vertices, its value
+// is what Problem::Evaluate returns for it, and it is feasible by the task's own segment test.
+// The lower bound is a value no feasible trajectory with n free vertices can beat; the
+// argument is written in the header comment of the method that computed it.
+struct ReferenceBracket {
+  double lower_bound = 0.0;  // certified LB of F' over feasible trajectories (+inf: none exists)
+  double upper_bound = std::numeric_limits<double>::infinity();  // F'(x)
+  std::vector<double> x;     // the UB trajectory's decision vector (n * m coordinates)
+  bool certified = false;    // the LB's argument ran to completion (not cut by a time limit)
+  std::string upper_method;  // how x was found, one line
+  std::string lower_method;  // how the LB was proven, one line
+  double seconds = 0.0;      // wall time of the solve
+
+  // (UB - LB) / UB; 0 when both are equal, +inf when no UB is known.
+  double relative_gap() const;
+};
+
+struct ReferenceOptions {
+  double time_limit_seconds = 600.0;  // wall clock; past it the bounds so far, not certified
+  int threads = 2;                    // OpenMP threads the solver may use
+  // Called now and then with the bounds so far (for a progress line); may be empty.
+  std::function<void(const ReferenceBracket&)> progress;
+};
+
+}  // namespace trajbench
