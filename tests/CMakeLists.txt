@@ -35,6 +35,7 @@ add_executable(trajbench_tests
   results/ioh_export_test.cc
   results/statistics_test.cc
   results/report_test.cc
+  results/result_folder_test.cc
   results/trial_record_test.cc
 )
 target_link_libraries(trajbench_tests PRIVATE trajbench::harness trajbench::results

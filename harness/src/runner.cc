@@ -1,6 +1,7 @@
 #include "trajbench/harness/runner.h"
 
-#include <fcntl.h>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,9 +15,6 @@
 #include <set>
 #include <thread>
 #include <tuple>
-
-#include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include "trajbench/core/error.h"
 #include "trajbench/core/rng.h"
@@ -34,7 +32,38 @@ struct Task {
   int trial;
 };
 
-using TrialKey = std::tuple<std::string, std::string, int>;  // problem, algorithm, trial
+// Refuses a spec whose task list would not fit in memory, before any work.
+void CheckTrialCounts(const ExperimentSpec& spec) {
+  if (spec.trials > kMaxTrialsPerCell) {
+    throw InputError(fmt::format("trials = {}: must be <= {} per problem and algorithm",
+                                 spec.trials, kMaxTrialsPerCell));
+  }
+  const std::int64_t total = static_cast<std::int64_t>(spec.trials) *
+                             static_cast<std::int64_t>(spec.problems.size()) *
+                             static_cast<std::int64_t>(spec.algorithms.size());
+  if (total > kMaxTrialsPerSpec) {
+    throw InputError(
+        fmt::format("{} trials ({} problems x {} algorithms x {}): must be <= {} in all", total,
+                    spec.problems.size(), spec.algorithms.size(), spec.trials, kMaxTrialsPerSpec));
+  }
+}
+
+// What a run may do with the folder as it finds it.
+void RefuseFolderState(const std::filesystem::path& dir, bool has_manifest, bool has_trials,
+                       bool resume) {
+  if (has_manifest && !resume) {
+    throw InputError(fmt::format(
+        "{} already holds results; pass --resume to finish its missing trials, or choose another "
+        "folder (nothing was changed)",
+        dir.string()));
+  }
+  if (!has_manifest && has_trials) {
+    throw InputError(fmt::format(
+        "{} holds trials.jsonl but no manifest.json: its trials cannot be checked against a "
+        "spec; move them away or choose another folder (nothing was changed)",
+        dir.string()));
+  }
+}
 
 std::vector<std::unique_ptr<Problem>> BuildProblems(const ExperimentSpec& spec,
                                                     const Registries& registries) {
@@ -179,8 +208,8 @@ std::string HostName() {
   return name;
 }
 
-nlohmann::json Manifest(const ExperimentSpec& spec,
-                        const std::vector<std::unique_ptr<Problem>>& problems) {
+nlohmann::json ManifestJson(const ExperimentSpec& spec,
+                            const std::vector<std::unique_ptr<Problem>>& problems) {
   nlohmann::json problem_info = nlohmann::json::object();
   for (std::size_t i = 0; i < problems.size(); ++i) {
     const Problem& problem = *problems[i];
@@ -219,51 +248,6 @@ nlohmann::json Manifest(const ExperimentSpec& spec,
   };
 }
 
-// Writes through a temporary file and a rename, so a reader never sees half a manifest.
-void WriteJsonAtomically(const std::filesystem::path& path, const nlohmann::json& json) {
-  const auto temporary = path.string() + ".tmp";
-  {
-    std::ofstream out(temporary);
-    out << json.dump(2) << '\n';
-    if (!out) throw std::runtime_error(fmt::format("cannot write {}", temporary));
-  }
-  std::filesystem::rename(temporary, path);
-}
-
-// Appends whole lines with one write() each on an O_APPEND descriptor: a killed process leaves
-// every finished line intact and at most one line cut short, which readers skip.
-class LineAppender {
- public:
-  explicit LineAppender(const std::filesystem::path& path)
-      : fd_(::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644)), path_(path) {
-    if (fd_ < 0) {
-      throw InputError(fmt::format("cannot open {} for writing: {}", path.string(), std::strerror(errno)));
-    }
-  }
-  ~LineAppender() { ::close(fd_); }
-  LineAppender(const LineAppender&) = delete;
-  LineAppender& operator=(const LineAppender&) = delete;
-
-  void Append(std::string line) {
-    line += '\n';
-    const char* data = line.data();
-    std::size_t left = line.size();
-    while (left > 0) {
-      const ssize_t written = ::write(fd_, data, left);
-      if (written < 0 && errno == EINTR) continue;
-      if (written < 0) {
-        throw std::runtime_error(fmt::format("writing {}: {}", path_.string(), std::strerror(errno)));
-      }
-      data += written;
-      left -= static_cast<std::size_t>(written);
-    }
-  }
-
- private:
-  int fd_;
-  std::filesystem::path path_;
-};
-
 }  // namespace
 
 std::unique_ptr<Algorithm> CreateAlgorithm(const Registries& registries, const AlgorithmSpec& spec,
@@ -276,39 +260,39 @@ std::unique_ptr<Algorithm> CreateAlgorithm(const Registries& registries, const A
 RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registries,
                                  const std::filesystem::path& dir, const RunControl& control) {
   spec.Resolve(registries);
+  CheckTrialCounts(spec);
   const auto manifest_path = dir / "manifest.json";
   const auto trials_path = dir / "trials.jsonl";
+  // A first look without the lock, so a refused run leaves no lock file behind; the writer
+  // looks again once it holds the lock.
   std::error_code ignored;
-  const bool has_manifest = std::filesystem::exists(manifest_path, ignored);
-  if (has_manifest && !control.resume) {
-    throw InputError(fmt::format(
-        "{} already holds results; pass --resume to finish its missing trials, or choose another "
-        "folder (nothing was changed)",
-        dir.string()));
-  }
+  RefuseFolderState(dir, std::filesystem::exists(manifest_path, ignored),
+                    std::filesystem::exists(trials_path, ignored) &&
+                        std::filesystem::file_size(trials_path, ignored) > 0,
+                    control.resume);
   const auto problems = BuildProblems(spec, registries);
   ResolveBudgets(spec, problems, registries);
+
+  ResultWriter writer(dir);  // creates the folder and holds its lock until the run ends
+  const bool has_manifest = writer.has_manifest();
+  RefuseFolderState(dir, has_manifest, writer.has_trials(), control.resume);
   std::set<TrialKey> done;
+  std::uintmax_t valid_bytes = 0;
   RunOutcome outcome;
   if (has_manifest) {
+    // Validated: a folder with duplicates, foreign labels or impossible counts is refused.
+    const ResultFolder folder = LoadResultFolder(dir);
     const std::string hash = SpecHash(spec);
-    nlohmann::json manifest;
-    try {
-      manifest = nlohmann::json::parse(std::ifstream(manifest_path));
-    } catch (const std::exception& e) {
-      throw InputError(fmt::format("{}: cannot read: {}", manifest_path.string(), e.what()));
+    if (folder.info.spec_hash != hash) {
+      throw InputError(
+          fmt::format("{} was written by another spec (spec hash {} there, {} now); "
+                      "resume refused, nothing was changed",
+                      dir.string(), folder.info.spec_hash, hash));
     }
-    const std::string folder_hash = manifest.value("spec_hash", "");
-    if (folder_hash != hash) {
-      throw InputError(fmt::format("{} was written by another spec (spec hash {} there, {} now); "
-                                   "resume refused, nothing was changed",
-                                   dir.string(), folder_hash, hash));
-    }
-    const TrialFile file = ReadTrialFile(trials_path);
-    if (file.had_partial_line) std::filesystem::resize_file(trials_path, file.valid_bytes);
-    for (const auto& record : file.records) {
+    for (const auto& record : folder.trials) {
       done.insert({record.problem, record.algorithm, record.trial});
     }
+    valid_bytes = folder.valid_bytes;
   }
 
   const std::vector<Task> chosen = ChosenTasks(spec, control.only_algorithms);
@@ -321,23 +305,24 @@ RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registri
     }
   }
   outcome.already_done = outcome.total - static_cast<int>(tasks.size());
-  std::filesystem::create_directories(dir);
-  if (!has_manifest) WriteJsonAtomically(manifest_path, Manifest(spec, problems));
+  if (!has_manifest) writer.WriteManifest(ManifestJson(spec, problems));
+  writer.OpenTrials(valid_bytes);  // drops a line a killed run left cut short
 
-  LineAppender appender(trials_path);
   ProgressDisplay progress(outcome.total, outcome.already_done, control.progress, !control.quiet);
-  outcome.stopped = RunTasks(spec, problems, registries, tasks, control.stop, [&](TrialRecord record) {
-    appender.Append(ToJson(record).dump());
-    ++outcome.finished;
-    if (record.result.termination == Termination::kFailed) ++outcome.failed;
-    progress.Advance();
-  });
+  outcome.stopped =
+      RunTasks(spec, problems, registries, tasks, control.stop, [&](TrialRecord record) {
+        writer.Append(record);
+        ++outcome.finished;
+        if (record.result.termination == Termination::kFailed) ++outcome.failed;
+        progress.Advance();
+      });
   progress.Finish();
   return outcome;
 }
 
 std::vector<TrialRecord> RunExperiment(ExperimentSpec spec, const Registries& registries) {
   spec.Resolve(registries);
+  CheckTrialCounts(spec);
   const auto problems = BuildProblems(spec, registries);
   ResolveBudgets(spec, problems, registries);
   std::vector<TrialRecord> records;

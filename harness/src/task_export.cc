@@ -30,14 +30,15 @@ std::string FolderName(const std::string& label) {
 void WriteJson(const std::filesystem::path& path, const nlohmann::json& json) {
   std::ofstream out(path);
   out << json.dump(1) << '\n';
-  if (!out) throw InputError(fmt::format("cannot write {}", path.string()));
+  out.flush();
+  if (!out) throw IoError(fmt::format("cannot write {}", path.string()));
 }
 
 }  // namespace
 
 std::vector<TaskExport> ExportFolderTasks(const ResultFolder& folder, const Registries& registries,
                                           const std::filesystem::path& dir, int threads) {
-  const ExperimentSpec spec = SpecFromJson(folder.manifest.at("spec"), "manifest.json: spec");
+  const ExperimentSpec spec = SpecFromJson(folder.info.spec, "manifest.json: spec");
   std::vector<TaskExport> exports;
   for (const ProblemSpec& p : spec.problems) {
     const auto problem = registries.problems.Create(p.name, p.options);
@@ -77,7 +78,9 @@ std::vector<TaskExport> ExportFolderTasks(const ResultFolder& folder, const Regi
   nlohmann::json tasks = nlohmann::json::array();
   for (const TaskExport& e : exports)
     tasks.push_back({{"problem", e.problem}, {"directory", e.directory.filename().string()}});
-  std::filesystem::create_directories(dir);
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw IoError(fmt::format("cannot create {}: {}", dir.string(), error.message()));
   WriteJson(dir / "tasks.json", tasks);
   return exports;
 }

@@ -35,21 +35,12 @@ std::string Percent(double fraction) {
   return fmt::format("{:+.2f}%", 100 * fraction);
 }
 
-std::string ManifestString(const ResultFolder& folder, const char* key) {
-  if (!folder.manifest.is_object()) return "";
-  const auto it = folder.manifest.find(key);
-  return it != folder.manifest.end() && it->is_string() ? it->get<std::string>() : "";
-}
-
 FolderSummary Summarise(const ResultFolder& folder) {
   FolderSummary summary;
   summary.path = folder.path.string();
-  summary.spec_hash = ManifestString(folder, "spec_hash");
-  summary.git_commit = ManifestString(folder, "git_commit");
-  if (folder.manifest.is_object() && folder.manifest.contains("spec") &&
-      folder.manifest["spec"].is_object()) {
-    summary.spec_name = folder.manifest["spec"].value("name", "");
-  }
+  summary.spec_hash = folder.info.spec_hash;
+  summary.git_commit = folder.info.git_commit;
+  summary.spec_name = folder.info.spec_name;
   summary.trials = static_cast<int>(folder.trials.size());
   return summary;
 }
@@ -57,8 +48,6 @@ FolderSummary Summarise(const ResultFolder& folder) {
 std::string TrialsFile(const ResultFolder& folder) {
   return (folder.path / "trials.jsonl").string();
 }
-
-using TrialKey = std::tuple<std::string, std::string, int>;
 
 // Trials by (problem, algorithm, trial); a key twice is a broken folder (two runs appended).
 std::map<TrialKey, const TrialRecord*> IndexTrials(const ResultFolder& folder) {

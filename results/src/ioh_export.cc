@@ -1,8 +1,8 @@
 #include "trajbench/results/ioh_export.h"
 
-#include <fstream>
-
 #include <fmt/format.h>
+
+#include <fstream>
 
 #include "trajbench/core/error.h"
 
@@ -21,7 +21,8 @@ std::string SafeName(const std::string& name) {
 void WriteFile(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path);
   out << text;
-  if (!out) throw InputError(fmt::format("cannot write {}", path.string()));
+  out.flush();
+  if (!out) throw IoError(fmt::format("cannot write {}", path.string()));
 }
 
 }  // namespace
@@ -42,8 +43,14 @@ int ExportIoh(const ResultFolder& folder, const std::filesystem::path& out) {
       const int function_id = static_cast<int>(p) + 1;
       const std::size_t dimension = trials.front()->result.best_point.size();
       const std::string data_dir = fmt::format("data_f{}_{}", function_id, SafeName(problem));
-      const std::string data_file = fmt::format("IOHprofiler_f{}_DIM{}.dat", function_id, dimension);
-      std::filesystem::create_directories(algorithm_dir / data_dir);
+      const std::string data_file =
+          fmt::format("IOHprofiler_f{}_DIM{}.dat", function_id, dimension);
+      std::error_code error;
+      std::filesystem::create_directories(algorithm_dir / data_dir, error);
+      if (error) {
+        throw IoError(fmt::format("cannot create {}: {}", (algorithm_dir / data_dir).string(),
+                                  error.message()));
+      }
 
       // One header line per run, then a row per improvement. The last row repeats the best at
       // the run's final evaluation count, so the run's length is visible.
@@ -79,7 +86,7 @@ int ExportIoh(const ResultFolder& folder, const std::filesystem::path& out) {
           {"maximization", false},
           {"algorithm", {{"name", algorithm}, {"info", trials.front()->options.dump()}}},
           {"experiment_attributes",
-           nlohmann::json::array({{{"trajbench_spec_hash", folder.manifest.value("spec_hash", "")}}})},
+           nlohmann::json::array({{{"trajbench_spec_hash", folder.info.spec_hash}}})},
           {"run_attributes", nlohmann::json::array({"seed", "trial"})},
           {"scenarios", nlohmann::json::array({{{"dimension", dimension},
                                                 {"path", data_dir + "/" + data_file},

@@ -1,16 +1,28 @@
 #include "trajbench/results/report.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
 
-#include <fmt/format.h>
-
 #include "trajbench/core/error.h"
 
 namespace trajbench {
 namespace {
+
+// A CSV field per RFC 4180: quoted, with quotes doubled, when it holds a comma, a quote or a
+// line break. Specs refuse such labels, but folders written before that may hold them.
+std::string CsvField(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) {
+    if (c == '"') quoted += '"';
+    quoted += c;
+  }
+  return quoted + '"';
+}
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
@@ -193,9 +205,11 @@ Report BuildReport(const ResultFolder& folder, const ReportOptions& options) {
     throw InputError(fmt::format("{}: no finished trial to report on", folder.path.string()));
   }
   Report report;
-  report.name = folder.manifest.contains("spec") ? folder.manifest["spec"].value("name", "") : "";
+  report.name = folder.info.spec_name;
   report.folder = folder.path.string();
   report.trials = static_cast<int>(folder.trials.size());
+  report.expected_trials = folder.expected_trials();
+  report.partial = DescribeMissing(folder);
   report.options = options;
   for (const auto& label : folder.problems) {
     ProblemReport problem = BuildProblem(folder, label, options);
@@ -214,6 +228,10 @@ std::string FormatMarkdown(const Report& report) {
       "alpha = {:g}.\n",
       report.trials, report.folder, report.options.success_relative,
       report.options.success_absolute, report.options.alpha);
+  if (!report.partial.empty()) {
+    out += fmt::format("\n**Incomplete**: {} (`trajbench run --resume` finishes it).\n",
+                       report.partial);
+  }
   for (const auto& problem : report.problems) {
     out += fmt::format("\n## {}\n\nReference value {} ({}).\n\n", problem.label,
                        Number(problem.reference_value),
@@ -318,8 +336,9 @@ std::string FormatCsv(const Report& report) {
           {"mean_seconds", cell.mean_seconds},
       };
       for (const auto& [statistic, value] : rows) {
-        out += fmt::format("{},{},{},{}\n", problem.label, cell.algorithm, statistic,
-                           std::isfinite(value) ? fmt::format("{}", value) : Number(value));
+        out +=
+            fmt::format("{},{},{},{}\n", CsvField(problem.label), CsvField(cell.algorithm),
+                        statistic, std::isfinite(value) ? fmt::format("{}", value) : Number(value));
       }
     }
   }
@@ -383,6 +402,8 @@ nlohmann::json ToJson(const Report& report) {
   return {{"name", report.name},
           {"folder", report.folder},
           {"trials", report.trials},
+          {"expected_trials", report.expected_trials},
+          {"partial", report.partial},
           {"options",
            {{"success_relative", report.options.success_relative},
             {"success_absolute", report.options.success_absolute},
@@ -417,6 +438,7 @@ std::string FormatTerminalTable(const Report& report) {
                                                 : "~");
     }
   }
+  if (!report.partial.empty()) out += fmt::format("warning: {}\n", report.partial);
   return out;
 }
 
@@ -448,8 +470,8 @@ std::string FormatConvergenceCsv(const ResultFolder& folder, int points) {
             best[t] = point.best_value;
           }
         }
-        out += fmt::format("{},{},{},{},{},{},{}\n", problem, algorithm, count, trials.size(),
-                           Number(Quantile(best, 0.5)), Number(Quantile(best, 0.25)),
+        out += fmt::format("{},{},{},{},{},{},{}\n", CsvField(problem), CsvField(algorithm), count,
+                           trials.size(), Number(Quantile(best, 0.5)), Number(Quantile(best, 0.25)),
                            Number(Quantile(best, 0.75)));
       }
     }
@@ -459,7 +481,12 @@ std::string FormatConvergenceCsv(const ResultFolder& folder, int points) {
 
 std::vector<std::filesystem::path> WriteReportFiles(const Report& report, const ResultFolder& folder,
                                                     const std::filesystem::path& dir) {
-  std::filesystem::create_directories(dir);
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error || !std::filesystem::is_directory(dir)) {
+    throw IoError(fmt::format("cannot create {}: {}", dir.string(),
+                              error ? error.message() : "it exists and is not a folder"));
+  }
   const std::pair<const char*, std::string> files[] = {
       {"report.md", FormatMarkdown(report)},
       {"summary.csv", FormatCsv(report)},
@@ -471,7 +498,8 @@ std::vector<std::filesystem::path> WriteReportFiles(const Report& report, const 
     const auto path = dir / name;
     std::ofstream out(path);
     out << text;
-    if (!out) throw InputError(fmt::format("cannot write {}", path.string()));
+    out.flush();
+    if (!out) throw IoError(fmt::format("cannot write {}", path.string()));
     written.push_back(path);
   }
   return written;

@@ -81,8 +81,12 @@ TrialRecord TrialRecordFromJson(const nlohmann::json& json) {
 
 TrialFile ReadTrialFile(const std::filesystem::path& path) {
   TrialFile file;
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) return file;
   std::ifstream in(path, std::ios::binary);
-  if (!in) return file;
+  if (!in || std::filesystem::is_directory(path, error)) {
+    throw IoError(fmt::format("cannot read {}", path.string()));
+  }
   std::string line;
   std::uintmax_t offset = 0;
   int number = 0;
@@ -98,48 +102,15 @@ TrialFile ReadTrialFile(const std::filesystem::path& path) {
       continue;
     }
     try {
+      // depth limit: see core/json.h
       file.records.push_back(TrialRecordFromJson(nlohmann::json::parse(line)));
+      file.lines.push_back(number);
     } catch (const std::exception& e) {
       throw InputError(fmt::format("{}:{}: {}", path.string(), number, e.what()));
     }
     file.valid_bytes = offset;
   }
   return file;
-}
-
-ResultFolder LoadResultFolder(const std::filesystem::path& dir) {
-  ResultFolder folder;
-  folder.path = dir;
-  const auto manifest_path = dir / "manifest.json";
-  std::ifstream in(manifest_path);
-  if (!in) {
-    throw InputError(fmt::format("{} is not a result folder: it has no manifest.json", dir.string()));
-  }
-  try {
-    folder.manifest = nlohmann::json::parse(in);
-    const int schema = folder.manifest.at("schema_version").get<int>();
-    if (schema > kResultSchemaVersion) {
-      throw InputError(fmt::format("{}: schema_version {} is newer than this trajbench reads ({})",
-                                   manifest_path.string(), schema, kResultSchemaVersion));
-    }
-    for (const auto& problem : folder.manifest.at("spec").at("problems")) {
-      folder.problems.push_back(problem.at("label").get<std::string>());
-    }
-    for (const auto& algorithm : folder.manifest.at("spec").at("algorithms")) {
-      folder.algorithms.push_back(algorithm.at("label").get<std::string>());
-    }
-    const nlohmann::json problem_info =
-        folder.manifest.value("problem_info", nlohmann::json::object());
-    for (const auto& [label, info] : problem_info.items()) {
-      if (info.contains("best_known_value") && !info["best_known_value"].is_null()) {
-        folder.best_known[label] = info["best_known_value"].get<double>();
-      }
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(fmt::format("{}: {}", manifest_path.string(), e.what()));
-  }
-  folder.trials = ReadTrialFile(dir / "trials.jsonl").records;
-  return folder;
 }
 
 }  // namespace trajbench

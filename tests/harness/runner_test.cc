@@ -1,8 +1,8 @@
 #include "trajbench/harness/runner.h"
 
-#include <fstream>
-
 #include <gtest/gtest.h>
+
+#include <fstream>
 
 #include "trajbench/core/error.h"
 
@@ -176,6 +176,103 @@ TEST(RunExperimentToFolder, StopFlagEndsTheRunAndLeavesOnlyWholeTrials) {
   const RunOutcome resumed = RunExperimentToFolder(SmallSpec(), Registries::Builtin(), dir.path,
                                                    {.resume = true, .quiet = true, .stop = &stop});
   EXPECT_EQ(resumed.finished, 6);
+}
+
+TEST(RunExperimentToFolder, RefusesTrialsWithoutAManifestWithOrWithoutResume) {
+  ScratchDir dir;
+  RunExperimentToFolder(SmallSpec(), Registries::Builtin(), dir.path, {.quiet = true});
+  std::filesystem::remove(dir.path / "manifest.json");
+  const auto before = Lines(dir.path / "trials.jsonl");
+  for (const bool resume : {true, false}) {
+    try {
+      RunExperimentToFolder(SmallSpec(), Registries::Builtin(), dir.path,
+                            {.resume = resume, .quiet = true});
+      FAIL() << "a folder with trials but no manifest must be refused";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("holds trials.jsonl but no manifest.json"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_EQ(Lines(dir.path / "trials.jsonl"), before);
+  EXPECT_FALSE(std::filesystem::exists(dir.path / "manifest.json"));
+}
+
+TEST(RunExperimentToFolder, RefusesAHugeTrialCountBeforeAnyWork) {
+  ScratchDir dir;
+  auto spec = SmallSpec();
+  spec.trials = 2147483647;
+  try {
+    RunExperimentToFolder(spec, Registries::Builtin(), dir.path, {.quiet = true});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "trials = 2147483647: must be <= 100000 per problem and algorithm");
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.path));
+  spec.trials = 100000;
+  spec.problems.resize(200, spec.problems[0]);
+  for (std::size_t i = 0; i < spec.problems.size(); ++i) spec.problems[i].label = std::to_string(i);
+  EXPECT_THROW(RunExperiment(spec, Registries::Builtin()), InputError);
+}
+
+TEST(RunExperimentToFolder, AFolderInUseIsRefusedAndKeepsItsTrials) {
+  ScratchDir dir;
+  RunExperimentToFolder(SmallSpec(), Registries::Builtin(), dir.path, {.quiet = true});
+  const auto trials = dir.path / "trials.jsonl";
+  std::vector<std::string> lines;
+  {
+    std::ifstream in(trials);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+  }
+  std::ofstream(trials, std::ios::trunc) << lines[0] << '\n';
+  {
+    const ResultWriter other_run(dir.path);  // holds the lock as a running `run` would
+    try {
+      RunExperimentToFolder(SmallSpec(), Registries::Builtin(), dir.path,
+                            {.resume = true, .quiet = true});
+      FAIL() << "a folder locked by another run must be refused";
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find("is in use by another trajbench run (pid"),
+                std::string::npos)
+          << e.what();
+    }
+    EXPECT_EQ(ReadTrialFile(trials).records.size(), 1u);
+  }
+  const RunOutcome outcome = RunExperimentToFolder(SmallSpec(), Registries::Builtin(), dir.path,
+                                                   {.resume = true, .quiet = true});
+  EXPECT_EQ(outcome.finished, 5);
+  EXPECT_TRUE(LoadResultFolder(dir.path).complete());
+}
+
+TEST(RunExperimentToFolder, ResumeRefusesAFolderWithADuplicateTrial) {
+  ScratchDir dir;
+  RunExperimentToFolder(SmallSpec(), Registries::Builtin(), dir.path, {.quiet = true});
+  const auto trials = dir.path / "trials.jsonl";
+  std::string first;
+  std::getline(std::ifstream(trials), first);
+  std::ofstream(trials, std::ios::app) << first << '\n';
+  const auto before = Lines(trials);
+  try {
+    RunExperimentToFolder(SmallSpec(), Registries::Builtin(), dir.path,
+                          {.resume = true, .quiet = true});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("appears twice (first at line 1)"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(Lines(trials), before);
+}
+
+TEST(RunExperimentToFolder, AnOutputPathThatIsAFileIsAnIoError) {
+  ScratchDir dir;
+  std::filesystem::create_directories(dir.path);
+  std::ofstream(dir.path / "file") << "x";
+  EXPECT_THROW(
+      RunExperimentToFolder(SmallSpec(), Registries::Builtin(), dir.path / "file", {.quiet = true}),
+      IoError);
+  EXPECT_THROW(
+      RunExperimentToFolder(SmallSpec(), Registries::Builtin(), "/dev/null", {.quiet = true}),
+      IoError);
 }
 
 }  // namespace

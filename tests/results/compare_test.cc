@@ -48,6 +48,9 @@ ResultFolder Folder(const std::string& path, const std::string& hash,
                      {"git_commit", "abcdef0123456789"},
                      {"host", path},
                      {"spec", {{"name", "unit"}}}};
+  folder.info.spec_hash = hash;
+  folder.info.git_commit = "abcdef0123456789";
+  folder.info.spec_name = "unit";
   for (const auto& cell : cells) {
     if (std::find(folder.problems.begin(), folder.problems.end(), cell.problem) ==
         folder.problems.end()) {
@@ -358,8 +361,8 @@ TEST(CompareResultFolders, NamesTheMissingFile) {
       std::filesystem::path(testing::TempDir()) / "trajbench_compare_test";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir / "half");
-  std::ofstream(dir / "half" / "manifest.json")
-      << R"({"schema_version": 1, "spec_hash": "h", "spec": {"problems": [], "algorithms": []}})";
+  std::ofstream(dir / "half" / "manifest.json") << R"({"schema_version": 1, "spec_hash": "h",
+             "spec": {"seed": 1, "trials": 1, "problems": [], "algorithms": []}})";
   const auto message = [](const std::filesystem::path& a, const std::filesystem::path& b) {
     try {
       CompareResultFolders(a, b);

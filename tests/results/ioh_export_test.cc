@@ -33,6 +33,7 @@ TEST(ExportIoh, WritesMetaDataAndDataFilesPerAlgorithmAndProblem) {
   folder.problems = {"delta2d", "maze 2d"};
   folder.algorithms = {"GA", "PSO"};
   folder.manifest = {{"spec_hash", "abc"}};
+  folder.info.spec_hash = "abc";
   for (int t = 0; t < 2; ++t) {
     folder.trials.push_back(Trial("delta2d", "GA", t));
     folder.trials.push_back(Trial("maze 2d", "PSO", t));

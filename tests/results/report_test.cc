@@ -27,6 +27,7 @@ ResultFolder Folder() {
   ResultFolder folder;
   folder.path = "test-folder";
   folder.manifest = {{"spec", {{"name", "unit"}}}};
+  folder.info.spec_name = "unit";
   folder.problems = {"p1", "p2"};
   folder.algorithms = {"bad", "good"};
   folder.best_known["p2"] = 0.0;

@@ -80,14 +80,5 @@ TEST(ReadTrialFile, SkipsALastLineCutShortAndNamesABrokenOne) {
   EXPECT_TRUE(ReadTrialFile(path).records.empty());  // a missing file reads as empty
 }
 
-TEST(LoadResultFolder, NamesAFolderWithoutManifest) {
-  try {
-    LoadResultFolder("/nonexistent/trajbench");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("has no manifest.json"), std::string::npos);
-  }
-}
-
 }  // namespace
 }  // namespace trajbench

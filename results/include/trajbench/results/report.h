@@ -2,11 +2,10 @@
 
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "trajbench/results/statistics.h"
 #include "trajbench/results/trial_record.h"
@@ -71,7 +70,9 @@ struct AcrossProblemsReport {
 struct Report {
   std::string name;
   std::string folder;
-  int trials = 0;
+  int trials = 0;           // finished trials read
+  int expected_trials = 0;  // trials the spec asks for
+  std::string partial;      // which trials are missing (DescribeMissing), "" when complete
   ReportOptions options;
   std::vector<ProblemReport> problems;
   std::optional<AcrossProblemsReport> across;  // when there are >= 2 problems and algorithms

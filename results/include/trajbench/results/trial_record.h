@@ -3,11 +3,10 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "trajbench/core/algorithm.h"
 
@@ -38,23 +37,16 @@ TrialRecord TrialRecordFromJson(const nlohmann::json& json);
 // complete lines end (a resumed run truncates the file there before appending).
 struct TrialFile {
   std::vector<TrialRecord> records;
+  std::vector<int> lines;  // each record's 1-based line number in the file
   std::uintmax_t valid_bytes = 0;
   bool had_partial_line = false;
 };
-// A missing file reads as empty. A malformed complete line is an InputError naming the file
-// and the line number.
+// A missing file reads as empty; one that exists but cannot be read is an IoError. A malformed
+// complete line is an InputError naming the file and the line number.
 TrialFile ReadTrialFile(const std::filesystem::path& path);
 
-// A result folder as the report and the comparison read it.
-struct ResultFolder {
-  std::filesystem::path path;
-  nlohmann::json manifest;
-  std::vector<TrialRecord> trials;
-  std::vector<std::string> problems;    // labels, in the spec's order
-  std::vector<std::string> algorithms;  // labels, in the spec's order
-  std::map<std::string, double> best_known;  // per problem label, where the problem has one
-};
-// Throws InputError naming the folder and the missing or broken file.
-ResultFolder LoadResultFolder(const std::filesystem::path& dir);
-
 }  // namespace trajbench
+
+// The result folder (ResultFolder, LoadResultFolder, Manifest, ResultWriter) lives in
+// result_folder.h; included here for the files that know it from this header.
+#include "trajbench/results/result_folder.h"

@@ -1,0 +1,437 @@
+#include "trajbench/results/result_folder.h"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <set>
+
+#include "trajbench/core/error.h"
+#include "trajbench/core/rng.h"
+
+namespace trajbench {
+namespace {
+
+// Reads typed fields of one JSON object, with errors that say where:
+// "out/x/manifest.json: spec.problems[1].budget: must be an integer".
+class Fields {
+ public:
+  Fields(const nlohmann::json& json, std::string where) : json_(json), where_(std::move(where)) {
+    if (!json_.is_object()) Fail("must be an object");
+  }
+  [[noreturn]] void Fail(const std::string& rule) const {
+    throw InputError(fmt::format("{}: {}", where_, rule));
+  }
+  const nlohmann::json* Find(const char* key) const {
+    const auto it = json_.find(key);
+    return it == json_.end() ? nullptr : &*it;
+  }
+  const nlohmann::json& At(const char* key) const {
+    const auto* value = Find(key);
+    if (!value) Sub(key).Fail("missing");
+    return *value;
+  }
+  Fields Object(const char* key) const { return Fields(At(key), Name(key)); }
+  std::string String(const char* key, bool required = true) const {
+    const auto* value = Find(key);
+    if (!value && !required) return "";
+    if (!value || !value->is_string()) Sub(key).Fail("must be a string");
+    return value->get<std::string>();
+  }
+  std::int64_t Integer(const char* key, std::int64_t min, std::int64_t max) const {
+    const auto& value = At(key);
+    if (!value.is_number_integer() ||
+        (value.is_number_unsigned() &&
+         value.get<std::uint64_t>() > static_cast<std::uint64_t>(max)) ||
+        value.get<std::int64_t>() < min || value.get<std::int64_t>() > max) {
+      Sub(key).Fail(fmt::format("{} must be an integer in [{}, {}]", value.dump(), min, max));
+    }
+    return value.get<std::int64_t>();
+  }
+  std::uint64_t Unsigned(const char* key) const {
+    const auto& value = At(key);
+    if (!value.is_number_unsigned())
+      Sub(key).Fail(fmt::format("{} must be an integer >= 0", value.dump()));
+    return value.get<std::uint64_t>();
+  }
+  double Number(const char* key) const {
+    const auto& value = At(key);
+    if (!value.is_number()) Sub(key).Fail(fmt::format("{} must be a number", value.dump()));
+    return value.get<double>();
+  }
+  bool Bool(const char* key) const {
+    const auto& value = At(key);
+    if (!value.is_boolean()) Sub(key).Fail(fmt::format("{} must be true or false", value.dump()));
+    return value.get<bool>();
+  }
+  std::vector<double> Numbers(const char* key) const {
+    const auto& value = At(key);
+    if (!value.is_array()) Sub(key).Fail("must be a list of numbers");
+    std::vector<double> numbers;
+    for (const auto& x : value) {
+      if (!x.is_number()) Sub(key).Fail(fmt::format("{} is not a number", x.dump()));
+      numbers.push_back(x.get<double>());
+    }
+    return numbers;
+  }
+  const nlohmann::json& Array(const char* key) const {
+    const auto& value = At(key);
+    if (!value.is_array()) Sub(key).Fail("must be a list");
+    return value;
+  }
+  std::string Name(const std::string& key) const { return where_ + "." + key; }
+  Fields Sub(const std::string& key) const { return Fields(nlohmann::json::object(), Name(key)); }
+
+ private:
+  nlohmann::json json_;  // a copy: Sub() builds a placeholder object for error messages
+  std::string where_;
+};
+
+ReferenceInfo ReferenceFromJson(const Fields& r) {
+  ReferenceInfo reference;
+  reference.lb = r.Number("lb");
+  reference.ub = r.Number("ub");
+  reference.gap = r.Number("gap");
+  reference.certified = r.Bool("certified");
+  reference.upper_method = r.String("upper_method", false);
+  reference.lower_method = r.String("lower_method", false);
+  reference.source = r.String("source", false);
+  return reference;
+}
+
+ProblemInfo ProblemInfoFromJson(const Fields& p) {
+  ProblemInfo info;
+  info.name = p.String("name");
+  info.dimension = static_cast<int>(p.Integer("dimension", 0, 1 << 30));
+  info.lower = p.Numbers("lower");
+  info.upper = p.Numbers("upper");
+  if (const auto* best = p.Find("best_known_value"); best && !best->is_null()) {
+    info.best_known_value = p.Number("best_known_value");
+  }
+  if (const auto* parameters = p.Find("parameters")) info.parameters = *parameters;
+  if (const auto* reference = p.Find("reference"); reference && !reference->is_null()) {
+    info.reference = ReferenceFromJson(p.Object("reference"));
+  }
+  return info;
+}
+
+std::string ErrnoText() { return std::strerror(errno); }
+
+std::string NowUtc() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+std::string HostName() {
+  char name[256] = {};
+  if (gethostname(name, sizeof name - 1) != 0) return "unknown";
+  return name;
+}
+
+// The holder a lock file names, as "pid 123 on host h since 2026-...", or what is known.
+std::string LockHolder(int fd) {
+  std::string text(512, '\0');
+  const ssize_t n = ::pread(fd, text.data(), text.size(), 0);
+  if (n <= 0) return "another process";
+  text.resize(static_cast<std::size_t>(n));
+  try {
+    const auto json = nlohmann::json::parse(text.substr(0, text.find('\n')));
+    return fmt::format("pid {} on host {} since {}", json.at("pid").dump(),
+                       json.at("host").get<std::string>(),
+                       json.at("started_at").get<std::string>());
+  } catch (const std::exception&) {
+    return "another process";
+  }
+}
+
+void WriteAll(int fd, const std::string& text, const std::filesystem::path& path) {
+  const char* data = text.data();
+  std::size_t left = text.size();
+  while (left > 0) {
+    const ssize_t written = ::write(fd, data, left);
+    if (written < 0 && errno == EINTR) continue;
+    if (written < 0) throw IoError(fmt::format("cannot write {}: {}", path.string(), ErrnoText()));
+    data += written;
+    left -= static_cast<std::size_t>(written);
+  }
+}
+
+}  // namespace
+
+Manifest ManifestFromJson(const nlohmann::json& json, const std::string& where) {
+  const Fields root(json, where);
+  Manifest m;
+  m.schema_version = static_cast<int>(root.Integer("schema_version", 1, 1 << 30));
+  if (m.schema_version > kResultSchemaVersion) {
+    throw InputError(fmt::format("{}: schema_version {} is newer than this trajbench reads ({})",
+                                 where, m.schema_version, kResultSchemaVersion));
+  }
+  m.trajbench_version = root.String("trajbench_version", false);
+  m.git_commit = root.String("git_commit", false);
+  m.compiler = root.String("compiler", false);
+  m.nlopt_version = root.String("nlopt_version", false);
+  m.host = root.String("host", false);
+  m.started_at = root.String("started_at", false);
+  m.spec_hash = root.String("spec_hash");
+  m.spec = root.At("spec");
+  const Fields spec = root.Object("spec");
+  m.spec_name = spec.String("name", false);
+  m.seed = spec.Unsigned("seed");
+  m.trials = static_cast<int>(spec.Integer("trials", 1, kMaxTrialsPerCell));
+  const auto& problems = spec.Array("problems");
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    const Fields p(problems[i], spec.Name(fmt::format("problems[{}]", i)));
+    m.problems.push_back(p.String("label"));
+    m.problem_names.push_back(p.String("name"));
+    m.budgets.push_back(p.Integer("budget", 1, std::numeric_limits<std::int64_t>::max()));
+  }
+  const auto& algorithms = spec.Array("algorithms");
+  for (std::size_t i = 0; i < algorithms.size(); ++i) {
+    const Fields a(algorithms[i], spec.Name(fmt::format("algorithms[{}]", i)));
+    m.algorithms.push_back(a.String("label"));
+    m.algorithm_names.push_back(a.String("name"));
+  }
+  for (const auto* labels : {&m.problems, &m.algorithms}) {
+    std::set<std::string> seen;
+    for (const auto& label : *labels) {
+      if (!seen.insert(label).second) {
+        throw InputError(fmt::format("{}: spec: label '{}' is used twice", where, label));
+      }
+    }
+  }
+  if (static_cast<std::int64_t>(m.trials) * static_cast<std::int64_t>(m.problems.size()) *
+          static_cast<std::int64_t>(m.algorithms.size()) >
+      kMaxTrialsPerSpec) {
+    throw InputError(fmt::format("{}: spec: more than {} trials in all", where, kMaxTrialsPerSpec));
+  }
+  if (const auto* info = root.Find("problem_info")) {
+    const Fields all(*info, root.Name("problem_info"));
+    for (const auto& [label, value] : info->items()) {
+      m.problem_info[label] = ProblemInfoFromJson(Fields(value, all.Name(label)));
+    }
+  }
+  return m;
+}
+
+ResultFolder LoadResultFolder(const std::filesystem::path& dir) {
+  ResultFolder folder;
+  folder.path = dir;
+  const auto manifest_path = dir / "manifest.json";
+  std::error_code error;
+  if (!std::filesystem::exists(manifest_path, error)) {
+    throw InputError(
+        fmt::format("{} is not a result folder: it has no manifest.json", dir.string()));
+  }
+  std::ifstream in(manifest_path);
+  if (!in || std::filesystem::is_directory(manifest_path, error)) {
+    throw IoError(fmt::format("cannot read {}", manifest_path.string()));
+  }
+  try {
+    // depth limit: see core/json.h
+    folder.manifest = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(fmt::format("{}: not valid JSON: {}", manifest_path.string(), e.what()));
+  }
+  folder.info = ManifestFromJson(folder.manifest, manifest_path.string());
+  const Manifest& m = folder.info;
+  folder.problems = m.problems;
+  folder.algorithms = m.algorithms;
+  for (const auto& [label, info] : m.problem_info) {
+    if (info.best_known_value) folder.best_known[label] = *info.best_known_value;
+  }
+
+  const auto trials_path = dir / "trials.jsonl";
+  TrialFile file = ReadTrialFile(trials_path);
+  folder.valid_bytes = file.valid_bytes;
+  folder.had_partial_line = file.had_partial_line;
+  std::map<std::string, std::size_t> problem_index, algorithm_index;
+  for (std::size_t i = 0; i < m.problems.size(); ++i) problem_index[m.problems[i]] = i;
+  for (std::size_t i = 0; i < m.algorithms.size(); ++i) algorithm_index[m.algorithms[i]] = i;
+  std::map<TrialKey, int> first_line;
+  for (std::size_t k = 0; k < file.records.size(); ++k) {
+    const TrialRecord& r = file.records[k];
+    const auto fail = [&](const std::string& rule) {
+      throw InputError(fmt::format("{}:{}: {}", trials_path.string(), file.lines[k], rule));
+    };
+    const auto p = problem_index.find(r.problem);
+    if (p == problem_index.end()) {
+      fail(fmt::format("problem '{}' is not in the manifest's spec", r.problem));
+    }
+    const auto a = algorithm_index.find(r.algorithm);
+    if (a == algorithm_index.end()) {
+      fail(fmt::format("algorithm '{}' is not in the manifest's spec", r.algorithm));
+    }
+    if (r.problem_name != m.problem_names[p->second]) {
+      fail(fmt::format("problem '{}' is '{}' in the manifest, '{}' here", r.problem,
+                       m.problem_names[p->second], r.problem_name));
+    }
+    if (r.algorithm_name != m.algorithm_names[a->second]) {
+      fail(fmt::format("algorithm '{}' is '{}' in the manifest, '{}' here", r.algorithm,
+                       m.algorithm_names[a->second], r.algorithm_name));
+    }
+    if (r.trial < 0 || r.trial >= m.trials) {
+      fail(fmt::format("trial {} is outside the spec's trials 0..{}", r.trial, m.trials - 1));
+    }
+    const std::uint64_t seed =
+        DeriveSeed(m.seed, r.problem, r.algorithm, static_cast<std::uint64_t>(r.trial));
+    if (r.seed != seed) {
+      fail(fmt::format("seed {} is not the trial's seed {}", r.seed, seed));
+    }
+    const std::int64_t budget = m.budgets[p->second];
+    if (r.result.evaluations < 0 || r.result.evaluations > budget) {
+      fail(fmt::format("evaluations = {}: must be in [0, {}] (the budget)", r.result.evaluations,
+                       budget));
+    }
+    const auto [it, inserted] =
+        first_line.emplace(TrialKey{r.problem, r.algorithm, r.trial}, file.lines[k]);
+    if (!inserted) {
+      fail(
+          fmt::format("trial {} of {} / {} appears twice (first at line {}); the folder was "
+                      "written by two runs at once and needs repair by hand",
+                      r.trial, r.problem, r.algorithm, it->second));
+    }
+  }
+  folder.trials = std::move(file.records);
+  for (const auto& problem : m.problems) {
+    for (const auto& algorithm : m.algorithms) {
+      for (int t = 0; t < m.trials; ++t) {
+        TrialKey key{problem, algorithm, t};
+        if (!first_line.count(key)) folder.missing.push_back(std::move(key));
+      }
+    }
+  }
+  return folder;
+}
+
+std::string DescribeMissing(const ResultFolder& folder, std::size_t max_cells) {
+  if (folder.missing.empty()) return "";
+  // Runs of consecutive missing trials per cell: "GA / delta2d trials 3-9".
+  std::vector<std::string> cells;
+  std::size_t cell_count = 0;
+  for (std::size_t i = 0; i < folder.missing.size();) {
+    const auto& [problem, algorithm, first] = folder.missing[i];
+    std::vector<std::string> ranges;
+    std::size_t j = i;
+    while (j < folder.missing.size() && std::get<0>(folder.missing[j]) == problem &&
+           std::get<1>(folder.missing[j]) == algorithm) {
+      std::size_t k = j;
+      while (k + 1 < folder.missing.size() && std::get<0>(folder.missing[k + 1]) == problem &&
+             std::get<1>(folder.missing[k + 1]) == algorithm &&
+             std::get<2>(folder.missing[k + 1]) == std::get<2>(folder.missing[k]) + 1)
+        ++k;
+      const int from = std::get<2>(folder.missing[j]), to = std::get<2>(folder.missing[k]);
+      ranges.push_back(from == to ? fmt::format("{}", from) : fmt::format("{}-{}", from, to));
+      j = k + 1;
+    }
+    ++cell_count;
+    if (cells.size() < max_cells) {
+      cells.push_back(fmt::format("{} / {} trial{} {}", problem, algorithm, j - i > 1 ? "s" : "",
+                                  fmt::join(ranges, ",")));
+    }
+    i = j;
+  }
+  std::string text =
+      fmt::format("partial folder: {} of {} trials; missing: {}", folder.trials.size(),
+                  folder.expected_trials(), fmt::join(cells, "; "));
+  if (cell_count > cells.size())
+    text += fmt::format("; and {} more cells", cell_count - cells.size());
+  return text;
+}
+
+ResultWriter::ResultWriter(const std::filesystem::path& dir) : dir_(dir) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error || !std::filesystem::is_directory(dir)) {
+    throw IoError(fmt::format("cannot create the result folder {}: {}", dir.string(),
+                              error ? error.message() : "it exists and is not a folder"));
+  }
+  const auto lock_path = dir / kLockFile;
+  lock_fd_ = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (lock_fd_ < 0) {
+    throw IoError(fmt::format("cannot write into {}: {}", dir.string(), ErrnoText()));
+  }
+  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int code = errno;
+    const std::string holder = LockHolder(lock_fd_);
+    ::close(lock_fd_);
+    lock_fd_ = -1;
+    if (code == EWOULDBLOCK) {
+      throw IoError(
+          fmt::format("{} is in use by another trajbench run ({}; lock {}); wait for it "
+                      "to finish or choose another folder (nothing was changed)",
+                      dir.string(), holder, lock_path.string()));
+    }
+    throw IoError(fmt::format("cannot lock {}: {}", lock_path.string(), std::strerror(code)));
+  }
+  // Ours now: say who holds it, for the message another run prints.
+  const nlohmann::json holder = {
+      {"pid", static_cast<long>(::getpid())}, {"host", HostName()}, {"started_at", NowUtc()}};
+  if (::ftruncate(lock_fd_, 0) != 0) {
+    throw IoError(fmt::format("cannot write {}: {}", lock_path.string(), ErrnoText()));
+  }
+  WriteAll(lock_fd_, holder.dump() + "\n", lock_path);
+}
+
+ResultWriter::~ResultWriter() {
+  if (trials_fd_ >= 0) ::close(trials_fd_);
+  // Closing releases the lock. The file stays: removing it would let a third run lock a new
+  // file while a second still waits on the old one.
+  if (lock_fd_ >= 0) ::close(lock_fd_);
+}
+
+bool ResultWriter::has_manifest() const {
+  std::error_code error;
+  return std::filesystem::exists(dir_ / "manifest.json", error);
+}
+
+bool ResultWriter::has_trials() const {
+  std::error_code error;
+  const auto size = std::filesystem::file_size(dir_ / "trials.jsonl", error);
+  return !error && size > 0;
+}
+
+void ResultWriter::WriteManifest(const nlohmann::json& manifest) {
+  const auto path = dir_ / "manifest.json";
+  const auto temporary = dir_ / "manifest.json.tmp";
+  {
+    std::ofstream out(temporary);
+    out << manifest.dump(2) << '\n';
+    out.flush();
+    if (!out) throw IoError(fmt::format("cannot write {}", temporary.string()));
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) throw IoError(fmt::format("cannot write {}: {}", path.string(), error.message()));
+}
+
+void ResultWriter::OpenTrials(std::uintmax_t valid_bytes) {
+  const auto path = dir_ / "trials.jsonl";
+  std::error_code error;
+  if (std::filesystem::exists(path, error) &&
+      std::filesystem::file_size(path, error) > valid_bytes) {
+    std::filesystem::resize_file(path, valid_bytes, error);
+    if (error) throw IoError(fmt::format("cannot truncate {}: {}", path.string(), error.message()));
+  }
+  trials_fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+  if (trials_fd_ < 0) {
+    throw IoError(fmt::format("cannot open {} for writing: {}", path.string(), ErrnoText()));
+  }
+}
+
+void ResultWriter::Append(const TrialRecord& record) {
+  if (trials_fd_ < 0) throw std::logic_error("ResultWriter::Append before OpenTrials");
+  // One write() on an O_APPEND descriptor: a killed process leaves every finished line intact
+  // and at most one line cut short, which readers skip.
+  WriteAll(trials_fd_, ToJson(record).dump() + "\n", dir_ / "trials.jsonl");
+}
+
+}  // namespace trajbench
