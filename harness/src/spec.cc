@@ -88,6 +88,17 @@ void ResolveLabels(std::vector<Spec>& specs, const char* field) {
   std::set<std::string> labels;
   for (std::size_t i = 0; i < specs.size(); ++i) {
     if (specs[i].label.empty()) specs[i].label = specs[i].name;
+    // Labels are CSV fields, Markdown table cells and file names in the reports: refused here
+    // rather than escaped in every format.
+    const auto bad = std::find_if(specs[i].label.begin(), specs[i].label.end(), [](char c) {
+      return c == ',' || c == '|' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+    });
+    if (bad != specs[i].label.end()) {
+      throw InputError(
+          fmt::format("{}[{}]: label {}: must not hold ',', '|' or a control character "
+                      "such as a newline",
+                      field, i, nlohmann::json(specs[i].label).dump()));
+    }
     if (!labels.insert(specs[i].label).second) {
       throw InputError(fmt::format("{}[{}]: label '{}' is used twice; give each a distinct label",
                                    field, i, specs[i].label));
@@ -238,7 +249,7 @@ ExperimentSpec LoadSpec(const std::filesystem::path& path) {
   nlohmann::json json;
   try {
     json = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400
     throw InputError(fmt::format("{}: not valid JSON: {}", path.string(), e.what()));
   }
   return SpecFromJson(json, path.string());

@@ -25,7 +25,7 @@ void WriteFloat(std::ofstream& out, double value) {
 void WriteText(const std::string& path, const std::string& text) {
   std::ofstream out(path);
   out << text << '\n';
-  if (!out) throw std::runtime_error("cannot write " + path);
+  if (!out) throw IoError("cannot write " + path);
 }
 
 // Calls face(cell, axis, sign) for every member cell's face whose neighbour is not a member.
@@ -63,7 +63,7 @@ std::int64_t WriteBoundaryStl(const CellGrid<3>& grid, const std::string& path) 
   std::int64_t faces = 0;
   ForEachBoundaryFace(grid, [&](const Cell<3>&, int, int) { ++faces; });
   std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error("cannot write " + path);
+  if (!out) throw IoError("cannot write " + path);
   char header[80] = {};
   std::snprintf(header, sizeof header, "trajbench cell boundary, %lld faces",
                 static_cast<long long>(faces));
@@ -95,7 +95,7 @@ std::int64_t WriteBoundaryStl(const CellGrid<3>& grid, const std::string& path) 
       out.write("\0\0", 2);  // attribute byte count
     }
   });
-  if (!out) throw std::runtime_error("cannot write " + path);
+  if (!out) throw IoError("cannot write " + path);
   return 2 * faces;
 }
 
@@ -202,7 +202,8 @@ std::vector<ExportedFile> ExportTask(const TrajectoryProblem& problem, const std
   std::error_code error;
   fs::create_directories(directory, error);
   if (error || !fs::is_directory(directory))
-    throw InputError(fmt::format("export: cannot create directory '{}'", directory));
+    throw IoError(fmt::format("export: cannot create directory '{}': {}", directory,
+                              error ? error.message() : "it exists and is not a folder"));
   for (std::size_t k = 0; k < trajectories.size(); ++k) {
     if (static_cast<int>(trajectories[k].size()) != problem.dimension()) {
       throw InputError(fmt::format("export: trajectory {} has {} values; {} needs {}", k,

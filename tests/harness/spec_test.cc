@@ -1,6 +1,9 @@
 #include "trajbench/harness/spec.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
 
 #include "trajbench/core/error.h"
 
@@ -112,6 +115,43 @@ TEST(Spec, ResolveRefusesUnknownNamesDuplicatesAndBadOptions) {
                           "per_problem": {"moon": {"options": {}}}}]})");
             }),
             "algorithms[0].per_problem: no problem is labelled 'moon'");
+}
+
+TEST(Spec, ResolveRefusesLabelsThatBreakCsvOrMarkdown) {
+  auto resolve = [](const std::string& text) {
+    ExperimentSpec spec = SpecFromJson(nlohmann::json::parse(text), "s.json");
+    spec.Resolve(Registries::Builtin());
+  };
+  EXPECT_EQ(
+      ErrorOf([&] {
+        resolve(R"({"problems": [{"name": "sphere", "label": "a,b"}], "algorithms": ["random"]})");
+      }),
+      "problems[0]: label \"a,b\": must not hold ',', '|' or a control character such as a "
+      "newline");
+  EXPECT_NE(
+      ErrorOf([&] {
+        resolve(R"({"problems": ["sphere"], "algorithms": [{"name": "random", "label": "x|y"}]})");
+      }).find("algorithms[0]: label \"x|y\""),
+      std::string::npos);
+  EXPECT_NE(
+      ErrorOf([&] {
+        resolve(R"({"problems": ["sphere"], "algorithms": [{"name": "random", "label": "x\ny"}]})");
+      }).find("algorithms[0]: label \"x\\ny\""),
+      std::string::npos);
+  EXPECT_EQ(ErrorOf([&] {
+              resolve(R"({"problems": [{"name": "sphere", "label": "maze-7 (x.y)"}], "algorithms": ["random"]
+})");
+}),
+            "");
+}
+
+TEST(Spec, ANumberBeyondDoubleIsBadInput) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("trajbench_spec_1e400_" + std::to_string(::getpid()) + ".json");
+  std::ofstream(path)
+      << R"({"problems": ["sphere"], "algorithms": [{"name": "ga", "options": {"alpha": 1e400}}]})";
+  EXPECT_NE(ErrorOf([&] { LoadSpec(path); }).find("not valid JSON"), std::string::npos);
+  std::filesystem::remove(path);
 }
 
 TEST(Spec, ParsesCommandLineEntries) {
