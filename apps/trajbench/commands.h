@@ -1,11 +1,13 @@
 #pragma once
 
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "trajbench/harness/registries.h"
 
@@ -36,5 +38,23 @@ std::unique_ptr<Problem> CreateProblem(const Registries& registries, const std::
                                        const std::string& set);
 // "v1,v2,..." as numbers; InputError naming `what` for anything else.
 std::vector<double> ParseNumbers(const std::string& text, const std::string& what);
+
+// A finite number >= min (> min when `exclusive`). Its message prints the bound as written,
+// where CLI::NonNegativeNumber prints the largest double in full (309 digits).
+inline CLI::Validator FiniteAtLeast(double min, bool exclusive = false) {
+  const std::string rule = fmt::format("{} {:g}", exclusive ? ">" : ">=", min);
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        double value = 0;
+        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value)) {
+          return fmt::format("{} is not a finite number", text);
+        }
+        if (exclusive ? !(value > min) : !(value >= min)) {
+          return fmt::format("{} must be {}", text, rule);
+        }
+        return "";
+      },
+      "NUMBER " + rule);
+}
 
 }  // namespace trajbench::cli

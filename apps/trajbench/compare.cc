@@ -36,7 +36,7 @@ Command AddCompareCommand(CLI::App& app) {
       ->add_option("--median-loss", flags->options.median_loss,
                    "statistical: ... or the median worse by more than this fraction")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(FiniteAtLeast(0));
   command->add_option("--alpha", flags->options.alpha, "significance level, after Holm")
       ->capture_default_str();
   command->add_option("--out", flags->out, "also write the Markdown summary to this file");
@@ -50,7 +50,7 @@ Command AddCompareCommand(CLI::App& app) {
             if (!flags->out.empty()) {
               std::ofstream out(flags->out);
               if (!(out << markdown)) {
-                throw InputError(fmt::format("{}: cannot write the summary", flags->out));
+                throw IoError(fmt::format("{}: cannot write the summary", flags->out));
               }
             }
             return comparison.ExitCode();

@@ -122,7 +122,7 @@ Command AddEvalCommand(CLI::App& app, const Registries& registries) {
       ->add_option("--omega-max", args->omega_max,
                    "maximum drive speed for the duration of eq. (2), units per second")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(FiniteAtLeast(0, true));
   return {command, [args, &registries] { return Evaluate(*args, registries); }};
 }
 

@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "commands.h"
 #include "trajbench/core/error.h"
 
@@ -13,7 +16,32 @@ struct ExportArguments {
   std::string directory;
   std::string set;
   std::vector<std::string> trajectories;  // each "v1,v2,..."
+  bool force = false;                     // write over another task's export
 };
+
+// Refuses a directory whose task.json describes another task: the files would mix.
+void RefuseOtherExport(const TrajectoryProblem& problem, const std::string& directory) {
+  const auto path = std::filesystem::path(directory) / "task.json";
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) return;
+  nlohmann::json existing;
+  try {
+    existing = nlohmann::json::parse(std::ifstream(path));  // depth limit: see core/json.h
+  } catch (const nlohmann::json::exception&) {
+    existing = nullptr;
+  }
+  const nlohmann::json task = TaskToJson(problem);
+  bool same = existing.is_object();
+  for (const char* key : {"problem", "start", "end", "bounds", "weights", "parameters"}) {
+    same = same && existing.contains(key) && existing[key] == task[key];
+  }
+  if (!same) {
+    throw InputError(fmt::format(
+        "{} holds the export of another task; choose another folder, or pass --force to "
+        "write over it (nothing was changed)",
+        directory));
+  }
+}
 
 int Export(const ExportArguments& args, const Registries& registries) {
   const auto problem = CreateProblem(registries, args.problem, args.set);
@@ -26,6 +54,7 @@ int Export(const ExportArguments& args, const Registries& registries) {
   }
   std::vector<std::vector<double>> vectors;
   for (const auto& text : args.trajectories) vectors.push_back(ParseNumbers(text, "--x"));
+  if (!args.force) RefuseOtherExport(*trajectory, args.directory);
   for (const auto& file : ExportTask(*trajectory, args.directory, vectors))
     fmt::print("{}  {}\n", file.path, file.description);
   return 0;
@@ -44,6 +73,7 @@ Command AddExportCommand(CLI::App& app, const Registries& registries) {
   command->add_option("--x", args->trajectories, "a decision vector v1,v2,... (repeatable)")
       ->take_all()
       ->delimiter(' ');
+  command->add_flag("--force", args->force, "write over another task's export in the folder");
   return {command, [args, &registries] { return Export(*args, registries); }};
 }
 

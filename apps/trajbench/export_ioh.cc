@@ -1,6 +1,9 @@
 #include <fmt/format.h>
 
+#include <filesystem>
+
 #include "commands.h"
+#include "trajbench/core/error.h"
 #include "trajbench/results/ioh_export.h"
 
 namespace trajbench::cli {
@@ -11,9 +14,23 @@ Command AddExportIohCommand(CLI::App& app) {
   auto dir = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   command->add_option("dir", *dir, "result folder")->required();
-  command->add_option("out", *out, "folder to write (created if missing)")->required();
+  command->add_option("out", *out, "folder to write (created if missing; must be empty)")
+      ->required();
+  auto force = std::make_shared<bool>(false);
+  command->add_flag("--force", *force,
+                    "write into a folder that is not empty (files are replaced)");
   return {command, [=] {
-            const int runs = ExportIoh(LoadResultFolder(*dir), *out);
+            const ResultFolder folder = LoadResultFolder(*dir);
+            std::error_code error;
+            if (!*force && std::filesystem::exists(*out, error) &&
+                (!std::filesystem::is_directory(*out, error) ||
+                 !std::filesystem::is_empty(*out, error))) {
+              throw InputError(fmt::format(
+                  "{} is not an empty folder: an export into it would mix with what is there; "
+                  "choose another, or pass --force (nothing was changed)",
+                  *out));
+            }
+            const int runs = ExportIoh(folder, *out);
             fmt::print("wrote {} runs to {} (load the folder, or a zip of it, in IOHanalyzer)\n",
                        runs, *out);
             return 0;

@@ -82,7 +82,7 @@ int MakeFigures(const ResultFolder& folder, const std::filesystem::path& out,
   {
     std::ofstream file(script);
     file << kFiguresScript;
-    if (!file) throw InputError(fmt::format("cannot write {}", script.string()));
+    if (!file) throw IoError(fmt::format("cannot write {}", script.string()));
   }
   std::string tried;
   const auto python = FindPlottingPython(&tried);

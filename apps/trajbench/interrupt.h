@@ -5,9 +5,13 @@
 namespace trajbench::cli {
 
 // Installs a SIGINT/SIGTERM handler that sets the returned flag (runs poll it and stop at the
-// next evaluation). A second Ctrl-C ends the process at once.
+// next evaluation). A second signal ends the process at once.
 const std::atomic<bool>* InstallInterruptHandler();
 
-inline constexpr int kInterruptedExitCode = 130;  // 128 + SIGINT, as shells report it
+// The exit code of a run the handler stopped: 128 + the signal, as shells and schedulers read
+// it: 130 for Ctrl-C (SIGINT), 143 for SIGTERM.
+int InterruptedExitCode();
+// "stopped" (Ctrl-C) or "terminated" (SIGTERM), for the closing message.
+const char* InterruptedReason();
 
 }  // namespace trajbench::cli

@@ -1,21 +1,17 @@
 // trajbench: benchmarking optimisation algorithms on delta-robot trajectory planning.
 // This file only parses the command line; every command calls library code.
 
-#include <cstdio>
-#include <exception>
-
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <new>
 
 #include "commands.h"
 #include "trajbench/core/error.h"
 #include "trajbench/core/version.h"
-
-namespace {
-
-constexpr int kUsageError = 2;  // bad input: unknown name, malformed spec, option out of range
-
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace trajbench;
@@ -36,6 +32,15 @@ int main(int argc, char** argv) {
   };
   std::vector<std::string> names;
   for (const auto& command : commands) names.push_back(command.app->get_name());
+  // An unknown command is refused before CLI11 sees it, so `nosuchcommand --help` does not
+  // print the main help and exit 0.
+  if (argc > 1 && argv[1][0] != '-' &&
+      std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+    fmt::print(stderr, "error: unknown command '{}'; valid commands: {}\n", argv[1],
+               fmt::join(names, ", "));
+    fmt::print(stderr, "run 'trajbench --help' or 'trajbench <command> --help' for usage\n");
+    return kExitInputError;
+  }
 
   try {
     app.parse(argc, argv);
@@ -46,15 +51,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    const bool known = argc > 1 && std::find(names.begin(), names.end(), argv[1]) != names.end();
-    if (argc > 1 && argv[1][0] != '-' && !known) {
-      fmt::print(stderr, "error: unknown command '{}'; valid commands: {}\n", argv[1],
-                 fmt::join(names, ", "));
-    } else {
-      fmt::print(stderr, "error: {}\n", e.what());
-    }
+    fmt::print(stderr, "error: {}\n", e.what());
     fmt::print(stderr, "run 'trajbench --help' or 'trajbench <command> --help' for usage\n");
-    return kUsageError;
+    return kExitInputError;
   }
 
   try {
@@ -63,10 +62,19 @@ int main(int argc, char** argv) {
     }
   } catch (const InputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
-    return kUsageError;
+    return kExitInputError;
+  } catch (const IoError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kExitIoError;
+  } catch (const std::filesystem::filesystem_error& e) {  // a path the library did not wrap
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kExitIoError;
+  } catch (const std::bad_alloc&) {
+    fmt::print(stderr, "internal error: out of memory\n");
+    return kExitInternalError;
   } catch (const std::exception& e) {
     fmt::print(stderr, "internal error: {}\n", e.what());
-    return 1;
+    return kExitInternalError;
   }
-  return kUsageError;
+  return kExitInputError;
 }

@@ -1,8 +1,9 @@
+#include "trajbench/results/report.h"
+
 #include <fmt/format.h>
 
 #include "commands.h"
 #include "figures.h"
-#include "trajbench/results/report.h"
 
 namespace trajbench::cli {
 
@@ -18,7 +19,7 @@ Command AddReportCommand(CLI::App& app, const Registries& registries) {
   command->add_option("--tolerance", options->success_relative,
                       "success: relative distance to the reference value")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(FiniteAtLeast(0));
   command->add_option("--alpha", options->alpha, "significance level (0.05 or 0.10)")
       ->capture_default_str()
       ->check(CLI::IsMember({0.05, 0.10}));

@@ -1,6 +1,6 @@
-#include <chrono>
-
 #include <fmt/format.h>
+
+#include <chrono>
 
 #include "commands.h"
 #include "figures.h"
@@ -44,9 +44,10 @@ Command AddReproduceCommand(CLI::App& app, const Registries& registries) {
             const double elapsed =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             if (outcome.stopped) {
-              fmt::print(stderr, "stopped: {} of {} trials are in {}; rerun with --resume\n",
-                         outcome.already_done + outcome.finished, outcome.total, flags->output);
-              return kInterruptedExitCode;
+              fmt::print(stderr, "{}: {} of {} trials are in {}; rerun with --resume\n",
+                         InterruptedReason(), outcome.already_done + outcome.finished,
+                         outcome.total, flags->output);
+              return InterruptedExitCode();
             }
             const ResultFolder folder = LoadResultFolder(flags->output);
             const Report report = BuildReport(folder);

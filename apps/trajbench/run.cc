@@ -78,9 +78,10 @@ Command AddRunCommand(CLI::App& app, const Registries& registries) {
             const RunOutcome outcome = RunExperimentToFolder(spec, registries, *output, control);
             if (outcome.stopped) {
               fmt::print(stderr,
-                         "stopped: {} of {} trials are in {}; run again with --resume to finish\n",
-                         outcome.already_done + outcome.finished, outcome.total, *output);
-              return kInterruptedExitCode;
+                         "{}: {} of {} trials are in {}; run again with --resume to finish\n",
+                         InterruptedReason(), outcome.already_done + outcome.finished,
+                         outcome.total, *output);
+              return InterruptedExitCode();
             }
             fmt::print("{}", FormatTerminalTable(BuildReport(LoadResultFolder(*output))));
             fmt::print("\n{} trials in {} ({} run now, {} already there{})\n", outcome.total,

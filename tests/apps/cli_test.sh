@@ -156,6 +156,87 @@ expect 2 "export: 'sphere' is not a trajectory problem" -- export sphere -o "$ou
 expect 2 "export: trajectory 0 has 2 values; maze2d needs 14" -- export maze2d -o "$out/maze" --x 1,2
 rm -rf "$out"
 
+# Hardening (issue 11): exit codes 2 (bad input), 3 (cannot read/write), 143 (SIGTERM).
+h=$scratch/hard
+mkdir -p "$h"
+expect 2 "unknown command 'nosuchcommand'; valid commands" -- nosuchcommand --help
+out=$("$bin" report "$scratch/spec-out" --tolerance -1 2>&1)
+if [[ $? -ne 2 ]] || ! grep -q "tolerance: -1 must be >= 0" <<<"$out" || [[ ${#out} -gt 300 ]]; then
+  echo "FAIL: report --tolerance -1 gave: $out"; failures=$((failures + 1))
+else
+  echo "ok: CLI range errors print the bound as written"
+fi
+expect 2 "omega-max: 0 must be > 0" -- eval sphere --x 1,2 --set dimension=2 --omega-max 0
+echo '{"problems": ["sphere"], "algorithms": [{"name": "ga", "options": {"alpha": 1e400}}]}' >"$h/huge.json"
+expect 2 "huge.json: not valid JSON: .*number overflow" -- run "$h/huge.json" -o "$h/huge-out"
+expect 2 "trials = 2147483647: must be <= 100000 per problem and algorithm" -- run -p sphere -a random --trials 2147483647 -o "$h/many"
+[[ ! -e "$h/many" ]] || { echo "FAIL: a refused run created $h/many"; failures=$((failures + 1)); }
+echo '{"problems": [{"name": "sphere", "label": "a,b"}], "algorithms": ["random"]}' >"$h/comma.json"
+expect 2 "problems\[0\]: label \"a,b\": must not hold ','" -- run "$h/comma.json" -o "$h/comma-out"
+: >"$h/a-file"
+expect 3 "cannot create the result folder .*a-file" -- run -q -p sphere -a random --trials 1 --budget 10 -o "$h/a-file"
+expect 3 "cannot create the result folder /dev/null" -- run -q -p sphere -a random --trials 1 --budget 10 -o /dev/null
+if [[ $(id -u) -ne 0 ]]; then  # root writes anywhere
+  mkdir -p "$h/read-only" && chmod 555 "$h/read-only"
+  expect 3 "cannot write into .*read-only: Permission denied" -- run -q -p sphere -a random --trials 1 --budget 10 -o "$h/read-only"
+  chmod 755 "$h/read-only"
+fi
+# A manifest whose spec.name is a number; trials with no manifest; a duplicate; a partial folder.
+small=(run -q -p sphere:dimension=2 -a random --trials 3 --budget 100)
+"$bin" "${small[@]}" -o "$h/ok" >/dev/null
+cp -r "$h/ok" "$h/named"
+sed -i 's/"name": "cli"/"name": 5/; s/"name": ""/"name": 5/' "$h/named/manifest.json"
+expect 2 "manifest.json.spec.name: must be a string" -- report "$h/named"
+cp -r "$h/ok" "$h/orphans" && rm "$h/orphans/manifest.json"
+expect 2 "holds trials.jsonl but no manifest.json" -- "${small[@]}" -o "$h/orphans" --resume
+[[ $(wc -l <"$h/orphans/trials.jsonl") -eq 3 ]] || { echo "FAIL: orphan trials.jsonl changed"; failures=$((failures + 1)); }
+cp -r "$h/ok" "$h/dup" && head -1 "$h/ok/trials.jsonl" >>"$h/dup/trials.jsonl"
+expect 2 "dup/trials.jsonl:4: trial [0-9] of sphere / random appears twice \(first at line 1\)" -- report "$h/dup"
+expect 2 "appears twice" -- "${small[@]}" -o "$h/dup" --resume
+expect 2 "appears twice" -- export-ioh "$h/dup" "$h/dup-ioh"
+cp -r "$h/ok" "$h/partial" && sed -i '$d' "$h/partial/trials.jsonl"
+expect 0 "partial folder: 2 of 3 trials; missing: sphere / random trial [0-9]" -- report "$h/partial"
+grep -q "Incomplete" "$h/partial/report.md" || { echo "FAIL: report.md does not say the folder is partial"; failures=$((failures + 1)); }
+sed -i 's/"evaluations":100,/"evaluations":-5,/' "$h/partial/trials.jsonl"
+expect 2 "evaluations = -5: must be in \[0, 100\]" -- report "$h/partial"
+# export-ioh into a non-empty folder, export over another task's export: refused unless --force.
+expect 2 "is not an empty folder" -- export-ioh "$h/ok" "$h/ok"
+expect 0 "wrote 3 runs" -- export-ioh "$h/ok" "$h/ioh"
+expect 2 "is not an empty folder" -- export-ioh "$h/ok" "$h/ioh"
+expect 0 "wrote 3 runs" -- export-ioh "$h/ok" "$h/ioh" --force
+expect 0 "free.json" -- export maze2d -o "$h/export"
+expect 0 "free.json" -- export maze2d -o "$h/export"
+expect 2 "holds the export of another task" -- export maze2d --set seed=9 -o "$h/export"
+expect 0 "free.json" -- export maze2d --set seed=9 -o "$h/export" --force
+
+# SIGTERM: exit 143, "terminated", finished trials kept. Then two `run --resume` at once on one
+# folder: the second is refused with the lock's message and the folder ends without duplicates.
+long=(run -q -p rastrigin -a random --trials 200 --budget 200000 -o "$h/term")
+"$bin" "${long[@]}" >/dev/null 2>"$h/term.err" &
+pid=$!
+sleep 1
+kill -TERM $pid
+wait $pid
+status=$?
+if [[ $status -ne 143 ]] || ! grep -q "^terminated: [0-9]* of 200 trials" "$h/term.err"; then
+  echo "FAIL: SIGTERM gave exit $status (want 143): $(cat "$h/term.err")"; failures=$((failures + 1))
+else
+  echo "ok: SIGTERM exits 143 and says terminated"
+fi
+"$bin" "${long[@]}" --resume >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 50); do grep -q "\"pid\":$pid" "$h/term/trajbench.lock" 2>/dev/null && break; sleep 0.1; done
+expect 3 "term is in use by another trajbench run \(pid $pid on host .* since .*; lock .*trajbench.lock\)" -- "${long[@]}" --resume
+wait $pid
+[[ $? -eq 0 ]] || { echo "FAIL: the first resume did not finish"; failures=$((failures + 1)); }
+keys=$(grep -o '"trial":[0-9]*' "$h/term/trials.jsonl" | sort -u | wc -l)
+lines=$(wc -l <"$h/term/trials.jsonl")
+if [[ $keys -ne 200 || $lines -ne 200 ]]; then
+  echo "FAIL: after two concurrent resumes, $lines lines, $keys distinct trials (want 200)"; failures=$((failures + 1))
+else
+  echo "ok: a second concurrent resume is refused; no duplicates"
+fi
+
 if [[ $failures -ne 0 ]]; then
   echo "$failures CLI check(s) failed"
   exit 1
