@@ -185,7 +185,7 @@ fi
 small=(run -q -p sphere:dimension=2 -a random --trials 3 --budget 100)
 "$bin" "${small[@]}" -o "$h/ok" >/dev/null
 cp -r "$h/ok" "$h/named"
-sed -i 's/"name": "cli"/"name": 5/; s/"name": ""/"name": 5/' "$h/named/manifest.json"
+sed -i 's/"name": "experiment"/"name": 5/' "$h/named/manifest.json"
 expect 2 "manifest.json.spec.name: must be a string" -- report "$h/named"
 cp -r "$h/ok" "$h/orphans" && rm "$h/orphans/manifest.json"
 expect 2 "holds trials.jsonl but no manifest.json" -- "${small[@]}" -o "$h/orphans" --resume
