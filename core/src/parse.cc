@@ -1,0 +1,119 @@
+#include "trajbench/core/parse.h"
+
+#include <charconv>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+namespace trajbench {
+namespace {
+
+// Decimal digits with an optional leading '-', nothing else: from_chars never takes "0x" or
+// '+', and a stop before the end (a fraction, a letter) is a refusal, as is out of range.
+template <typename Int>
+std::optional<Int> Digits(const std::string& text) {
+  Int value = 0;
+  const char* end = text.data() + text.size();
+  const auto [stop, ec] = std::from_chars(text.data(), end, value);
+  if (text.empty() || ec != std::errc() || stop != end) return {};
+  return value;
+}
+
+// An integral real within +-2^53 ("1e3", "1000.0"), as a double.
+std::optional<double> IntegralReal(std::string_view text) {
+  const auto real = ParseFiniteReal(text);
+  if (!real || std::floor(*real) != *real || std::fabs(*real) > kMaxExactInteger) return {};
+  return real;
+}
+
+bool LooksLikeDecimalInteger(const std::string& text) {
+  const std::size_t first = !text.empty() && text[0] == '-' ? 1 : 0;
+  return text.size() > first && text.find_first_not_of("0123456789", first) == std::string::npos;
+}
+
+}  // namespace
+
+std::string TrimSpaces(std::string_view text) {
+  const auto first = text.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return "";
+  const auto last = text.find_last_not_of(" \t");
+  return std::string(text.substr(first, last - first + 1));
+}
+
+std::optional<double> ParseFiniteReal(std::string_view text) {
+  const std::string trimmed = TrimSpaces(text);
+  // from_chars takes "nan", "inf" and "infinity"; a finite number starts with a digit, a sign or
+  // a point, and then never needs a letter other than the exponent's 'e'.
+  if (trimmed.find_first_not_of("0123456789+-.eE") != std::string::npos) return {};
+  double value = 0;
+  const char* end = trimmed.data() + trimmed.size();
+  const auto [stop, ec] = std::from_chars(trimmed.data(), end, value);
+  if (trimmed.empty() || ec != std::errc() || stop != end || !std::isfinite(value)) return {};
+  return value;
+}
+
+namespace detail {
+
+std::optional<std::int64_t> ParseSigned(std::string_view text) {
+  const std::string trimmed = TrimSpaces(text);
+  if (LooksLikeDecimalInteger(trimmed)) return Digits<std::int64_t>(trimmed);
+  if (const auto real = IntegralReal(trimmed)) return static_cast<std::int64_t>(*real);
+  return {};
+}
+
+std::optional<std::uint64_t> ParseUnsigned(std::string_view text) {
+  const std::string trimmed = TrimSpaces(text);
+  if (LooksLikeDecimalInteger(trimmed)) {
+    if (trimmed[0] == '-') {  // "-0" is zero; any other negative is out of range
+      const auto value = Digits<std::int64_t>(trimmed);
+      if (value && *value == 0) return 0;
+      return {};
+    }
+    return Digits<std::uint64_t>(trimmed);
+  }
+  if (const auto real = IntegralReal(trimmed); real && *real >= 0)
+    return static_cast<std::uint64_t>(*real);
+  return {};
+}
+
+std::optional<std::int64_t> JsonSigned(const nlohmann::json& value) {
+  if (value.is_number_unsigned()) {
+    const auto v = value.get<std::uint64_t>();
+    if (v > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) return {};
+    return static_cast<std::int64_t>(v);
+  }
+  if (value.is_number_integer()) return value.get<std::int64_t>();
+  if (value.is_number_float()) {
+    const double v = value.get<double>();
+    if (!std::isfinite(v) || std::floor(v) != v || std::fabs(v) > kMaxExactInteger) return {};
+    return static_cast<std::int64_t>(v);
+  }
+  return {};
+}
+
+std::optional<std::uint64_t> JsonUnsigned(const nlohmann::json& value) {
+  if (value.is_number_unsigned()) return value.get<std::uint64_t>();
+  if (value.is_number_integer()) {
+    const auto v = value.get<std::int64_t>();
+    if (v < 0) return {};
+    return static_cast<std::uint64_t>(v);
+  }
+  const auto v = JsonSigned(value);
+  if (!v || *v < 0) return {};
+  return static_cast<std::uint64_t>(*v);
+}
+
+}  // namespace detail
+
+std::optional<double> JsonFiniteReal(const nlohmann::json& value) {
+  if (!value.is_number()) return {};
+  const double v = value.get<double>();
+  if (!std::isfinite(v)) return {};
+  return v;
+}
+
+double ParseFiniteRealOrThrow(std::string_view text, std::string_view what) {
+  if (const auto value = ParseFiniteReal(text)) return *value;
+  throw InputError(fmt::format("{} = \"{}\": must be a finite number", what, text));
+}
+
+}  // namespace trajbench
