@@ -1,42 +1,25 @@
 #include "trajbench/core/options.h"
 
-#include <charconv>
-#include <cmath>
-
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+
+#include <charconv>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "trajbench/core/error.h"
+#include "trajbench/core/json.h"
+#include "trajbench/core/parse.h"
 
 namespace trajbench {
 namespace {
 
-std::string Trim(std::string_view s) {
-  const auto first = s.find_first_not_of(" \t");
-  if (first == std::string_view::npos) return "";
-  const auto last = s.find_last_not_of(" \t");
-  return std::string(s.substr(first, last - first + 1));
-}
+std::string Trim(std::string_view s) { return TrimSpaces(s); }
 
-std::optional<double> ParseReal(std::string_view text) {
-  const std::string trimmed = Trim(text);
-  double value = 0;
-  const auto [end, ec] = std::from_chars(trimmed.data(), trimmed.data() + trimmed.size(), value);
-  if (ec != std::errc() || end != trimmed.data() + trimmed.size() || trimmed.empty()) return {};
-  return value;
-}
-
-std::optional<std::int64_t> ParseInteger(std::string_view text) {
-  const std::string trimmed = Trim(text);
-  std::int64_t value = 0;
-  const auto [end, ec] = std::from_chars(trimmed.data(), trimmed.data() + trimmed.size(), value);
-  if (ec == std::errc() && end == trimmed.data() + trimmed.size() && !trimmed.empty()) return value;
-  // Accept integral reals such as "1e3" or "1000.0".
-  const auto real = ParseReal(text);
-  if (real && std::isfinite(*real) && std::floor(*real) == *real && std::fabs(*real) < 9.0e18)
-    return static_cast<std::int64_t>(*real);
-  return {};
+bool IsDecimalInteger(std::string_view text) {
+  const std::string t = Trim(text);
+  const std::size_t first = !t.empty() && t[0] == '-' ? 1 : 0;
+  return t.size() > first && t.find_first_not_of("0123456789", first) == std::string::npos;
 }
 
 std::string FormatReal(double v) { return fmt::format("{}", v); }
@@ -97,8 +80,9 @@ const OptionList::Entry& OptionList::Find(const std::string& name) const {
   }
   std::vector<std::string> names;
   for (const auto& entry : entries_) names.push_back(entry.name);
-  throw InputError(fmt::format("unknown option '{}' for '{}'; valid options: {}", name, owner_,
-                               names.empty() ? "(none)" : fmt::format("{}", fmt::join(names, ", "))));
+  throw InputError(
+      fmt::format("unknown option '{}' for '{}'; valid options: {}", name, owner_,
+                  names.empty() ? "(none)" : fmt::format("{}", fmt::join(names, ", "))));
 }
 
 void OptionList::Set(const std::string& name, const nlohmann::json& value) {
@@ -106,7 +90,7 @@ void OptionList::Set(const std::string& name, const nlohmann::json& value) {
   const Entry& entry = Find(name);
   const auto fail = [&](std::string_view expected) {
     throw InputError(
-        fmt::format("{}.{} = {}: must be {}", owner_, name, value.dump(), expected));
+        fmt::format("{}.{} = {}: must be {}", owner_, name, JsonExcerpt(value), expected));
   };
   std::visit(
       [&](auto* field) {
@@ -115,26 +99,22 @@ void OptionList::Set(const std::string& name, const nlohmann::json& value) {
           if (!value.is_boolean()) fail("true or false");
           *field = value.get<bool>();
         } else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, std::int64_t>) {
-          if (!value.is_number()) fail("an integer");
-          const auto parsed = ParseInteger(value.dump());
-          if (!parsed) fail("an integer");
-          if constexpr (std::is_same_v<T, int>) {
-            if (*parsed > std::numeric_limits<int>::max() ||
-                *parsed < std::numeric_limits<int>::min())
-              fail("an integer that fits in 32 bits");
-          }
-          *field = static_cast<T>(*parsed);
+          const auto parsed = JsonInteger<T>(value);
+          if (!parsed) fail(value.is_number_integer() ? IntegerRangeText<T>() : "an integer");
+          *field = *parsed;
         } else if constexpr (std::is_same_v<T, double>) {
-          if (!value.is_number()) fail("a number");
-          *field = value.get<double>();
+          const auto parsed = JsonFiniteReal(value);
+          if (!parsed) fail("a finite number");
+          *field = *parsed;
         } else if constexpr (std::is_same_v<T, std::string>) {
           fail("a string");
         } else {
-          if (!value.is_array()) fail("a list of numbers");
+          if (!value.is_array()) fail("a list of finite numbers");
           std::vector<double> items;
           for (const auto& item : value) {
-            if (!item.is_number()) fail("a list of numbers");
-            items.push_back(item.get<double>());
+            const auto parsed = JsonFiniteReal(item);
+            if (!parsed) fail("a list of finite numbers");
+            items.push_back(*parsed);
           }
           *field = std::move(items);
         }
@@ -161,17 +141,13 @@ void OptionList::SetFromText(const std::string& name, const std::string& text) {
             fail("true or false");
           }
         } else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, std::int64_t>) {
-          const auto parsed = ParseInteger(text);
-          if (!parsed) fail("an integer");
-          if constexpr (std::is_same_v<T, int>) {
-            if (*parsed > std::numeric_limits<int>::max() ||
-                *parsed < std::numeric_limits<int>::min())
-              fail("an integer that fits in 32 bits");
-          }
-          *field = static_cast<T>(*parsed);
+          const auto parsed = ParseInteger<T>(text);
+          // An integer too large for the field says the range; anything else "an integer".
+          if (!parsed) fail(IsDecimalInteger(text) ? IntegerRangeText<T>() : "an integer");
+          *field = *parsed;
         } else if constexpr (std::is_same_v<T, double>) {
-          const auto parsed = ParseReal(text);
-          if (!parsed) fail("a number");
+          const auto parsed = ParseFiniteReal(text);
+          if (!parsed) fail("a finite number");
           *field = *parsed;
         } else if constexpr (std::is_same_v<T, std::string>) {
           *field = text;
@@ -184,8 +160,8 @@ void OptionList::SetFromText(const std::string& name, const std::string& text) {
           std::size_t start = 0;
           while (start <= body.size() && !Trim(body).empty()) {
             const std::size_t end = body.find_first_of(",;", start);
-            const auto parsed = ParseReal(body.substr(start, end - start));
-            if (!parsed) fail("a list of numbers");
+            const auto parsed = ParseFiniteReal(body.substr(start, end - start));
+            if (!parsed) fail("a list of finite numbers");
             items.push_back(*parsed);
             if (end == std::string::npos) break;
             start = end + 1;
@@ -200,8 +176,8 @@ void OptionList::SetFromText(const std::string& name, const std::string& text) {
 void OptionList::SetAll(const nlohmann::json& values) {
   if (values.is_null()) return;
   if (!values.is_object()) {
-    throw InputError(fmt::format("options of '{}' must be an object of name: value, got {}",
-                                 owner_, values.dump()));
+    throw InputError(fmt::format("options of '{}' must be an object of name: value, got {}", owner_,
+                                 JsonExcerpt(values)));
   }
   for (const auto& [name, value] : values.items()) Set(name, value);
 }
@@ -226,7 +202,7 @@ void OptionList::Check(const Entry& entry) const {
           }
         } else if constexpr (!std::is_same_v<T, bool>) {
           const double v = static_cast<double>(*field);
-          if (std::isnan(v)) fail();
+          if (!std::isfinite(v)) fail();
           if (rule.min && (rule.min_exclusive ? v <= *rule.min : v < *rule.min)) fail();
           if (rule.max && (rule.max_exclusive ? v >= *rule.max : v > *rule.max)) fail();
         }

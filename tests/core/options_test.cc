@@ -1,6 +1,9 @@
 #include "trajbench/core/options.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "trajbench/core/error.h"
@@ -85,6 +88,45 @@ TEST(OptionList, RefusesValuesOutOfRangeNamingTheOption) {
             "pso.start = [1, 2, 3]: must have 2 values");
   EXPECT_EQ(ErrorOf([&] { list.SetFromText("elitist", "maybe"); }),
             "pso.elitist = \"maybe\": must be true or false");
+}
+
+TEST(OptionList, RefusesNumbersThatDoNotFitAndNonFiniteReals) {
+  ExampleOptions options;
+  OptionList list("pso");
+  options.Bind(list);
+  // Wrapped before: 4294967297 became 1, and a message said "= -2147483648" for 2147483648.
+  EXPECT_EQ(ErrorOf([&] { list.Set("groups", 4294967297ull); }),
+            "pso.groups = 4294967297: must be an integer in [-2147483648, 2147483647]");
+  EXPECT_EQ(ErrorOf([&] { list.SetFromText("groups", "2147483648"); }),
+            "pso.groups = \"2147483648\": must be an integer in [-2147483648, 2147483647]");
+  EXPECT_EQ(ErrorOf([&] { list.SetFromText("population", "18446744073709551615"); }),
+            "pso.population = \"18446744073709551615\": must be an integer in [-2^63, 2^63 - 1]");
+  EXPECT_EQ(ErrorOf([&] { list.SetFromText("groups", "0x10"); }),
+            "pso.groups = \"0x10\": must be an integer");
+  EXPECT_EQ(options.groups, 2);
+  // maze2d:epsilon=inf ran with every cost inf.
+  for (const char* bad : {"inf", "nan", "-inf", "1e400"}) {
+    EXPECT_EQ(ErrorOf([&] { list.SetFromText("mutation", bad); }),
+              fmt::format("pso.mutation = \"{}\": must be a finite number", bad));
+    EXPECT_EQ(ErrorOf([&] { list.SetFromText("start", fmt::format("1,{}", bad)); }),
+              fmt::format("pso.start = \"1,{}\": must be a list of finite numbers", bad));
+  }
+  EXPECT_EQ(ErrorOf([&] { list.Set("mutation", std::numeric_limits<double>::infinity()); }),
+            "pso.mutation = null: must be a finite number");
+  EXPECT_EQ(options.mutation, 0.7);
+}
+
+TEST(OptionList, ShowsOnlyAnExcerptOfADeepOrLongValue) {
+  ExampleOptions options;
+  OptionList list("pso");
+  options.Bind(list);
+  // A value 60,000 arrays deep overflowed the stack in dump() while building this message.
+  nlohmann::json deep = 1;
+  for (int i = 0; i < 1000; ++i) deep = nlohmann::json::array({std::move(deep)});
+  EXPECT_EQ(ErrorOf([&] { list.Set("groups", deep); }),
+            "pso.groups = [[[[...]]]]: must be an integer");
+  EXPECT_EQ(ErrorOf([&] { list.SetAll(deep); }),
+            "options of 'pso' must be an object of name: value, got [[[[...]]]]");
 }
 
 TEST(OptionList, RefusesUnknownNamesListingValidOnes) {
