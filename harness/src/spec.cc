@@ -2,17 +2,28 @@
 
 #include <algorithm>
 #include <fstream>
+#include <iterator>
+#include <limits>
 #include <set>
 
 #include <fmt/format.h>
 #include <fmt/std.h>
 
 #include "trajbench/core/error.h"
+#include "trajbench/core/json.h"
 #include "trajbench/core/options.h"
+#include "trajbench/core/parse.h"
 #include "trajbench/core/rng.h"
 
 namespace trajbench {
 namespace {
+
+// ">= 1" or "in [1, 1024]": the rule of Reader::Integer, with no 20-digit bound.
+template <typename Int>
+std::string RangeText(Int min, Int max) {
+  if (max == std::numeric_limits<Int>::max()) return fmt::format(">= {}", min);
+  return fmt::format("in [{}, {}]", min, max);
+}
 
 // Reads JSON fields with errors that say where: "spec.json: algorithms[2].staged.stages: ...".
 class Reader {
@@ -23,7 +34,7 @@ class Reader {
     throw InputError(fmt::format("{}{}: {}", where_, field.empty() ? "" : "." + field, rule));
   }
   void RequireObject(const std::set<std::string>& allowed) const {
-    if (!json_.is_object()) Fail("", fmt::format("must be an object, got {}", json_.dump()));
+    if (!json_.is_object()) Fail("", fmt::format("must be an object, got {}", JsonExcerpt(json_)));
     for (const auto& [key, value] : json_.items()) {
       if (!allowed.count(key)) {
         Fail(key, fmt::format("unknown field; valid fields: {}", fmt::join(allowed, ", ")));
@@ -40,18 +51,15 @@ class Reader {
     return json_[key].get<std::string>();
   }
   template <typename Int>
-  Int Integer(const std::string& key, Int fallback, Int min) const {
+  Int Integer(const std::string& key, Int fallback, Int min,
+              Int max = std::numeric_limits<Int>::max()) const {
     if (!Has(key)) return fallback;
     const auto& value = json_[key];
-    // Every minimum here is >= 0; nlohmann stores non-negative integers as unsigned.
-    const bool ok = value.is_number_unsigned()
-                        ? value.get<std::uint64_t>() >= static_cast<std::uint64_t>(min)
-                        : value.is_number_integer() &&
-                              value.get<std::int64_t>() >= static_cast<std::int64_t>(min);
-    if (!ok) {
-      Fail(key, fmt::format("{} must be an integer >= {}", value.dump(), min));
+    const auto parsed = JsonInteger<Int>(value);
+    if (!parsed || *parsed < min || *parsed > max) {
+      Fail(key, fmt::format("{} must be an integer {}", JsonExcerpt(value), RangeText(min, max)));
     }
-    return value.get<Int>();
+    return *parsed;
   }
   nlohmann::json Object(const std::string& key) const {
     if (!Has(key)) return nlohmann::json::object();
@@ -126,7 +134,9 @@ std::optional<StagedOptions> AlgorithmSpec::StagedFor(const std::string& problem
 void ExperimentSpec::Resolve(const Registries& registries) {
   if (trials < 1) throw InputError(fmt::format("trials = {}: must be >= 1", trials));
   if (budget < 1) throw InputError(fmt::format("budget = {}: must be >= 1", budget));
-  if (threads < 1) throw InputError(fmt::format("threads = {}: must be >= 1", threads));
+  if (threads < 1 || threads > kMaxThreads) {
+    throw InputError(fmt::format("threads = {}: must be in [1, {}]", threads, kMaxThreads));
+  }
   ResolveLabels(problems, "problems");
   ResolveLabels(algorithms, "algorithms");
   // Errors from the registries name the entry: "algorithms[1] (PSO): pso.groups = 0: ...".
@@ -189,7 +199,7 @@ ExperimentSpec SpecFromJson(const nlohmann::json& json, const std::string& sourc
   spec.seed = root.Integer<std::uint64_t>("seed", spec.seed, 0);
   spec.trials = root.Integer<int>("trials", spec.trials, 1);
   spec.budget = root.Integer<std::int64_t>("budget", spec.budget, 1);
-  spec.threads = root.Integer<int>("threads", spec.threads, 1);
+  spec.threads = root.Integer<int>("threads", spec.threads, 1, kMaxThreads);
   spec.budget_from = root.String("budget_from", "");
   for (const char* list : {"problems", "algorithms"}) {
     if (!root.Has(list) || !root[list].is_array()) root.Fail(list, "must be a list");
@@ -233,15 +243,10 @@ ExperimentSpec SpecFromJson(const nlohmann::json& json, const std::string& sourc
 }
 
 ExperimentSpec LoadSpec(const std::filesystem::path& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("cannot read spec file {}", path));
-  nlohmann::json json;
-  try {
-    json = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(fmt::format("{}: not valid JSON: {}", path.string(), e.what()));
-  }
-  return SpecFromJson(json, path.string());
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return SpecFromJson(ParseJson(text, path.string()), path.string());
 }
 
 nlohmann::json ToJson(const ExperimentSpec& spec) {

@@ -1,12 +1,15 @@
 #include "trajbench/results/trial_record.h"
 
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 
 #include <fmt/format.h>
 
 #include "trajbench/core/error.h"
+#include "trajbench/core/json.h"
+#include "trajbench/core/parse.h"
 
 namespace trajbench {
 namespace {
@@ -24,6 +27,18 @@ const nlohmann::json& Field(const nlohmann::json& json, const char* name) {
   const auto it = json.find(name);
   if (it == json.end()) throw InputError(fmt::format("trial record has no field '{}'", name));
   return *it;
+}
+
+// An integer field, refused when it does not fit (a "trial" of 2^32 is not trial 0).
+template <typename Int>
+Int IntegerField(const nlohmann::json& json, const char* name) {
+  const nlohmann::json& value = Field(json, name);
+  const auto parsed = JsonInteger<Int>(value);
+  if (!parsed) {
+    throw InputError(fmt::format("trial record field '{}' = {}: must be {}", name,
+                                 JsonExcerpt(value), IntegerRangeText<Int>()));
+  }
+  return *parsed;
 }
 
 }  // namespace
@@ -60,13 +75,13 @@ TrialRecord TrialRecordFromJson(const nlohmann::json& json) {
     record.algorithm = Field(json, "algorithm").get<std::string>();
     record.algorithm_name = Field(json, "algorithm_name").get<std::string>();
     record.options = Field(json, "options");
-    record.trial = Field(json, "trial").get<int>();
-    record.seed = Field(json, "seed").get<std::uint64_t>();
+    record.trial = IntegerField<int>(json, "trial");
+    record.seed = IntegerField<std::uint64_t>(json, "seed");
     record.feasible = Field(json, "feasible").get<bool>();
     RunResult& r = record.result;
     r.best_value = NumberFrom(Field(json, "best_value"));
     r.best_point = Field(json, "best_point").get<std::vector<double>>();
-    r.evaluations = Field(json, "evaluations").get<std::int64_t>();
+    r.evaluations = IntegerField<std::int64_t>(json, "evaluations");
     r.wall_seconds = Field(json, "wall_seconds").get<double>();
     r.termination = TerminationFromString(Field(json, "termination").get<std::string>());
     r.message = json.value("message", "");
@@ -97,8 +112,9 @@ TrialFile ReadTrialFile(const std::filesystem::path& path) {
       file.valid_bytes = offset;
       continue;
     }
+    const nlohmann::json json = ParseJson(line, fmt::format("{}:{}", path.string(), number));
     try {
-      file.records.push_back(TrialRecordFromJson(nlohmann::json::parse(line)));
+      file.records.push_back(TrialRecordFromJson(json));
     } catch (const std::exception& e) {
       throw InputError(fmt::format("{}:{}: {}", path.string(), number, e.what()));
     }
@@ -116,7 +132,8 @@ ResultFolder LoadResultFolder(const std::filesystem::path& dir) {
     throw InputError(fmt::format("{} is not a result folder: it has no manifest.json", dir.string()));
   }
   try {
-    folder.manifest = nlohmann::json::parse(in);
+    folder.manifest = ParseJson(std::string(std::istreambuf_iterator<char>(in), {}),
+                                manifest_path.string());
     const int schema = folder.manifest.at("schema_version").get<int>();
     if (schema > kResultSchemaVersion) {
       throw InputError(fmt::format("{}: schema_version {} is newer than this trajbench reads ({})",

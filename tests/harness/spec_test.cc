@@ -1,8 +1,13 @@
 #include "trajbench/harness/spec.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "trajbench/core/error.h"
+#include "trajbench/core/json.h"
 
 namespace trajbench {
 namespace {
@@ -85,11 +90,59 @@ TEST(Spec, ErrorsNameTheFileAndTheField) {
             "problems, seed, threads, trials");
   EXPECT_EQ(ErrorOf([&] { parse(R"({"problems": [{"label": "x"}], "algorithms": []})"); }),
             "bad.json: problems[0].name: is required");
-  EXPECT_EQ(ErrorOf([&] { parse(R"({"problems": [], "algorithms": [{"name": "random",
-             "staged": {"stages": 0}}]})"); }),
+  EXPECT_EQ(ErrorOf([&] {
+              parse(R"({"problems": [], "algorithms": [{"name": "random",
+             "staged": {"stages": 0}}]})");
+            }),
             "bad.json: algorithms[0].staged: staged.stages = 0: must be in [1, 100]");
   EXPECT_EQ(ErrorOf([&] { parse(R"({"problems": {}, "algorithms": []})"); }),
             "bad.json.problems: must be a list");
+}
+
+TEST(Spec, RefusesNumbersThatDoNotFitQuotingThem) {
+  auto parse = [](const std::string& text) {
+    return SpecFromJson(ParseJson(text, "bad.json"), "bad.json");
+  };
+  const std::string lists = R"(, "problems": ["sphere"], "algorithms": ["random"]})";
+  // 4294967297 trials ran 1 trial; 4294967297 threads gave 1.
+  EXPECT_EQ(ErrorOf([&] { parse(R"({"trials": 4294967297)" + lists); }),
+            "bad.json.trials: 4294967297 must be an integer >= 1");
+  EXPECT_EQ(ErrorOf([&] { parse(R"({"threads": 4294967297)" + lists); }),
+            "bad.json.threads: 4294967297 must be an integer in [1, 1024]");
+  EXPECT_EQ(ErrorOf([&] { parse(R"({"threads": 100000)" + lists); }),
+            "bad.json.threads: 100000 must be an integer in [1, 1024]");
+  EXPECT_EQ(ErrorOf([&] { parse(R"({"seed": -1)" + lists); }),
+            "bad.json.seed: -1 must be an integer >= 0");
+  EXPECT_EQ(ErrorOf([&] { parse(R"({"budget": 2.5)" + lists); }),
+            "bad.json.budget: 2.5 must be an integer >= 1");
+  EXPECT_EQ(ErrorOf([&] { parse(R"({"budget": 9223372036854775808)" + lists); }),
+            "bad.json.budget: 9223372036854775808 must be an integer >= 1");
+  EXPECT_EQ(parse(R"({"seed": 18446744073709551615)" + lists).seed, UINT64_MAX);
+  EXPECT_EQ(parse(R"({"trials": 1e1)" + lists).trials, 10);
+  ExperimentSpec spec = parse(R"({"threads": 2)" + lists);
+  spec.threads = kMaxThreads + 1;
+  EXPECT_EQ(ErrorOf([&] { spec.Resolve(Registries::Builtin()); }),
+            "threads = 1025: must be in [1, 1024]");
+}
+
+TEST(Spec, LoadSpecRefusesDeepNestingAndHugeNumbersAsInputErrors) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("trajbench_spec_test_" + std::to_string(::getpid()) + ".json");
+  const auto load = [&](const std::string& text) {
+    std::ofstream(path) << text;
+    return ErrorOf([&] { LoadSpec(path); });
+  };
+  const std::string deep = std::string(60000, '[') + "1" + std::string(60000, ']');
+  EXPECT_EQ(load(R"({"problems": ["sphere"], "algorithms": [{"name": "ga", "options": {"alpha": )" +
+                 deep + "}}]}"),
+            path.string() + ": nested deeper than 64 levels");
+  // 1e400 was an exit-1 "internal error" with nlohmann's own text.
+  EXPECT_EQ(
+      load(
+          R"({"problems": ["sphere"], "algorithms": [{"name": "ga", "options": {"alpha": 1e400}}]})")
+          .rfind(path.string() + ": not valid JSON: number overflow", 0),
+      0u);
+  std::filesystem::remove(path);
 }
 
 TEST(Spec, ResolveRefusesUnknownNamesDuplicatesAndBadOptions) {
@@ -97,11 +150,13 @@ TEST(Spec, ResolveRefusesUnknownNamesDuplicatesAndBadOptions) {
     ExperimentSpec spec = SpecFromJson(nlohmann::json::parse(text), "s.json");
     spec.Resolve(Registries::Builtin());
   };
-  EXPECT_NE(ErrorOf([&] { resolve(R"({"problems": ["sphere"], "algorithms": ["sa"]})"); })
-                .find("algorithms[0] (sa): unknown algorithm 'sa'; valid algorithms: random"),
+  EXPECT_NE(ErrorOf([&] {
+              resolve(R"({"problems": ["sphere"], "algorithms": ["sa"]})");
+            }).find("algorithms[0] (sa): unknown algorithm 'sa'; valid algorithms: random"),
             std::string::npos);
-  EXPECT_EQ(ErrorOf([&] { resolve(R"({"problems": ["sphere", "sphere"], "algorithms": ["random"]})"); }),
-            "problems[1]: label 'sphere' is used twice; give each a distinct label");
+  EXPECT_EQ(
+      ErrorOf([&] { resolve(R"({"problems": ["sphere", "sphere"], "algorithms": ["random"]})"); }),
+      "problems[1]: label 'sphere' is used twice; give each a distinct label");
   EXPECT_EQ(ErrorOf([&] {
               resolve(R"({"problems": [{"name": "sphere", "options": {"dimension": 0}}],
                           "algorithms": ["random"]})");

@@ -1,10 +1,10 @@
 #include "trajbench/results/trial_record.h"
 
-#include <fstream>
-#include <limits>
-
 #include <gtest/gtest.h>
 #include <unistd.h>
+
+#include <fstream>
+#include <limits>
 
 #include "trajbench/core/error.h"
 
@@ -52,6 +52,56 @@ TEST(TrialRecord, MissingFieldsAreNamed) {
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "trial record has no field 'seed'");
   }
+}
+
+TEST(TrialRecord, RefusesIntegersThatDoNotFit) {
+  const auto error_of = [](const nlohmann::json& json) -> std::string {
+    try {
+      TrialRecordFromJson(json);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  auto json = ToJson(Example());
+  json["trial"] = 4294967296ll;  // read as trial 0 before
+  EXPECT_EQ(error_of(json),
+            "trial record field 'trial' = 4294967296: must be an integer in [-2147483648, "
+            "2147483647]");
+  json["trial"] = 1.5;
+  EXPECT_NE(error_of(json), "");
+  json = ToJson(Example());
+  json["seed"] = -1;
+  EXPECT_EQ(error_of(json), "trial record field 'seed' = -1: must be an integer in [0, 2^64 - 1]");
+  json = ToJson(Example());
+  json["evaluations"] = 18446744073709551615ull;
+  EXPECT_EQ(error_of(json),
+            "trial record field 'evaluations' = 18446744073709551615: must be an integer in "
+            "[-2^63, 2^63 - 1]");
+}
+
+TEST(ReadTrialFile, RefusesALineNestedTooDeepNamingIt) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("trajbench_deep_" + std::to_string(::getpid()) + ".jsonl");
+  auto json = ToJson(Example());
+  std::string line = json.dump();
+  // options nested 200,000 deep crashed report, compare, export-ioh and --resume.
+  const std::string deep = std::string(200000, '[') + std::string(200000, ']');
+  const std::string options = "\"options\":{\"population\":250}";
+  ASSERT_NE(line.find(options), std::string::npos);
+  const std::string bad = line.substr(0, line.find(options)) + "\"options\":" + deep +
+                          line.substr(line.find(options) + options.size());
+  {
+    std::ofstream out(path);
+    out << line << '\n' << bad << '\n';
+  }
+  try {
+    ReadTrialFile(path);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), path.string() + ":2: nested deeper than 64 levels");
+  }
+  std::filesystem::remove(path);
 }
 
 TEST(ReadTrialFile, SkipsALastLineCutShortAndNamesABrokenOne) {

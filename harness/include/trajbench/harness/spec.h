@@ -3,11 +3,10 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "trajbench/algorithms/staged.h"
 #include "trajbench/harness/registries.h"
@@ -40,6 +39,10 @@ struct AlgorithmSpec {
   std::optional<StagedOptions> StagedFor(const std::string& problem) const;
 };
 
+// The most threads a run may ask for: beyond that thread creation fails (libgomp gives up near
+// 20,000) long before a machine has the cores to use them.
+inline constexpr int kMaxThreads = 1024;
+
 // Problems x algorithms x trials. Trial t of (problem P, algorithm A) is seeded with
 // DeriveSeed(seed, P's label, A's label, t), so it does not depend on the other entries, the
 // thread count or the order in which trials finish.
@@ -53,7 +56,7 @@ struct ExperimentSpec {
   // every algorithm: the paper's equal-budget comparison. The runner fills ProblemSpec::budget
   // with it once the problems are built.
   std::string budget_from;
-  int threads = 1;              // at most this many cores busy
+  int threads = 1;  // at most this many cores busy, 1 to kMaxThreads
   std::vector<ProblemSpec> problems;
   std::vector<AlgorithmSpec> algorithms;
 
