@@ -1,10 +1,14 @@
 #include "trajbench/algorithms/nlopt_baselines.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <exception>
 #include <limits>
 #include <nlopt.hpp>
 #include <vector>
+
+#include "trajbench/core/error.h"
 
 namespace trajbench {
 namespace {
@@ -58,6 +62,19 @@ class NloptBaseline final : public Algorithm {
       : info_(Info(method)), options_(options) {}
 
   std::string_view name() const override { return info_.name; }
+
+  void Validate(const Problem& problem) const override {
+    // NLopt's CRS2 refuses a population below n + 1 only once it runs ("population 1 should be
+    // >= dimension + 1"); say so before the first trial.
+    const int needed = problem.dimension() + 1;
+    if (info_.method == NloptMethod::kCrs2 && options_.population > 0 &&
+        options_.population < needed) {
+      throw InputError(
+          fmt::format("{}.population = {}: must be 0 (NLopt's default) or >= "
+                      "dimension + 1 = {} on {}",
+                      info_.name, options_.population, needed, problem.name()));
+    }
+  }
 
  protected:
   Termination Search(SearchContext& context) override {

@@ -26,6 +26,9 @@ class StagedRefinement final : public Algorithm {
     return *per_stage * options_.stages;
   }
 
+  // Each stage runs the wrapped algorithm in the same number of variables.
+  void Validate(const Problem& problem) const override { inner_->Validate(problem); }
+
  protected:
   Termination Search(SearchContext& context) override {
     Evaluator& evaluator = context.evaluator;

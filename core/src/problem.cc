@@ -1,5 +1,6 @@
 #include "trajbench/core/problem.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -41,7 +42,9 @@ void Problem::EvaluateBatch(const Eigen::Ref<const Eigen::MatrixXd>& population,
   // Columns of a column-major matrix are contiguous; Eigen::Ref guarantees an inner stride of 1.
   const double* data = population.data();
   const Eigen::Index stride = population.outerStride();
-#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
+  // No more threads than columns: a run may ask for 1024 threads on a batch of 10.
+  const int team = static_cast<int>(std::min<Eigen::Index>(threads, count));
+#pragma omp parallel for num_threads(team) schedule(static) if (team > 1)
   for (Eigen::Index i = 0; i < count; ++i) {
     values[i] = Evaluate(std::span<const double>(data + i * stride, dim));
   }

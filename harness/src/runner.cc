@@ -10,6 +10,7 @@
 #include <ctime>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -19,6 +20,7 @@
 #include <fmt/ranges.h>
 
 #include "trajbench/core/error.h"
+#include "trajbench/core/json.h"
 #include "trajbench/core/rng.h"
 #include "trajbench/algorithms/staged.h"
 #include "trajbench/core/version.h"
@@ -48,6 +50,24 @@ std::vector<std::unique_ptr<Problem>> BuildProblems(const ExperimentSpec& spec,
     }
   }
   return problems;
+}
+
+// Every algorithm's options checked against every problem, before the folder is touched:
+// "algorithms[3] (CRS2) on problems[0] (delta2d): crs2.population = 1: ...".
+void ValidateAgainstProblems(const ExperimentSpec& spec,
+                             const std::vector<std::unique_ptr<Problem>>& problems,
+                             const Registries& registries) {
+  for (std::size_t a = 0; a < spec.algorithms.size(); ++a) {
+    for (std::size_t p = 0; p < spec.problems.size(); ++p) {
+      const auto& algorithm = spec.algorithms[a];
+      try {
+        CreateAlgorithm(registries, algorithm, spec.problems[p].label)->Validate(*problems[p]);
+      } catch (const InputError& e) {
+        throw InputError(fmt::format("algorithms[{}] ({}) on problems[{}] ({}): {}", a,
+                                     algorithm.label, p, spec.problems[p].label, e.what()));
+      }
+    }
+  }
 }
 
 // Sets each problem's budget from `spec.budget_from`'s own evaluation count there.
@@ -288,13 +308,18 @@ RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registri
   }
   const auto problems = BuildProblems(spec, registries);
   ResolveBudgets(spec, problems, registries);
+  ValidateAgainstProblems(spec, problems, registries);
   std::set<TrialKey> done;
   RunOutcome outcome;
   if (has_manifest) {
     const std::string hash = SpecHash(spec);
     nlohmann::json manifest;
     try {
-      manifest = nlohmann::json::parse(std::ifstream(manifest_path));
+      std::ifstream in(manifest_path, std::ios::binary);
+      manifest = ParseJson(std::string(std::istreambuf_iterator<char>(in), {}),
+                           manifest_path.string());
+    } catch (const InputError&) {
+      throw;
     } catch (const std::exception& e) {
       throw InputError(fmt::format("{}: cannot read: {}", manifest_path.string(), e.what()));
     }
@@ -340,6 +365,7 @@ std::vector<TrialRecord> RunExperiment(ExperimentSpec spec, const Registries& re
   spec.Resolve(registries);
   const auto problems = BuildProblems(spec, registries);
   ResolveBudgets(spec, problems, registries);
+  ValidateAgainstProblems(spec, problems, registries);
   std::vector<TrialRecord> records;
   RunTasks(spec, problems, registries, AllTasks(spec), nullptr,
            [&](TrialRecord record) { records.push_back(std::move(record)); });

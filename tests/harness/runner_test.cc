@@ -1,8 +1,8 @@
 #include "trajbench/harness/runner.h"
 
-#include <fstream>
-
 #include <gtest/gtest.h>
+
+#include <fstream>
 
 #include "trajbench/core/error.h"
 
@@ -97,6 +97,31 @@ TEST(RunExperiment, RefusesBadSpecsBeforeAnyWork) {
   spec = SmallSpec();
   spec.algorithms[0].options = {{"batch", -3}};
   EXPECT_THROW(RunExperiment(spec, Registries::Builtin()), InputError);
+}
+
+TEST(RunExperiment, ChecksOptionsAgainstEachProblemBeforeAnyTrial) {
+  // crs2:population=1 passed the option's own rule and failed in every trial at run time.
+  auto spec = SmallSpec();
+  spec.algorithms = {{"random"}, {"crs2", "CRS2", {{"population", 3}}}};
+  try {
+    RunExperiment(spec, Registries::Builtin());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "algorithms[1] (CRS2) on problems[0] (sphere): crs2.population = 3: must be 0 "
+                 "(NLopt's default) or >= dimension + 1 = 7 on sphere");
+  }
+  ScratchDir dir;
+  EXPECT_THROW(RunExperimentToFolder(spec, Registries::Builtin(), dir.path, {.quiet = true}),
+               InputError);
+  EXPECT_FALSE(std::filesystem::exists(dir.path));  // refused before the folder is made
+  // Staged refinement checks the algorithm it wraps; a population that fits is accepted.
+  spec.algorithms = {{"crs2", "CRS2", {{"population", 3}}}};
+  spec.algorithms[0].staged = StagedOptions{};
+  EXPECT_THROW(RunExperiment(spec, Registries::Builtin()), InputError);
+  spec.algorithms = {{"crs2", "CRS2", {{"population", 7}}}};
+  spec.trials = 1;
+  EXPECT_EQ(RunExperiment(spec, Registries::Builtin()).size(), 2u);
 }
 
 TEST(RunExperimentToFolder, WritesManifestAndOneLinePerTrial) {

@@ -72,6 +72,11 @@ class Algorithm {
   // the algorithm simply runs until the budget is spent (random search, NLopt).
   virtual std::optional<std::int64_t> EvaluationsPerRun(int /*dimension*/) const { return {}; }
 
+  // Checks the options against `problem` before any trial runs, for the constraints an
+  // option's own rule cannot express (CRS2 needs a population of at least dimension + 1):
+  // throws InputError naming the option, its value and the constraint. The default accepts.
+  virtual void Validate(const Problem& /*problem*/) const {}
+
  protected:
   virtual Termination Search(SearchContext& context) = 0;
 };
