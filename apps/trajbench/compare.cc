@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "commands.h"
+#include "flags.h"
 #include "trajbench/core/error.h"
 
 namespace trajbench::cli {
@@ -27,18 +28,13 @@ Command AddCompareCommand(CLI::App& app) {
                    "algorithm; auto: exact when the spec hashes agree")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "exact", "statistical"}));
-  command
-      ->add_option("--a12", flags->options.a12_threshold,
-                   "statistical: a regression needs A12(new, base) >= this, or the median loss")
-      ->capture_default_str()
-      ->check(CLI::Range(0.5, 1.0));
-  command
-      ->add_option("--median-loss", flags->options.median_loss,
-                   "statistical: ... or the median worse by more than this fraction")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  command->add_option("--alpha", flags->options.alpha, "significance level, after Holm")
-      ->capture_default_str();
+  AddRealFlag(command, "--a12", flags->options.a12_threshold,
+              "statistical: a regression needs A12(new, base) >= this, or the median loss", 0.5,
+              false, 1.0);
+  AddRealFlag(command, "--median-loss", flags->options.median_loss,
+              "statistical: ... or the median worse by more than this fraction", 0.0, false);
+  AddRealFlag(command, "--alpha", flags->options.alpha, "significance level, after Holm", 0.0,
+              true, 1.0);
   command->add_option("--out", flags->out, "also write the Markdown summary to this file");
   return {command, [flags] {
             CompareOptions options = flags->options;

@@ -1,12 +1,13 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include <charconv>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "flags.h"
 #include "trajbench/core/error.h"
 #include "trajbench/core/options.h"
+#include "trajbench/core/parse.h"
 #include "trajbench/problems/export.h"
 #include "trajbench/problems/trajectory_problem.h"
 
@@ -30,11 +31,12 @@ std::vector<double> ParseNumbers(const std::string& text, const std::string& wha
     std::string item = text.substr(start, end - start);
     item.erase(0, item.find_first_not_of(' '));
     item.erase(item.find_last_not_of(' ') + 1);
-    double value = 0;
-    const auto [stop, error] = std::from_chars(item.data(), item.data() + item.size(), value);
-    if (item.empty() || error != std::errc() || stop != item.data() + item.size())
-      throw InputError(fmt::format("{} = \"{}\": '{}' is not a number", what, text, item));
-    values.push_back(value);
+    const auto value = ParseFiniteReal(item);
+    if (!value) {
+      throw InputError(
+          fmt::format("{} = \"{}\": '{}' is not a finite number", what, text, item));
+    }
+    values.push_back(*value);
     start = end + 1;
   }
   return values;
@@ -118,11 +120,8 @@ Command AddEvalCommand(CLI::App& app, const Registries& registries) {
       ->allow_extra_args(false);
   command->add_option("--set", args->set, "problem options, key=value,...");
   command->add_flag("--json", args->json, "machine-readable output");
-  command
-      ->add_option("--omega-max", args->omega_max,
-                   "maximum drive speed for the duration of eq. (2), units per second")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+  AddRealFlag(command, "--omega-max", args->omega_max,
+              "maximum drive speed for the duration of eq. (2), units per second", 0.0, true);
   return {command, [args, &registries] { return Evaluate(*args, registries); }};
 }
 

@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "flags.h"
 #include "figures.h"
 #include "trajbench/results/report.h"
 
@@ -15,10 +16,8 @@ Command AddReportCommand(CLI::App& app, const Registries& registries) {
   auto options = std::make_shared<ReportOptions>();
   command->add_option("dir", *dir, "result folder")->required();
   command->add_option("--out", *out, "where to write the report files (default: the folder)");
-  command->add_option("--tolerance", options->success_relative,
-                      "success: relative distance to the reference value")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+  AddRealFlag(command, "--tolerance", options->success_relative,
+              "success: relative distance to the reference value", 0.0, false);
   command->add_option("--alpha", options->alpha, "significance level (0.05 or 0.10)")
       ->capture_default_str()
       ->check(CLI::IsMember({0.05, 0.10}));

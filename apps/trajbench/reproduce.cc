@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "flags.h"
 #include "figures.h"
 #include "interrupt.h"
 #include "trajbench/harness/paper.h"
@@ -27,7 +28,8 @@ Command AddReproduceCommand(CLI::App& app, const Registries& registries) {
   command->add_flag("--quiet,-q", flags->quiet, "no progress display");
   command->add_flag("--figures", flags->figures,
                     "also the figures, the tasks' exports and report.html (as report --figures)");
-  command->add_option("--threads", flags->threads, "cores to use")->capture_default_str();
+  AddIntegerFlag<int>(command, "--threads", flags->threads,
+                      fmt::format("cores to use, at most {}", kMaxThreads), 1, kMaxThreads);
   command->add_option("--algorithms,-a", flags->algorithms,
                       "run only the trials of these labels (GA GWO PSO CRS2 ISRES ESCH); "
                       "--resume later runs the rest");

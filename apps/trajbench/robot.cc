@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "flags.h"
 #include "trajbench/core/error.h"
 #include "trajbench/problems/delta_robot.h"
 
@@ -76,8 +77,14 @@ Command AddRobotCommand(CLI::App& app) {
   auto args = std::make_shared<RobotArguments>();
   auto* ik = command->add_subcommand("ik", "drive angles (deg) of a platform position (mm)");
   auto* fk = command->add_subcommand("fk", "platform position (mm) of drive angles (deg)");
-  ik->add_option("position", args->values, "X Y Z in mm")->expected(3)->required();
-  fk->add_option("angles", args->values, "theta1 theta2 theta3 in deg")->expected(3)->required();
+  ik->add_option("position", args->values, "X Y Z in mm")
+      ->expected(3)
+      ->required()
+      ->check(kFiniteReal);
+  fk->add_option("angles", args->values, "theta1 theta2 theta3 in deg")
+      ->expected(3)
+      ->required()
+      ->check(kFiniteReal);
   for (auto* sub : {ik, fk}) {
     sub->add_option("--geometry", args->geometry,
                     "s_B,s_P,L,l in mm (default 400,100,300,700; IRB 340: 567,76,524,1244)");

@@ -2,6 +2,7 @@
 #include <fmt/std.h>
 
 #include "commands.h"
+#include "flags.h"
 #include "interrupt.h"
 #include "trajbench/core/error.h"
 #include "trajbench/harness/runner.h"
@@ -23,10 +24,11 @@ struct SpecFlags {
         ->check(CLI::ExistingFile);
     command->add_option("--problems,-p", problems, "problems, as name or name:key=value,...");
     command->add_option("--algorithms,-a", algorithms, "algorithms, as name or name:key=value,...");
-    command->add_option("--trials", trials, "trials per problem and algorithm");
-    command->add_option("--seed", seed, "master seed");
-    command->add_option("--budget", budget, "evaluations per trial");
-    command->add_option("--threads", threads, "cores to use");
+    AddIntegerFlag<int>(command, "--trials", trials, "trials per problem and algorithm", 1);
+    AddIntegerFlag<std::uint64_t>(command, "--seed", seed, "master seed", 0);
+    AddIntegerFlag<std::int64_t>(command, "--budget", budget, "evaluations per trial", 1);
+    AddIntegerFlag<int>(command, "--threads", threads,
+                        fmt::format("cores to use, at most {}", kMaxThreads), 1, kMaxThreads);
   }
 
   ExperimentSpec Build() const {

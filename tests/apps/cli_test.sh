@@ -36,7 +36,7 @@ expect 2 "unknown algorithm 'sa'; valid algorithms: random" -- run -p sphere -a 
 expect 2 "unknown problem 'moon'" -- run -p moon -a random -o "$out"
 expect 2 "random.batch = 0: must be in \[1, 1000000\]" -- run -p sphere -a random:batch=0 -o "$out"
 expect 2 "unknown option 'bach' for 'random'" -- run -p sphere -a random:bach=3 -o "$out"
-expect 2 "budget = 0: must be >= 1" -- run -p sphere -a random --budget 0 -o "$out"
+expect 2 "budget = \"0\": must be an integer >= 1" -- run -p sphere -a random --budget 0 -o "$out"
 expect 2 "give a spec file, or both --problems and --algorithms" -- run -o "$out"
 expect 2 "output is required" -- run -p sphere -a random
 [[ ! -e "$out" ]] || { echo "FAIL: a refused run created $out"; failures=$((failures + 1)); }
@@ -154,6 +154,44 @@ if [[ -e "$out/d2/A_theta.stl" ]]; then echo "FAIL: a 2D set exported as STL"; f
 expect 0 "free.json  free: [0-9]+ cells" -- export maze2d -o "$out/maze"
 expect 2 "export: 'sphere' is not a trajectory problem" -- export sphere -o "$out/s"
 expect 2 "export: trajectory 0 has 2 values; maze2d needs 14" -- export maze2d -o "$out/maze" --x 1,2
+
+# Strict numbers (issue 11): refused with the value as given, exit 2, nothing written.
+strict=$scratch/strict
+run_small=(run -q -p sphere:dimension=2 -a random -o "$strict")
+expect 2 "trials = \"0x10\": must be an integer >= 1" -- "${run_small[@]}" --trials 0x10
+expect 2 "trials = \"2147483648\": must be an integer >= 1" -- "${run_small[@]}" --trials 2147483648
+expect 2 "trials = \"4294967297\": must be an integer >= 1" -- "${run_small[@]}" --trials 4294967297
+expect 2 "budget = \"2\^63\": must be an integer >= 1" -- "${run_small[@]}" --budget '2^63'
+expect 2 "budget = \"9223372036854775808\": must be an integer >= 1" -- "${run_small[@]}" --budget 9223372036854775808
+expect 2 "budget = \"18446744073709551615\": must be an integer >= 1" -- "${run_small[@]}" --budget 18446744073709551615
+expect 2 "seed = \"-1\": must be an integer in \[0, 2\^64 - 1\]" -- "${run_small[@]}" --seed -1
+expect 2 "seed = \"18446744073709551616\": must be an integer in \[0, 2\^64 - 1\]" -- "${run_small[@]}" --seed 18446744073709551616
+expect 2 "threads = \"100000\": must be an integer in \[1, 1024\]" -- "${run_small[@]}" --threads 100000
+expect 2 "threads = \"0\": must be an integer in \[1, 1024\]" -- reproduce --quick -o "$strict" --threads 0
+expect 2 "random.batch = \"1.5\": must be an integer" -- run -q -p sphere -a random:batch=1.5 -o "$strict"
+expect 2 "maze2d.epsilon = \"inf\": must be a finite number" -- run -q -p maze2d:epsilon=inf -a random -o "$strict"
+expect 2 "crs2.population = 1: must be 0 \(NLopt's default\) or >= dimension \+ 1 = 7" -- "${run_small[@]/sphere:dimension=2/sphere}" -a crs2:population=1
+[[ ! -e "$strict" ]] || { echo "FAIL: a refused run created $strict"; failures=$((failures + 1)); }
+expect 2 "--x = \"nan,0,0,0,0,0\": 'nan' is not a finite number" -- eval delta2d --x nan,0,0,0,0,0
+expect 2 "omega-max = \"nan\": must be a finite number > 0" -- eval delta2d --x 0,0,0,0,0,0 --omega-max nan
+expect 2 "omega-max = \"inf\": must be a finite number > 0" -- eval delta2d --x 0,0,0,0,0,0 --omega-max inf
+expect 2 "must be a finite number" -- robot ik 0 0 nan
+cat >"$scratch/deep.json" <<JSON
+{"problems": ["sphere"], "algorithms": [{"name": "ga", "options": {"alpha": $(printf '%.0s[' {1..60000})1$(printf '%.0s]' {1..60000})}}]}
+JSON
+expect 2 "deep.json: nested deeper than 64 levels" -- run "$scratch/deep.json" -o "$strict"
+echo '{"problems": ["sphere"], "algorithms": [{"name": "ga", "options": {"mutation": 1e400}}]}' >"$scratch/huge.json"
+expect 2 "huge.json: not valid JSON: number overflow" -- run "$scratch/huge.json" -o "$strict"
+echo '{"trials": 4294967297, "problems": ["sphere"], "algorithms": ["random"]}' >"$scratch/wrap.json"
+expect 2 "wrap.json.trials: 4294967297 must be an integer >= 1" -- run "$scratch/wrap.json" -o "$strict"
+echo '{"threads": 4294967297, "problems": ["sphere"], "algorithms": ["random"]}' >"$scratch/threads.json"
+expect 2 "threads.json.threads: 4294967297 must be an integer in \[1, 1024\]" -- run "$scratch/threads.json" -o "$strict"
+[[ ! -e "$strict" ]] || { echo "FAIL: a refused run created $strict"; failures=$((failures + 1)); }
+expect 0 "sphere +random +1 " -- run -q -p sphere:dimension=2 -a random --trials 1 --budget 100 --threads 1024 -o "$strict"
+expect 2 "tolerance = \"nan\": must be a finite number >= 0" -- report "$strict" --tolerance nan
+expect 2 "a12 = \"nan\": must be a number in \[0.5, 1\]" -- compare "$strict" "$strict" --a12 nan
+sed -i 's/"trial":0/"trial":4294967296/' "$strict/trials.jsonl"
+expect 2 "trials.jsonl:1: trial record field 'trial' = 4294967296: must be an integer" -- report "$strict"
 rm -rf "$out"
 
 if [[ $failures -ne 0 ]]; then
