@@ -4,9 +4,13 @@
 JOBS ?= 2
 BUILD ?= build/release
 SANITIZE_BUILD ?= build/sanitize
+FUZZ_BUILD ?= build/fuzz
+FUZZ_SECONDS ?= 60
+TSAN_BUILD ?= build/tsan
+CLANG_CXX ?= clang++-14
 CMAKE_FLAGS ?=
 
-.PHONY: demo test sanitize bench build setup format clean
+.PHONY: demo test sanitize fuzz tsan bench build setup format clean
 
 # The main job: the paper's three experiments at the quick scale (replaces out/paper-quick).
 demo: build
@@ -23,6 +27,27 @@ sanitize: setup
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(SANITIZE_BUILD) -j $(JOBS) --output-on-failure
+
+# The libFuzzer targets of fuzz/ (clang, ASan, UBSan), each run for FUZZ_SECONDS from seeds made
+# of the real files; fails on any crash, which it leaves in $(FUZZ_BUILD)/crashes.
+fuzz: setup
+	CXX=$(CLANG_CXX) cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DTRAJBENCH_FUZZ=ON -DTRAJBENCH_BUILD_TESTS=OFF -DTRAJBENCH_BUILD_BENCHMARKS=OFF $(CMAKE_FLAGS)
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_spec fuzz_options fuzz_trial_record \
+	  fuzz_result_folder
+	bash fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS) spec options trial_record result_folder
+
+# The threaded paths (batch evaluation, the runner's workers, progress) under ThreadSanitizer:
+# clang with LLVM's libomp and its TSan annotations (Archer); g++'s libgomp is not annotated and
+# gives false reports. Any report fails the run.
+TSAN_TESTS ?= Evaluator.*:Problem.Batch*:RunExperiment*:Progress.*
+tsan: setup
+	CXX=$(CLANG_CXX) cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DTRAJBENCH_TSAN=ON -DTRAJBENCH_BUILD_BENCHMARKS=OFF -DTRAJBENCH_TEST_INSTALL=OFF $(CMAKE_FLAGS)
+	cmake --build $(TSAN_BUILD) -j $(JOBS) --target trajbench_tests
+	TSAN_OPTIONS="halt_on_error=1 ignore_noninstrumented_modules=1" \
+	  OMP_TOOL_LIBRARIES=$$(dirname $$(readlink -f $$(command -v $(CLANG_CXX))))/../lib/libarcher.so \
+	  $(TSAN_BUILD)/tests/trajbench_tests --gtest_filter='$(TSAN_TESTS)'
 
 bench: build
 	$(BUILD)/bench/trajbench_bench

@@ -11,6 +11,8 @@ packages=(
   valgrind jq  # the instruction-count gate (scripts/instruction_gate.sh)
   ccache  # a compiler cache that rebuilds of other checkouts share (CMake uses it when found)
   python3-scipy python3-matplotlib  # statistics references and figures, for /usr/bin/python3
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev  # make fuzz: libFuzzer targets with ASan and UBSan
+  libomp-14-dev  # make tsan: LLVM's OpenMP runtime and its ThreadSanitizer annotations (Archer)
 )
 
 missing=()

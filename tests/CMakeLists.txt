@@ -5,7 +5,9 @@ include(GoogleTest)
 add_executable(trajbench_tests
   core/algorithm_test.cc
   core/evaluator_test.cc
+  core/json_test.cc
   core/options_test.cc
+  core/parse_test.cc
   core/problem_test.cc
   core/registry_test.cc
   core/rng_test.cc
@@ -28,6 +30,7 @@ add_executable(trajbench_tests
   algorithms/pso_test.cc
   algorithms/random_search_test.cc
   algorithms/staged_test.cc
+  harness/progress_test.cc
   harness/runner_test.cc
   harness/task_export_test.cc
   harness/spec_test.cc

@@ -1,0 +1,48 @@
+"""Writes the fuzz targets' seed inputs, made of the real files: the committed baseline result
+folder (its manifest, its spec, its trial records and their options) and README's spec example.
+
+usage: make_seeds.py SOURCE_DIR CORPUS_DIR   (CORPUS_DIR/NAME/ for each target; existing
+inputs are kept, so a corpus grows from run to run)
+"""
+import json
+import pathlib
+import re
+import sys
+
+source, corpus = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
+baseline = source / "results" / "baselines" / "paper-quick"
+manifest_text = (baseline / "manifest.json").read_text()
+manifest = json.loads(manifest_text)
+lines = (baseline / "trials.jsonl").read_text().splitlines()
+# One record per (problem, algorithm): every option set and trace shape, without 30 copies.
+records, seen = [], set()
+for line in lines:
+    record = json.loads(line)
+    key = (record["problem"], record["algorithm"])
+    if key not in seen:
+        seen.add(key)
+        records.append(line)
+readme = (source / "README.md").read_text()
+specs = [json.dumps(manifest["spec"])]
+specs += [block for block in re.findall(r"```json\n(.*?)```", readme, re.S) if '"problems"' in block]
+
+
+def write(target, name, text):
+    folder = corpus / target
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / f"seed-{name}").write_bytes(text.encode())
+
+
+for i, spec in enumerate(specs):
+    write("spec", f"{i}", spec)
+for i, line in enumerate(records):
+    write("trial_record", f"{i}", line)
+    options = json.loads(line)["options"]
+    options.pop("staged", None)
+    # options: byte 0 picks the entry (any value works), byte 1's low bit: 1 JSON, 0 k=v text.
+    write("options", f"json-{i}", chr(i % 64 + 32) + "1" + json.dumps(options))
+    write("options", f"text-{i}",
+          chr(i % 64 + 32) + "0" + ",".join(f"{k}={v}" for k, v in options.items()))
+write("result_folder", "baseline", manifest_text + "\n---\n" + "\n".join(records[:3]) + "\n")
+write("result_folder", "cut", manifest_text + "\n---\n" + records[0] + "\n" + records[1][:40])
+print(f"seeds: {len(specs)} specs, {len(records)} records in {corpus}")
