@@ -4,9 +4,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "commands.h"
 #include "trajbench/core/error.h"
+#include "trajbench/core/json.h"
 
 namespace trajbench::cli {
 namespace {
@@ -26,9 +28,10 @@ void RefuseOtherExport(const TrajectoryProblem& problem, const std::string& dire
   if (!std::filesystem::exists(path, error)) return;
   nlohmann::json existing;
   try {
-    existing = nlohmann::json::parse(std::ifstream(path));  // depth limit: see core/json.h
-  } catch (const nlohmann::json::exception&) {
-    existing = nullptr;
+    std::ifstream in(path, std::ios::binary);
+    existing = ParseJson(std::string(std::istreambuf_iterator<char>(in), {}), path.string());
+  } catch (const InputError&) {
+    existing = nullptr;  // not a task.json of ours: another export
   }
   const nlohmann::json task = TaskToJson(problem);
   bool same = existing.is_object();

@@ -11,12 +11,14 @@
 #include <ctime>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <mutex>
 #include <set>
 #include <thread>
 #include <tuple>
 
 #include "trajbench/core/error.h"
+#include "trajbench/core/json.h"
 #include "trajbench/core/rng.h"
 #include "trajbench/algorithms/staged.h"
 #include "trajbench/core/version.h"
@@ -77,6 +79,24 @@ std::vector<std::unique_ptr<Problem>> BuildProblems(const ExperimentSpec& spec,
     }
   }
   return problems;
+}
+
+// Every algorithm's options checked against every problem, before the folder is touched:
+// "algorithms[3] (CRS2) on problems[0] (delta2d): crs2.population = 1: ...".
+void ValidateAgainstProblems(const ExperimentSpec& spec,
+                             const std::vector<std::unique_ptr<Problem>>& problems,
+                             const Registries& registries) {
+  for (std::size_t a = 0; a < spec.algorithms.size(); ++a) {
+    for (std::size_t p = 0; p < spec.problems.size(); ++p) {
+      const auto& algorithm = spec.algorithms[a];
+      try {
+        CreateAlgorithm(registries, algorithm, spec.problems[p].label)->Validate(*problems[p]);
+      } catch (const InputError& e) {
+        throw InputError(fmt::format("algorithms[{}] ({}) on problems[{}] ({}): {}", a,
+                                     algorithm.label, p, spec.problems[p].label, e.what()));
+      }
+    }
+  }
 }
 
 // Sets each problem's budget from `spec.budget_from`'s own evaluation count there.
@@ -272,6 +292,7 @@ RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registri
                     control.resume);
   const auto problems = BuildProblems(spec, registries);
   ResolveBudgets(spec, problems, registries);
+  ValidateAgainstProblems(spec, problems, registries);
 
   ResultWriter writer(dir);  // creates the folder and holds its lock until the run ends
   const bool has_manifest = writer.has_manifest();
@@ -325,6 +346,7 @@ std::vector<TrialRecord> RunExperiment(ExperimentSpec spec, const Registries& re
   CheckTrialCounts(spec);
   const auto problems = BuildProblems(spec, registries);
   ResolveBudgets(spec, problems, registries);
+  ValidateAgainstProblems(spec, problems, registries);
   std::vector<TrialRecord> records;
   RunTasks(spec, problems, registries, AllTasks(spec), nullptr,
            [&](TrialRecord record) { records.push_back(std::move(record)); });

@@ -9,9 +9,11 @@
 #include <cstring>
 #include <ctime>
 #include <fstream>
+#include <iterator>
 #include <set>
 
 #include "trajbench/core/error.h"
+#include "trajbench/core/json.h"
 #include "trajbench/core/rng.h"
 
 namespace trajbench {
@@ -235,12 +237,8 @@ ResultFolder LoadResultFolder(const std::filesystem::path& dir) {
   if (!in || std::filesystem::is_directory(manifest_path, error)) {
     throw IoError(fmt::format("cannot read {}", manifest_path.string()));
   }
-  try {
-    // depth limit: see core/json.h
-    folder.manifest = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(fmt::format("{}: not valid JSON: {}", manifest_path.string(), e.what()));
-  }
+  folder.manifest =
+      ParseJson(std::string(std::istreambuf_iterator<char>(in), {}), manifest_path.string());
   folder.info = ManifestFromJson(folder.manifest, manifest_path.string());
   const Manifest& m = folder.info;
   folder.problems = m.problems;
