@@ -6,6 +6,9 @@
 #include <map>
 #include <memory>
 
+#include "trajbench/algorithms/ga.h"
+#include "trajbench/algorithms/gwo.h"
+#include "trajbench/algorithms/pso.h"
 #include "trajbench/core/rng.h"
 #include "trajbench/harness/registries.h"
 #include "trajbench/problems/detail/reference_cost.h"
@@ -83,8 +86,14 @@ void BM_TrajectoryCost(benchmark::State& state) {
   int feasible = 0;
   for (int j = 0; j < kCandidates; ++j)
     feasible += problem.IsFeasible({population.col(j).data(), static_cast<std::size_t>(dim)});
+  // The walk itself: the verdict memo would answer every segment of these fixed candidates
+  // after the first round (BM_AlgorithmOnTask measures it where it applies).
   const auto evaluate = [&](std::span<const double> x) {
-    if (!reference) return problem.Evaluate(x);
+    if (!reference) {
+      return problem.space_dimension() == 2
+                 ? dynamic_cast<const GridTrajectoryProblem<2>&>(problem).EvaluateWithoutMemo(x)
+                 : dynamic_cast<const GridTrajectoryProblem<3>&>(problem).EvaluateWithoutMemo(x);
+    }
     return problem.space_dimension() == 2 ? ReferenceCost<2>(problem, x)
                                           : ReferenceCost<3>(problem, x);
   };
@@ -107,6 +116,44 @@ BENCHMARK(BM_TrajectoryCost)
     ->ArgsProduct({{0, 1, 2}, {0, 1}, {0, 1}})
     ->ArgNames({"task", "near", "ref"})
     ->Unit(benchmark::kMicrosecond);
+
+// A whole run of GA, PSO or GWO on a task, one thread, with the paper's maze sizes
+// (H 2000, S_GA = H / 2, S_GWO = H) and few generations: F' as the algorithms call it,
+// through the verdict memo (the GA's children meet most of their parents' segments again,
+// PSO and GWO move every vertex). Per evaluation, the algorithm's own work included.
+// args: task index, algorithm (0 GA, 1 PSO, 2 GWO).
+void BM_AlgorithmOnTask(benchmark::State& state) {
+  static const char* kTasks[] = {"delta2d", "delta3d", "maze2d"};
+  const TrajectoryProblem& problem = Task(kTasks[state.range(0)]);
+  std::unique_ptr<Algorithm> algorithm;
+  switch (state.range(1)) {
+    case 0:
+      algorithm = std::make_unique<GeneticAlgorithm>(
+          GaOptions{.population = 2000, .generations = 10, .crossovers = 1000});
+      break;
+    case 1:
+      algorithm = std::make_unique<ParticleSwarm>(PsoOptions{.population = 2000, .iterations = 10});
+      break;
+    default:
+      algorithm = std::make_unique<GreyWolf>(
+          GwoOptions{.population = 2000, .iterations = 10, .offspring = 2000});
+  }
+  std::int64_t evaluations = 0;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    Rng rng(seed++);
+    const RunResult result = algorithm->Run(problem, {.budget = 1000000000, .threads = 1}, rng);
+    evaluations += result.evaluations;
+    benchmark::DoNotOptimize(result.best_value);
+  }
+  state.SetLabel(std::string(kTasks[state.range(0)]) + " " + std::string(algorithm->name()));
+  state.counters["per_eval"] = benchmark::Counter(
+      static_cast<double>(evaluations), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_AlgorithmOnTask)
+    ->ArgsProduct({{0, 1, 2}, {0, 1, 2}})
+    ->ArgNames({"task", "algo"})
+    ->Unit(benchmark::kMillisecond);
 
 // Building a task from its default options; args: task index, threads.
 void BM_BuildTask(benchmark::State& state) {

@@ -31,6 +31,7 @@
 
 #include "trajbench/core/rng.h"
 #include "trajbench/harness/registries.h"
+#include "trajbench/problems/trajectory_problem.h"
 
 namespace {
 
@@ -80,6 +81,13 @@ std::vector<Section> Sections() {
        rastrigin6,
        "gwo",
        {{"population", 200}, {"iterations", 50}, {"offspring", 200}}},
+      // The GA on the maze with the evaluation in: its children meet their parents' segments
+      // again, which the trajectory tasks' verdict memo answers without a walk.
+      {"run:ga-maze2d",
+       "maze2d",
+       defaults,
+       "ga",
+       {{"population", 200}, {"generations", 20}, {"crossovers", 100}}},
   };
 }
 
@@ -114,9 +122,18 @@ std::function<double()> Prepare(const Section& section, const Registries& regist
     points.push_back(std::move(x));
   }
   const int count = section.count;
-  return [&problem, &points, count] {
+  // The trajectory tasks without their verdict memo, which would answer every evaluation
+  // after the first round of the fixed candidates: these sections count the walk itself.
+  const auto* grid2 = dynamic_cast<const trajbench::GridTrajectoryProblem<2>*>(problem.get());
+  const auto* grid3 = dynamic_cast<const trajbench::GridTrajectoryProblem<3>*>(problem.get());
+  return [&problem, &points, count, grid2, grid3] {
     double sum = 0;
-    for (int i = 0; i < count; ++i) sum += problem->Evaluate(points[i % points.size()]);
+    for (int i = 0; i < count; ++i) {
+      const std::vector<double>& x = points[i % points.size()];
+      sum += grid2   ? grid2->EvaluateWithoutMemo(x)
+             : grid3 ? grid3->EvaluateWithoutMemo(x)
+                     : problem->Evaluate(x);
+    }
     return sum;
   };
 }

@@ -1,4 +1,5 @@
 #include <chrono>
+#include <ctime>
 
 #include <fmt/format.h>
 
@@ -35,6 +36,7 @@ Command AddReproduceCommand(CLI::App& app, const Registries& registries) {
             ExperimentSpec spec = PaperSpec(flags->quick);
             spec.threads = flags->threads;
             const auto start = std::chrono::steady_clock::now();
+            const std::clock_t cpu_start = std::clock();  // the process' CPU time, all threads
             const RunOutcome outcome = RunExperimentToFolder(
                 spec, registries, flags->output,
                 {.resume = flags->resume,
@@ -43,6 +45,7 @@ Command AddReproduceCommand(CLI::App& app, const Registries& registries) {
                  .only_algorithms = flags->algorithms});
             const double elapsed =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
             if (outcome.stopped) {
               fmt::print(stderr, "stopped: {} of {} trials are in {}; rerun with --resume\n",
                          outcome.already_done + outcome.finished, outcome.total, flags->output);
@@ -59,10 +62,14 @@ Command AddReproduceCommand(CLI::App& app, const Registries& registries) {
                                 record.algorithm == "PSO";
               (ours ? in_house : baselines) += record.result.wall_seconds;
             }
-            fmt::print("{} trials ({} run now) in {:.1f} s on {} threads; trial time: GA/GWO/PSO "
-                       "{:.1f} s, CRS2/ISRES/ESCH {:.1f} s\nreport: {}/report.md\n",
-                       outcome.total, outcome.finished, elapsed, spec.threads, in_house, baselines,
-                       flags->output);
+            // CPU / (threads x wall): how busy the cores were; a long trial running alone at
+            // the end, or other work on the machine, lowers it.
+            const double busy = elapsed > 0 ? cpu / (spec.threads * elapsed) : 0.0;
+            fmt::print("{} trials ({} run now) in {:.1f} s on {} threads, {:.1f} s CPU ({:.0f}% "
+                       "of threads x wall); trial time: GA/GWO/PSO {:.1f} s, CRS2/ISRES/ESCH "
+                       "{:.1f} s\nreport: {}/report.md\n",
+                       outcome.total, outcome.finished, elapsed, spec.threads, cpu, 100.0 * busy,
+                       in_house, baselines, flags->output);
             const int figures = flags->figures ? MakeFigures(folder, flags->output, registries) : 0;
             return outcome.failed ? 1 : figures;
           }};

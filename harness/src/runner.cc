@@ -99,6 +99,18 @@ bool RunTasks(const ExperimentSpec& spec, const std::vector<std::unique_ptr<Prob
               const Registries& registries, const std::vector<Task>& tasks,
               const std::atomic<bool>* stop, const std::function<void(TrialRecord)>& sink) {
   if (tasks.empty()) return false;
+  // Long trials first, so that the last ones to finish are short and no core idles at the end
+  // while one long trial runs alone. The expected cost is budget x dimension; the order changes
+  // nothing else (each trial's seed is its own, and records are keyed, not positional).
+  std::vector<std::size_t> order(tasks.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const auto expected_cost = [&](const Task& task) {
+    return static_cast<double>(spec.BudgetFor(spec.problems[task.problem])) *
+           problems[task.problem]->dimension();
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    return expected_cost(tasks[x]) > expected_cost(tasks[y]);
+  });
   const int workers = std::min<int>(spec.threads, static_cast<int>(tasks.size()));
   const int threads_per_trial = std::max(1, spec.threads / workers);
   std::atomic<std::size_t> next{0};
@@ -106,14 +118,15 @@ bool RunTasks(const ExperimentSpec& spec, const std::vector<std::unique_ptr<Prob
   std::mutex sink_mutex;
   std::exception_ptr error;
   const auto work = [&] {
-    for (std::size_t i = next++; i < tasks.size(); i = next++) {
+    for (std::size_t n = next++; n < tasks.size(); n = next++) {
       if ((stop && stop->load()) || stopped.load()) {
         stopped = true;
         return;
       }
+      const Task& task = tasks[order[n]];
       try {
-        TrialRecord record = RunTrial(spec, *problems[tasks[i].problem], registries, tasks[i],
-                                      threads_per_trial, stop);
+        TrialRecord record =
+            RunTrial(spec, *problems[task.problem], registries, task, threads_per_trial, stop);
         if (record.result.termination == Termination::kStopped) {
           stopped = true;
           return;

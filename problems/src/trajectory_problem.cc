@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <atomic>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -34,6 +36,53 @@ SegmentLengths<Dim> Lengths(const std::array<double, Dim>& from,
   return lengths;
 }
 
+// Marks for the verdict memos: one per task built in this process, never reused, so a memo
+// entry of a destroyed task cannot be taken for one of a new task at the same address.
+std::atomic<std::uint64_t> g_next_memo_owner{1};
+
+// A thread's memo of segment verdicts: a direct-mapped table keyed by the task's mark and the
+// exact bits of both ends in grid coordinates, of which the verdict is a pure function. A hit
+// returns the verdict the walk returned for those very bits; a miss walks and overwrites the
+// slot. So the memo changes the work, never a value. A fixed array in thread-local storage
+// (zero = empty, marks start at 1): no allocation, no locking, and the same values for any
+// thread count or schedule. 2^13 slots (320 KiB in 2D, 448 KiB in 3D) hold the live segments
+// of a few thousand individuals; measured on the GA (README, Performance).
+template <int Dim>
+struct VerdictMemo {
+  static constexpr int kSlotBits = 13;
+  struct Slot {
+    std::uint64_t tag = 0;  // 2 x mark + verdict (1 inside), 0 when empty
+    std::array<std::uint64_t, 2 * Dim> ends{};
+  };
+  std::array<Slot, std::size_t{1} << kSlotBits> slots{};
+
+  static std::array<std::uint64_t, 2 * Dim> Ends(const std::array<double, Dim>& from,
+                                                 const std::array<double, Dim>& to) {
+    std::array<std::uint64_t, 2 * Dim> ends;
+    for (int axis = 0; axis < Dim; ++axis) {
+      ends[axis] = std::bit_cast<std::uint64_t>(from[axis]);
+      ends[Dim + axis] = std::bit_cast<std::uint64_t>(to[axis]);
+    }
+    return ends;
+  }
+  static std::size_t SlotOf(std::uint64_t owner, const std::array<std::uint64_t, 2 * Dim>& ends) {
+    // Independent multiplications by odd constants (they pipeline), then a fold: the high bits
+    // depend on every bit of every end.
+    constexpr std::uint64_t kOdd[6] = {0x9e3779b97f4a7c15, 0xc2b2ae3d27d4eb4f, 0x165667b19e3779f9,
+                                       0xd6e8feb86659fd93, 0xff51afd7ed558ccd, 0xc4ceb9fe1a85ec53};
+    std::uint64_t hash = owner * 0x94d049bb133111eb;
+    for (int k = 0; k < 2 * Dim; ++k) hash += (ends[k] ^ (ends[k] >> 29)) * kOdd[k];
+    hash ^= hash >> 31;
+    return static_cast<std::size_t>((hash * 0xbf58476d1ce4e5b9) >> (64 - kSlotBits));
+  }
+};
+
+template <int Dim>
+VerdictMemo<Dim>& ThreadMemo() {
+  thread_local VerdictMemo<Dim> memo;
+  return memo;
+}
+
 }  // namespace
 
 template <int Dim>
@@ -51,10 +100,18 @@ GridTrajectoryProblem<Dim>::GridTrajectoryProblem(std::string name, CellGrid<Dim
       free_vertices_(free_vertices),
       weights_(weights),
       unit_(std::move(unit)) {
+  memo_owner_ = g_next_memo_owner.fetch_add(1, std::memory_order_relaxed);
   if (free_vertices < 1 || dimension() != free_vertices * Dim) {
     throw InputError(fmt::format("{}: {} free vertices of {} coordinates need {} bounds, got {}",
                                  this->name(), free_vertices, Dim, free_vertices * Dim,
                                  dimension()));
+  }
+  for (int axis = 0; axis < Dim; ++axis) {
+    int exponent = 0;
+    const double mantissa = std::frexp(workspace_.resolution()[axis], &exponent);
+    // 2^(exponent - 1), its inverse a normal double too: the product rounds as the quotient.
+    if (mantissa == 0.5 && std::abs(exponent) < 1000)
+      grid_scale_[axis] = std::ldexp(1.0, 1 - exponent);
   }
 }
 
@@ -72,7 +129,9 @@ typename GridTrajectoryProblem<Dim>::Point GridTrajectoryProblem<Dim>::Vertex(
 template <int Dim>
 bool GridTrajectoryProblem<Dim>::ToGrid(const Point& q, Point& u) const {
   for (int axis = 0; axis < Dim; ++axis) {
-    u[axis] = workspace_.ToGrid(axis, q[axis]);
+    // CellGrid::ToGrid's (q + k) / Delta, as a multiplication where that is exact.
+    u[axis] = grid_scale_[axis] != 0.0 ? (q[axis] + workspace_.offset()[axis]) * grid_scale_[axis]
+                                       : workspace_.ToGrid(axis, q[axis]);
     if (!(std::abs(u[axis]) < kMaxGridCoordinate)) return false;  // also false for NaN
   }
   return true;
@@ -81,11 +140,19 @@ bool GridTrajectoryProblem<Dim>::ToGrid(const Point& q, Point& u) const {
 template <int Dim>
 bool GridTrajectoryProblem<Dim>::SegmentInside(const Point& from, const Point& to) const {
   Point u_from, u_to;
-  if (!ToGrid(from, u_from) || !ToGrid(to, u_to)) return false;
+  return ToGrid(from, u_from) && ToGrid(to, u_to) && GridSegmentInside(u_from, u_to);
+}
+
+template <int Dim>
+bool GridTrajectoryProblem<Dim>::GridSegmentInside(const Point& u_from, const Point& u_to) const {
   // The far end's cell first: a cheap refusal of most segments that end outside.
   Cell<Dim> last;
   for (int axis = 0; axis < Dim; ++axis) last[axis] = FloorToInt(u_to[axis]);
-  if (!workspace_.Contains(last)) return false;
+  return workspace_.Contains(last) && WalkInside(u_from, u_to);
+}
+
+template <int Dim>
+bool GridTrajectoryProblem<Dim>::WalkInside(const Point& u_from, const Point& u_to) const {
   // The walk steps over cells that the clearance grid shows to be inside (segment_cells.h):
   // the answer is that of testing every cell of B, with fewer tests.
   return WalkSegment<Dim>(u_from, u_to,
@@ -113,16 +180,54 @@ std::int64_t GridTrajectoryProblem<Dim>::CountSegmentCells(const Point& from, co
 
 template <int Dim>
 double GridTrajectoryProblem<Dim>::Evaluate(std::span<const double> x) const {
+  return Cost<true>(x);
+}
+
+template <int Dim>
+double GridTrajectoryProblem<Dim>::EvaluateWithoutMemo(std::span<const double> x) const {
+  return Cost<false>(x);
+}
+
+template <int Dim>
+template <bool kMemo>
+double GridTrajectoryProblem<Dim>::Cost(std::span<const double> x) const {
+  // The verdict of one segment (both ends in the grid), through the memo when kMemo; the far
+  // end's cell before the memo, since it refuses most segments that end outside for less.
+  const auto inside = [this](const Point& u_from, const Point& u_to) {
+    if constexpr (!kMemo) {
+      return GridSegmentInside(u_from, u_to);
+    } else {
+      Cell<Dim> last;
+      for (int axis = 0; axis < Dim; ++axis) last[axis] = FloorToInt(u_to[axis]);
+      if (!workspace_.Contains(last)) return false;
+      VerdictMemo<Dim>& memo = ThreadMemo<Dim>();
+      const auto ends = VerdictMemo<Dim>::Ends(u_from, u_to);
+      auto& slot = memo.slots[VerdictMemo<Dim>::SlotOf(memo_owner_, ends)];
+      if ((slot.tag >> 1) == memo_owner_ && slot.ends == ends) return (slot.tag & 1) != 0;
+      const bool verdict = WalkInside(u_from, u_to);
+      slot.tag = 2 * memo_owner_ + (verdict ? 1 : 0);
+      slot.ends = ends;
+      return verdict;
+    }
+  };
   double total = 0.0;
   Point from = start_;
+  // Each vertex goes to grid coordinates once, as the far end of one segment and then the near
+  // end of the next (SegmentInside converts both ends of every segment: the same values).
+  Point u_from, u_to;
+  bool from_in_grid = ToGrid(from, u_from);
   for (int i = 1; i <= free_vertices_ + 1; ++i) {
     const Point to = Vertex(x, i);
+    const bool to_in_grid = ToGrid(to, u_to);
     const SegmentLengths<Dim> lengths = Lengths<Dim>(from, to);
     // Eq. (3): the Chebyshev step plus epsilon times the Euclidean one.
     total += lengths.chebyshev + weights_.epsilon * lengths.euclidean;
     // Eqs. (6)-(7): p1 |segment| + p2 for each segment whose cells leave the workspace.
-    if (!SegmentInside(from, to)) total += weights_.p1 * lengths.euclidean + weights_.p2;
+    if (!(from_in_grid && to_in_grid && inside(u_from, u_to)))
+      total += weights_.p1 * lengths.euclidean + weights_.p2;
     from = to;
+    u_from = u_to;
+    from_in_grid = to_in_grid;
   }
   return std::isfinite(total) ? total : std::numeric_limits<double>::infinity();
 }

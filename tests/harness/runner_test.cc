@@ -121,6 +121,34 @@ TEST(RunExperimentToFolder, WritesManifestAndOneLinePerTrial) {
   }
 }
 
+// The schedule runs the longest trials first (budget x dimension), so no long trial is left
+// running alone at the end; on one thread trials finish in the schedule's order. The order
+// changes nothing else: the results equal those of the in-memory run, in the spec's order.
+TEST(RunExperimentToFolder, RunsTheLongestTrialsFirst) {
+  ScratchDir dir;
+  ExperimentSpec spec;
+  spec.trials = 2;
+  spec.budget = 300;
+  spec.threads = 1;
+  spec.problems = {{"sphere", "short", {{"dimension", 2}}},         // 2 x 300
+                   {"rastrigin", "long", {{"dimension", 4}}, 400},  // 4 x 400
+                   {"sphere", "middle", {{"dimension", 3}}}};       // 3 x 300
+  spec.algorithms = {{"random"}};
+  RunExperimentToFolder(spec, Registries::Builtin(), dir.path, {.quiet = true});
+  std::vector<std::string> order;
+  const auto records = ReadTrialFile(dir.path / "trials.jsonl").records;
+  for (const auto& record : records) order.push_back(record.problem);
+  EXPECT_EQ(order,
+            (std::vector<std::string>{"long", "long", "middle", "middle", "short", "short"}));
+  const auto in_memory = RunExperiment(spec, Registries::Builtin());
+  ASSERT_EQ(in_memory.size(), 6u);
+  EXPECT_EQ(in_memory[0].problem, "short");
+  for (const auto& record : records) {
+    const int p = record.problem == "short" ? 0 : record.problem == "long" ? 1 : 2;
+    EXPECT_EQ(record.result.best_value, in_memory[2 * p + record.trial].result.best_value);
+  }
+}
+
 TEST(RunExperimentToFolder, RefusesAFolderWithResultsUnlessResuming) {
   ScratchDir dir;
   RunExperimentToFolder(SmallSpec(), Registries::Builtin(), dir.path, {.quiet = true});

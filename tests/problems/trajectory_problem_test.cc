@@ -6,10 +6,13 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <memory>
 #include <new>
 
 #include "trajbench/core/error.h"
 #include "trajbench/core/rng.h"
+#include "trajbench/problems/detail/reference_cost.h"
+#include "trajbench/problems/register.h"
 #include "trajbench/problems/segment_cells.h"
 
 // Counts heap allocations, to check that Evaluate makes none. (GCC cannot see that the
@@ -127,6 +130,157 @@ TEST(GridTrajectoryProblem, EvaluateAllocatesNothingAndIsThreadSafe) {
   problem.EvaluateBatch(population, one, 1);
   problem.EvaluateBatch(population, two, 2);
   EXPECT_EQ(one, two);
+}
+
+// The fast segment test (the walk with its jumps) against the definition, on the real tasks:
+// B collected the paper's way (detail::CollectSegmentCells), every cell tested. 10^5 random
+// segments per task, most of them at the workspace's edge: uniform ones in and around the grid,
+// ones starting in a boundary cell (a member cell with a neighbour outside), ones whose ends lie
+// exactly on cell corners or edges there, a hair (1e-9 cells) off them, or on an axis-aligned
+// line through a corner. Any faster walk must keep every verdict.
+template <int Dim>
+void ExpectSegmentVerdictsMatchDefinition(const GridTrajectoryProblem<Dim>& problem,
+                                          std::uint64_t seed) {
+  using Point = std::array<double, Dim>;
+  const CellGrid<Dim>& grid = problem.workspace();
+  std::vector<Cell<Dim>> edge;  // member cells with a face neighbour outside
+  for (std::int64_t i = 0; i < grid.cell_count(); ++i) {
+    const Cell<Dim> cell = grid.CellAt(i);
+    if (!grid.Contains(cell)) continue;
+    bool at_edge = false;
+    for (int axis = 0; axis < Dim && !at_edge; ++axis) {
+      for (int step : {-1, 1}) {
+        Cell<Dim> neighbour = cell;
+        neighbour[axis] += step;
+        at_edge = at_edge || !grid.Contains(neighbour);
+      }
+    }
+    if (at_edge) edge.push_back(cell);
+  }
+  ASSERT_FALSE(edge.empty());
+  Rng rng(seed);
+  const auto near_edge = [&](int kind) {
+    const Cell<Dim>& cell = edge[rng.UniformInt(edge.size())];
+    Point u{};
+    for (int axis = 0; axis < Dim; ++axis) {
+      const double corner = cell[axis] + static_cast<double>(rng.UniformInt(2));
+      switch (kind) {
+        case 0:
+          u[axis] = cell[axis] + rng.Uniform(-1.0, 2.0);
+          break;  // around the cell
+        case 1:
+          u[axis] = corner;
+          break;  // on a corner
+        default:
+          u[axis] = corner + (rng.UniformInt(2) ? 1e-9 : -1e-9);  // a hair off it
+      }
+    }
+    return u;
+  };
+  constexpr int kSegments = 100000;
+  int inside = 0;
+  for (int i = 0; i < kSegments; ++i) {
+    Point a{}, b{};
+    const int kind = i % 5;
+    if (kind == 0) {  // uniform in the grid's box and a little around it
+      for (int axis = 0; axis < Dim; ++axis) {
+        a[axis] = rng.Uniform(-2.0, grid.size()[axis] + 2.0);
+        b[axis] = rng.Uniform(-2.0, grid.size()[axis] + 2.0);
+      }
+    } else {
+      a = near_edge(kind % 3);  // kinds 1 and 4 on a corner, 2 a hair off one, 3 around it
+      const double reach = kind == 4 ? 24.0 : 5.0;  // cells
+      for (int axis = 0; axis < Dim; ++axis) b[axis] = a[axis] + rng.Uniform(-reach, reach);
+      if (kind == 1) {  // corner to corner, half of them on a diagonal through corners
+        const double run = static_cast<double>(rng.UniformInt(-5, 5));
+        for (int axis = 0; axis < Dim; ++axis)
+          b[axis] = i % 2 ? a[axis] + run * (axis % 2 ? -1.0 : 1.0) : std::round(b[axis]);
+      }
+      if (i % 11 == 0) {  // axis-aligned: every axis but one still, on a boundary line
+        const int moving = static_cast<int>(rng.UniformInt(Dim));
+        for (int axis = 0; axis < Dim; ++axis)
+          if (axis != moving) b[axis] = a[axis];
+      }
+    }
+    Point from{}, to{}, u_from{}, u_to{};
+    for (int axis = 0; axis < Dim; ++axis) {
+      from[axis] = grid.FromGrid(axis, a[axis]);
+      to[axis] = grid.FromGrid(axis, b[axis]);
+      u_from[axis] = grid.ToGrid(axis, from[axis]);  // what the cost itself sees
+      u_to[axis] = grid.ToGrid(axis, to[axis]);
+    }
+    bool expected = true;
+    for (const Cell<Dim>& cell : detail::CollectSegmentCells<Dim>(u_from, u_to))
+      expected = expected && grid.Contains(cell);
+    ASSERT_EQ(problem.SegmentInside(from, to), expected)
+        << problem.name() << " segment " << i << " (kind " << kind << ")";
+    inside += expected;
+  }
+  // Both verdicts are well represented, so neither side of the walk goes untested.
+  EXPECT_GT(inside, kSegments / 20);
+  EXPECT_LT(inside, kSegments - kSegments / 20);
+}
+
+TEST(GridTrajectoryProblem, SegmentVerdictsMatchTheDefinitionOnEveryTask) {
+  ProblemRegistry registry("problem");
+  RegisterBuiltinProblems(registry);
+  std::uint64_t seed = 31;
+  for (const std::string name : {"delta2d", "delta3d", "maze2d"}) {
+    SCOPED_TRACE(name);
+    const auto problem = registry.Create(name, nlohmann::json::object());
+    if (const auto* task = dynamic_cast<const GridTrajectoryProblem<2>*>(problem.get())) {
+      ExpectSegmentVerdictsMatchDefinition<2>(*task, ++seed);
+    } else {
+      ExpectSegmentVerdictsMatchDefinition<3>(
+          dynamic_cast<const GridTrajectoryProblem<3>&>(*problem), ++seed);
+    }
+  }
+}
+
+// The verdict memo changes the work only: GA-like children (a parent's head, the other's
+// tail, one coordinate moved) meet their parents' segments again, and every value equals the
+// one with every segment walked. Two tasks with the same segments and different workspaces
+// keep their own verdicts, also a task built after another one was destroyed (it may sit at
+// the same address).
+TEST(GridTrajectoryProblem, VerdictMemoChangesNoValue) {
+  Rng rng(12);
+  const auto wall = WallProblem(3);
+  auto open_grid = CellGrid<2>::Covering({0, 0}, {10, 10}, {1, 1});
+  open_grid.Fill([](const Cell<2>& c) { return c[1] < 8; }, 1);
+  const GridTrajectoryProblem<2> open("open", open_grid, {1, 1}, {9, 1}, 3, CostWeights{},
+                                      Bounds{std::vector<double>(6, 0), std::vector<double>(6, 10)},
+                                      "mm");
+  std::vector<std::vector<double>> parents(40, std::vector<double>(6));
+  for (auto& parent : parents)
+    for (double& v : parent) v = rng.Uniform(0, 10);
+  int differ = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const auto& a = parents[rng.UniformInt(parents.size())];
+    const auto& b = parents[rng.UniformInt(parents.size())];
+    std::vector<double> child(6);
+    const std::size_t split = rng.UniformInt(6);
+    for (std::size_t j = 0; j < 6; ++j) child[j] = j < split ? a[j] : b[j];
+    if (i % 3 == 0) child[rng.UniformInt(6)] = rng.Uniform(0, 10);
+    for (const GridTrajectoryProblem<2>* problem : {&wall, &open}) {
+      const double memoised = problem->Evaluate(child);
+      ASSERT_EQ(memoised, problem->EvaluateWithoutMemo(child)) << problem->name() << " " << i;
+      ASSERT_EQ(memoised, problem->Evaluate(child));  // a second time: every segment a hit
+      ASSERT_DOUBLE_EQ(memoised, detail::ReferencePenalisedCost<2>(*problem, child));
+    }
+    differ += wall.Evaluate(child) != open.Evaluate(child);
+  }
+  EXPECT_GT(differ, 100);  // the two workspaces' verdicts differ on many children
+  // A task replaced by one with another workspace, in the same storage.
+  auto replaced = std::make_unique<GridTrajectoryProblem<2>>(WallProblem(3));
+  const std::vector<double> through{5, 1, 5, 2, 5, 3};
+  const double with_wall = replaced->Evaluate(through);
+  replaced.reset();
+  replaced = std::make_unique<GridTrajectoryProblem<2>>(
+      "open", open_grid, GridTrajectoryProblem<2>::Point{1, 1},
+      GridTrajectoryProblem<2>::Point{9, 1}, 3, CostWeights{},
+      Bounds{std::vector<double>(6, 0), std::vector<double>(6, 10)}, "mm");
+  EXPECT_EQ(replaced->Evaluate(through), replaced->EvaluateWithoutMemo(through));
+  EXPECT_LT(replaced->Evaluate(through), with_wall);
 }
 
 TEST(GridTrajectoryProblem, RefusesMismatchedBounds) {

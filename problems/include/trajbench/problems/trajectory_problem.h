@@ -81,8 +81,13 @@ class GridTrajectoryProblem : public TrajectoryProblem {
                         const Point& end, int free_vertices, const CostWeights& weights,
                         Bounds bounds, std::string unit);
 
-  // F' (eq. (6)); +infinity for a non-finite coordinate. Allocation-free.
+  // F' (eq. (6)); +infinity for a non-finite coordinate. Allocation-free. Each thread
+  // remembers recent segment verdicts (exact: a verdict is a pure function of the segment's
+  // two ends and the task), which spares the walk for a segment met again, as the GA's
+  // children meet most of their parents' segments.
   double Evaluate(std::span<const double> x) const override;
+  // The same value, every segment walked: what the benchmark of the walk itself measures.
+  double EvaluateWithoutMemo(std::span<const double> x) const;
   // Every segment inside the workspace: condition (5).
   bool IsFeasible(std::span<const double> x) const override;
   TrajectoryReport EvaluateDetailed(std::span<const double> x) const override;
@@ -111,9 +116,19 @@ class GridTrajectoryProblem : public TrajectoryProblem {
   // Real coordinates to grid coordinates (eq. (4)); false when a value is not finite or so
   // far outside that its cell index would not fit an int (such a segment is outside).
   bool ToGrid(const Point& q, Point& u) const;
+  // SegmentInside for ends already in grid coordinates (both ToGrid true).
+  bool GridSegmentInside(const Point& u_from, const Point& u_to) const;
+  // The walk of GridSegmentInside after its test of the far end's cell.
+  bool WalkInside(const Point& u_from, const Point& u_to) const;
+  template <bool kMemo>
+  double Cost(std::span<const double> x) const;
 
   CellGrid<Dim> workspace_;
   ClearanceGrid<Dim> clearance_;  // of workspace_, for SegmentInside's jumps
+  // 1 / Delta_j where Delta_j is a power of two (then (q + k) * (1 / Delta_j) is exactly
+  // (q + k) / Delta_j, both the rounding of the same real number), else 0: divide.
+  Point grid_scale_{};
+  std::uint64_t memo_owner_;  // this task's mark in the threads' verdict memos, unique, > 0
   Point start_, end_;
   std::vector<double> start_vector_, end_vector_;
   int free_vertices_;
