@@ -14,3 +14,7 @@ if(TRAJBENCH_BUILD_TESTS)
                    ${PROJECT_SOURCE_DIR}/scripts/instruction_gate.sh
                    $<TARGET_FILE:trajbench_workload>)
 endif()
+
+# The minimal ask/tell client that python/benchmark.py uses to measure the protocol's cost.
+add_executable(trajbench_external_client external_client.cc)
+trajbench_warnings(trajbench_external_client)

@@ -21,6 +21,7 @@ add_executable(trajbench_tests
   problems/test_functions_test.cc
   problems/trajectory_problem_test.cc
   algorithms/conformance_test.cc
+  algorithms/external_test.cc
   algorithms/ga_test.cc
   algorithms/gwo_test.cc
   algorithms/nlopt_baselines_test.cc
@@ -40,6 +41,9 @@ add_executable(trajbench_tests
 target_link_libraries(trajbench_tests PRIVATE trajbench::harness trajbench::results
                                               GTest::gtest GTest::gtest_main)
 trajbench_warnings(trajbench_tests)
+# external_test.cc runs the protocol clients next to it.
+target_compile_definitions(trajbench_tests PRIVATE
+  TRAJBENCH_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 gtest_discover_tests(trajbench_tests DISCOVERY_TIMEOUT 60)
 
 # The command line: exit codes and messages (tests/apps/cli_test.sh).
@@ -64,3 +68,24 @@ endif()
 add_test(NAME compare_benchmarks
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/compare_benchmarks_test.sh
                  ${PROJECT_SOURCE_DIR}/scripts/compare_benchmarks.py)
+
+# The Python package (tests/python/module_test.py), with the interpreter it was built for.
+# Skipped (77) with the reason when no interpreter has numpy; a failure when one has numpy
+# but the package was not built (pybind11 or the Python headers missing: scripts/setup.sh).
+# The sanitizer build turns the package off (an ASan module needs ASan preloaded into python).
+if(TRAJBENCH_PYTHON_ENABLED)
+  add_test(NAME python
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
+                   TRAJBENCH_CLI=$<TARGET_FILE:trajbench> TRAJBENCH_BUILD_DIR=${PROJECT_BINARY_DIR}
+                   TRAJBENCH_CMAKE=${CMAKE_COMMAND}
+                   ${TRAJBENCH_PYTHON_EXECUTABLE} -m unittest -v
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python/module_test.py)
+  set_tests_properties(python PROPERTIES TIMEOUT 600)
+elseif(NOT TRAJBENCH_BUILD_PYTHON)
+  add_test(NAME python COMMAND bash -c "echo 'python: skipped: TRAJBENCH_BUILD_PYTHON=OFF'; exit 77")
+  set_tests_properties(python PROPERTIES SKIP_RETURN_CODE 77)
+else()
+  add_test(NAME python
+           COMMAND bash -c "if py=$(bash '${PROJECT_SOURCE_DIR}/scripts/find_python.sh' numpy); then echo \"python: $py has numpy but the package was not built (TRAJBENCH_BUILD_PYTHON=OFF, or pybind11-dev / python3-dev missing: run scripts/setup.sh)\"; exit 1; fi; echo 'python: skipped: no Python interpreter with numpy (tried /usr/bin/python3, python3; install python3-numpy)'; exit 77")
+  set_tests_properties(python PROPERTIES SKIP_RETURN_CODE 77)
+endif()

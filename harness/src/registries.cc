@@ -1,5 +1,6 @@
 #include "trajbench/harness/registries.h"
 
+#include "trajbench/algorithms/external.h"
 #include "trajbench/algorithms/register.h"
 #include "trajbench/problems/register.h"
 
@@ -10,6 +11,7 @@ const Registries& Registries::Builtin() {
     Registries r;
     RegisterBuiltinProblems(r.problems);
     RegisterBuiltinAlgorithms(r.algorithms);
+    RegisterExternalAlgorithm(r.algorithms);  // needs a client program: not in conformance
     return r;
   }();
   return registries;
