@@ -13,6 +13,8 @@ endif()
 option(TRAJBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TRAJBENCH_BUILD_BENCHMARKS "Build the Google Benchmark program" ON)
 option(TRAJBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TRAJBENCH_BUILD_PYTHON
+       "Build the Python package (on when pybind11 and a python3 with numpy are found)" ON)
 option(TRAJBENCH_CCACHE "Compile through ccache when it is installed" ON)
 
 # Rebuilds of several checkouts (worktrees, CI's fresh clone) share one compiler cache.
@@ -47,6 +49,10 @@ add_subdirectory(algorithms)
 add_subdirectory(harness)
 add_subdirectory(results)
 add_subdirectory(apps)
+set(TRAJBENCH_PYTHON_ENABLED OFF)
+if(TRAJBENCH_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(TRAJBENCH_BUILD_TESTS)
   enable_testing()

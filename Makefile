@@ -19,7 +19,8 @@ test: build
 # The test suite built with AddressSanitizer and UndefinedBehaviorSanitizer.
 sanitize: setup
 	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTRAJBENCH_SANITIZE=ON \
-	  -DTRAJBENCH_BUILD_BENCHMARKS=OFF -DTRAJBENCH_TEST_INSTALL=OFF $(CMAKE_FLAGS)
+	  -DTRAJBENCH_BUILD_BENCHMARKS=OFF -DTRAJBENCH_TEST_INSTALL=OFF \
+	  -DTRAJBENCH_BUILD_PYTHON=OFF $(CMAKE_FLAGS)
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(SANITIZE_BUILD) -j $(JOBS) --output-on-failure
@@ -35,7 +36,7 @@ setup:
 	bash scripts/setup.sh
 
 format:
-	find core problems algorithms harness results apps tests bench \
+	find core problems algorithms harness results apps tests bench python \
 	  -name '*.h' -o -name '*.cc' | xargs clang-format -i
 
 clean:

@@ -11,6 +11,7 @@ packages=(
   valgrind jq  # the instruction-count gate (scripts/instruction_gate.sh)
   ccache  # a compiler cache that rebuilds of other checkouts share (CMake uses it when found)
   python3-scipy python3-matplotlib  # statistics references and figures, for /usr/bin/python3
+  pybind11-dev python3-pybind11 python3-dev python3-numpy  # the Python package (python/)
 )
 
 missing=()
