@@ -15,6 +15,6 @@ if(TRAJBENCH_BUILD_TESTS)
                    $<TARGET_FILE:trajbench_workload>)
 endif()
 
-# The minimal ask/tell client that python/benchmark.py uses to measure the protocol's cost.
+# The minimal ask/tell client that bench/python_overhead.py uses to measure the protocol's cost.
 add_executable(trajbench_external_client external_client.cc)
 trajbench_warnings(trajbench_external_client)

@@ -1,5 +1,5 @@
 // The smallest useful client of the ask/tell protocol (algorithms/EXTERNAL.md), in C-style C++
-// with stdio only: random search in batches of argv[1] (default 100). python/benchmark.py runs
+// with stdio only: random search in batches of argv[1] (default 100). bench/python_overhead.py runs
 // it to measure the protocol's own cost per evaluation, which a client that does little else
 // leaves visible.
 #include <algorithm>

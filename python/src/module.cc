@@ -17,6 +17,8 @@
 #include <string>
 #include <thread>
 
+#include <time.h>
+
 #include "trajbench/core/error.h"
 #include "trajbench/harness/runner.h"
 #include "trajbench/harness/spec.h"
@@ -500,9 +502,16 @@ PYBIND11_MODULE(_trajbench, m) {
           // The C++ side of the overhead measurement: `repeats` batch evaluations timed in C++.
           const auto batch = AsBatch(points, p.get().dimension(), p.get().name());
           Eigen::VectorXd values(batch.cols());
+          // CPU time of this thread, as time.thread_time() on the Python side: on a loaded
+          // machine it varies far less than wall time.
           py::gil_scoped_release release;
-          const auto start = std::chrono::steady_clock::now();
+          const auto now = [] {
+            timespec t{};
+            clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+            return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+          };
+          const double start = now();
           for (int r = 0; r < repeats; ++r) p.get().EvaluateBatch(batch, values, threads);
-          return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          return now() - start;
         });
 }

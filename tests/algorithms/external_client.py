@@ -28,10 +28,8 @@ def main():
     if mode == "garbage":
         print("this is not JSON")
         sys.stdout.flush()
-    if mode == "overask":
-        batch = remaining + 1
     while True:
-        count = min(batch, remaining)
+        count = remaining + 1 if mode == "overask" else min(batch, remaining)
         points = [[rng.uniform(lo, hi) for lo, hi in zip(lower, upper)] for _ in range(count)]
         if mode == "outside":
             points[0][0] = upper[0] + 1.0

@@ -2,7 +2,10 @@
 # A client of trajbench's ask/tell protocol (algorithms/EXTERNAL.md) in POSIX sh and awk:
 # random search in batches of $1 (default 10), seeded from the hello. awk reads the hello's
 # fields with plain string matching; the numbers it prints (%.17g) read back exactly.
-exec awk -v batch="${1:-10}" '
+# mawk (Debian's awk) reads a pipe in blocks unless told to read line by line.
+interactive=
+if awk -W version 2>/dev/null | grep -q mawk; then interactive="-W interactive"; fi
+exec awk $interactive -v batch="${1:-10}" '
 function field(text, name,    start, rest) {
   start = index(text, "\"" name "\":")
   rest = substr(text, start + length(name) + 3)

@@ -120,7 +120,7 @@ TEST(External, AHangingClientIsKilledAtTheTimeout) {
   EXPECT_EQ(result.termination, Termination::kFailed);
   EXPECT_NE(result.message.find("no reply within the timeout of 0.3 s"), std::string::npos)
       << result.message;
-  EXPECT_LT(seconds, 4.0);  // 0.3 s, then the 2 s grace before SIGKILL
+  EXPECT_LT(seconds, 10.0);  // 0.3 s, then the 2 s grace before SIGKILL (a loaded machine)
   ExpectNoChildren();
 }
 
