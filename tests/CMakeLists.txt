@@ -78,8 +78,7 @@ if(TRAJBENCH_PYTHON_ENABLED)
            COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
                    TRAJBENCH_CLI=$<TARGET_FILE:trajbench> TRAJBENCH_BUILD_DIR=${PROJECT_BINARY_DIR}
                    TRAJBENCH_CMAKE=${CMAKE_COMMAND}
-                   ${TRAJBENCH_PYTHON_EXECUTABLE} -m unittest -v
-                   ${CMAKE_CURRENT_SOURCE_DIR}/python/module_test.py)
+                   ${TRAJBENCH_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/module_test.py -v)
   set_tests_properties(python PROPERTIES TIMEOUT 600)
 elseif(NOT TRAJBENCH_BUILD_PYTHON)
   add_test(NAME python COMMAND bash -c "echo 'python: skipped: TRAJBENCH_BUILD_PYTHON=OFF'; exit 77")

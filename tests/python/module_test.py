@@ -2,7 +2,7 @@
 examples (python/examples/). ctest runs them with the interpreter of scripts/find_python.sh:
 
     PYTHONPATH=build/release/python TRAJBENCH_CLI=build/release/apps/trajbench \
-        /usr/bin/python3 -m unittest tests/python/module_test.py
+        /usr/bin/python3 tests/python/module_test.py -v
 """
 import json
 import math
