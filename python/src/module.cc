@@ -5,6 +5,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <time.h>
 
 #include <Eigen/Core>
 #include <atomic>
@@ -16,8 +17,6 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
-
-#include <time.h>
 
 #include "trajbench/core/error.h"
 #include "trajbench/harness/runner.h"
