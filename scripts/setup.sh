@@ -13,6 +13,7 @@ packages=(
   python3-scipy python3-matplotlib  # statistics references and figures, for /usr/bin/python3
   clang-14 libfuzzer-14-dev libclang-rt-14-dev  # make fuzz: libFuzzer targets with ASan and UBSan
   libomp-14-dev  # make tsan: LLVM's OpenMP runtime and its ThreadSanitizer annotations (Archer)
+  pybind11-dev python3-pybind11 python3-dev python3-numpy  # the Python package (python/)
 )
 
 missing=()
