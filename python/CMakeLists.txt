@@ -29,7 +29,8 @@ set(TRAJBENCH_PYTHON_ENABLED ON PARENT_SCOPE)
 set(TRAJBENCH_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)
 
 set(package_dir ${CMAKE_BINARY_DIR}/python/trajbench)
-pybind11_add_module(trajbench_python MODULE src/module.cc)
+# NO_EXTRAS: no link-time optimisation (it made the link take minutes on 2 cores).
+pybind11_add_module(trajbench_python MODULE NO_EXTRAS src/module.cc)
 target_link_libraries(trajbench_python PRIVATE trajbench::harness trajbench::results)
 set_target_properties(trajbench_python PROPERTIES OUTPUT_NAME _trajbench
                                                   LIBRARY_OUTPUT_DIRECTORY ${package_dir})
