@@ -6,7 +6,7 @@ BUILD ?= build/release
 SANITIZE_BUILD ?= build/sanitize
 CMAKE_FLAGS ?=
 
-.PHONY: demo test sanitize bench build setup format clean
+.PHONY: demo test sanitize bench build setup format clean references
 
 # The main job: the paper's three experiments at the quick scale (replaces out/paper-quick).
 demo: build
@@ -24,6 +24,13 @@ sanitize: setup
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(SANITIZE_BUILD) -j $(JOBS) --output-on-failure
 
+# Recomputes the committed reference optima (issue #10) at the tasks' default options; commit
+# the JSON files it writes (the tasks' best_known_value comes from them).
+references: build
+	$(BUILD)/apps/trajbench reference delta2d --time-limit 120 -o problems/references/delta2d.json
+	$(BUILD)/apps/trajbench reference maze2d --time-limit 120 -o problems/references/maze2d.json
+	cmake --build $(BUILD) -j $(JOBS)
+
 bench: build
 	$(BUILD)/bench/trajbench_bench
 
@@ -35,7 +42,7 @@ setup:
 	bash scripts/setup.sh
 
 format:
-	find core problems algorithms harness results apps tests bench \
+	find core problems reference algorithms harness results apps tests bench \
 	  -name '*.h' -o -name '*.cc' | xargs clang-format -i
 
 clean:

@@ -11,6 +11,7 @@ add_executable(trajbench_tests
   core/rng_test.cc
   problems/cell_grid_test.cc
   problems/clearance_test.cc
+  problems/committed_reference_test.cc
   problems/delta_robot_test.cc
   problems/delta_tasks_test.cc
   problems/delta_workspace_test.cc
@@ -20,6 +21,7 @@ add_executable(trajbench_tests
   problems/segment_cells_test.cc
   problems/test_functions_test.cc
   problems/trajectory_problem_test.cc
+  reference/solve2d_test.cc
   algorithms/conformance_test.cc
   algorithms/ga_test.cc
   algorithms/gwo_test.cc
@@ -37,8 +39,9 @@ add_executable(trajbench_tests
   results/report_test.cc
   results/trial_record_test.cc
 )
-target_link_libraries(trajbench_tests PRIVATE trajbench::harness trajbench::results
-                                              GTest::gtest GTest::gtest_main)
+target_link_libraries(trajbench_tests PRIVATE trajbench::harness trajbench::reference
+                                              trajbench::results GTest::gtest GTest::gtest_main)
+target_compile_definitions(trajbench_tests PRIVATE TRAJBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 trajbench_warnings(trajbench_tests)
 gtest_discover_tests(trajbench_tests DISCOVERY_TIMEOUT 60)
 

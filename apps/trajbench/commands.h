@@ -29,6 +29,7 @@ Command AddReportCommand(CLI::App& app, const Registries& registries);
 Command AddEvalCommand(CLI::App& app, const Registries& registries);
 Command AddRobotCommand(CLI::App& app);
 Command AddExportCommand(CLI::App& app, const Registries& registries);
+Command AddReferenceCommand(CLI::App& app, const Registries& registries);
 
 // Shared by the commands that take one problem: `name` or `name:k=v,...`, plus the options of
 // --set "k=v,..." (which win).

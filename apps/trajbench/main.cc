@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
       cli::AddExportCommand(app, registries),
       cli::AddExportIohCommand(app),
       cli::AddListCommand(app, registries),
+      cli::AddReferenceCommand(app, registries),
       cli::AddReportCommand(app, registries),
       cli::AddReproduceCommand(app, registries),
       cli::AddRobotCommand(app),

@@ -23,6 +23,7 @@
 #include "trajbench/algorithms/staged.h"
 #include "trajbench/core/version.h"
 #include "trajbench/harness/progress.h"
+#include "trajbench/problems/committed_reference.h"
 
 namespace trajbench {
 namespace {
@@ -198,6 +199,20 @@ nlohmann::json Manifest(const ExperimentSpec& spec,
                                                          : nlohmann::json(nullptr)},
         {"parameters", parameters},
     };
+    // Issue #10: where a reference is committed for this exact instance, best_known_value is
+    // its UB, and the manifest says where it came from.
+    if (const auto reference =
+            FindCommittedReference(spec.problems[i].name, spec.problems[i].options)) {
+      problem_info[spec.problems[i].label]["reference"] = {
+          {"lb", reference->lb},
+          {"ub", reference->ub},
+          {"gap", reference->gap},
+          {"certified", reference->certified},
+          {"upper_method", reference->upper_method},
+          {"lower_method", reference->lower_method},
+          {"source", reference->source},
+      };
+    }
   }
   return {
       {"schema_version", kResultSchemaVersion},

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "trajbench/core/error.h"
+#include "trajbench/problems/committed_reference.h"
 #include "trajbench/problems/segment_cells.h"
 
 namespace trajbench {
@@ -172,8 +173,11 @@ std::unique_ptr<Delta2dProblem> Delta2dProblem::Create(const Delta2dOptions& opt
   RequireInside<2>(joint, start, "delta2d", "start", "deg", explain);
   RequireInside<2>(joint, end, "delta2d", "end", "deg", explain);
   Bounds bounds = MemberBounds(joint, options.n);
-  return std::unique_ptr<Delta2dProblem>(
+  auto problem = std::unique_ptr<Delta2dProblem>(
       new Delta2dProblem(std::move(output), std::move(joint), start, end, options, bounds));
+  if (const auto reference = FindCommittedReference("delta2d", OptionsToJson("delta2d", options)))
+    problem->set_best_known_value(reference->ub);
+  return problem;
 }
 
 Delta2dProblem::Delta2dProblem(std::unique_ptr<DeltaWorkspace> output, CellGrid<2> joint,
@@ -229,6 +233,8 @@ std::unique_ptr<Delta3dProblem> Delta3dProblem::Create(const Delta3dOptions& opt
       new Delta3dProblem(std::move(output), std::move(joint), start, end, options, bounds));
   problem->start_position_ = {options.start[0], options.start[1], options.start[2]};
   problem->end_position_ = {options.end[0], options.end[1], options.end[2]};
+  if (const auto reference = FindCommittedReference("delta3d", OptionsToJson("delta3d", options)))
+    problem->set_best_known_value(reference->ub);
   return problem;
 }
 

@@ -7,6 +7,7 @@
 
 #include "trajbench/core/error.h"
 #include "trajbench/core/rng.h"
+#include "trajbench/problems/committed_reference.h"
 #include "trajbench/problems/delta_tasks.h"
 #include "trajbench/problems/segment_cells.h"
 
@@ -124,7 +125,10 @@ std::unique_ptr<MazeProblem> MazeProblem::Create(const MazeOptions& options) {
   RequireInside<2>(maze.free, {options.start[0], options.start[1]}, "maze2d", "start", "mm",
                    explain);
   RequireInside<2>(maze.free, {options.end[0], options.end[1]}, "maze2d", "end", "mm", explain);
-  return std::unique_ptr<MazeProblem>(new MazeProblem(std::move(maze), options));
+  auto problem = std::unique_ptr<MazeProblem>(new MazeProblem(std::move(maze), options));
+  if (const auto reference = FindCommittedReference("maze2d", OptionsToJson("maze2d", options)))
+    problem->set_best_known_value(reference->ub);
+  return problem;
 }
 
 MazeProblem::MazeProblem(Maze maze, const MazeOptions& options)

@@ -1,0 +1,104 @@
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "trajbench/core/error.h"
+#include "trajbench/core/options.h"
+#include "trajbench/problems/trajectory_problem.h"
+#include "trajbench/reference/reference_file.h"
+#include "trajbench/reference/solve.h"
+
+namespace trajbench::cli {
+namespace {
+
+struct ReferenceArguments {
+  std::string problem;
+  std::string set;
+  double time_limit = 600.0;
+  int threads = 2;
+  std::string output;
+  bool quiet = false;
+};
+
+std::string Bound(double value) {
+  if (std::isinf(value)) return value > 0 ? "+inf" : "-inf";
+  return fmt::format("{:.6f}", value);
+}
+
+int SolveCommand(const ReferenceArguments& args, const Registries& registries) {
+  const auto colon = args.problem.find(':');
+  const std::string name = args.problem.substr(0, colon);
+  nlohmann::json options = colon == std::string::npos
+                               ? nlohmann::json::object()
+                               : ParseOptionText(args.problem.substr(colon + 1));
+  for (const auto& [key, value] : ParseOptionText(args.set).items()) options[key] = value;
+  nlohmann::json resolved;
+  const auto problem = registries.problems.Create(name, options, &resolved);
+  const auto* trajectory = dynamic_cast<const TrajectoryProblem*>(problem.get());
+  if (!trajectory) {
+    throw InputError(
+        fmt::format("'{}' is not a trajectory task; a reference brackets the "
+                    "optimum of a trajectory task (delta2d, maze2d, ...)",
+                    name));
+  }
+  ReferenceOptions reference_options;
+  reference_options.time_limit_seconds = args.time_limit;
+  reference_options.threads = args.threads;
+  if (!args.quiet) {
+    reference_options.progress = [](const ReferenceBracket& b) {
+      fmt::print(stderr, "\rreference: LB {} UB {} gap {:.3g} ({:.1f} s)   ", Bound(b.lower_bound),
+                 Bound(b.upper_bound), b.relative_gap(), b.seconds);
+    };
+  }
+  const ReferenceBracket bracket = SolveReference(*trajectory, reference_options);
+  if (!args.quiet) fmt::print(stderr, "\n");
+
+  const bool infeasible = std::isinf(bracket.lower_bound) && bracket.lower_bound > 0;
+  fmt::print("{}: LB = {}, UB = {}, gap (UB - LB) / UB = {:.3g}, {}\n", name,
+             Bound(bracket.lower_bound), Bound(bracket.upper_bound), bracket.relative_gap(),
+             infeasible          ? "proven infeasible (no feasible trajectory exists)"
+             : bracket.certified ? "certified"
+                                 : "not certified (the bounds so far: time limit or box limit)");
+  fmt::print("lower bound: {}\n", bracket.lower_method);
+  if (!bracket.x.empty()) {
+    fmt::print("upper bound: {}\n", bracket.upper_method);
+    std::vector<std::string> items;
+    for (double v : bracket.x) items.push_back(fmt::format("{:.9g}", v));
+    fmt::print("UB trajectory x = {} ({})\n", fmt::join(items, ","), trajectory->unit());
+  } else {
+    fmt::print("upper bound: no feasible trajectory found\n");
+  }
+  fmt::print("time: {:.2f} s\n", bracket.seconds);
+  if (!args.output.empty()) {
+    std::ofstream out(args.output);
+    if (!out) throw InputError(fmt::format("-o {}: cannot write the file", args.output));
+    out << ReferenceToJson(bracket, *trajectory, name, resolved).dump(2) << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command AddReferenceCommand(CLI::App& app, const Registries& registries) {
+  auto* command = app.add_subcommand(
+      "reference", "bracket a trajectory task's optimum: certified LB <= F'* <= UB (a trajectory)");
+  auto args = std::make_shared<ReferenceArguments>();
+  command->add_option("problem", args->problem, "trajectory task, as name or name:key=value,...")
+      ->required();
+  command->add_option("--set", args->set, "problem options, key=value,...");
+  command->add_option("--time-limit", args->time_limit, "wall-clock limit, s")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command->add_option("--threads", args->threads, "threads of the lower bound's DP")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
+  command->add_option("-o,--output", args->output, "write the reference as JSON to this file");
+  command->add_flag("--quiet", args->quiet, "no progress line on stderr");
+  return {command, [args, &registries] { return SolveCommand(*args, registries); }};
+}
+
+}  // namespace trajbench::cli

@@ -1,0 +1,3 @@
+trajbench_library(reference
+  SOURCES src/bracket.cc src/reference_file.cc src/solve.cc src/solve2d.cc
+  DEPENDS trajbench::problems trajbench::core)
