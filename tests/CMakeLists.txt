@@ -11,7 +11,6 @@ add_executable(trajbench_tests
   core/rng_test.cc
   problems/cell_grid_test.cc
   problems/clearance_test.cc
-  problems/committed_reference_test.cc
   problems/delta_robot_test.cc
   problems/delta_tasks_test.cc
   problems/delta_workspace_test.cc
@@ -21,7 +20,6 @@ add_executable(trajbench_tests
   problems/segment_cells_test.cc
   problems/test_functions_test.cc
   problems/trajectory_problem_test.cc
-  reference/solve2d_test.cc
   algorithms/conformance_test.cc
   algorithms/ga_test.cc
   algorithms/gwo_test.cc
@@ -39,9 +37,22 @@ add_executable(trajbench_tests
   results/report_test.cc
   results/trial_record_test.cc
 )
-target_link_libraries(trajbench_tests PRIVATE trajbench::harness trajbench::reference
-                                              trajbench::results GTest::gtest GTest::gtest_main)
-target_compile_definitions(trajbench_tests PRIVATE TRAJBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(trajbench_tests PRIVATE trajbench::harness trajbench::results
+                                              GTest::gtest GTest::gtest_main)
+
+# The reference optima (issue #10): the solver and the committed references, in a binary of
+# their own so that `ctest -R reference` runs them alone (they build the tasks' workspaces).
+add_executable(trajbench_reference_tests
+  problems/committed_reference_test.cc
+  reference/solve2d_test.cc
+)
+target_link_libraries(trajbench_reference_tests PRIVATE trajbench::reference trajbench::problems
+                                                        GTest::gtest GTest::gtest_main)
+# The committed baseline's trials are read from the source tree.
+target_compile_definitions(trajbench_reference_tests
+                           PRIVATE TRAJBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+trajbench_warnings(trajbench_reference_tests)
+gtest_discover_tests(trajbench_reference_tests TEST_PREFIX "reference." DISCOVERY_TIMEOUT 60)
 trajbench_warnings(trajbench_tests)
 gtest_discover_tests(trajbench_tests DISCOVERY_TIMEOUT 60)
 

@@ -35,7 +35,8 @@ int SolveCommand(const ReferenceArguments& args, const Registries& registries) {
   nlohmann::json options = colon == std::string::npos
                                ? nlohmann::json::object()
                                : ParseOptionText(args.problem.substr(colon + 1));
-  for (const auto& [key, value] : ParseOptionText(args.set).items()) options[key] = value;
+  const nlohmann::json overrides = ParseOptionText(args.set);
+  for (const auto& [key, value] : overrides.items()) options[key] = value;
   nlohmann::json resolved;
   const auto problem = registries.problems.Create(name, options, &resolved);
   const auto* trajectory = dynamic_cast<const TrajectoryProblem*>(problem.get());

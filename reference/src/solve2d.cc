@@ -12,6 +12,7 @@
 #include <queue>
 #include <vector>
 
+#include "trajbench/core/rng.h"
 #include "trajbench/problems/segment_cells.h"
 
 namespace trajbench {
@@ -275,15 +276,22 @@ std::vector<Corner> ConvexCorners(const Geometry& geometry) {
 
 // Lower bound 1: Dijkstra over start, end and the exact convex corners, edges by
 // ClosureVisible. Returns the length and the number of segments of the shortest path.
-std::pair<double, int> UnconstrainedShortestPath(const Geometry& geometry, const Point& start,
-                                                 const Point& end,
-                                                 const std::vector<Corner>& corners,
-                                                 const Clock& clock) {
+struct ShortestPath {
+  double length = kInf;
+  int segments = 0;                      // -1 when cut by the time limit
+  std::vector<Point> path;               // start, corners..., end
+  std::vector<std::array<int, 2>> into;  // per point: a direction into the free side
+};
+
+ShortestPath UnconstrainedShortestPath(const Geometry& geometry, const Point& start,
+                                       const Point& end, const std::vector<Corner>& corners,
+                                       const Clock& clock) {
   std::vector<Point> nodes = {start, end};
   for (const auto& corner : corners) nodes.push_back(corner.at);
   const std::size_t count = nodes.size();
   std::vector<double> distance(count, kInf);
   std::vector<int> hops(count, 0);
+  std::vector<int> parent(count, -1);
   std::vector<char> done(count, 0);
   using Entry = std::pair<double, std::size_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
@@ -294,7 +302,18 @@ std::pair<double, int> UnconstrainedShortestPath(const Geometry& geometry, const
     queue.pop();
     if (done[u]) continue;
     done[u] = 1;
-    if (u == 1) return {d, hops[1]};
+    if (u == 1) {
+      ShortestPath result{d, hops[1], {}, {}};
+      for (int v = 1; v >= 0; v = parent[static_cast<std::size_t>(v)]) {
+        result.path.push_back(nodes[static_cast<std::size_t>(v)]);
+        result.into.push_back(v >= 2 && !corners[static_cast<std::size_t>(v) - 2].into.empty()
+                                  ? corners[static_cast<std::size_t>(v) - 2].into.front()
+                                  : std::array<int, 2>{0, 0});
+      }
+      std::reverse(result.path.begin(), result.path.end());
+      std::reverse(result.into.begin(), result.into.end());
+      return result;
+    }
     if (clock.Expired()) break;
     for (std::size_t v = 0; v < count; ++v) {
       if (done[v]) continue;
@@ -303,12 +322,13 @@ std::pair<double, int> UnconstrainedShortestPath(const Geometry& geometry, const
       if (!geometry.ClosureVisible(nodes[u], nodes[v])) continue;
       distance[v] = candidate;
       hops[v] = hops[u] + 1;
+      parent[v] = static_cast<int>(u);
       queue.push({candidate, v});
     }
   }
   // Ran out of time: the least unsettled distance bounds every path's length from below.
-  if (!queue.empty()) return {std::min(queue.top().first, distance[1]), -1};
-  return {kInf, 0};  // the end is not reachable even in the closure: no feasible trajectory
+  if (!queue.empty()) return {std::min(queue.top().first, distance[1]), -1, {}, {}};
+  return {};  // the end is not reachable even in the closure: no feasible trajectory
 }
 
 // The best corner path of at most n + 1 segments through the pulled corners; empty if none.
@@ -398,7 +418,7 @@ std::vector<double> ToDecisionVector(const Geometry& geometry, std::vector<Point
 // vertices together, and of all of them, in the eight directions, halving the step from
 // `step` down to `finest`. Every accepted move lowers F', so a feasible start stays feasible.
 double Polish(const GridTrajectoryProblem<2>& problem, std::vector<double>& x, double step,
-              double finest, const Clock& clock) {
+              double finest, bool random, const Clock& clock) {
   const int n = problem.free_vertices();
   double value = problem.Evaluate(x);
   static constexpr int kDirections[8][2] = {{1, 0}, {-1, 0}, {0, 1},  {0, -1},
@@ -408,10 +428,23 @@ double Polish(const GridTrajectoryProblem<2>& problem, std::vector<double>& x, d
   for (int i = 0; i + 1 < n; ++i) groups.push_back({i, i + 1});
   if (n > 2) groups.push_back({0, n - 1});
   std::vector<double> trial = x;
+  Rng rng(0x5eed2d);
   for (; step >= finest && !clock.Expired(); step *= 0.5) {
     bool improved = true;
     for (int round = 0; improved && round < 200; ++round) {
       improved = false;
+      // Random directions in the whole space (a fixed stream): they follow a ridge of the
+      // constraints that the axis and diagonal moves cannot.
+      for (int r = 0; random && r < 16 * n; ++r) {
+        trial = x;
+        for (double& coordinate : trial) coordinate += step * (2.0 * rng.Uniform() - 1.0);
+        const double candidate = problem.Evaluate(trial);
+        if (candidate < value) {
+          value = candidate;
+          x = trial;
+          improved = true;
+        }
+      }
       for (const auto& [first, last] : groups) {
         for (const auto& direction : kDirections) {
           trial = x;
@@ -506,6 +539,7 @@ DpResult BoxDp(const Geometry& geometry, const Boxes& boxes, const Point& start,
     while (reachable < count && std::isfinite(f[order[reachable] * stride + i - 1])) ++reachable;
 #pragma omp parallel for schedule(dynamic, 16) num_threads(threads)
     for (std::size_t b = 0; b < count; ++b) {
+      if (clock.Expired()) continue;
       double best = limit - boxes.backward_lb[b * stride + i];
       int best_parent = -1;
       for (std::size_t k = 0; k < reachable; ++k) {
@@ -545,7 +579,7 @@ DpResult BoxDp(const Geometry& geometry, const Boxes& boxes, const Point& start,
     while (reachable < count && std::isfinite(g[order[reachable] * stride + i + 1])) ++reachable;
 #pragma omp parallel for schedule(dynamic, 16) num_threads(threads)
     for (std::size_t b = 0; b < count; ++b) {
-      if (!(f[b * stride + i] <= limit)) continue;
+      if (clock.Expired() || !(f[b * stride + i] <= limit)) continue;
       double best = limit - f[b * stride + i];
       bool found = false;
       for (std::size_t k = 0; k < reachable; ++k) {
@@ -562,6 +596,7 @@ DpResult BoxDp(const Geometry& geometry, const Boxes& boxes, const Point& start,
       if (found) g[b * stride + i] = std::max(best, boxes.backward_lb[b * stride + i]);
     }
   }
+  if (clock.Expired()) return result;
   // The bound: the best complete chain, start -> B_n -> end.
   std::size_t last = count;
   for (std::size_t b = 0; b < count; ++b) {
@@ -604,8 +639,10 @@ ReferenceBracket SolveReference2d(const GridTrajectoryProblem<2>& problem,
   bracket.lower_method = "N(end - start)";
 
   const std::vector<Corner> corners = ConvexCorners(geometry);
-  const auto [shortest, shortest_segments] =
+  const ShortestPath unconstrained =
       UnconstrainedShortestPath(geometry, start, end, corners, clock);
+  const double shortest = unconstrained.length;
+  const int shortest_segments = unconstrained.segments;
   if (shortest > bracket.lower_bound) {
     bracket.lower_bound = shortest;
     bracket.lower_method = fmt::format(
@@ -623,7 +660,8 @@ ReferenceBracket SolveReference2d(const GridTrajectoryProblem<2>& problem,
   const std::vector<Point> path =
       HopLimitedCornerPath(geometry, start, end, corners, settings.margin, n + 1, clock);
   const auto offer = [&](std::vector<double> x, double step, const std::string& method) {
-    Polish(problem, x, step, 1e-10, clock);
+    Polish(problem, x, step, 1e-10, false, clock);
+    Polish(problem, x, 0.01, 1e-10, true, clock);  // then along the constraints' ridges
     const double value = problem.Evaluate(x);
     if (problem.IsFeasible(x) && value < bracket.upper_bound) {
       bracket.upper_bound = value;
@@ -632,11 +670,40 @@ ReferenceBracket SolveReference2d(const GridTrajectoryProblem<2>& problem,
     }
   };
   if (!path.empty()) {
-    const int bends = static_cast<int>(path.size()) - 1;
+    const int segments = static_cast<int>(path.size()) - 1;
     offer(ToDecisionVector(geometry, path, n), 1.0,
           fmt::format("hop-limited corner path ({} segments, unconstrained shortest needs {}), "
                       "compass-polished on F'",
-                      bends, shortest_segments));
+                      segments, shortest_segments));
+  }
+  // Where the shortest path has too many bends, every choice of n of them (pulled off their
+  // corners) is a start for the polish: the best n-vertex paths bend near the obstacle.
+  const int bends = static_cast<int>(unconstrained.path.size()) - 2;
+  if (bends > n && !met()) {
+    std::vector<int> choice(static_cast<std::size_t>(n));
+    std::iota(choice.begin(), choice.end(), 1);
+    for (int starts = 0; starts < 400 && !clock.Expired(); ++starts) {
+      std::vector<Point> subset = {start};
+      for (int c : choice) {
+        const auto& at = unconstrained.path[static_cast<std::size_t>(c)];
+        const auto& into = unconstrained.into[static_cast<std::size_t>(c)];
+        subset.push_back({at[0] + 1e-3 * into[0], at[1] + 1e-3 * into[1]});
+      }
+      subset.push_back(end);
+      for (double step : {2.0, 0.5}) {
+        offer(ToDecisionVector(geometry, subset, n), step,
+              fmt::format("{} of the {} bends of the unconstrained shortest path, "
+                          "compass-polished on F'",
+                          n, bends));
+      }
+      // The next combination of n of the bends 1..bends.
+      int k = n - 1;
+      while (k >= 0 && choice[static_cast<std::size_t>(k)] == bends - (n - 1 - k)) --k;
+      if (k < 0) break;
+      ++choice[static_cast<std::size_t>(k)];
+      for (int j = k + 1; j < n; ++j)
+        choice[static_cast<std::size_t>(j)] = choice[static_cast<std::size_t>(j - 1)] + 1;
+    }
   }
   if (options.progress) options.progress(bracket);
 

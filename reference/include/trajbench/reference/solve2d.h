@@ -7,7 +7,7 @@ namespace trajbench {
 
 // What the 2D solver aims for; the defaults meet issue #10's gaps on delta2d and maze2d.
 struct Reference2dSettings {
-  double target_gap = 2e-5;  // stop refining once (UB - LB) / UB is at most this
+  double target_gap = 5e-5;  // stop refining once (UB - LB) / UB is at most this
   double margin = 1e-6;      // grid units: how far UB vertices are pulled off blocked corners
   int first_box_cells = 8;   // side of the first boxes of the lower bound's partition, cells
   int max_boxes = 400000;    // the refinement stops (not certified) past this many boxes
