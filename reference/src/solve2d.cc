@@ -314,7 +314,8 @@ ShortestPath UnconstrainedShortestPath(const Geometry& geometry, const Point& st
       std::reverse(result.into.begin(), result.into.end());
       return result;
     }
-    if (clock.Expired()) break;
+    // Out of time: every path to the end is at least as long as the least unsettled label.
+    if (clock.Expired()) return {d, -1, {}, {}};
     for (std::size_t v = 0; v < count; ++v) {
       if (done[v]) continue;
       const double candidate = d + geometry.Norm(nodes[u], nodes[v]);
@@ -695,6 +696,42 @@ ReferenceBracket SolveReference2d(const GridTrajectoryProblem<2>& problem,
               fmt::format("{} of the {} bends of the unconstrained shortest path, "
                           "compass-polished on F'",
                           n, bends));
+      }
+      // The same choice read as segments: keep the path's segments 0, the chosen ones and the
+      // last (through the pulled bends), and put each vertex where two kept lines meet, in
+      // free space, as the best n-vertex paths do.
+      std::vector<Point> pulled;
+      for (std::size_t c = 0; c < unconstrained.path.size(); ++c) {
+        const auto& at = unconstrained.path[c];
+        const auto& into = unconstrained.into[c];
+        pulled.push_back({at[0] + 1e-3 * into[0], at[1] + 1e-3 * into[1]});
+      }
+      std::vector<int> kept = {0};
+      for (int c : choice) kept.push_back(c);
+      if (kept.back() != bends) kept.push_back(bends);
+      if (static_cast<int>(kept.size()) == n + 1) {
+        std::vector<Point> meeting = {start};
+        for (std::size_t k = 0; k + 1 < kept.size(); ++k) {
+          const Point& a0 = pulled[static_cast<std::size_t>(kept[k])];
+          const Point& a1 = pulled[static_cast<std::size_t>(kept[k]) + 1];
+          const Point& b0 = pulled[static_cast<std::size_t>(kept[k + 1])];
+          const Point& b1 = pulled[static_cast<std::size_t>(kept[k + 1]) + 1];
+          const double d1x = a1[0] - a0[0], d1y = a1[1] - a0[1];
+          const double d2x = b1[0] - b0[0], d2y = b1[1] - b0[1];
+          const double cross = d1x * d2y - d1y * d2x;
+          if (std::abs(cross) < 1e-12) break;
+          const double t = ((b0[0] - a0[0]) * d2y - (b0[1] - a0[1]) * d2x) / cross;
+          meeting.push_back({a0[0] + t * d1x, a0[1] + t * d1y});
+        }
+        meeting.push_back(end);
+        if (static_cast<int>(meeting.size()) == n + 2) {
+          for (double step : {0.5, 0.05}) {
+            offer(ToDecisionVector(geometry, meeting, n), step,
+                  fmt::format("n + 1 of the {} segments of the unconstrained shortest path, "
+                              "meeting in free space, compass-polished on F'",
+                              bends + 1));
+          }
+        }
       }
       // The next combination of n of the bends 1..bends.
       int k = n - 1;

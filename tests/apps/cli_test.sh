@@ -29,9 +29,14 @@ expect 0 "list the registered" -- list --help
 expect 0 "^random" -- list algorithms
 expect 0 "batch \(int, default 100\)" -- list algorithms
 expect 0 "^sphere" -- list problems
-expect 2 "unknown command 'fly'; valid commands: compare, eval, export, export-ioh, list, report, reproduce, robot, run" -- fly
+expect 2 "unknown command 'fly'; valid commands: compare, eval, export, export-ioh, list, reference, report, reproduce, robot, run" -- fly
 expect 2 "robots not in \{problems,algorithms\}" -- list robots
 out=$scratch/out
+# trajbench reference (issue #10): bad input is refused with exit 2.
+expect 2 "'sphere' is not a trajectory task" -- reference sphere --quiet
+expect 2 "unknown problem 'moon'" -- reference moon --quiet
+expect 2 "unknown option 'sed' for 'maze2d'" -- reference maze2d --set sed=3 --quiet
+expect 0 "maze2d: LB = 235.2557.*certified" -- reference maze2d --quiet -o "$scratch/maze2d.json"
 expect 2 "unknown algorithm 'sa'; valid algorithms: random" -- run -p sphere -a sa -o "$out"
 expect 2 "unknown problem 'moon'" -- run -p moon -a random -o "$out"
 expect 2 "random.batch = 0: must be in \[1, 1000000\]" -- run -p sphere -a random:batch=0 -o "$out"

@@ -69,7 +69,7 @@ TEST_P(CommittedReferenceTest, RandomFeasibleTrajectoriesAreNotBelowTheLowerBoun
   Rng rng(20261215);
   const auto& bounds = problem_->bounds();
   int feasible = 0;
-  for (int trial = 0; trial < 20000 && feasible < 3000; ++trial) {
+  for (int trial = 0; trial < 200000 && feasible < 3000; ++trial) {
     const double scale = std::pow(10.0, -4.0 + 6.0 * rng.Uniform());
     std::vector<double> x = reference_->x;
     for (std::size_t k = 0; k < x.size(); ++k) {
@@ -80,7 +80,7 @@ TEST_P(CommittedReferenceTest, RandomFeasibleTrajectoriesAreNotBelowTheLowerBoun
     ++feasible;
     ASSERT_GE(problem_->Evaluate(x), reference_->lb) << "trial " << trial;
   }
-  EXPECT_GE(feasible, 1000);
+  EXPECT_GE(feasible, 2000);
 }
 
 // Every trial's best point of the committed quick baseline is not below the LB.

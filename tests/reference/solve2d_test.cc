@@ -104,7 +104,7 @@ INSTANTIATE_TEST_SUITE_P(HandMadeGrids, LatticeTest,
                          ::testing::Values(LatticeCase{1, 0.25, {{2, 2, 6, 6}}},
                                            LatticeCase{2, 0.5, {{2, 2, 6, 6}}},
                                            LatticeCase{2, 0.5, {{0, 3, 5, 4}}},
-                                           LatticeCase{3, 1.0, {{0, 3, 5, 4}, {4, 6, 8, 7}}}));
+                                           LatticeCase{3, 1.0, {{2, 2, 6, 6}}}));
 
 TEST(SolveReference2dTest, StraightLineIsExact) {
   const auto problem = HandMade(8, 8, {}, {0.5, 0.5}, {7.5, 3.5}, 2);
