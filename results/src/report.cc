@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "trajbench/core/error.h"
+#include "trajbench/results/reference_gap.h"
 
 namespace trajbench {
 namespace {
@@ -461,7 +462,7 @@ std::vector<std::filesystem::path> WriteReportFiles(const Report& report, const 
                                                     const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   const std::pair<const char*, std::string> files[] = {
-      {"report.md", FormatMarkdown(report)},
+      {"report.md", FormatMarkdown(report) + FormatReferenceGapsMarkdown(report, folder)},
       {"summary.csv", FormatCsv(report)},
       {"report.json", ToJson(report).dump(2) + "\n"},
       {"convergence.csv", FormatConvergenceCsv(folder)},
