@@ -10,7 +10,7 @@ TSAN_BUILD ?= build/tsan
 CLANG_CXX ?= clang++-14
 CMAKE_FLAGS ?=
 
-.PHONY: demo test sanitize fuzz tsan bench build setup format clean
+.PHONY: demo test sanitize fuzz tsan bench build setup format clean references
 
 # The main job: the paper's three experiments at the quick scale (replaces out/paper-quick).
 demo: build
@@ -49,6 +49,12 @@ tsan: setup
 	TSAN_OPTIONS="halt_on_error=1 ignore_noninstrumented_modules=1" \
 	  OMP_TOOL_LIBRARIES=$$(dirname $$(readlink -f $$(command -v $(CLANG_CXX))))/../lib/libarcher.so \
 	  $(TSAN_BUILD)/tests/trajbench_tests --gtest_filter='$(TSAN_TESTS)'
+# Recomputes the committed reference optima (issue #10) at the tasks' default options; commit
+# the JSON files it writes (the tasks' best_known_value comes from them).
+references: build
+	$(BUILD)/apps/trajbench reference delta2d --time-limit 120 -o problems/references/delta2d.json
+	$(BUILD)/apps/trajbench reference maze2d --time-limit 120 -o problems/references/maze2d.json
+	cmake --build $(BUILD) -j $(JOBS)
 
 bench: build
 	$(BUILD)/bench/trajbench_bench
@@ -61,7 +67,7 @@ setup:
 	bash scripts/setup.sh
 
 format:
-	find core problems algorithms harness results apps tests bench python \
+	find core problems reference algorithms harness results apps tests bench python \
 	  -name '*.h' -o -name '*.cc' | xargs clang-format -i
 
 clean:

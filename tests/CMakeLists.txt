@@ -44,6 +44,20 @@ add_executable(trajbench_tests
 )
 target_link_libraries(trajbench_tests PRIVATE trajbench::harness trajbench::results
                                               GTest::gtest GTest::gtest_main)
+
+# The reference optima (issue #10): the solver and the committed references, in a binary of
+# their own so that `ctest -R reference` runs them alone (they build the tasks' workspaces).
+add_executable(trajbench_reference_tests
+  problems/committed_reference_test.cc
+  reference/solve2d_test.cc
+)
+target_link_libraries(trajbench_reference_tests PRIVATE trajbench::reference trajbench::problems
+                                                        GTest::gtest GTest::gtest_main)
+# The committed baseline's trials are read from the source tree.
+target_compile_definitions(trajbench_reference_tests
+                           PRIVATE TRAJBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+trajbench_warnings(trajbench_reference_tests)
+gtest_discover_tests(trajbench_reference_tests TEST_PREFIX "reference." DISCOVERY_TIMEOUT 60)
 trajbench_warnings(trajbench_tests)
 # external_test.cc runs the protocol clients next to it.
 target_compile_definitions(trajbench_tests PRIVATE

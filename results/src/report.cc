@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "trajbench/core/error.h"
+#include "trajbench/results/reference_gap.h"
 
 namespace trajbench {
 namespace {
@@ -488,7 +489,7 @@ std::vector<std::filesystem::path> WriteReportFiles(const Report& report, const 
                               error ? error.message() : "it exists and is not a folder"));
   }
   const std::pair<const char*, std::string> files[] = {
-      {"report.md", FormatMarkdown(report)},
+      {"report.md", FormatMarkdown(report) + FormatReferenceGapsMarkdown(report, folder)},
       {"summary.csv", FormatCsv(report)},
       {"report.json", ToJson(report).dump(2) + "\n"},
       {"convergence.csv", FormatConvergenceCsv(folder)},
