@@ -1,5 +1,5 @@
 trajbench_library(results
-  SOURCES src/compare.cc src/ioh_export.cc src/statistics.cc src/report.cc src/trial_record.cc
+  SOURCES src/anytime.cc src/compare.cc src/compare_output.cc src/ioh_export.cc src/statistics.cc src/report.cc src/trial_record.cc
   DEPENDS trajbench::core)
 # Boost.Math distributions (normal, chi-squared, F, hypergeometric) in statistics.cc only.
 target_link_libraries(trajbench_results PRIVATE Boost::headers)

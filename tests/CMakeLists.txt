@@ -31,6 +31,7 @@ add_executable(trajbench_tests
   harness/runner_test.cc
   harness/task_export_test.cc
   harness/spec_test.cc
+  results/anytime_test.cc
   results/compare_test.cc
   results/ioh_export_test.cc
   results/statistics_test.cc
@@ -49,6 +50,12 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TA
 add_test(NAME figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/figures_test.sh
                               $<TARGET_FILE:trajbench> ${PROJECT_SOURCE_DIR}/scripts/find_python.sh)
 set_tests_properties(figures PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# The anytime analysis against numpy (tests/results/anytime_check.sh); skipped (77) without numpy.
+add_test(NAME anytime_numpy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results/anytime_check.sh
+                                    $<TARGET_FILE:trajbench> ${PROJECT_SOURCE_DIR}/scripts/find_python.sh
+                                    ${PROJECT_SOURCE_DIR})
+set_tests_properties(anytime_numpy PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
 # A user's project against the installed package: install, then configure and build
 # tests/consumer with find_package(trajbench). Slow (a second CMake run), so it can be skipped.

@@ -15,7 +15,7 @@ Command AddCompareCommand(CLI::App& app) {
       "regression check of NEW against BASE (result folders); exit 0 no regression, 1 regression "
       "or behaviour changed, 2 unusable input");
   struct Flags {
-    std::string base, candidate, mode = "auto", out;
+    std::string base, candidate, mode = "auto", out, json, junit;
     CompareOptions options;
   };
   auto flags = std::make_shared<Flags>();
@@ -39,7 +39,17 @@ Command AddCompareCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   command->add_option("--alpha", flags->options.alpha, "significance level, after Holm")
       ->capture_default_str();
+  command
+      ->add_option("--auc-loss", flags->options.auc_loss,
+                   "statistical: an anytime regression needs A12 <= 1 - a12 or the mean ECDF "
+                   "area lower by more than this")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   command->add_option("--out", flags->out, "also write the Markdown summary to this file");
+  command->add_option("--json", flags->json,
+                      "also write every cell's statistics and verdict to this file (JSON)");
+  command->add_option("--junit", flags->junit,
+                      "also write JUnit XML to this file: a test case per problem x algorithm");
   return {command, [flags] {
             CompareOptions options = flags->options;
             options.mode = CompareModeFromString(flags->mode);
@@ -47,12 +57,14 @@ Command AddCompareCommand(CLI::App& app) {
                 CompareResultFolders(flags->base, flags->candidate, options);
             const std::string markdown = FormatMarkdown(comparison);
             fmt::print("{}", markdown);
-            if (!flags->out.empty()) {
-              std::ofstream out(flags->out);
-              if (!(out << markdown)) {
-                throw InputError(fmt::format("{}: cannot write the summary", flags->out));
-              }
-            }
+            const auto write = [](const std::string& path, const std::string& text) {
+              if (path.empty()) return;
+              std::ofstream out(path);
+              if (!(out << text)) throw InputError(fmt::format("{}: cannot write", path));
+            };
+            write(flags->out, markdown);
+            write(flags->json, ToJson(comparison).dump(2) + "\n");
+            write(flags->junit, FormatJunit(comparison));
             return comparison.ExitCode();
           }};
 }

@@ -22,9 +22,26 @@ Command AddReportCommand(CLI::App& app, const Registries& registries) {
   command->add_option("--alpha", options->alpha, "significance level (0.05 or 0.10)")
       ->capture_default_str()
       ->check(CLI::IsMember({0.05, 0.10}));
+  auto targets = std::make_shared<std::string>();
+  auto bootstrap = std::make_shared<int>(AnytimeOptions{}.bootstrap_samples);
+  auto no_anytime = std::make_shared<bool>(false);
+  command->add_option("--targets", *targets,
+                      "anytime targets: rel:LIST or rel:FROM..TO:COUNT (deltas, target f_ref + "
+                      "delta |f_ref|), abs:LIST (values); default rel:10..1e-4:51");
+  command->add_option("--bootstrap", *bootstrap, "anytime: resamples for ERT's interval")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
+  command->add_flag("--no-anytime", *no_anytime,
+                    "skip the anytime analysis (ERT, ECDF), e.g. for a folder without traces");
   command->add_flag("--figures", *figures,
                     "also the figures (matplotlib), the tasks' exports and report.html");
   return {command, [=, &registries] {
+            if (*no_anytime) {
+              options->anytime.reset();
+            } else {
+              if (!targets->empty()) options->anytime->targets = ParseTargets(*targets);
+              options->anytime->bootstrap_samples = *bootstrap;
+            }
             const ResultFolder folder = LoadResultFolder(*dir);
             const Report report = BuildReport(folder, *options);
             fmt::print("{}", FormatMarkdown(report));

@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "trajbench/core/error.h"
+#include "trajbench/results/anytime.h"
 
 namespace trajbench {
 namespace {
@@ -101,6 +102,8 @@ ExactComparison CompareExact(const ResultFolder& base, const ResultFolder& candi
   for (const auto& [key, record] : base_index) keys.insert(key);
   for (const auto& [key, record] : new_index) keys.insert(key);
   for (const auto& key : keys) {
+    const std::pair<std::string, std::string> cell{std::get<0>(key), std::get<1>(key)};
+    if (exact.cells.empty() || exact.cells.back() != cell) exact.cells.push_back(cell);
     const auto b = base_index.find(key);
     const auto n = new_index.find(key);
     TrialChange change{std::get<0>(key), std::get<1>(key), std::get<2>(key)};
@@ -186,6 +189,36 @@ double ReferenceValue(const ResultFolder& base, const ResultFolder& candidate,
   return best;
 }
 
+// The anytime check's samples: each trial's AUC over the default relative targets and the
+// larger budget of both folders, so that both sides are measured on the same axis.
+AnytimeComparison CompareAnytime(const std::vector<const TrialRecord*>& base_trials,
+                                 const std::vector<const TrialRecord*>& new_trials,
+                                 double reference, std::int64_t budget,
+                                 const std::string& base_file, const std::string& new_file) {
+  AnytimeComparison a;
+  const auto has_trace = [](const TrialRecord* r) { return !r->result.trace.empty(); };
+  if (!std::isfinite(reference)) {
+    a.note = "no finite reference value";
+    return a;
+  }
+  if (!std::any_of(base_trials.begin(), base_trials.end(), has_trace) ||
+      !std::any_of(new_trials.begin(), new_trials.end(), has_trace)) {
+    a.note = "no traces";
+    return a;
+  }
+  for (const auto* r : base_trials) ValidateTrace(*r, base_file);
+  for (const auto* r : new_trials) ValidateTrace(*r, new_file);
+  const auto targets = AbsoluteTargets(DefaultTargets(), reference);
+  const auto base_auc = TrialAucs(base_trials, targets, budget);
+  const auto new_auc = TrialAucs(new_trials, targets, budget);
+  a.tested = true;
+  a.base_auc = Describe(base_auc);
+  a.new_auc = Describe(new_auc);
+  a.drop_test = MannWhitneyU(new_auc, base_auc, Alternative::kLess);
+  a.effect = VarghaDelaneyA12(new_auc, base_auc);
+  return a;
+}
+
 RateComparison Rate(int base_count, int base_trials, int new_count, int new_trials) {
   RateComparison rate{base_count, base_trials, new_count, new_trials};
   rate.p_value = RateDropTest(base_count, base_trials, new_count, new_trials).p_value;
@@ -201,6 +234,12 @@ StatisticalComparison CompareStatistical(const ResultFolder& base, const ResultF
     const double reference = ReferenceValue(base, candidate, problem);
     const double tolerance =
         std::max(options.success_relative * std::fabs(reference), options.success_absolute);
+    std::int64_t budget = 1;
+    for (const auto* folder : {&base, &candidate}) {
+      for (const auto& record : folder->trials) {
+        if (record.problem == problem) budget = std::max(budget, record.result.evaluations);
+      }
+    }
     for (const auto& algorithm : Labels(base, candidate, false)) {
       const auto b = base_cells.find({problem, algorithm});
       const auto n = new_cells.find({problem, algorithm});
@@ -236,6 +275,8 @@ StatisticalComparison CompareStatistical(const ResultFolder& base, const ResultF
       cell.min_p_value = SmallestPValue(nb, nn);
       cell.feasibility = Rate(base_feasible, nb, new_feasible, nn);
       cell.success = Rate(base_success, nb, new_success, nn);
+      cell.anytime = CompareAnytime(b->second, n->second, reference, budget, TrialsFile(base),
+                                    TrialsFile(candidate));
       result.cells.push_back(std::move(cell));
     }
   }
@@ -262,6 +303,23 @@ StatisticalComparison CompareStatistical(const ResultFolder& base, const ResultF
   adjust([](const CellComparison& c) { return c.success.p_value; },
          [](CellComparison& c, double p) { c.success.p_holm = p; });
 
+  {  // The anytime check: its own Holm family, over the cells it could test.
+    std::vector<double> p;
+    for (const auto& cell : result.cells) {
+      if (cell.anytime.tested) p.push_back(cell.anytime.drop_test.p_value);
+    }
+    const std::vector<double> holm = HolmAdjust(p);
+    std::size_t i = 0;
+    for (auto& cell : result.cells) {
+      if (!cell.anytime.tested) continue;
+      auto& a = cell.anytime;
+      a.p_holm = holm[i++];
+      a.regression =
+          a.p_holm < options.alpha && (a.effect.a12 <= 1 - options.a12_threshold ||
+                                       a.base_auc.mean - a.new_auc.mean > options.auc_loss);
+    }
+  }
+
   const double m = static_cast<double>(result.cells.size());
   result.underpowered = true;
   for (auto& cell : result.cells) {
@@ -274,7 +332,8 @@ StatisticalComparison CompareStatistical(const ResultFolder& base, const ResultF
         (cell.effect.a12 <= 1 - options.a12_threshold || cell.median_change < -options.median_loss);
     cell.feasibility.regression = cell.feasibility.p_holm < options.alpha;
     cell.success.regression = cell.success.p_holm < options.alpha;
-    if (cell.quality_regression || cell.feasibility.regression || cell.success.regression) {
+    if (cell.quality_regression || cell.feasibility.regression || cell.success.regression ||
+        cell.anytime.regression) {
       cell.verdict = CellVerdict::kRegression;
     } else if (cell.quality_improvement) {
       cell.verdict = CellVerdict::kImprovement;
@@ -348,6 +407,7 @@ std::string VerdictText(const CellComparison& cell, const CompareOptions& option
     if (cell.quality_regression) what.push_back("quality");
     if (cell.feasibility.regression) what.push_back("feasibility");
     if (cell.success.regression) what.push_back("success");
+    if (cell.anytime.regression) what.push_back("anytime");
     return fmt::format("**REGRESSION**: {}", fmt::join(what, ", "));
   }
   if (cell.verdict == CellVerdict::kImprovement) return "improvement";
@@ -368,21 +428,29 @@ std::string FormatStatistical(const Comparison& c) {
       "values are worse by a one-sided Mann-Whitney U test (Holm over {} cells, alpha {:g}) and "
       "the effect is practically large: A12(new, base) >= {:g} or the median worse by more than "
       "{:g}%; or when its feasibility or success rate drops (one-sided Fisher exact test, Holm "
-      "over the cells, alpha {:g}).\n\n{} of {} cells regressed, {} improved.\n\n",
+      "over the cells, alpha {:g}); or when its trials' ECDF areas drop (anytime: one-sided "
+      "Mann-Whitney U test on each trial's AUC over 51 targets, Holm over the cells, and A12 <= "
+      "{:g} or the mean AUC lower by more than {:g}).\n\n{} of {} cells regressed, {} "
+      "improved.\n\n",
       regressions > 0 ? fmt::format("REGRESSION in {} of {} cells", regressions, s.cells.size())
                       : "no regression",
       FolderTable(c), c.mode_reason, s.cells.size(), o.alpha, o.a12_threshold, 100 * o.median_loss,
-      o.alpha, regressions, s.cells.size(), improvements);
+      o.alpha, 1 - o.a12_threshold, o.auc_loss, regressions, s.cells.size(), improvements);
   out +=
       "| problem | algorithm | n base/new | median base | median new | change | A12 | "
-      "p worse (Holm) | feasible | success | verdict |\n"
-      "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+      "p worse (Holm) | feasible | success | AUC base → new (p Holm) | verdict |\n"
+      "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const auto& cell : s.cells) {
-    out += fmt::format("| {} | {} | {}/{} | {} | {} | {} | {:.3f} | {} | {} | {} | {} |\n",
-                       cell.problem, cell.algorithm, cell.base_values.n, cell.new_values.n,
-                       Number(cell.base_values.median), Number(cell.new_values.median),
-                       Percent(cell.median_change), cell.effect.a12, Probability(cell.worse_p_holm),
-                       RateText(cell.feasibility), RateText(cell.success), VerdictText(cell, o));
+    const auto& a = cell.anytime;
+    const std::string auc = a.tested ? fmt::format("{:.3f} → {:.3f} ({})", a.base_auc.mean,
+                                                   a.new_auc.mean, Probability(a.p_holm))
+                                     : "- (" + a.note + ")";
+    out +=
+        fmt::format("| {} | {} | {}/{} | {} | {} | {} | {:.3f} | {} | {} | {} | {} | {} |\n",
+                    cell.problem, cell.algorithm, cell.base_values.n, cell.new_values.n,
+                    Number(cell.base_values.median), Number(cell.new_values.median),
+                    Percent(cell.median_change), cell.effect.a12, Probability(cell.worse_p_holm),
+                    RateText(cell.feasibility), RateText(cell.success), auc, VerdictText(cell, o));
   }
   if (!s.only_in_base.empty()) {
     out += fmt::format("\nOnly in base (not compared): {}.\n", fmt::join(s.only_in_base, ", "));
@@ -454,6 +522,9 @@ void CompareOptions::Validate() const {
   }
   if (!(a12_threshold >= 0.5 && a12_threshold <= 1)) {
     throw InputError(fmt::format("compare.a12 = {}: must be in [0.5, 1]", a12_threshold));
+  }
+  if (!(auc_loss >= 0 && auc_loss <= 1)) {
+    throw InputError(fmt::format("compare.auc_loss = {}: must be in [0, 1]", auc_loss));
   }
   if (!(median_loss >= 0)) {
     throw InputError(fmt::format("compare.median_loss = {}: must be >= 0", median_loss));

@@ -202,6 +202,7 @@ Report BuildReport(const ResultFolder& folder, const ReportOptions& options) {
     if (!problem.cells.empty()) report.problems.push_back(std::move(problem));
   }
   BuildAcross(report);
+  if (options.anytime) report.anytime = BuildAnytime(folder, *options.anytime);
   return report;
 }
 
@@ -295,6 +296,7 @@ std::string FormatMarkdown(const Report& report) {
          "(2000).\n"
          "- feasible: trials whose best point meets the problem's constraints; success: trials "
          "within the tolerance of the reference value.\n";
+  if (report.anytime) out += FormatAnytimeMarkdown(*report.anytime);
   return out;
 }
 
@@ -323,6 +325,7 @@ std::string FormatCsv(const Report& report) {
       }
     }
   }
+  if (report.anytime) out += FormatAnytimeCsvRows(*report.anytime);
   return out;
 }
 
@@ -389,7 +392,8 @@ nlohmann::json ToJson(const Report& report) {
             {"alpha", report.options.alpha}}},
           {"problems", problems},
           {"across", across},
-          {"across_note", report.across_note}};
+          {"across_note", report.across_note},
+          {"anytime", report.anytime ? ToJson(*report.anytime) : nlohmann::json(nullptr)}};
 }
 
 std::string FormatTerminalTable(const Report& report) {

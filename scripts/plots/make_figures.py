@@ -618,6 +618,16 @@ CAPTIONS = {
                       "third angle (grey: none), red the image of the obstacle.",
     "workspace": "Top: the output workspace A_P in slices through the obstacle C (red); "
                  "bottom: the joint workspace A_theta with the obstacle's image (red).",
+    "ecdf": "Runtime ECDF: the fraction of (trial, target) pairs, over 51 targets f_ref + "
+            "delta |f_ref| (delta 10 to 1e-4), reached within the budget; AUC: the area over "
+            "log10(evaluations) from 1 to the problem's budget, normalised to [0, 1].",
+    "ert": "Expected running time (evaluations of all trials until the target or their end, "
+           "over the successes) against the target; band: the bootstrap 95% interval; no point "
+           "where no trial reached the target.",
+    "ecdf-all": "Runtime ECDF aggregated over the problems (each weighted equally) on "
+                "evaluations / dimension, as COCO; targets relative to each problem's f_ref "
+                "(best known, else the best found in this folder, per problem above); legend: "
+                "rank by AUC.",
     "cd": "Mean ranks of the algorithms' median final values over problems; algorithms joined "
           "by a bar do not differ significantly by the Nemenyi test (their ranks are closer "
           "than the critical difference, CD).",
@@ -677,6 +687,7 @@ def write_page(out, manifest, report, figures, exports, colours):
         parts.append(figure_html(out, got.get("trajectories"), CAPTIONS[got.get("trajectory_kind",
                                                                         "trajectories")]))
         parts.append(figure_html(out, got.get("workspace"), CAPTIONS["workspace"]))
+        parts.append(anytime_html(out, got))
         parts.append(export_links(out, exports.get(label)))
     parts.append('<h2 id="across">Across problems</h2>')
     if report.get("across"):
@@ -684,12 +695,115 @@ def write_page(out, manifest, report, figures, exports, colours):
         parts.append(figure_html(out, figures.get("", {}).get("cd"), CAPTIONS["cd"]))
     else:
         parts.append(f"<p>{html.escape(report.get('across_note') or 'Not computed.')}</p>")
+    parts.append(anytime_html(out, figures.get("", {})))
     parts.append("<p class=\"meta\">Made by scripts/plots/make_figures.py from manifest.json, "
                  "trials.jsonl, report.json, convergence.csv and export/; rerun it to restyle."
                  "</p></body></html>")
     page = out / "report.html"
     page.write_text("\n".join(p for p in parts if p) + "\n", encoding="utf-8")
     return page
+
+
+# --- Anytime performance (report.json's "anytime"): ECDFs and ERT against the target. ---
+
+def anytime_reference_text(problem):
+    """What the targets are relative to, said in every caption."""
+    if problem["reference_source"] == "best_known":
+        return f"f_ref = {problem['reference_value']:.6g}, the problem's best-known value"
+    return (f"f_ref = {problem['reference_value']:.6g}, the best value found in this folder "
+            "(no best-known value)")
+
+
+def plot_ecdf(label, problem, colours):
+    """Runtime ECDF of one problem: fraction of (trial, target) pairs reached by budget b."""
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    for cell in problem["cells"]:
+        data = np.array(cell["ecdf"], dtype=float)
+        ax.plot(data[:, 0], data[:, 1], drawstyle="steps-post", linewidth=1.8,
+                color=colours.get(cell["algorithm"]), label=f"{cell['algorithm']} (AUC "
+                f"{cell['auc']:.3f})")
+    ax.set_xscale("log")
+    ax.set_ylim(-0.02, 1.02)
+    ax.set_xlabel("evaluations (log scale)")
+    ax.set_ylabel("fraction of (trial, target) pairs")
+    ax.set_title(f"{label}: runtime ECDF over {len(problem['targets'])} targets")
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
+    return fig
+
+
+def plot_ecdf_aggregated(anytime, colours):
+    """The ECDF over all problems, budget per dimension, each problem weighted equally."""
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    for agg in sorted(anytime["aggregated"], key=lambda a: a["rank"]):
+        data = np.array(agg["ecdf"], dtype=float)
+        ax.plot(data[:, 0], data[:, 1], drawstyle="steps-post", linewidth=1.8,
+                color=colours.get(agg["algorithm"]),
+                label=f"{agg['rank']}. {agg['algorithm']} (AUC {agg['auc']:.3f}, "
+                      f"{agg['problems']} problems)")
+    ax.set_xscale("log")
+    ax.set_ylim(-0.02, 1.02)
+    ax.set_xlabel("evaluations / dimension (log scale)")
+    ax.set_ylabel("fraction of (trial, target) pairs")
+    ax.set_title(f"runtime ECDF over {len(anytime['problems'])} problems")
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
+    return fig
+
+
+def plot_ert(label, problem, colours):
+    """ERT against the target's delta (or value), with the bootstrap interval as a band."""
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    relative = all(e["delta"] is not None for e in problem["cells"][0]["ert"])
+    for cell in problem["cells"]:
+        xs = [e["delta"] if relative else e["target"] for e in cell["ert"]]
+        inf = float("inf")
+        ert = np.array([inf if e["ert"] is None else e["ert"] for e in cell["ert"]])
+        low = np.array([inf if e["ci_low"] is None else e["ci_low"] for e in cell["ert"]])
+        high = np.array([inf if e["ci_high"] is None else e["ci_high"] for e in cell["ert"]])
+        colour = colours.get(cell["algorithm"])
+        ax.plot(xs, np.where(np.isfinite(ert), ert, np.nan), marker="o", markersize=3,
+                linewidth=1.5, color=colour, label=cell["algorithm"])
+        ax.fill_between(xs, np.where(np.isfinite(low), low, np.nan),
+                        np.where(np.isfinite(high), high, np.nan), color=colour, alpha=0.18,
+                        linewidth=0)
+    ax.set_xscale("log" if relative else "linear")
+    ax.set_yscale("log")
+    ax.invert_xaxis()
+    ax.set_xlabel("target delta: f_ref + delta |f_ref| (log scale, harder to the right)"
+                  if relative else "target value (harder to the right)")
+    ax.set_ylabel("ERT, evaluations (log scale)")
+    ax.set_title(f"{label}: expected running time to each target")
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
+    return fig
+
+
+def make_anytime_figures(report, fig_dir, formats, colours, figures):
+    """The anytime figures into `figures` (per problem label, and "" for the aggregate)."""
+    anytime = report.get("anytime")
+    if not anytime:
+        return []
+    written = []
+    for problem in anytime["problems"]:
+        label = problem["label"]
+        got = figures.setdefault(label, {})
+        for kind, fig in [("ecdf", plot_ecdf(label, problem, colours)),
+                          ("ert", plot_ert(label, problem, colours))]:
+            paths = save(fig, fig_dir, f"{kind}-{slug(label)}", formats)
+            written += paths
+            got[kind] = paths[0]
+            got[kind + "_caption"] = anytime_reference_text(problem)
+    if anytime["aggregated"]:
+        paths = save(plot_ecdf_aggregated(anytime, colours), fig_dir, "ecdf-all", formats)
+        written += paths
+        figures.setdefault("", {})["ecdf"] = paths[0]
+    return written
+
+
+def anytime_html(out, got):
+    """The anytime figures of one problem (or of all, for ""), with their captions."""
+    if "ecdf" in got and "ecdf_caption" not in got:
+        return figure_html(out, got["ecdf"], CAPTIONS["ecdf-all"])
+    return "".join(figure_html(out, got.get(kind), f"{CAPTIONS[kind]} Targets relative to "
+                               f"{got.get(kind + '_caption', '')}.") for kind in ("ecdf", "ert"))
 
 
 def make_all(result_dir, out, formats):
@@ -740,6 +854,7 @@ def make_all(result_dir, out, formats):
                      "critical-difference", formats)
         written += paths
         figures[""] = {"cd": paths[0]}
+    written += make_anytime_figures(report, fig_dir, formats, colours, figures)
     written.append(write_page(out, manifest, report, figures, exports, colours))
     return written
 

@@ -10,10 +10,15 @@
 // - statistical: the specs differ (other seeds, more trials, an intended change). Per cell, a
 //   one-sided Mann-Whitney U test of "NEW is worse", Holm-adjusted over all cells, counts as a
 //   regression only when the effect is also practically large; drops of the feasibility and
-//   success rates are tested with Fisher's exact test, Holm-adjusted over the cells too.
+//   success rates are tested with Fisher's exact test, Holm-adjusted over the cells too; and
+//   the anytime check: a one-sided Mann-Whitney U test of "NEW's trials have smaller ECDF
+//   areas" (anytime.h: each trial's own AUC over the 51 default targets relative to the
+//   problem's reference and the larger budget of both folders), Holm-adjusted over the cells,
+//   counts when also practically large (A12 or a drop of the mean AUC beyond `auc_loss`).
 
 #include <cstdint>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -42,6 +47,9 @@ struct CompareOptions {
   // value; the same defaults as the report (ReportOptions).
   double success_relative = 1e-3;
   double success_absolute = 1e-8;
+  // Anytime check: a drop of the mean trial AUC (in [0, 1]) by more than this is practically
+  // large, as is A12(new, base) <= 1 - a12_threshold on the trials' AUCs.
+  double auc_loss = 0.01;
 
   // InputError naming the option when a value is out of range.
   void Validate() const;
@@ -66,8 +74,9 @@ struct TrialChange {
 
 struct ExactComparison {
   int base_trials = 0, new_trials = 0;
-  int identical = 0;                 // trials in both with the same result
-  std::vector<TrialChange> changes;  // by problem, algorithm, trial
+  int identical = 0;                                       // trials in both with the same result
+  std::vector<TrialChange> changes;                        // by problem, algorithm, trial
+  std::vector<std::pair<std::string, std::string>> cells;  // (problem, algorithm) of either
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -79,6 +88,17 @@ struct RateComparison {
   int new_count = 0, new_trials = 0;
   double p_value = 1;  // RateDropTest, one-sided
   double p_holm = 1;   // adjusted over the cells
+  bool regression = false;
+};
+
+// The anytime check of one cell: the trials' own ECDF areas in both folders.
+struct AnytimeComparison {
+  bool tested = false;  // false when a side's trials have no trace, or no finite reference
+  std::string note;     // why not tested
+  Descriptive base_auc, new_auc;
+  MannWhitneyResult drop_test;  // MannWhitneyU(new AUCs, base AUCs, kLess)
+  double p_holm = 1;            // adjusted over the tested cells
+  EffectSize effect;            // A12(new AUCs, base AUCs): < 0.5 means NEW's areas are smaller
   bool regression = false;
 };
 
@@ -104,6 +124,7 @@ struct CellComparison {
   // 1 / C(n1 + n2, n1). Holm over m cells cannot go below m times it.
   double min_p_value = 1;
   RateComparison feasibility, success;
+  AnytimeComparison anytime;
   double reference_value = 0;  // what success is measured against (see CompareFolders)
   CellVerdict verdict = CellVerdict::kUnchanged;
 };
@@ -155,5 +176,12 @@ Comparison CompareResultFolders(const std::filesystem::path& base_dir,
 
 // A Markdown summary for a CI log: the verdict first, then what changed or regressed.
 std::string FormatMarkdown(const Comparison& comparison);
+
+// For machines (compare_output.cc): every cell's statistics and verdict (`compare --json`)...
+nlohmann::json ToJson(const Comparison& comparison);
+// ... and JUnit XML (`compare --junit`): one testsuite, one testcase per problem x algorithm
+// (named "problem / algorithm", classname trajbench.compare.PROBLEM), a <failure> for a
+// regression (statistical) or a changed or missing trial (exact).
+std::string FormatJunit(const Comparison& comparison);
 
 }  // namespace trajbench

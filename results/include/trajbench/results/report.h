@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "trajbench/results/anytime.h"
 #include "trajbench/results/statistics.h"
 #include "trajbench/results/trial_record.h"
 
@@ -19,6 +20,8 @@ struct ReportOptions {
   double success_relative = 1e-3;
   double success_absolute = 1e-8;
   double alpha = 0.05;  // significance level of the marks, after Holm's adjustment
+  // The anytime analysis (anytime.h); none when not wanted. With it, the folder must have traces.
+  std::optional<AnytimeOptions> anytime = AnytimeOptions{};
 };
 
 // Where a problem's reference value comes from.
@@ -76,6 +79,7 @@ struct Report {
   std::vector<ProblemReport> problems;
   std::optional<AcrossProblemsReport> across;  // when there are >= 2 problems and algorithms
   std::string across_note;                     // why `across` is missing, when it is
+  std::optional<AnytimeReport> anytime;        // when options.anytime is set
 };
 
 // Throws InputError when the folder has no finished trial.
@@ -93,7 +97,8 @@ std::string FormatTerminalTable(const Report& report);
 std::string FormatConvergenceCsv(const ResultFolder& folder, int points = 25);
 
 // Writes report.md, summary.csv, report.json and convergence.csv into `dir`; returns their paths.
-std::vector<std::filesystem::path> WriteReportFiles(const Report& report, const ResultFolder& folder,
+std::vector<std::filesystem::path> WriteReportFiles(const Report& report,
+                                                    const ResultFolder& folder,
                                                     const std::filesystem::path& dir);
 
 }  // namespace trajbench

@@ -1,0 +1,678 @@
+#include "trajbench/results/anytime.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "trajbench/core/error.h"
+#include "trajbench/core/rng.h"
+#include "trajbench/results/statistics.h"
+
+namespace trajbench {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string Number(double value) {
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  if (std::isnan(value)) return "nan";
+  return fmt::format("{:.7g}", value);
+}
+
+std::string CsvNumber(double value) {
+  return std::isfinite(value) ? fmt::format("{}", value) : Number(value);
+}
+
+nlohmann::json JsonNumber(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+double ParseNumber(std::string_view text, std::string_view whole) {
+  const auto trimmed = text.substr(0, text.find_last_not_of(' ') + 1);
+  const auto start = trimmed.find_first_not_of(' ');
+  const auto token = start == std::string_view::npos ? std::string_view{} : trimmed.substr(start);
+  double value = 0;
+  const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
+  if (token.empty() || error != std::errc{} || end != token.data() + token.size()) {
+    throw InputError(fmt::format("--targets '{}': '{}' is not a number", whole, text));
+  }
+  return value;
+}
+
+// Log-spaced from `from` to `to` (both > 0), `count` values, the ends exact.
+std::vector<double> LogSpaced(double from, double to, int count) {
+  std::vector<double> values(count);
+  const double a = std::log10(from), b = std::log10(to);
+  for (int i = 0; i < count; ++i) values[i] = std::pow(10.0, a + (b - a) * i / (count - 1));
+  values.front() = from;
+  values.back() = to;
+  return values;
+}
+
+// The budgets of a problem's ECDF: log-spaced integers from 1 to B, floor(x + 0.5), each once.
+std::vector<double> BudgetGrid(std::int64_t budget, int points) {
+  std::vector<double> grid;
+  const double top = static_cast<double>(std::max<std::int64_t>(budget, 1));
+  for (int i = 0; i < points; ++i) {
+    const double b = std::floor(std::pow(top, static_cast<double>(i) / (points - 1)) + 0.5);
+    if (grid.empty() || b > grid.back()) grid.push_back(b);
+  }
+  grid.back() = top;
+  return grid;
+}
+
+// The runtime of `record` to each of `targets` (sorted from the largest down), or -1 when
+// unreached: one walk through the trace.
+std::vector<std::int64_t> Runtimes(const TrialRecord& record, const std::vector<double>& targets) {
+  std::vector<std::int64_t> runtimes(targets.size(), -1);
+  const auto& trace = record.result.trace;
+  std::size_t i = 0;
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    while (i < trace.size() && trace[i].best_value > targets[k]) ++i;
+    if (i == trace.size()) break;
+    runtimes[k] = trace[i].evaluations;
+  }
+  return runtimes;
+}
+
+// One trial's AUC: each reached pair adds (log B - log r) / log B; 1 per pair when B = 1.
+double TrialAuc(const std::vector<std::int64_t>& runtimes, std::int64_t budget) {
+  if (runtimes.empty()) return 0;
+  const double log_budget = std::log10(static_cast<double>(std::max<std::int64_t>(budget, 1)));
+  double sum = 0;
+  for (const std::int64_t r : runtimes) {
+    if (r < 0) continue;
+    sum += log_budget > 0 ? (log_budget - std::log10(static_cast<double>(r))) / log_budget : 1.0;
+  }
+  return sum / static_cast<double>(runtimes.size());
+}
+
+std::uint64_t LabelHash(const std::string& problem, const std::string& algorithm) {
+  std::uint64_t hash = 14695981039346656037ull;  // FNV-1a
+  for (const std::string* s : {&problem, &algorithm}) {
+    for (const char c : *s) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+    hash = (hash ^ 0xff) * 1099511628211ull;
+  }
+  return hash;
+}
+
+std::vector<const TrialRecord*> TrialsOf(const ResultFolder& folder, const std::string& problem,
+                                         const std::string& algorithm) {
+  std::vector<const TrialRecord*> trials;
+  for (const auto& record : folder.trials) {
+    if (record.problem == problem && record.algorithm == algorithm) trials.push_back(&record);
+  }
+  std::sort(trials.begin(), trials.end(),
+            [](const TrialRecord* a, const TrialRecord* b) { return a->trial < b->trial; });
+  return trials;
+}
+
+int DimensionOf(const ResultFolder& folder, const std::string& problem,
+                const std::vector<const TrialRecord*>& trials) {
+  const auto& manifest = folder.manifest;
+  if (manifest.is_object() && manifest.contains("problem_info") &&
+      manifest["problem_info"].is_object() && manifest["problem_info"].contains(problem)) {
+    const auto& info = manifest["problem_info"][problem];
+    if (info.is_object() && info.contains("dimension") && info["dimension"].is_number_integer()) {
+      return std::max(1, info["dimension"].get<int>());
+    }
+  }
+  for (const auto* record : trials) {
+    if (!record->result.best_point.empty()) {
+      return static_cast<int>(record->result.best_point.size());
+    }
+  }
+  return 1;
+}
+
+AnytimeCell BuildCell(const std::string& problem, const std::string& algorithm,
+                      const std::vector<const TrialRecord*>& trials, const AnytimeProblem& p,
+                      const std::vector<double>& deltas, const AnytimeOptions& options) {
+  AnytimeCell cell;
+  cell.algorithm = algorithm;
+  cell.trials = static_cast<int>(trials.size());
+  const std::size_t n = trials.size(), k_count = p.targets.size();
+  // runtimes[t][k]; spent[t][k]: what trial t spent on target k (its runtime, or E).
+  std::vector<std::vector<std::int64_t>> runtimes(n);
+  std::vector<std::vector<double>> spent(n, std::vector<double>(k_count));
+  for (std::size_t t = 0; t < n; ++t) {
+    runtimes[t] = Runtimes(*trials[t], p.targets);
+    for (std::size_t k = 0; k < k_count; ++k) {
+      spent[t][k] = runtimes[t][k] >= 0 ? static_cast<double>(runtimes[t][k])
+                                        : static_cast<double>(trials[t]->result.evaluations);
+    }
+    cell.trial_auc.push_back(TrialAuc(runtimes[t], p.budget));
+  }
+  cell.auc = n > 0 ? std::accumulate(cell.trial_auc.begin(), cell.trial_auc.end(), 0.0) /
+                         static_cast<double>(n)
+                   : 0;
+
+  // ERT and its bootstrap: B resamples of the trials with replacement, the same resample for
+  // every target, percentile interval.
+  for (std::size_t k = 0; k < k_count; ++k) {
+    TargetErt e;
+    e.target = p.targets[k];
+    e.delta = deltas.empty() ? kNaN : deltas[k];
+    e.trials = static_cast<int>(n);
+    for (std::size_t t = 0; t < n; ++t) {
+      e.successes += runtimes[t][k] >= 0 ? 1 : 0;
+      e.evaluations += spent[t][k];
+    }
+    e.ert = e.successes > 0 ? e.evaluations / e.successes : kInfinity;
+    cell.ert.push_back(e);
+  }
+  const int samples = options.bootstrap_samples;
+  std::vector<std::vector<double>> resampled(k_count, std::vector<double>(samples));
+  Rng rng(options.bootstrap_seed ^ LabelHash(problem, algorithm));
+  std::vector<std::size_t> pick(n);
+  for (int b = 0; b < samples; ++b) {
+    for (auto& i : pick) i = static_cast<std::size_t>(rng.UniformInt(n));
+    for (std::size_t k = 0; k < k_count; ++k) {
+      double sum = 0;
+      int successes = 0;
+      for (const std::size_t i : pick) {
+        sum += spent[i][k];
+        successes += runtimes[i][k] >= 0 ? 1 : 0;
+      }
+      resampled[k][b] = successes > 0 ? sum / successes : kInfinity;
+    }
+  }
+  const double tail = (1 - options.confidence) / 2;
+  for (std::size_t k = 0; k < k_count; ++k) {
+    cell.ert[k].ci_low = Quantile(resampled[k], tail);
+    cell.ert[k].ci_high = Quantile(resampled[k], 1 - tail);
+  }
+
+  // ECDF at the problem's budget grid.
+  std::vector<std::int64_t> reached;
+  for (const auto& r : runtimes) {
+    for (const std::int64_t v : r) {
+      if (v >= 0) reached.push_back(v);
+    }
+  }
+  std::sort(reached.begin(), reached.end());
+  const double pairs = static_cast<double>(n * k_count);
+  for (const double b : BudgetGrid(p.budget, options.ecdf_points)) {
+    const auto count = std::upper_bound(reached.begin(), reached.end(), b,
+                                        [](double x, std::int64_t v) { return x < v; }) -
+                       reached.begin();
+    cell.ecdf.push_back({b, pairs > 0 ? static_cast<double>(count) / pairs : 0});
+  }
+
+  // Fixed budget: the best-so-far after floor(fraction * B) evaluations.
+  for (const double fraction : options.budget_fractions) {
+    FixedBudgetRow row;
+    row.fraction = fraction;
+    row.evaluations = std::max<std::int64_t>(
+        1, static_cast<std::int64_t>(std::floor(fraction * static_cast<double>(p.budget))));
+    std::vector<double> best(n, kInfinity);
+    for (std::size_t t = 0; t < n; ++t) {
+      for (const auto& point : trials[t]->result.trace) {
+        if (point.evaluations > row.evaluations) break;
+        best[t] = point.best_value;
+      }
+    }
+    row.median = Quantile(best, 0.5);
+    row.q1 = Quantile(best, 0.25);
+    row.q3 = Quantile(best, 0.75);
+    cell.fixed_budget.push_back(row);
+  }
+  return cell;
+}
+
+// Aggregated ECDFs and AUCs over problems, on the budget / dimension axis.
+void Aggregate(AnytimeReport& report, const ResultFolder& folder) {
+  double low = kInfinity, high = 0;
+  for (const auto& p : report.problems) {
+    low = std::min(low, 1.0 / p.dimension);
+    high = std::max(high, static_cast<double>(std::max<std::int64_t>(p.budget, 1)) / p.dimension);
+  }
+  report.budget_per_dimension_low = low;
+  report.budget_per_dimension_high = high;
+  const std::vector<double> grid =
+      high > low ? LogSpaced(low, high, report.options.ecdf_points) : std::vector<double>{low};
+  const double log_range = std::log10(high) - std::log10(low);
+  for (const auto& algorithm : folder.algorithms) {
+    AggregatedEcdf agg;
+    agg.algorithm = algorithm;
+    std::vector<double> fractions(grid.size(), 0);
+    double auc = 0;
+    for (const auto& p : report.problems) {
+      const auto cell = std::find_if(p.cells.begin(), p.cells.end(), [&](const AnytimeCell& c) {
+        return c.algorithm == algorithm;
+      });
+      if (cell == p.cells.end()) continue;
+      ++agg.problems;
+      // The pairs' runtimes again, per dimension.
+      const auto trials = TrialsOf(folder, p.label, algorithm);
+      std::vector<double> reached;
+      for (const auto* record : trials) {
+        for (const std::int64_t r : Runtimes(*record, p.targets)) {
+          if (r >= 0) reached.push_back(static_cast<double>(r) / p.dimension);
+        }
+      }
+      std::sort(reached.begin(), reached.end());
+      const double pairs = static_cast<double>(trials.size() * p.targets.size());
+      for (std::size_t g = 0; g < grid.size(); ++g) {
+        const auto count =
+            std::upper_bound(reached.begin(), reached.end(), grid[g]) - reached.begin();
+        fractions[g] += static_cast<double>(count) / pairs;
+      }
+      double sum = 0;
+      for (const double x : reached) {
+        sum += log_range > 0 ? (std::log10(high) - std::log10(x)) / log_range : 1.0;
+      }
+      auc += sum / pairs;
+    }
+    if (agg.problems == 0) continue;
+    for (std::size_t g = 0; g < grid.size(); ++g) {
+      agg.ecdf.push_back({grid[g], fractions[g] / agg.problems});
+    }
+    agg.auc = auc / agg.problems;
+    report.aggregated.push_back(std::move(agg));
+  }
+  std::stable_sort(report.aggregated.begin(), report.aggregated.end(),
+                   [](const AggregatedEcdf& a, const AggregatedEcdf& b) { return a.auc > b.auc; });
+  for (std::size_t i = 0; i < report.aggregated.size(); ++i) {
+    report.aggregated[i].rank = static_cast<int>(i) + 1;
+  }
+}
+
+std::string DeltaName(double delta) { return fmt::format("{:.3g}", delta); }
+
+std::string TargetName(const AnytimeProblem& problem, const TargetErt& e) {
+  return std::isnan(e.delta) ? fmt::format("target={}", Number(e.target))
+                             : fmt::format("delta={}", DeltaName(e.delta));
+  (void)problem;
+}
+
+std::string ReferenceText(const AnytimeProblem& p) {
+  return p.reference_source == "best_known"
+             ? fmt::format("f_ref = {} (the problem's best-known value)", Number(p.reference_value))
+             : fmt::format("f_ref = {} (the best value found in this folder: no best-known value)",
+                           Number(p.reference_value));
+}
+
+}  // namespace
+
+std::string_view ToString(TargetSpec::Kind kind) {
+  return kind == TargetSpec::Kind::kRelative ? "relative" : "absolute";
+}
+
+void TargetSpec::Validate() const {
+  if (values.empty()) throw InputError("targets: the list is empty; give at least one target");
+  for (const double v : values) {
+    if (!std::isfinite(v)) {
+      throw InputError(fmt::format("targets: {} is not finite; every target must be", Number(v)));
+    }
+    if (kind == Kind::kRelative && !(v > 0)) {
+      throw InputError(fmt::format("targets: relative delta {} must be > 0", Number(v)));
+    }
+  }
+}
+
+TargetSpec DefaultTargets() {
+  TargetSpec spec;
+  for (int i = 0; i <= 50; ++i) spec.values.push_back(std::pow(10.0, 1.0 - 0.1 * i));
+  return spec;
+}
+
+TargetSpec ParseTargets(std::string_view text) {
+  TargetSpec spec;
+  std::string_view body;
+  if (text.starts_with("rel:")) {
+    spec.kind = TargetSpec::Kind::kRelative;
+  } else if (text.starts_with("abs:")) {
+    spec.kind = TargetSpec::Kind::kAbsolute;
+  } else {
+    throw InputError(fmt::format(
+        "--targets '{}': must start with 'rel:' (relative deltas) or 'abs:' (target values), "
+        "e.g. rel:10..1e-4:51 or abs:170,165",
+        text));
+  }
+  body = text.substr(4);
+  if (const auto dots = body.find(".."); dots != std::string_view::npos) {
+    const auto colon = body.find(':', dots);
+    if (colon == std::string_view::npos) {
+      throw InputError(fmt::format("--targets '{}': a range is FROM..TO:COUNT", text));
+    }
+    const double from = ParseNumber(body.substr(0, dots), text);
+    const double to = ParseNumber(body.substr(dots + 2, colon - dots - 2), text);
+    const double count = ParseNumber(body.substr(colon + 1), text);
+    if (!(from > 0) || !(to > 0) || !std::isfinite(from) || !std::isfinite(to)) {
+      throw InputError(fmt::format("--targets '{}': a range's ends must be finite and > 0", text));
+    }
+    if (!(count >= 2 && count <= 10000) || count != std::floor(count)) {
+      throw InputError(fmt::format("--targets '{}': COUNT must be an integer in [2, 10000]", text));
+    }
+    spec.values = LogSpaced(from, to, static_cast<int>(count));
+  } else {
+    std::size_t start = 0;
+    while (start <= body.size()) {
+      const auto comma = body.find(',', start);
+      const auto end = comma == std::string_view::npos ? body.size() : comma;
+      if (end > start) spec.values.push_back(ParseNumber(body.substr(start, end - start), text));
+      if (comma == std::string_view::npos) break;
+      start = comma + 1;
+    }
+  }
+  spec.Validate();
+  return spec;
+}
+
+void AnytimeOptions::Validate() const {
+  targets.Validate();
+  if (bootstrap_samples < 1 || bootstrap_samples > 1000000) {
+    throw InputError(
+        fmt::format("anytime.bootstrap_samples = {}: must be in [1, 1000000]", bootstrap_samples));
+  }
+  if (!(confidence > 0 && confidence < 1)) {
+    throw InputError(fmt::format("anytime.confidence = {}: must be in (0, 1)", confidence));
+  }
+  if (ecdf_points < 2) {
+    throw InputError(fmt::format("anytime.ecdf_points = {}: must be >= 2", ecdf_points));
+  }
+  for (const double f : budget_fractions) {
+    if (!(f > 0 && f <= 1)) {
+      throw InputError(fmt::format("anytime.budget_fractions: {} must be in (0, 1]", f));
+    }
+  }
+}
+
+void ValidateTrace(const TrialRecord& record, const std::string& where) {
+  const auto& trace = record.result.trace;
+  const auto fail = [&](std::size_t i, const std::string& what) {
+    throw InputError(fmt::format("{}: trial {} of {} / {}: field trace[{}]: {}", where,
+                                 record.trial, record.problem, record.algorithm, i, what));
+  };
+  for (std::size_t i = 0; i < trace.size(); ++i) {
+    const auto& point = trace[i];
+    if (point.evaluations < 1) {
+      fail(i, fmt::format("evaluations {} must be >= 1", point.evaluations));
+    }
+    if (point.evaluations > record.result.evaluations) {
+      fail(i, fmt::format("evaluations {} exceed the trial's evaluations {}", point.evaluations,
+                          record.result.evaluations));
+    }
+    if (std::isnan(point.best_value)) fail(i, "best value is NaN");
+    if (i > 0 && point.evaluations <= trace[i - 1].evaluations) {
+      fail(i, fmt::format("evaluations {} not after the previous point's {}: the trace must be "
+                          "in increasing order",
+                          point.evaluations, trace[i - 1].evaluations));
+    }
+    if (i > 0 && point.best_value > trace[i - 1].best_value) {
+      fail(i, fmt::format("best value {} above the previous point's {}: a best-so-far trace "
+                          "never increases",
+                          Number(point.best_value), Number(trace[i - 1].best_value)));
+    }
+  }
+}
+
+std::vector<double> AbsoluteTargets(const TargetSpec& spec, double reference_value) {
+  std::vector<double> targets;
+  for (const double v : spec.values) {
+    if (spec.kind == TargetSpec::Kind::kAbsolute) {
+      targets.push_back(v);
+    } else {
+      const double scale = reference_value == 0 ? 1.0 : std::fabs(reference_value);
+      targets.push_back(reference_value + v * scale);
+    }
+  }
+  return targets;
+}
+
+std::vector<double> TrialAucs(const std::vector<const TrialRecord*>& trials,
+                              const std::vector<double>& targets, std::int64_t budget) {
+  std::vector<double> sorted = targets;
+  std::sort(sorted.begin(), sorted.end(), std::greater<>());
+  std::vector<double> aucs;
+  for (const auto* record : trials) aucs.push_back(TrialAuc(Runtimes(*record, sorted), budget));
+  return aucs;
+}
+
+AnytimeReport BuildAnytime(const ResultFolder& folder, const AnytimeOptions& options) {
+  options.Validate();
+  const std::string where = (folder.path / "trials.jsonl").string();
+  if (folder.trials.empty()) {
+    throw InputError(fmt::format("{}: no finished trial: no anytime performance", where));
+  }
+  bool any_trace = false;
+  for (const auto& record : folder.trials) {
+    ValidateTrace(record, where);
+    any_trace = any_trace || !record.result.trace.empty();
+  }
+  if (!any_trace) {
+    throw InputError(fmt::format(
+        "{}: no trial has a trace (field trace): the anytime analysis needs the improvement "
+        "traces",
+        where));
+  }
+  AnytimeReport report;
+  report.options = options;
+  for (const auto& label : folder.problems) {
+    AnytimeProblem p;
+    p.label = label;
+    std::vector<std::pair<std::string, std::vector<const TrialRecord*>>> cells;
+    double best_found = kInfinity;
+    for (const auto& algorithm : folder.algorithms) {
+      auto trials = TrialsOf(folder, label, algorithm);
+      if (trials.empty()) continue;
+      for (const auto* record : trials) {
+        best_found = std::min(best_found, record->result.best_value);
+        p.budget = std::max(p.budget, record->result.evaluations);
+      }
+      cells.emplace_back(algorithm, std::move(trials));
+    }
+    if (cells.empty()) continue;
+    p.dimension = DimensionOf(folder, label, cells.front().second);
+    if (const auto it = folder.best_known.find(label); it != folder.best_known.end()) {
+      p.reference_value = it->second;
+      p.reference_source = "best_known";
+    } else {
+      p.reference_value = best_found;
+      p.reference_source = "best_found";
+    }
+    if (options.targets.kind == TargetSpec::Kind::kRelative && !std::isfinite(p.reference_value)) {
+      throw InputError(
+          fmt::format("{}: problem {}: reference value {} is not finite: no relative "
+                      "targets (give absolute ones with --targets abs:...)",
+                      where, label, Number(p.reference_value)));
+    }
+    // Targets from the easiest (largest) down; deltas in the same order.
+    std::vector<double> deltas;
+    std::vector<std::size_t> order(options.targets.values.size());
+    std::iota(order.begin(), order.end(), 0);
+    const auto absolute = AbsoluteTargets(options.targets, p.reference_value);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return absolute[a] > absolute[b]; });
+    for (const std::size_t i : order) {
+      p.targets.push_back(absolute[i]);
+      if (options.targets.kind == TargetSpec::Kind::kRelative) {
+        deltas.push_back(options.targets.values[i]);
+      }
+    }
+    for (const auto& [algorithm, trials] : cells) {
+      p.cells.push_back(BuildCell(label, algorithm, trials, p, deltas, options));
+    }
+    report.problems.push_back(std::move(p));
+  }
+  Aggregate(report, folder);
+  return report;
+}
+
+std::string FormatAnytimeMarkdown(const AnytimeReport& report) {
+  const auto& o = report.options;
+  std::string out = fmt::format(
+      "\n## Anytime performance\n\n"
+      "From the trials' improvement traces. Targets: {}. ERT = evaluations spent by all trials "
+      "until they reached the target (their whole run when they never did) / successes; the "
+      "interval is a {:g}% bootstrap percentile interval over {} resamples of the trials (seed "
+      "{}). AUC: the area under the runtime ECDF of (trial, target) pairs over log10(evaluations) "
+      "from 1 to the problem's budget B, normalised to [0, 1].\n",
+      o.targets.kind == TargetSpec::Kind::kRelative
+          ? fmt::format("{} relative deltas from {} to {}: f_ref + delta |f_ref|",
+                        o.targets.values.size(), DeltaName(o.targets.values.front()),
+                        DeltaName(o.targets.values.back()))
+          : fmt::format("{} absolute values", o.targets.values.size()),
+      100 * o.confidence, o.bootstrap_samples, o.bootstrap_seed);
+  for (const auto& p : report.problems) {
+    out +=
+        fmt::format("\n### {}: fixed-target ERT\n\n{}; budget B = {} evaluations; dimension {}.\n",
+                    p.label, ReferenceText(p), p.budget, p.dimension);
+    // A readable subset of the targets: about six, evenly through the list, the last always.
+    std::vector<std::size_t> shown;
+    const std::size_t k = p.targets.size(), step = std::max<std::size_t>(1, (k + 4) / 6);
+    for (std::size_t i = 0; i < k; i += step) shown.push_back(i);
+    if (shown.back() != k - 1) shown.push_back(k - 1);
+    out += "\n| algorithm | AUC |";
+    std::string rule = "|---|---:|";
+    for (const std::size_t i : shown) {
+      const auto& e = p.cells.front().ert[i];
+      out += std::isnan(e.delta) ? fmt::format(" f <= {} |", Number(e.target))
+                                 : fmt::format(" delta {} |", DeltaName(e.delta));
+      rule += "---:|";
+    }
+    out += "\n" + rule + "\n";
+    for (const auto& cell : p.cells) {
+      out += fmt::format("| {} | {:.3f} |", cell.algorithm, cell.auc);
+      for (const std::size_t i : shown) {
+        const auto& e = cell.ert[i];
+        out += e.successes == 0 ? fmt::format(" inf (0/{}) |", e.trials)
+                                : fmt::format(" {:.4g} [{}, {}] ({}/{}) |", e.ert, Number(e.ci_low),
+                                              Number(e.ci_high), e.successes, e.trials);
+      }
+      out += "\n";
+    }
+    out += "\nFixed budget: median [q1, q3] of the best-so-far value.\n\n| algorithm |";
+    rule = "|---|";
+    for (const auto& row : p.cells.front().fixed_budget) {
+      out += fmt::format(" {:g}% B ({} evals) |", 100 * row.fraction, row.evaluations);
+      rule += "---:|";
+    }
+    out += "\n" + rule + "\n";
+    for (const auto& cell : p.cells) {
+      out += fmt::format("| {} |", cell.algorithm);
+      for (const auto& row : cell.fixed_budget) {
+        out += fmt::format(" {} [{}, {}] |", Number(row.median), Number(row.q1), Number(row.q3));
+      }
+      out += "\n";
+    }
+  }
+  out += fmt::format(
+      "\n### AUC ranking over problems\n\n"
+      "Area under the ECDF aggregated over problems (each problem weighted equally), on "
+      "log10(evaluations / dimension) from {} to {}, normalised to [0, 1]; targets relative to "
+      "each problem's f_ref as stated above.\n\n| rank | algorithm | problems | AUC |\n"
+      "|---:|---|---:|---:|\n",
+      Number(report.budget_per_dimension_low), Number(report.budget_per_dimension_high));
+  for (const auto& agg : report.aggregated) {
+    out +=
+        fmt::format("| {} | {} | {} | {:.4f} |\n", agg.rank, agg.algorithm, agg.problems, agg.auc);
+  }
+  return out;
+}
+
+std::string FormatAnytimeCsvRows(const AnytimeReport& report) {
+  std::string out;
+  for (const auto& p : report.problems) {
+    for (const auto& cell : p.cells) {
+      const auto row = [&](const std::string& statistic, double value) {
+        out += fmt::format("{},{},{},{}\n", p.label, cell.algorithm, statistic, CsvNumber(value));
+      };
+      row("ecdf_auc", cell.auc);
+      for (const auto& e : cell.ert) {
+        const std::string t = TargetName(p, e);
+        row(fmt::format("ert[{}]", t), e.ert);
+        row(fmt::format("ert_ci_low[{}]", t), e.ci_low);
+        row(fmt::format("ert_ci_high[{}]", t), e.ci_high);
+        row(fmt::format("ert_successes[{}]", t), e.successes);
+      }
+      for (const auto& point : cell.ecdf)
+        row(fmt::format("ecdf[budget={}]", point.budget), point.fraction);
+      for (const auto& fb : cell.fixed_budget) {
+        const std::string b = fmt::format("budget={}", fb.evaluations);
+        row(fmt::format("fixed_budget_median[{}]", b), fb.median);
+        row(fmt::format("fixed_budget_q1[{}]", b), fb.q1);
+        row(fmt::format("fixed_budget_q3[{}]", b), fb.q3);
+      }
+    }
+  }
+  for (const auto& agg : report.aggregated) {
+    out += fmt::format("all,{},ecdf_auc_aggregated,{}\n", agg.algorithm, CsvNumber(agg.auc));
+    out += fmt::format("all,{},ecdf_auc_rank,{}\n", agg.algorithm, agg.rank);
+  }
+  return out;
+}
+
+nlohmann::json ToJson(const AnytimeReport& report) {
+  const auto& o = report.options;
+  nlohmann::json problems = nlohmann::json::array();
+  for (const auto& p : report.problems) {
+    nlohmann::json cells = nlohmann::json::array();
+    for (const auto& cell : p.cells) {
+      nlohmann::json ert = nlohmann::json::array();
+      for (const auto& e : cell.ert) {
+        ert.push_back({{"target", e.target},
+                       {"delta", JsonNumber(e.delta)},
+                       {"successes", e.successes},
+                       {"trials", e.trials},
+                       {"evaluations", e.evaluations},
+                       {"ert", JsonNumber(e.ert)},
+                       {"ci_low", JsonNumber(e.ci_low)},
+                       {"ci_high", JsonNumber(e.ci_high)}});
+      }
+      nlohmann::json ecdf = nlohmann::json::array();
+      for (const auto& point : cell.ecdf) ecdf.push_back({point.budget, point.fraction});
+      nlohmann::json fixed = nlohmann::json::array();
+      for (const auto& row : cell.fixed_budget) {
+        fixed.push_back({{"fraction", row.fraction},
+                         {"evaluations", row.evaluations},
+                         {"median", JsonNumber(row.median)},
+                         {"q1", JsonNumber(row.q1)},
+                         {"q3", JsonNumber(row.q3)}});
+      }
+      cells.push_back({{"algorithm", cell.algorithm},
+                       {"trials", cell.trials},
+                       {"auc", cell.auc},
+                       {"trial_auc", cell.trial_auc},
+                       {"ert", ert},
+                       {"ecdf", ecdf},
+                       {"fixed_budget", fixed}});
+    }
+    problems.push_back({{"label", p.label},
+                        {"dimension", p.dimension},
+                        {"reference_value", JsonNumber(p.reference_value)},
+                        {"reference_source", p.reference_source},
+                        {"budget", p.budget},
+                        {"targets", p.targets},
+                        {"cells", cells}});
+  }
+  nlohmann::json aggregated = nlohmann::json::array();
+  for (const auto& agg : report.aggregated) {
+    nlohmann::json ecdf = nlohmann::json::array();
+    for (const auto& point : agg.ecdf) ecdf.push_back({point.budget, point.fraction});
+    aggregated.push_back({{"algorithm", agg.algorithm},
+                          {"problems", agg.problems},
+                          {"auc", agg.auc},
+                          {"rank", agg.rank},
+                          {"ecdf", ecdf}});
+  }
+  return {
+      {"targets", {{"kind", std::string(ToString(o.targets.kind))}, {"values", o.targets.values}}},
+      {"bootstrap",
+       {{"samples", o.bootstrap_samples},
+        {"seed", o.bootstrap_seed},
+        {"confidence", o.confidence}}},
+      {"budget_fractions", o.budget_fractions},
+      {"ecdf_budget", "evaluations per problem; evaluations / dimension aggregated"},
+      {"budget_per_dimension", {report.budget_per_dimension_low, report.budget_per_dimension_high}},
+      {"problems", problems},
+      {"aggregated", aggregated}};
+}
+
+}  // namespace trajbench

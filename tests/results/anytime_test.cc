@@ -1,0 +1,268 @@
+#include "trajbench/results/anytime.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "trajbench/core/error.h"
+
+namespace trajbench {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+TrialRecord Trial(const std::string& problem, const std::string& algorithm, int trial,
+                  std::vector<TracePoint> trace, std::int64_t evaluations, int dimension) {
+  TrialRecord record;
+  record.problem = problem;
+  record.algorithm = algorithm;
+  record.trial = trial;
+  record.result.trace = std::move(trace);
+  record.result.evaluations = evaluations;
+  record.result.best_value =
+      record.result.trace.empty() ? kInf : record.result.trace.back().best_value;
+  record.result.best_point.assign(dimension, 0.0);
+  return record;
+}
+
+// The folder of tests/results/anytime_data/crafted: p (dimension 2) with A (3 trials: one
+// improves at its last evaluation, one stops at 60 of 100) and B (2 trials), q (dimension 1)
+// with A only.
+ResultFolder Crafted() {
+  ResultFolder folder;
+  folder.path = "crafted";
+  folder.problems = {"p", "q"};
+  folder.algorithms = {"A", "B"};
+  folder.trials = {
+      Trial("p", "A", 0, {{1, 10}, {10, 5}, {50, 1}}, 100, 2),
+      Trial("p", "B", 0, {{2, 4}, {20, 3}}, 100, 2),
+      Trial("p", "A", 1, {{1, 8}, {100, 2}}, 100, 2),
+      Trial("p", "B", 1, {{5, 20}}, 100, 2),
+      Trial("p", "A", 2, {{1, 9}}, 60, 2),
+      Trial("q", "A", 0, {{1, 3}, {4, 0}}, 4, 1),
+  };
+  return folder;
+}
+
+AnytimeOptions Absolute(std::vector<double> targets) {
+  AnytimeOptions options;
+  options.targets.kind = TargetSpec::Kind::kAbsolute;
+  options.targets.values = std::move(targets);
+  options.bootstrap_samples = 200;
+  return options;
+}
+
+TEST(BuildAnytime, ErtByHand) {
+  const AnytimeReport report = BuildAnytime(Crafted(), Absolute({1, 0.5, 5, 2}));
+  ASSERT_EQ(report.problems.size(), 2u);
+  const AnytimeProblem& p = report.problems[0];
+  EXPECT_EQ(p.label, "p");
+  EXPECT_EQ(p.budget, 100);
+  EXPECT_EQ(p.dimension, 2);
+  EXPECT_EQ(p.reference_source, "best_found");
+  EXPECT_DOUBLE_EQ(p.reference_value, 1);
+  ASSERT_EQ(p.targets, (std::vector<double>{5, 2, 1, 0.5}));  // easiest first
+  ASSERT_EQ(p.cells.size(), 2u);
+  const AnytimeCell& a = p.cells[0];
+  // Target 5: runtimes 10 and 100 (at the trial's last evaluation: a tie at the budget
+  // counts), the third trial never: (10 + 100 + 60) / 2.
+  EXPECT_EQ(a.ert[0].successes, 2);
+  EXPECT_DOUBLE_EQ(a.ert[0].ert, 85);
+  EXPECT_DOUBLE_EQ(a.ert[1].ert, (50 + 100 + 60) / 2.0);
+  EXPECT_EQ(a.ert[2].successes, 1);
+  EXPECT_DOUBLE_EQ(a.ert[2].ert, 210);
+  EXPECT_EQ(a.ert[3].successes, 0);  // never reached
+  EXPECT_EQ(a.ert[3].ert, kInf);
+  EXPECT_EQ(a.ert[3].ci_low, kInf);
+  EXPECT_DOUBLE_EQ(a.ert[3].evaluations, 260);
+  const AnytimeCell& b = p.cells[1];
+  EXPECT_DOUBLE_EQ(b.ert[0].ert, 102);
+  EXPECT_EQ(b.ert[1].ert, kInf);
+  for (const auto& e : a.ert) {
+    if (e.successes == 0) continue;
+    EXPECT_LE(e.ci_low, e.ert);
+    EXPECT_GE(e.ci_high, e.ert);
+  }
+}
+
+TEST(BuildAnytime, EcdfAndAucByHand) {
+  const AnytimeReport report = BuildAnytime(Crafted(), Absolute({5, 2, 1, 0.5}));
+  const AnytimeCell& a = report.problems[0].cells[0];
+  // Reached pairs of A on p: 10, 50, 50 (trial 0), 100, 100 (trial 1), of 12.
+  double at99 = -1, at100 = -1, at10 = -1;
+  for (const auto& point : a.ecdf) {
+    if (point.budget == 10) at10 = point.fraction;
+    if (point.budget == 100) at100 = point.fraction;
+    if (point.budget < 100) at99 = point.fraction;
+  }
+  EXPECT_DOUBLE_EQ(at10, 1.0 / 12);
+  EXPECT_DOUBLE_EQ(at99, 3.0 / 12);
+  EXPECT_DOUBLE_EQ(at100, 5.0 / 12);
+  EXPECT_EQ(a.ecdf.front().budget, 1);
+  EXPECT_EQ(a.ecdf.back().budget, 100);
+  // Each reached pair adds (log B - log r) / log B; trial 0: (0.5 + 2 (2 - log10 50) / 2) / 4.
+  const double t0 = (0.5 + (2 - std::log10(50.0))) / 4;
+  ASSERT_EQ(a.trial_auc.size(), 3u);
+  EXPECT_NEAR(a.trial_auc[0], t0, 1e-15);
+  EXPECT_DOUBLE_EQ(a.trial_auc[1], 0);
+  EXPECT_DOUBLE_EQ(a.trial_auc[2], 0);
+  EXPECT_NEAR(a.auc, t0 / 3, 1e-15);
+  EXPECT_NEAR(report.problems[0].cells[1].auc, (2 - std::log10(2.0)) / 2 / 4 / 2, 1e-15);
+
+  // Aggregated on evaluations / dimension from 1/2 to 100/2: A over p and q, B over p only.
+  EXPECT_DOUBLE_EQ(report.budget_per_dimension_low, 0.5);
+  EXPECT_DOUBLE_EQ(report.budget_per_dimension_high, 50);
+  ASSERT_EQ(report.aggregated.size(), 2u);
+  const AggregatedEcdf& first = report.aggregated[0];
+  EXPECT_EQ(first.algorithm, "A");
+  EXPECT_EQ(first.rank, 1);
+  EXPECT_EQ(first.problems, 2);
+  const double l50 = std::log10(50.0);
+  const double on_p = ((l50 - std::log10(5.0)) + 2 * (l50 - std::log10(25.0))) / 2 / 12;
+  const double on_q = (l50 + 3 * (l50 - std::log10(4.0))) / 2 / 4;
+  EXPECT_NEAR(first.auc, (on_p + on_q) / 2, 1e-15);
+  EXPECT_EQ(report.aggregated[1].algorithm, "B");
+  EXPECT_EQ(report.aggregated[1].problems, 1);
+  EXPECT_NEAR(report.aggregated[1].auc, l50 / 2 / 8, 1e-15);
+  EXPECT_DOUBLE_EQ(first.ecdf.back().fraction, (5.0 / 12 + 1.0) / 2);
+}
+
+TEST(BuildAnytime, FixedBudgetByHand) {
+  const AnytimeReport report = BuildAnytime(Crafted(), Absolute({5}));
+  const AnytimeCell& a = report.problems[0].cells[0];
+  ASSERT_EQ(a.fixed_budget.size(), 3u);
+  EXPECT_EQ(a.fixed_budget[0].evaluations, 1);  // 1% of 100
+  EXPECT_DOUBLE_EQ(a.fixed_budget[0].median, 9);
+  EXPECT_DOUBLE_EQ(a.fixed_budget[1].median, 8);  // at 10: 5, 8, 9
+  EXPECT_DOUBLE_EQ(a.fixed_budget[1].q1, 6.5);
+  EXPECT_DOUBLE_EQ(a.fixed_budget[2].median, 2);  // at 100: 1, 2, 9
+  EXPECT_DOUBLE_EQ(a.fixed_budget[2].q3, 5.5);
+  const AnytimeCell& b = report.problems[0].cells[1];
+  EXPECT_EQ(b.fixed_budget[0].median, kInf);  // no trace point by evaluation 1
+}
+
+TEST(BuildAnytime, RelativeTargetsFromTheReference) {
+  ResultFolder folder = Crafted();
+  folder.best_known["p"] = 0.5;
+  const AnytimeReport report = BuildAnytime(folder);
+  const AnytimeProblem& p = report.problems[0];
+  EXPECT_EQ(p.reference_source, "best_known");
+  ASSERT_EQ(p.targets.size(), 51u);
+  EXPECT_DOUBLE_EQ(p.targets.front(), 0.5 + 10 * 0.5);
+  EXPECT_DOUBLE_EQ(p.targets.back(), 0.5 + 1e-4 * 0.5);
+  EXPECT_DOUBLE_EQ(p.cells[0].ert.front().delta, 10);
+  // q's reference is 0 (its best found): the deltas are absolute precisions, as COCO's.
+  EXPECT_DOUBLE_EQ(report.problems[1].targets.back(), 1e-4);
+  EXPECT_EQ(report.problems[1].cells[0].ert.back().successes, 1);
+}
+
+TEST(BuildAnytime, BootstrapIsSeededAndCollapsesOnEqualTrials) {
+  ResultFolder folder;
+  folder.path = "same";
+  folder.problems = {"p"};
+  folder.algorithms = {"A"};
+  for (int t = 0; t < 5; ++t) folder.trials.push_back(Trial("p", "A", t, {{1, 3}, {7, 1}}, 10, 1));
+  folder.trials.push_back(Trial("p", "A", 5, {{1, 3}}, 10, 1));
+  const auto options = Absolute({1});
+  const AnytimeReport one = BuildAnytime(folder, options);
+  const AnytimeReport two = BuildAnytime(folder, options);
+  const TargetErt& e = one.problems[0].cells[0].ert[0];
+  EXPECT_DOUBLE_EQ(e.ert, (5 * 7 + 10) / 5.0);
+  EXPECT_EQ(e.ci_low, two.problems[0].cells[0].ert[0].ci_low);
+  EXPECT_EQ(e.ci_high, two.problems[0].cells[0].ert[0].ci_high);
+  EXPECT_LT(e.ci_low, e.ert);  // resamples with fewer failures are faster
+  EXPECT_GT(e.ci_high, e.ert);
+  EXPECT_GE(e.ci_low, 7);
+
+  folder.trials.pop_back();
+  const TargetErt& all = BuildAnytime(folder, options).problems[0].cells[0].ert[0];
+  EXPECT_DOUBLE_EQ(all.ci_low, 7);
+  EXPECT_DOUBLE_EQ(all.ci_high, 7);
+}
+
+TEST(BuildAnytime, RefusesBrokenTracesNamingTrialAndField) {
+  const auto expect_error = [](ResultFolder folder, const std::string& needle) {
+    try {
+      BuildAnytime(folder);
+      ADD_FAILURE() << "no error for " << needle;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("crafted/trials.jsonl"), std::string::npos) << e.what();
+    }
+  };
+  ResultFolder folder = Crafted();
+  folder.trials[2].result.trace = {{1, 8}, {100, 9}};
+  expect_error(folder, "trial 1 of p / A: field trace[1]: best value 9 above");
+  folder = Crafted();
+  folder.trials[2].result.trace = {{10, 8}, {5, 7}};
+  expect_error(folder, "trial 1 of p / A: field trace[1]: evaluations 5 not after");
+  folder = Crafted();
+  folder.trials[4].result.trace = {{1, 9}, {61, 8}};
+  expect_error(folder,
+               "trial 2 of p / A: field trace[1]: evaluations 61 exceed the trial's "
+               "evaluations 60");
+  folder = Crafted();
+  folder.trials[0].result.trace[0].best_value = std::nan("");
+  expect_error(folder, "trial 0 of p / A: field trace[0]: best value is NaN");
+  folder = Crafted();
+  for (auto& record : folder.trials) record.result.trace.clear();
+  expect_error(folder, "no trial has a trace (field trace)");
+}
+
+TEST(Targets, ParsesListsAndRanges) {
+  const TargetSpec list = ParseTargets("rel:1, 0.1,1e-3");
+  EXPECT_EQ(list.kind, TargetSpec::Kind::kRelative);
+  EXPECT_EQ(list.values, (std::vector<double>{1, 0.1, 1e-3}));
+  const TargetSpec abs = ParseTargets("abs:170,-2.5");
+  EXPECT_EQ(abs.kind, TargetSpec::Kind::kAbsolute);
+  EXPECT_EQ(abs.values, (std::vector<double>{170, -2.5}));
+  const TargetSpec range = ParseTargets("rel:10..1e-4:51");
+  ASSERT_EQ(range.values.size(), 51u);
+  const TargetSpec defaults = DefaultTargets();
+  for (std::size_t i = 0; i < 51; ++i)
+    EXPECT_NEAR(range.values[i], defaults.values[i], 1e-15 * defaults.values[i]);
+  EXPECT_DOUBLE_EQ(defaults.values[10], 1);
+  EXPECT_DOUBLE_EQ(defaults.values.back(), 1e-4);
+}
+
+TEST(Targets, RefusesEmptyNonFiniteAndMalformed) {
+  for (const char* text :
+       {"rel:", "abs:", "rel:1,inf", "abs:nan", "rel:-1", "rel:0", "1,2", "rel:1,x", "rel:10..1e-4",
+        "rel:10..0:5", "rel:10..1:1", "rel:1..2:2.5"}) {
+    EXPECT_THROW(ParseTargets(text), InputError) << text;
+  }
+  AnytimeOptions options;
+  options.targets.values.clear();
+  EXPECT_THROW(BuildAnytime(Crafted(), options), InputError);
+  options.targets.values = {std::numeric_limits<double>::infinity()};
+  EXPECT_THROW(BuildAnytime(Crafted(), options), InputError);
+}
+
+TEST(TrialAucs, MatchTheReportsOwn) {
+  const ResultFolder folder = Crafted();
+  const AnytimeReport report = BuildAnytime(folder, Absolute({5, 2, 1, 0.5}));
+  std::vector<const TrialRecord*> trials = {&folder.trials[0], &folder.trials[2],
+                                            &folder.trials[4]};
+  EXPECT_EQ(TrialAucs(trials, {0.5, 1, 2, 5}, 100), report.problems[0].cells[0].trial_auc);
+}
+
+TEST(AnytimeOutput, StatesTheReferenceAndWritesEveryTable) {
+  const AnytimeReport report = BuildAnytime(Crafted());
+  const std::string markdown = FormatAnytimeMarkdown(report);
+  EXPECT_NE(markdown.find("f_ref = 1 (the best value found in this folder: no best-known value)"),
+            std::string::npos);
+  EXPECT_NE(markdown.find("1000 resamples"), std::string::npos);
+  EXPECT_NE(markdown.find("| 1 | A | 2 |"), std::string::npos);
+  const std::string csv = FormatAnytimeCsvRows(report);
+  EXPECT_NE(csv.find("p,A,ert[delta=10],"), std::string::npos);
+  EXPECT_NE(csv.find("p,A,ert_successes[delta=0.0001],0\n"), std::string::npos);
+  EXPECT_NE(csv.find("all,A,ecdf_auc_rank,1\n"), std::string::npos);
+  const nlohmann::json json = ToJson(report);
+  EXPECT_EQ(json["problems"][0]["cells"][0]["ert"].size(), 51u);
+  EXPECT_TRUE(json["problems"][0]["cells"][0]["ert"][50]["ert"].is_null());  // +inf
+  EXPECT_EQ(json["bootstrap"]["samples"], 1000);
+}
+
+}  // namespace
+}  // namespace trajbench
