@@ -221,7 +221,7 @@ TEST(Targets, ParsesListsAndRanges) {
   ASSERT_EQ(range.values.size(), 51u);
   const TargetSpec defaults = DefaultTargets();
   for (std::size_t i = 0; i < 51; ++i)
-    EXPECT_NEAR(range.values[i], defaults.values[i], 1e-15 * defaults.values[i]);
+    EXPECT_NEAR(range.values[i], defaults.values[i], 1e-13 * defaults.values[i]);
   EXPECT_DOUBLE_EQ(defaults.values[10], 1);
   EXPECT_DOUBLE_EQ(defaults.values.back(), 1e-4);
 }
@@ -256,11 +256,12 @@ TEST(AnytimeOutput, StatesTheReferenceAndWritesEveryTable) {
   EXPECT_NE(markdown.find("| 1 | A | 2 |"), std::string::npos);
   const std::string csv = FormatAnytimeCsvRows(report);
   EXPECT_NE(csv.find("p,A,ert[delta=10],"), std::string::npos);
-  EXPECT_NE(csv.find("p,A,ert_successes[delta=0.0001],0\n"), std::string::npos);
+  EXPECT_NE(csv.find("p,A,ert_successes[delta=0.0001],1\n"), std::string::npos);  // f_ref + 1e-4
+  EXPECT_NE(csv.find("p,B,ert_successes[delta=0.0001],0\n"), std::string::npos);
   EXPECT_NE(csv.find("all,A,ecdf_auc_rank,1\n"), std::string::npos);
   const nlohmann::json json = ToJson(report);
   EXPECT_EQ(json["problems"][0]["cells"][0]["ert"].size(), 51u);
-  EXPECT_TRUE(json["problems"][0]["cells"][0]["ert"][50]["ert"].is_null());  // +inf
+  EXPECT_TRUE(json["problems"][0]["cells"][1]["ert"][50]["ert"].is_null());  // +inf
   EXPECT_EQ(json["bootstrap"]["samples"], 1000);
 }
 

@@ -199,8 +199,11 @@ TEST(CompareStatistical, FlagsAClearRegression) {
   EXPECT_EQ(c.ExitCode(), 1);
   const std::string md = FormatMarkdown(c);
   EXPECT_NE(md.find("# trajbench compare: REGRESSION in 1 of 1 cells"), std::string::npos) << md;
+  // NEW never comes as close to the reference, so its ECDF areas are smaller too.
+  EXPECT_TRUE(cell.anytime.tested);
+  EXPECT_TRUE(cell.anytime.regression);
   EXPECT_NE(md.find("| p | A | 8/8 | 1.035 | 1.535 | +48.31% | 1.000 | 7.8e-05 | 8/8 → 8/8 "
-                    "| 1/8 → 0/8 | **REGRESSION**: quality |"),
+                    "| 1/8 → 0/8 | 0.199 → 0.176 (0.0001) | **REGRESSION**: quality, anytime |"),
             std::string::npos)
       << md;
 
@@ -213,8 +216,7 @@ TEST(CompareStatistical, FlagsAClearRegression) {
 TEST(CompareStatistical, SignificantButSmallIsNotARegressionUnlessTheThresholdsSaySo) {
   // 200 trials each; NEW shifted by 20 on values around 10100: significant, A12 0.595,
   // median 0.198% worse.
-  ResultFolder base =
-      Folder("base", "h1", {{"p", "A", 200, [](int t) { return 10000.0 + t; }}});
+  ResultFolder base = Folder("base", "h1", {{"p", "A", 200, [](int t) { return 10000.0 + t; }}});
   const ResultFolder shifted =
       Folder("new", "h2", {{"p", "A", 200, [](int t) { return 10020.0 + t; }}});
   // Success is not the question here: best-known 0 is out of every trial's reach.
@@ -239,6 +241,85 @@ TEST(CompareStatistical, SignificantButSmallIsNotARegressionUnlessTheThresholdsS
   strict.alpha = 1e-6;
   strict.median_loss = 0.001;
   EXPECT_FALSE(CompareFolders(base, shifted, strict).Failed());
+}
+
+TEST(CompareStatistical, TheAnytimeCheckFlagsTheSameValuesReachedLater) {
+  const ResultFolder base =
+      Folder("base", "h1", {{"p", "A", 10, [](int t) { return 1.0 + 0.01 * t; }}});
+  ResultFolder slow = Folder("new", "h2", {{"p", "A", 10, [](int t) { return 1.0 + 0.01 * t; }}});
+  for (auto& record : slow.trials) record.result.trace.back().evaluations = 499;
+  for (auto& record : slow.trials)
+    record.result.trace.insert(record.result.trace.begin() + 1,
+                               {400, record.result.best_value + 0.5});
+  ResultFolder fast = base;
+  fast.path = "fast";
+  fast.manifest["spec_hash"] = "h3";
+  for (auto& record : fast.trials) record.result.trace.back().evaluations = 5;
+  const Comparison c = CompareFolders(fast, slow);
+  const CellComparison& cell = c.statistical.cells[0];
+  EXPECT_FALSE(cell.quality_regression);  // the same final values
+  ASSERT_TRUE(cell.anytime.tested);
+  EXPECT_GT(cell.anytime.base_auc.mean, cell.anytime.new_auc.mean);
+  EXPECT_DOUBLE_EQ(cell.anytime.effect.a12, 0.0);
+  EXPECT_LT(cell.anytime.p_holm, 0.05);
+  EXPECT_TRUE(cell.anytime.regression);
+  EXPECT_EQ(cell.verdict, CellVerdict::kRegression);
+  // The other way round it is no regression.
+  EXPECT_FALSE(CompareFolders(slow, fast).statistical.cells[0].anytime.regression);
+  // A trace beyond its trial's evaluations is unusable input naming the file and trial.
+  slow.trials[3].result.trace.back().evaluations = 501;
+  try {
+    CompareFolders(fast, slow);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("new/trials.jsonl: trial 3 of p / A: field trace[2]"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(CompareOutput, JsonAndJunitCarryEveryCell) {
+  const ResultFolder base = Folder("base", "h1",
+                                   {{"p", "A", 8, [](int t) { return 1.0 + 0.01 * t; }},
+                                    {"p", "B", 8, [](int t) { return 1.0 + 0.01 * t; }}});
+  const ResultFolder worse = Folder("new", "h2",
+                                    {{"p", "A", 8, [](int t) { return 1.5 + 0.01 * t; }},
+                                     {"p", "B", 8, [](int t) { return 1.0 + 0.01 * t; }}});
+  const Comparison c = CompareFolders(base, worse);
+  const nlohmann::json json = ToJson(c);
+  EXPECT_EQ(json["verdict"], "regression");
+  EXPECT_EQ(json["exit_code"], 1);
+  ASSERT_EQ(json["statistical"]["cells"].size(), 2u);
+  EXPECT_EQ(json["statistical"]["cells"][0]["verdict"], "regression");
+  EXPECT_EQ(json["statistical"]["cells"][1]["verdict"], "unchanged");
+  EXPECT_DOUBLE_EQ(json["statistical"]["cells"][0]["a12"].get<double>(), 1.0);
+  EXPECT_TRUE(json["statistical"]["cells"][0]["anytime"]["regression"].get<bool>());
+  const std::string xml = FormatJunit(c);
+  EXPECT_NE(xml.find("<testsuites name=\"trajbench compare\" tests=\"2\" failures=\"1\">"),
+            std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("<testcase classname=\"trajbench.compare.p\" name=\"p / A\">\n      "
+                     "<failure message=\"quality: median 1.035 -&gt; 1.535"),
+            std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("<testcase classname=\"trajbench.compare.p\" name=\"p / B\"/>"),
+            std::string::npos)
+      << xml;
+
+  ResultFolder edited = Folder("same", "h1",
+                               {{"p", "A", 8, [](int t) { return 1.0 + 0.01 * t; }},
+                                {"p", "B", 8, [](int t) { return 1.0 + 0.01 * t; }}});
+  edited.trials[8].result.best_value = 7;  // p / B trial 0
+  const Comparison exact = CompareFolders(base, edited);
+  ASSERT_EQ(exact.mode, CompareMode::kExact);
+  EXPECT_EQ(ToJson(exact)["exact"]["changes"].size(), 1u);
+  EXPECT_EQ(ToJson(exact)["verdict"], "behaviour_changed");
+  const std::string exact_xml = FormatJunit(exact);
+  EXPECT_NE(exact_xml.find("name=\"p / A\"/>"), std::string::npos) << exact_xml;
+  EXPECT_NE(
+      exact_xml.find("name=\"p / B\">\n      <failure message=\"trial 0: changed: best_value"),
+      std::string::npos)
+      << exact_xml;
 }
 
 TEST(CompareStatistical, FlagsADropInFeasibility) {

@@ -123,7 +123,9 @@ TEST(FormatMarkdown, HasATablePerProblemBoldBestAndALegend) {
 }
 
 TEST(FormatCsv, IsTidyLongForm) {
-  const std::string csv = FormatCsv(BuildReport(Folder()));
+  ReportOptions quality_only;
+  quality_only.anytime.reset();  // the anytime rows: tests/results/anytime_test.cc
+  const std::string csv = FormatCsv(BuildReport(Folder(), quality_only));
   EXPECT_EQ(csv.rfind("problem,algorithm,statistic,value\n", 0), 0u);
   EXPECT_NE(csv.find("p1,bad,mean,2.045\n"), std::string::npos);
   EXPECT_NE(csv.find("p1,bad,feasibility_rate,0.5\n"), std::string::npos);
