@@ -49,7 +49,7 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TA
 # report --figures (tests/apps/figures_test.sh); skipped (77) without a matplotlib interpreter.
 add_test(NAME figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/figures_test.sh
                               $<TARGET_FILE:trajbench> ${PROJECT_SOURCE_DIR}/scripts/find_python.sh)
-set_tests_properties(figures PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+set_tests_properties(figures PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # The anytime analysis against numpy (tests/results/anytime_check.sh); skipped (77) without numpy.
 add_test(NAME anytime_numpy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results/anytime_check.sh

@@ -40,7 +40,8 @@ grep -q "Traceback" <<<"$out" && fail "a traceback: $out"
 # Exactly these images, each in both formats.
 expected=(convergence-delta2d convergence-delta3d convergence-maze2d final-delta2d final-delta3d
           final-maze2d trajectories-delta2d trajectories-delta3d trajectories-maze2d
-          workspace-delta2d workspace-delta3d critical-difference)
+          workspace-delta2d workspace-delta3d critical-difference
+          ecdf-delta2d ecdf-delta3d ecdf-maze2d ert-delta2d ert-delta3d ert-maze2d ecdf-all)
 want=$(for f in "${expected[@]}"; do echo "$f.png"; echo "$f.svg"; done | sort)
 got=$(cd "$dir/figures" 2>/dev/null && ls *.png *.svg 2>/dev/null | sort)
 [[ "$want" == "$got" ]] || fail "figures: want
