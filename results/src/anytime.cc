@@ -24,6 +24,11 @@ std::string Number(double value) {
   return fmt::format("{:.7g}", value);
 }
 
+// Four significant digits for a table cell.
+std::string Short(double value) {
+  return std::isfinite(value) ? fmt::format("{:.4g}", value) : Number(value);
+}
+
 std::string CsvNumber(double value) {
   return std::isfinite(value) ? fmt::format("{}", value) : Number(value);
 }
@@ -542,9 +547,10 @@ std::string FormatAnytimeMarkdown(const AnytimeReport& report) {
       out += fmt::format("| {} | {:.3f} |", cell.algorithm, cell.auc);
       for (const std::size_t i : shown) {
         const auto& e = cell.ert[i];
-        out += e.successes == 0 ? fmt::format(" inf (0/{}) |", e.trials)
-                                : fmt::format(" {:.4g} [{}, {}] ({}/{}) |", e.ert, Number(e.ci_low),
-                                              Number(e.ci_high), e.successes, e.trials);
+        out += e.successes == 0
+                   ? fmt::format(" inf (0/{}) |", e.trials)
+                   : fmt::format(" {} [{}, {}] ({}/{}) |", Short(e.ert), Short(e.ci_low),
+                                 Short(e.ci_high), e.successes, e.trials);
       }
       out += "\n";
     }
