@@ -90,6 +90,10 @@ grep -q "8 identical, 0 changed, 0 only in base, 0 only in new" "$cmp/summary.md
 expect 1 "REGRESSION in 1 of 1 cells" -- compare "$cmp/base" "$cmp/worse"
 expect 1 "\| sphere \| random \| 8/8 \| .*\*\*REGRESSION\*\*: quality" -- compare "$cmp/base" "$cmp/worse"
 expect 0 "no regression" -- compare "$cmp/worse" "$cmp/base"
+expect 1 "REGRESSION in 1 of 1 cells" -- compare "$cmp/base" "$cmp/worse" --json "$cmp/c.json" --junit "$cmp/c.xml"
+grep -q '"verdict": "regression"' "$cmp/c.json" || { echo "FAIL: compare --json"; failures=$((failures + 1)); }
+grep -q '<testcase classname="trajbench.compare.sphere" name="sphere / random">' "$cmp/c.xml" &&
+  grep -q '<failure message="quality' "$cmp/c.xml" || { echo "FAIL: compare --junit"; failures=$((failures + 1)); }
 expect 0 "no regression" -- compare "$cmp/base" "$cmp/worse" --alpha 1e-6
 expect 0 "Mode: statistical \(asked for, on the same spec\)" -- compare "$cmp/base" "$cmp/same" --mode statistical
 # One trial's evaluation count edited, the last trial dropped: both listed.
