@@ -16,7 +16,7 @@ Command AddCompareCommand(CLI::App& app) {
       "regression check of NEW against BASE (result folders); exit 0 no regression, 1 regression "
       "or behaviour changed, 2 unusable input");
   struct Flags {
-    std::string base, candidate, mode = "auto", out;
+    std::string base, candidate, mode = "auto", out, json, junit;
     CompareOptions options;
   };
   auto flags = std::make_shared<Flags>();
@@ -35,7 +35,15 @@ Command AddCompareCommand(CLI::App& app) {
               "statistical: ... or the median worse by more than this fraction", 0.0, false);
   AddRealFlag(command, "--alpha", flags->options.alpha, "significance level, after Holm", 0.0,
               true, 1.0);
+  AddRealFlag(command, "--auc-loss", flags->options.auc_loss,
+              "statistical: an anytime regression needs A12 <= 1 - a12 or the mean ECDF area "
+              "lower by more than this",
+              0.0, false, 1.0);
   command->add_option("--out", flags->out, "also write the Markdown summary to this file");
+  command->add_option("--json", flags->json,
+                      "also write every cell's statistics and verdict to this file (JSON)");
+  command->add_option("--junit", flags->junit,
+                      "also write JUnit XML to this file: a test case per problem x algorithm");
   return {command, [flags] {
             CompareOptions options = flags->options;
             options.mode = CompareModeFromString(flags->mode);
@@ -43,12 +51,14 @@ Command AddCompareCommand(CLI::App& app) {
                 CompareResultFolders(flags->base, flags->candidate, options);
             const std::string markdown = FormatMarkdown(comparison);
             fmt::print("{}", markdown);
-            if (!flags->out.empty()) {
-              std::ofstream out(flags->out);
-              if (!(out << markdown)) {
-                throw IoError(fmt::format("{}: cannot write the summary", flags->out));
-              }
-            }
+            const auto write = [](const std::string& path, const std::string& text) {
+              if (path.empty()) return;
+              std::ofstream out(path);
+              if (!(out << text)) throw IoError(fmt::format("{}: cannot write", path));
+            };
+            write(flags->out, markdown);
+            write(flags->json, ToJson(comparison).dump(2) + "\n");
+            write(flags->junit, FormatJunit(comparison));
             return comparison.ExitCode();
           }};
 }

@@ -217,6 +217,7 @@ Report BuildReport(const ResultFolder& folder, const ReportOptions& options) {
     if (!problem.cells.empty()) report.problems.push_back(std::move(problem));
   }
   BuildAcross(report);
+  if (options.anytime) report.anytime = BuildAnytime(folder, *options.anytime);
   return report;
 }
 
@@ -314,6 +315,7 @@ std::string FormatMarkdown(const Report& report) {
          "(2000).\n"
          "- feasible: trials whose best point meets the problem's constraints; success: trials "
          "within the tolerance of the reference value.\n";
+  if (report.anytime) out += FormatAnytimeMarkdown(*report.anytime);
   return out;
 }
 
@@ -343,6 +345,7 @@ std::string FormatCsv(const Report& report) {
       }
     }
   }
+  if (report.anytime) out += FormatAnytimeCsvRows(*report.anytime);
   return out;
 }
 
@@ -411,7 +414,8 @@ nlohmann::json ToJson(const Report& report) {
             {"alpha", report.options.alpha}}},
           {"problems", problems},
           {"across", across},
-          {"across_note", report.across_note}};
+          {"across_note", report.across_note},
+          {"anytime", report.anytime ? ToJson(*report.anytime) : nlohmann::json(nullptr)}};
 }
 
 std::string FormatTerminalTable(const Report& report) {
