@@ -139,7 +139,7 @@ TEST(Spec, ResolveRefusesLabelsThatBreakCsvOrMarkdown) {
       }).find("algorithms[0]: label \"x\\ny\""),
       std::string::npos);
   EXPECT_EQ(ErrorOf([&] {
-              resolve(R"({"problems": [{"name": "sphere", "label": "maze-7 (x.y)"}], "algorithms": ["random"]
+              resolve(R"({"problems": [{"name": "sphere", "label": "maze-7 x.y"}], "algorithms": ["random"]
 })");
 }),
             "");
