@@ -104,8 +104,8 @@ expect 2 "nothing to compare: .*base/trials.jsonl has sphere / random; .* has ra
 expect 2 "nowhere: no such folder" -- compare "$cmp/base" "$cmp/nowhere"
 mkdir -p "$cmp/manifest-only" && cp "$cmp/base/manifest.json" "$cmp/manifest-only/"
 expect 2 "manifest-only/trials.jsonl: missing" -- compare "$cmp/base" "$cmp/manifest-only"
-expect 2 "a12: Value 0.3 not in range" -- compare "$cmp/base" "$cmp/same" --a12 0.3
-expect 2 "compare.alpha = 0: must be in \(0, 1\)" -- compare "$cmp/base" "$cmp/same" --alpha 0
+expect 2 "--a12 = \"0.3\": must be a number in \[0.5, 1\]" -- compare "$cmp/base" "$cmp/same" --a12 0.3
+expect 2 "--alpha = \"0\": must be a number in \(0, 1\]" -- compare "$cmp/base" "$cmp/same" --alpha 0
 expect 2 "mode: fuzzy not in" -- compare "$cmp/base" "$cmp/same" --mode fuzzy
 
 # kill -9 at an arbitrary moment: every line left is whole or skipped, and --resume finishes.
@@ -138,7 +138,7 @@ expect 0 "duration t = sum rho / omega_max = 120 / 60 = 2 s" -- eval delta2d --x
 expect 0 "^sphere: f = 5, feasible" -- eval sphere --x 1,2 --set dimension=2
 expect 0 "^maze2d: F' = [0-9.]+, F = [0-9.]+, infeasible" -- eval maze2d --x 0,0,1,1,2,2,3,3,4,4,5,5,6,6
 expect 2 "--x has 2 values; delta2d needs 6" -- eval delta2d --x 1,2 "${d2[@]}"
-expect 2 "--x = \"1,a\": 'a' is not a number" -- eval sphere --x 1,a
+expect 2 "--x = \"1,a\": 'a' is not a finite number" -- eval sphere --x 1,a
 expect 2 "delta2d.n = 0: must be in \[1, 100\]" -- eval delta2d --x 1 --set n=0
 expect 2 "delta3d.start = \(0, 0, -600\) mm: inside the obstacle C" -- eval delta3d --x 1 --set start=0,0,-600,cell_mm=20
 expect 2 "delta3d.end = \(0, 0, -50\) mm: outside the modelled output box" -- eval delta3d --x 1 --set end=0,0,-50,cell_mm=20
