@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libfmt-dev nlohmann-json3-dev libcli11-dev libnlopt-cxx-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libboost-math-dev  # Boost.Math distributions for results/statistics.cc
+  libpagmo-dev  # pagmo2's algorithms as registry entries (algorithms/src/pagmo_*.cc)
   valgrind jq  # the instruction-count gate (scripts/instruction_gate.sh)
   ccache  # a compiler cache that rebuilds of other checkouts share (CMake uses it when found)
   python3-scipy python3-matplotlib  # statistics references and figures, for /usr/bin/python3

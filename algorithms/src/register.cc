@@ -3,6 +3,7 @@
 #include "trajbench/algorithms/ga.h"
 #include "trajbench/algorithms/gwo.h"
 #include "trajbench/algorithms/nlopt_baselines.h"
+#include "trajbench/algorithms/pagmo_peers.h"
 #include "trajbench/algorithms/pso.h"
 #include "trajbench/algorithms/random_search.h"
 
@@ -22,6 +23,7 @@ void RegisterBuiltinAlgorithms(AlgorithmRegistry& registry) {
       "gwo", "grey wolf optimiser, Diveev & Konstantinov's steady-state form (paper 3.3)",
       [](const GwoOptions& options) { return std::make_unique<GreyWolf>(options); }));
   RegisterNloptBaselines(registry);
+  RegisterPagmoPeers(registry);
 }
 
 }  // namespace trajbench
