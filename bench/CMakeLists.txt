@@ -1,6 +1,7 @@
 find_package(benchmark REQUIRED)
-add_executable(trajbench_bench core_bench.cc algorithms_bench.cc delta_bench.cc)
-target_link_libraries(trajbench_bench PRIVATE trajbench::harness benchmark::benchmark)
+add_executable(trajbench_bench core_bench.cc algorithms_bench.cc delta_bench.cc pagmo_bench.cc)
+target_link_libraries(trajbench_bench PRIVATE trajbench::harness benchmark::benchmark
+                                              Pagmo::pagmo)  # pagmo_bench.cc runs pagmo alone
 trajbench_warnings(trajbench_bench)
 
 # The fixed workload of the instruction-count gate (scripts/instruction_gate.sh): one section

@@ -24,6 +24,7 @@ add_executable(trajbench_tests
   algorithms/ga_test.cc
   algorithms/gwo_test.cc
   algorithms/nlopt_baselines_test.cc
+  algorithms/pagmo_peers_test.cc
   algorithms/population_test.cc
   algorithms/pso_test.cc
   algorithms/random_search_test.cc
@@ -31,6 +32,7 @@ add_executable(trajbench_tests
   harness/runner_test.cc
   harness/task_export_test.cc
   harness/spec_test.cc
+  harness/paper_test.cc
   results/compare_test.cc
   results/ioh_export_test.cc
   results/statistics_test.cc

@@ -1,6 +1,6 @@
-#include <chrono>
-
 #include <fmt/format.h>
+
+#include <chrono>
 
 #include "commands.h"
 #include "figures.h"
@@ -16,31 +16,35 @@ Command AddReproduceCommand(CLI::App& app, const Registries& registries) {
       "reproduce", "the paper's three experiments (Tables 1 and 2, the maze) with the report");
   struct Flags {
     std::string output;
-    bool quick = false, resume = false, quiet = false, figures = false;
+    bool quick = false, resume = false, quiet = false, figures = false, peers = false;
     int threads = 2;
     std::vector<std::string> algorithms;
   };
   auto flags = std::make_shared<Flags>();
   command->add_option("-o,--output", flags->output, "result folder")->required();
   command->add_flag("--quick", flags->quick, "reduced scale (CI, quick start): under a minute");
+  command->add_flag("--peers", flags->peers,
+                    "also pagmo2's CMA-ES, DE and SaDE at the same budget (labels CMA-ES DE SaDE)");
   command->add_flag("--resume", flags->resume, "finish the trials missing from the folder");
   command->add_flag("--quiet,-q", flags->quiet, "no progress display");
   command->add_flag("--figures", flags->figures,
                     "also the figures, the tasks' exports and report.html (as report --figures)");
   command->add_option("--threads", flags->threads, "cores to use")->capture_default_str();
-  command->add_option("--algorithms,-a", flags->algorithms,
-                      "run only the trials of these labels (GA GWO PSO CRS2 ISRES ESCH); "
-                      "--resume later runs the rest");
+  command->add_option(
+      "--algorithms,-a", flags->algorithms,
+      "run only the trials of these labels (GA GWO PSO CRS2 ISRES ESCH, with --peers CMA-ES "
+      "DE SaDE); "
+      "--resume later runs the rest");
   return {command, [flags, &registries] {
-            ExperimentSpec spec = PaperSpec(flags->quick);
+            ExperimentSpec spec = PaperSpec(flags->quick, flags->peers);
             spec.threads = flags->threads;
             const auto start = std::chrono::steady_clock::now();
-            const RunOutcome outcome = RunExperimentToFolder(
-                spec, registries, flags->output,
-                {.resume = flags->resume,
-                 .quiet = flags->quiet,
-                 .stop = InstallInterruptHandler(),
-                 .only_algorithms = flags->algorithms});
+            const RunOutcome outcome =
+                RunExperimentToFolder(spec, registries, flags->output,
+                                      {.resume = flags->resume,
+                                       .quiet = flags->quiet,
+                                       .stop = InstallInterruptHandler(),
+                                       .only_algorithms = flags->algorithms});
             const double elapsed =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             if (outcome.stopped) {
@@ -52,17 +56,20 @@ Command AddReproduceCommand(CLI::App& app, const Registries& registries) {
             const Report report = BuildReport(folder);
             WriteReportFiles(report, folder, flags->output);
             fmt::print("{}\n{}\n", FormatPaperComparison(folder), FormatTerminalTable(report));
-            // Trial time summed per group: the in-house algorithms against the NLopt baselines.
-            double in_house = 0, baselines = 0;
+            // Trial time summed per group: the in-house algorithms, the NLopt baselines, the
+            // pagmo peers.
+            double in_house = 0, baselines = 0, peers = 0;
             for (const auto& record : folder.trials) {
-              const bool ours = record.algorithm == "GA" || record.algorithm == "GWO" ||
-                                record.algorithm == "PSO";
-              (ours ? in_house : baselines) += record.result.wall_seconds;
+              const std::string& a = record.algorithm;
+              const bool ours = a == "GA" || a == "GWO" || a == "PSO";
+              const bool peer = a == "CMA-ES" || a == "DE" || a == "SaDE";
+              (ours ? in_house : peer ? peers : baselines) += record.result.wall_seconds;
             }
-            fmt::print("{} trials ({} run now) in {:.1f} s on {} threads; trial time: GA/GWO/PSO "
-                       "{:.1f} s, CRS2/ISRES/ESCH {:.1f} s\nreport: {}/report.md\n",
-                       outcome.total, outcome.finished, elapsed, spec.threads, in_house, baselines,
-                       flags->output);
+            fmt::print(
+                "{} trials ({} run now) in {:.1f} s on {} threads; trial time: GA/GWO/PSO "
+                "{:.1f} s, CRS2/ISRES/ESCH {:.1f} s{}\nreport: {}/report.md\n",
+                outcome.total, outcome.finished, elapsed, spec.threads, in_house, baselines,
+                flags->peers ? fmt::format(", CMA-ES/DE/SaDE {:.1f} s", peers) : "", flags->output);
             const int figures = flags->figures ? MakeFigures(folder, flags->output, registries) : 0;
             return outcome.failed ? 1 : figures;
           }};

@@ -1,22 +1,21 @@
 #include "trajbench/harness/paper.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
-
-#include <fmt/format.h>
-
 
 namespace trajbench {
 namespace {
 
 // The in-house algorithms' parameters in one experiment of section 4.
 struct Scale {
-  int population;      // H
-  int iterations;      // W
-  int ga_crossovers;   // S_GA
-  int gwo_offspring;   // S_GWO
-  double mutation;     // p_m
+  int population;     // H
+  int iterations;     // W
+  int ga_crossovers;  // S_GA
+  int gwo_offspring;  // S_GWO
+  double mutation;    // p_m
   int stages;
 };
 
@@ -50,13 +49,15 @@ std::map<int, const TrialRecord*> ByTrial(const ResultFolder& folder, const std:
 }
 
 std::string PaperLayout(const ResultFolder& folder, const PaperTable& paper, int number) {
-  std::string out = fmt::format("Table {}: {} (final criterion F' per trial)\n\n", number, paper.problem);
+  std::string out =
+      fmt::format("Table {}: {} (final criterion F' per trial)\n\n", number, paper.problem);
   out += fmt::format("{:>6}  {:>10}  {:>10}  {:>10}\n", "trial", "GA", "GWO", "PSO");
   std::map<std::string, std::map<int, const TrialRecord*>> columns;
   int trials = 0;
   for (const char* algorithm : kInHouse) {
     columns[algorithm] = ByTrial(folder, paper.problem, algorithm);
-    if (!columns[algorithm].empty()) trials = std::max(trials, columns[algorithm].rbegin()->first + 1);
+    if (!columns[algorithm].empty())
+      trials = std::max(trials, columns[algorithm].rbegin()->first + 1);
   }
   if (trials == 0) return out + "  (no trials of this experiment in the folder)\n";
   std::map<std::string, std::vector<double>> values;
@@ -98,9 +99,9 @@ std::string BestAverage(const ResultFolder& folder, const std::string& problem) 
 
 }  // namespace
 
-ExperimentSpec PaperSpec(bool quick) {
+ExperimentSpec PaperSpec(bool quick, bool peers) {
   ExperimentSpec spec;
-  spec.name = quick ? "paper-quick" : "paper";
+  spec.name = std::string(quick ? "paper-quick" : "paper") + (peers ? "+peers" : "");
   spec.seed = 2022;
   spec.trials = 10;
   spec.threads = 2;
@@ -126,6 +127,13 @@ ExperimentSpec PaperSpec(bool quick) {
                                 staged};
   }
   spec.algorithms = {ga, gwo, pso, {"crs2", "CRS2"}, {"isres", "ISRES"}, {"esch", "ESCH"}};
+  if (peers) {
+    // The standard black-box baselines, with pagmo's defaults (population 20), run until the
+    // same budget is spent.
+    spec.algorithms.push_back({"pagmo-cmaes", "CMA-ES"});
+    spec.algorithms.push_back({"pagmo-de", "DE"});
+    spec.algorithms.push_back({"pagmo-sade", "SaDE"});
+  }
   // Every algorithm of an experiment gets the evaluations of one staged GA run there (the
   // paper's GA, GWO and PSO all use H + W H per stage with these parameters).
   spec.budget_from = "GA";
@@ -155,8 +163,9 @@ std::string FormatPaperComparison(const ResultFolder& folder) {
     }
     if (total > 0) cleared.push_back(fmt::format("{} {}/{}", algorithm, feasible, total));
   }
-  out += fmt::format("{:<8}  {:<30}  {}\n", "maze2d", "clear paths: GA 10, GWO 4, PSO 1",
-                     cleared.empty() ? "not run" : "clear paths: " + fmt::format("{}", fmt::join(cleared, ", ")));
+  out += fmt::format(
+      "{:<8}  {:<30}  {}\n", "maze2d", "clear paths: GA 10, GWO 4, PSO 1",
+      cleared.empty() ? "not run" : "clear paths: " + fmt::format("{}", fmt::join(cleared, ", ")));
   return out;
 }
 

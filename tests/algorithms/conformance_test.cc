@@ -49,16 +49,47 @@ struct Tuning {
   // Whether it needs staged refinement for that: ESCH's Cauchy mutation spans the whole box,
   // which stalls near 1e-4 on the full bounds; a narrowed stage gets it there.
   bool sphere_needs_stages = false;
+  // Why it does not solve the sphere (printed when the check is skipped).
+  std::string why_not_sphere = "it is not expected to";
+  // The first population of a pagmo peer: pagmo evaluates a whole population before its first
+  // generation, so a run refuses, naming both, a budget (or a stage's share) below it.
+  int first_population = 0;
+  // Whether the algorithm allocates nothing once running; pagmo's fitness interface returns a
+  // new std::vector per evaluation (and copies the decision vector), which is pagmo's memory.
+  bool allocation_free = true;
 };
+
+// A pagmo peer with its default population (20; 1 for simulated annealing).
+Tuning Pagmo(int population = 20, bool solves_sphere = true, std::string why_not_sphere = {}) {
+  Tuning tuning;
+  tuning.solves_sphere = solves_sphere;
+  tuning.why_not_sphere = std::move(why_not_sphere);
+  tuning.first_population = population;
+  tuning.allocation_free = false;
+  return tuning;
+}
 
 const std::map<std::string, Tuning>& TuningTable() {
   static const std::map<std::string, Tuning> table = {
-      {"random", {{}, false}},
+      {"random", {{}, false, false, "random search is the floor: it would need ~1e14 samples"}},
       {"ga", {{{"population", 50}, {"crossovers", 25}, {"generations", 250}}}},  // 12550 per run
       {"pso", {{{"population", 30}, {"iterations", 150}}}},                      // 4530 per run
       {"gwo", {{{"population", 20}, {"offspring", 20}, {"iterations", 250}}}},   // 5020 per run
       {"isres", {{{"population", 20}}}},
       {"esch", {{}, true, true}},
+      {"pagmo-cmaes", Pagmo()},
+      {"pagmo-xnes", Pagmo()},
+      {"pagmo-de", Pagmo()},
+      {"pagmo-sade", Pagmo()},
+      {"pagmo-de1220", Pagmo()},
+      {"pagmo-pso", Pagmo()},
+      {"pagmo-pso_gen", Pagmo()},
+      {"pagmo-gwo", Pagmo()},
+      {"pagmo-sga", Pagmo()},
+      {"pagmo-bee_colony", Pagmo()},
+      {"pagmo-sea", Pagmo()},
+      {"pagmo-simulated_annealing", Pagmo(1)},
+      {"pagmo-ihs", Pagmo()},
   };
   return table;
 }
@@ -76,7 +107,12 @@ constexpr double kSphereTolerance = 1e-6;
 struct Subject {
   std::string name;
   bool staged = false;
-  std::string Label() const { return staged ? "staged_" + name : name; }
+  // A test name may hold letters, digits and '_' only: "pagmo-de" is shown as "pagmo_de".
+  std::string Label() const {
+    std::string label = staged ? "staged_" + name : name;
+    std::replace(label.begin(), label.end(), '-', '_');
+    return label;
+  }
 };
 void PrintTo(const Subject& subject, std::ostream* out) { *out << subject.Label(); }
 
@@ -164,6 +200,18 @@ TEST_P(Conformance, NeverExceedsTheBudget) {
   for (const std::int64_t budget : {1, 37, 1001, 4999}) {
     const CheckedProblem checked(sphere);
     const RunResult result = RunOn(checked, budget, 3);
+    const int population = TuningFor(subject().name).first_population;
+    const std::int64_t first_share = subject().staged ? budget / StagedOptions{}.stages : budget;
+    if (first_share < population) {
+      // A pagmo peer cannot run a generation in this budget: it refuses before any evaluation.
+      EXPECT_EQ(result.termination, Termination::kFailed);
+      EXPECT_NE(result.message.find("population = " + std::to_string(population) +
+                                    " is larger than the budget"),
+                std::string::npos)
+          << result.message;
+      EXPECT_EQ(checked.calls(), 0);
+      continue;
+    }
     ASSERT_NE(result.termination, Termination::kFailed) << result.message;
     EXPECT_LE(result.evaluations, budget);
     EXPECT_EQ(checked.calls(), result.evaluations) << "an evaluation bypassed the Evaluator";
@@ -226,7 +274,7 @@ TEST_P(Conformance, ReportsTheValueOfItsBestPoint) {
 
 TEST_P(Conformance, SolvesTheSphere) {
   const Tuning tuning = TuningFor(subject().name);
-  if (!tuning.solves_sphere) GTEST_SKIP() << subject().name << " is not expected to";
+  if (!tuning.solves_sphere) GTEST_SKIP() << subject().name << ": " << tuning.why_not_sphere;
   if (tuning.sphere_needs_stages && !subject().staged) {
     GTEST_SKIP() << subject().name << " reaches 1e-6 only with staged refinement";
   }
@@ -300,6 +348,9 @@ TEST_P(Conformance, AllocatesNothingInTheSteadyState) {
   const std::string& name = subject().name;
   // NLopt's algorithms are outside our control (CRS2 keeps its population in a tree).
   if (name == "crs2" || name == "isres" || name == "esch") GTEST_SKIP() << "NLopt's own memory";
+  if (!TuningFor(name).allocation_free) {
+    GTEST_SKIP() << name << ": pagmo allocates per evaluation (a std::vector per fitness)";
+  }
   const ConstantProblem constant;
   const auto count = [&](std::int64_t budget) {
     auto algorithm = Make();

@@ -12,8 +12,9 @@ namespace trajbench {
 // experiment (H, W, S, p_m, G, alpha, beta, gamma; staged refinement with 4 stages, 2 for the
 // maze, shrink 10^2), and CRS2, ISRES and ESCH at the same evaluation budget; 10 trials.
 // `quick` keeps the structure at a reduced scale (smaller H, W and S; the same 10 trials) for CI
-// and the quick start.
-ExperimentSpec PaperSpec(bool quick);
+// and the quick start. `peers` adds pagmo2's CMA-ES, DE and SaDE (labels CMA-ES, DE, SaDE) at
+// the same budget.
+ExperimentSpec PaperSpec(bool quick, bool peers = false);
 
 // The paper's published figures, for comparison.
 struct PaperTable {

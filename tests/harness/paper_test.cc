@@ -1,0 +1,69 @@
+// The paper's spec (harness/src/paper.cc): its peers, and the peers' trials whatever the
+// thread count.
+#include "trajbench/harness/paper.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "trajbench/harness/registries.h"
+#include "trajbench/harness/runner.h"
+
+namespace trajbench {
+namespace {
+
+std::vector<std::string> Labels(const ExperimentSpec& spec) {
+  std::vector<std::string> labels;
+  for (const auto& algorithm : spec.algorithms) labels.push_back(algorithm.label);
+  return labels;
+}
+
+TEST(PaperSpec, PeersAddCmaesDeAndSadeAtTheSameBudget) {
+  const ExperimentSpec plain = PaperSpec(/*quick=*/true);
+  const ExperimentSpec peers = PaperSpec(/*quick=*/true, /*peers=*/true);
+  EXPECT_EQ(Labels(plain), (std::vector<std::string>{"GA", "GWO", "PSO", "CRS2", "ISRES", "ESCH"}));
+  EXPECT_EQ(Labels(peers), (std::vector<std::string>{"GA", "GWO", "PSO", "CRS2", "ISRES", "ESCH",
+                                                     "CMA-ES", "DE", "SaDE"}));
+  EXPECT_EQ(peers.algorithms[6].name, "pagmo-cmaes");
+  EXPECT_EQ(peers.algorithms[7].name, "pagmo-de");
+  EXPECT_EQ(peers.algorithms[8].name, "pagmo-sade");
+  EXPECT_EQ(peers.budget_from, "GA");
+  EXPECT_EQ(plain.name, "paper-quick");
+  EXPECT_EQ(peers.name, "paper-quick+peers");
+}
+
+TEST(PaperSpec, PeersTrialsAreIdenticalOnOneAndTwoThreads) {
+  // The three peers on delta2d (the paper's first task), 2 trials each, at a small budget.
+  ExperimentSpec spec = PaperSpec(/*quick=*/true, /*peers=*/true);
+  spec.problems = {{"delta2d"}};
+  spec.algorithms.erase(spec.algorithms.begin(), spec.algorithms.begin() + 6);
+  spec.budget_from.clear();
+  spec.budget = 1500;
+  spec.trials = 2;
+  spec.threads = 1;
+  const auto one = RunExperiment(spec, Registries::Builtin());
+  spec.threads = 2;
+  const auto two = RunExperiment(spec, Registries::Builtin());
+  ASSERT_EQ(one.size(), 6u);
+  ASSERT_EQ(two.size(), one.size());
+  const auto key = [](const TrialRecord& r) { return r.algorithm + "/" + std::to_string(r.trial); };
+  auto sorted = [&](std::vector<TrialRecord> records) {
+    std::sort(records.begin(), records.end(),
+              [&](const TrialRecord& a, const TrialRecord& b) { return key(a) < key(b); });
+    return records;
+  };
+  const auto a = sorted(one), b = sorted(two);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(key(a[i]), key(b[i]));
+    EXPECT_EQ(a[i].result.termination, b[i].result.termination) << key(a[i]);
+    EXPECT_EQ(a[i].result.best_value, b[i].result.best_value) << key(a[i]);
+    EXPECT_EQ(a[i].result.best_point, b[i].result.best_point) << key(a[i]);
+    EXPECT_EQ(a[i].result.trace, b[i].result.trace) << key(a[i]);
+    EXPECT_EQ(a[i].result.evaluations, 1500) << key(a[i]);
+  }
+}
+
+}  // namespace
+}  // namespace trajbench
