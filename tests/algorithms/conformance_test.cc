@@ -60,9 +60,11 @@ struct Tuning {
 };
 
 // A pagmo peer with its default population (20; 1 for simulated annealing).
-Tuning Pagmo(int population = 20, bool solves_sphere = true, std::string why_not_sphere = {}) {
+Tuning Pagmo(int population = 20, bool solves_sphere = true, std::string why_not_sphere = {},
+             bool sphere_needs_stages = false) {
   Tuning tuning;
   tuning.solves_sphere = solves_sphere;
+  tuning.sphere_needs_stages = sphere_needs_stages;
   tuning.why_not_sphere = std::move(why_not_sphere);
   tuning.first_population = population;
   tuning.allocation_free = false;
@@ -85,10 +87,17 @@ const std::map<std::string, Tuning>& TuningTable() {
       {"pagmo-pso", Pagmo()},
       {"pagmo-pso_gen", Pagmo()},
       {"pagmo-gwo", Pagmo()},
-      {"pagmo-sga", Pagmo()},
+      // Polynomial mutation of 2 % of the genes with distribution index 1 (pagmo's defaults)
+      // takes wide steps: the best stalls near 1e-4 in 30 000 evaluations, staged or not.
+      {"pagmo-sga", Pagmo(20, false, "pagmo's default sga (m 0.02, param_m 1) stalls near 1e-4")},
       {"pagmo-bee_colony", Pagmo()},
-      {"pagmo-sea", Pagmo()},
-      {"pagmo-simulated_annealing", Pagmo(1)},
+      // One gene redrawn uniformly in the whole box per generation: ~1e-5 on the full bounds;
+      // a narrowed stage gets it to 1e-6.
+      {"pagmo-sea", Pagmo(20, true, {}, true)},
+      // Each evolve() is one schedule from Ts = 10 with steps of the whole range: re-annealing
+      // every 1200 evaluations keeps it near 1e-2.
+      {"pagmo-simulated_annealing",
+       Pagmo(1, false, "each annealing schedule restarts hot (Ts 10, full-range steps): ~1e-2")},
       {"pagmo-ihs", Pagmo()},
   };
   return table;
@@ -201,7 +210,9 @@ TEST_P(Conformance, NeverExceedsTheBudget) {
     const CheckedProblem checked(sphere);
     const RunResult result = RunOn(checked, budget, 3);
     const int population = TuningFor(subject().name).first_population;
-    const std::int64_t first_share = subject().staged ? budget / StagedOptions{}.stages : budget;
+    // A staged run's first stage gets an equal share (at least 1) of the budget.
+    const std::int64_t first_share =
+        subject().staged ? std::max<std::int64_t>(budget / StagedOptions{}.stages, 1) : budget;
     if (first_share < population) {
       // A pagmo peer cannot run a generation in this budget: it refuses before any evaluation.
       EXPECT_EQ(result.termination, Termination::kFailed);
