@@ -43,6 +43,7 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(problems)
+add_subdirectory(reference)
 add_subdirectory(algorithms)
 add_subdirectory(harness)
 add_subdirectory(results)

@@ -14,3 +14,8 @@ if(TRAJBENCH_BUILD_TESTS)
                    ${PROJECT_SOURCE_DIR}/scripts/instruction_gate.sh
                    $<TARGET_FILE:trajbench_workload>)
 endif()
+
+# The full delta3d reference solve (issue #10), run by hand: trajbench_reference3d [TIME_LIMIT_S].
+add_executable(trajbench_reference3d reference3d.cc)
+target_link_libraries(trajbench_reference3d PRIVATE trajbench::reference)
+trajbench_warnings(trajbench_reference3d)

@@ -20,6 +20,7 @@ add_executable(trajbench_tests
   problems/segment_cells_test.cc
   problems/test_functions_test.cc
   problems/trajectory_problem_test.cc
+  reference/solve3d_test.cc
   algorithms/conformance_test.cc
   algorithms/ga_test.cc
   algorithms/gwo_test.cc
@@ -37,7 +38,7 @@ add_executable(trajbench_tests
   results/report_test.cc
   results/trial_record_test.cc
 )
-target_link_libraries(trajbench_tests PRIVATE trajbench::harness trajbench::results
+target_link_libraries(trajbench_tests PRIVATE trajbench::harness trajbench::results trajbench::reference
                                               GTest::gtest GTest::gtest_main)
 trajbench_warnings(trajbench_tests)
 gtest_discover_tests(trajbench_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,3 @@
+trajbench_library(reference
+  SOURCES src/bracket.cc src/solve3d.cc
+  DEPENDS trajbench::problems OpenMP::OpenMP_CXX)

@@ -1,0 +1,195 @@
+#include "trajbench/reference/solve3d.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "trajbench/core/error.h"
+#include "trajbench/core/rng.h"
+
+namespace trajbench {
+namespace {
+
+using Point = std::array<double, 3>;
+using Box3 = std::array<int, 6>;  // blocked cells [x0, x1) x [y0, y1) x [z0, z1)
+
+// A size^3 grid of unit cells (real coordinates = grid coordinates), every cell free except
+// the given boxes.
+std::unique_ptr<GridTrajectoryProblem<3>> MakeTask(int size, const std::vector<Box3>& blocked,
+                                                   const Point& start, const Point& end, int n) {
+  CellGrid<3> grid({size, size, size}, {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0});
+  grid.Fill(
+      [&](const Cell<3>& c) {
+        for (const Box3& b : blocked)
+          if (c[0] >= b[0] && c[0] < b[1] && c[1] >= b[2] && c[1] < b[3] && c[2] >= b[4] &&
+              c[2] < b[5])
+            return false;
+        return true;
+      },
+      1);
+  Bounds bounds{std::vector<double>(static_cast<std::size_t>(3 * n), 0.0),
+                std::vector<double>(static_cast<std::size_t>(3 * n), double(size))};
+  return std::make_unique<GridTrajectoryProblem<3>>("box3d", std::move(grid), start, end, n,
+                                                    CostWeights{}, bounds, "u");
+}
+
+ReferenceOptions QuickOptions(double seconds = 20.0) {
+  ReferenceOptions options;
+  options.time_limit_seconds = seconds;
+  return options;
+}
+
+// The exact minimum of F over feasible trajectories whose free vertices lie on the lattice
+// {(i + 1/2) step}^3: every lattice tuple, enumerated through a DP over the visible pairs.
+double LatticeOptimum(const GridTrajectoryProblem<3>& task, double step) {
+  const int size = task.workspace().size()[0];
+  std::vector<Point> points;
+  const int count = static_cast<int>(std::floor(size / step));
+  for (int k = 0; k < count; ++k)
+    for (int j = 0; j < count; ++j)
+      for (int i = 0; i < count; ++i) {
+        const Point p{(i + 0.5) * step, (j + 0.5) * step, (k + 0.5) * step};
+        if (task.SegmentInside(p, p)) points.push_back(p);
+      }
+  const Point start{task.start()[0], task.start()[1], task.start()[2]};
+  const Point end{task.end()[0], task.end()[1], task.end()[2]};
+  const double epsilon = task.weights().epsilon;
+  const auto norm = [&](const Point& a, const Point& b) {
+    double chebyshev = 0.0, squares = 0.0;
+    for (int axis = 0; axis < 3; ++axis) {
+      chebyshev = std::max(chebyshev, std::abs(b[axis] - a[axis]));
+      squares += (b[axis] - a[axis]) * (b[axis] - a[axis]);
+    }
+    return chebyshev + epsilon * std::sqrt(squares);
+  };
+  const std::size_t m = points.size();
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> best(m, inf);
+  for (std::size_t v = 0; v < m; ++v)
+    if (task.SegmentInside(start, points[v])) best[v] = norm(start, points[v]);
+  for (int hop = 2; hop <= task.free_vertices(); ++hop) {
+    std::vector<double> next(m, inf);
+    for (std::size_t v = 0; v < m; ++v)
+      for (std::size_t u = 0; u < m; ++u) {
+        if (!(best[u] + norm(points[u], points[v]) < next[v])) continue;
+        if (task.SegmentInside(points[u], points[v]))
+          next[v] = best[u] + norm(points[u], points[v]);
+      }
+    best = next;
+  }
+  double optimum = inf;
+  for (std::size_t v = 0; v < m; ++v)
+    if (best[v] + norm(points[v], end) < optimum && task.SegmentInside(points[v], end))
+      optimum = best[v] + norm(points[v], end);
+  return optimum;
+}
+
+void ExpectBracketHolds(const GridTrajectoryProblem<3>& task, const ReferenceBracket& b) {
+  ASSERT_TRUE(std::isfinite(b.upper_bound));
+  ASSERT_EQ(b.x.size(), static_cast<std::size_t>(3 * task.free_vertices()));
+  EXPECT_TRUE(task.IsFeasible(b.x));
+  EXPECT_EQ(task.Evaluate(b.x), b.upper_bound);
+  EXPECT_LE(b.lower_bound, b.upper_bound);
+  EXPECT_GE(b.relative_gap(), 0.0);
+}
+
+TEST(SolveReference3d, OneBoxOneVertexAgreesWithTheLattice) {
+  // A cube in the way of the straight line; one free vertex goes around it.
+  const auto task = MakeTask(12, {{4, 8, 3, 9, 3, 9}}, {1.5, 6.0, 6.0}, {10.5, 6.0, 6.0}, 1);
+  ASSERT_FALSE(task->SegmentInside({1.5, 6.0, 6.0}, {10.5, 6.0, 6.0}));
+  const ReferenceBracket b = SolveReference3d(*task, QuickOptions());
+  ExpectBracketHolds(*task, b);
+  const double step = 0.25;
+  const double lattice = LatticeOptimum(*task, step);
+  // The solver is as good as the lattice, the lattice within its resolution of the solver,
+  // and nothing on the lattice beats the LB.
+  EXPECT_LE(b.upper_bound, lattice + 1e-9);
+  EXPECT_LE(lattice - b.upper_bound, 2 * step * (1 + 0.1 * std::sqrt(3.0)));
+  EXPECT_GE(lattice, b.lower_bound);
+  EXPECT_TRUE(b.certified);
+  EXPECT_LE(b.relative_gap(), 0.03) << b.lower_bound << " " << b.upper_bound;
+}
+
+TEST(SolveReference3d, TwoBoxesTwoVerticesAgreeWithTheLattice) {
+  // Two staggered walls: the path weaves between them.
+  const auto task = MakeTask(10, {{3, 4, 0, 6, 0, 10}, {6, 7, 4, 10, 0, 10}}, {1.5, 1.5, 5.0},
+                             {8.5, 8.5, 5.0}, 2);
+  const ReferenceBracket b = SolveReference3d(*task, QuickOptions());
+  ExpectBracketHolds(*task, b);
+  const double step = 0.5;
+  const double lattice = LatticeOptimum(*task, step);
+  EXPECT_LE(b.upper_bound, lattice + 1e-9);
+  EXPECT_LE(lattice - b.upper_bound, 2 * 2 * step * (1 + 0.1 * std::sqrt(3.0)));
+  EXPECT_GE(lattice, b.lower_bound);
+  EXPECT_GT(b.lower_bound, 7.0 * (1 + 0.1 * std::sqrt(2.0)));  // better than N(end - start)
+}
+
+TEST(SolveReference3d, NoRandomFeasibleTrajectoryBeatsTheLowerBound) {
+  const auto task = MakeTask(10, {{3, 7, 2, 8, 0, 7}}, {1.5, 5.0, 3.0}, {8.5, 5.0, 3.0}, 2);
+  const ReferenceBracket b = SolveReference3d(*task, QuickOptions());
+  ExpectBracketHolds(*task, b);
+  Rng rng(10);
+  int feasible = 0;
+  double least = std::numeric_limits<double>::infinity();
+  for (int trial = 0; trial < 200000 && feasible < 3000; ++trial) {
+    std::vector<double> x(6);
+    for (std::size_t k = 0; k < 6; ++k) {
+      // Half near the UB trajectory (where the LB is tight), half anywhere.
+      x[k] = trial % 2 ? rng.Uniform(0.0, 10.0) : b.x[k] + rng.Normal(0.0, 0.3);
+    }
+    if (!task->IsFeasible(x)) continue;
+    ++feasible;
+    least = std::min(least, task->Evaluate(x));
+    ASSERT_GE(task->Evaluate(x), b.lower_bound) << "trial " << trial;
+  }
+  EXPECT_GE(feasible, 3000);
+  EXPECT_GE(least, b.upper_bound - 1e-9);  // the UB's polish is as good as random sampling
+}
+
+TEST(SolveReference3d, AWallWithoutAGapIsProvenUnreachable) {
+  const auto task = MakeTask(8, {{3, 5, 0, 8, 0, 8}}, {1.5, 4.0, 4.0}, {6.5, 4.0, 4.0}, 2);
+  const ReferenceBracket b = SolveReference3d(*task, QuickOptions());
+  EXPECT_TRUE(b.x.empty());
+  EXPECT_EQ(b.upper_bound, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(b.lower_bound, std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(b.certified);
+}
+
+TEST(SolveReference3d, ATimeLimitGivesSoundBoundsNotCertified) {
+  const auto task = MakeTask(12, {{4, 8, 3, 9, 3, 9}}, {1.5, 6.0, 6.0}, {10.5, 6.0, 6.0}, 2);
+  int calls = 0;
+  ReferenceOptions options = QuickOptions(0.0);
+  options.progress = [&](const ReferenceBracket&) { ++calls; };
+  const ReferenceBracket b = SolveReference3d(*task, options);
+  ExpectBracketHolds(*task, b);
+  EXPECT_FALSE(b.certified);
+  EXPECT_DOUBLE_EQ(b.lower_bound, 9.9);  // only N(end - start) = 9 + 0.1 * 9
+  EXPECT_GE(calls, 1);
+}
+
+TEST(SolveReference3d, RefusesTooManyVertices) {
+  const auto task = MakeTask(6, {}, {1.5, 1.5, 1.5}, {4.5, 4.5, 4.5}, 9);
+  try {
+    SolveReference3d(*task, QuickOptions());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "box3d: the 3D reference solver takes at most 8 free vertices, got n = 9");
+  }
+}
+
+TEST(ReferenceBracket, RelativeGap) {
+  ReferenceBracket b;
+  EXPECT_EQ(b.relative_gap(), std::numeric_limits<double>::infinity());
+  b.lower_bound = 90.0;
+  b.upper_bound = 100.0;
+  EXPECT_DOUBLE_EQ(b.relative_gap(), 0.1);
+  b.lower_bound = 100.0;
+  EXPECT_EQ(b.relative_gap(), 0.0);
+}
+
+}  // namespace
+}  // namespace trajbench
