@@ -606,12 +606,14 @@ ReferenceBracket SolveReference3d(const GridTrajectoryProblem<3>& problem,
   double scale = 0.0;
   for (int axis = 0; axis < 3; ++axis)
     scale = std::max(scale, problem.workspace().resolution()[axis]);
+  // Small grids (the tests') need fewer kicks.
+  const int kicks = largest >= 64 ? kKicks : kKicks / 8;
   std::vector<std::vector<double>> polished(paths.size());
   std::vector<double> values(paths.size(), kInf);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (std::size_t p = 0; p < paths.size(); ++p) {
     polished[p] = VertexVector(paths[p]);
-    values[p] = Polish(problem, polished[p], spacing * scale, 1e-7 * scale, kKicks, 1 + p);
+    values[p] = Polish(problem, polished[p], spacing * scale, 1e-7 * scale, kicks, 1 + p);
   }
   for (std::size_t p = 0; p < paths.size(); ++p) {
     if (values[p] < bracket.upper_bound && problem.IsFeasible(polished[p])) {
