@@ -19,3 +19,7 @@ endif()
 # The minimal ask/tell client that bench/python_overhead.py uses to measure the protocol's cost.
 add_executable(trajbench_external_client external_client.cc)
 trajbench_warnings(trajbench_external_client)
+# The full delta3d reference solve (issue #10), run by hand: trajbench_reference3d [TIME_LIMIT_S].
+add_executable(trajbench_reference3d reference3d.cc)
+target_link_libraries(trajbench_reference3d PRIVATE trajbench::reference)
+trajbench_warnings(trajbench_reference3d)

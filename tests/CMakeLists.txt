@@ -53,6 +53,7 @@ target_link_libraries(trajbench_tests PRIVATE trajbench::harness trajbench::resu
 add_executable(trajbench_reference_tests
   problems/committed_reference_test.cc
   reference/solve2d_test.cc
+  reference/solve3d_test.cc
 )
 target_link_libraries(trajbench_reference_tests PRIVATE trajbench::reference trajbench::problems
                                                         GTest::gtest GTest::gtest_main)
