@@ -208,12 +208,12 @@ h=$scratch/hard
 mkdir -p "$h"
 expect 2 "unknown command 'nosuchcommand'; valid commands" -- nosuchcommand --help
 out=$("$bin" report "$scratch/spec-out" --tolerance -1 2>&1)
-if [[ $? -ne 2 ]] || ! grep -q "tolerance: -1 must be >= 0" <<<"$out" || [[ ${#out} -gt 300 ]]; then
+if [[ $? -ne 2 ]] || ! grep -q -- '--tolerance = "-1": must be a finite number >= 0' <<<"$out" || [[ ${#out} -gt 300 ]]; then
   echo "FAIL: report --tolerance -1 gave: $out"; failures=$((failures + 1))
 else
   echo "ok: CLI range errors print the bound as written"
 fi
-expect 2 "omega-max: 0 must be > 0" -- eval sphere --x 1,2 --set dimension=2 --omega-max 0
+expect 2 'omega-max = "0": must be a finite number > 0' -- eval sphere --x 1,2 --set dimension=2 --omega-max 0
 echo '{"problems": ["sphere"], "algorithms": [{"name": "ga", "options": {"alpha": 1e400}}]}' >"$h/huge.json"
 expect 2 "huge.json: not valid JSON: .*number overflow" -- run "$h/huge.json" -o "$h/huge-out"
 expect 2 "trials = 2147483647: must be <= 100000 per problem and algorithm" -- run -p sphere -a random --trials 2147483647 -o "$h/many"

@@ -76,7 +76,9 @@ class Problems(unittest.TestCase):
         lower, upper = p.bounds
         self.assertEqual(lower.shape, (6,))
         self.assertTrue(np.all(lower < upper))
-        self.assertIsNone(p.best_known_value)
+        # The UB of the committed certified reference (problems/references/delta2d.json).
+        self.assertAlmostEqual(p.best_known_value, 159.3585, delta=1e-3)
+        self.assertIsNone(trajbench.problem("delta2d", n=4).best_known_value)
         sphere = trajbench.problem("sphere", dimension=3)
         self.assertEqual(sphere.best_known_value, 0.0)
         self.assertEqual(list(sphere.known_optimum), [0.0, 0.0, 0.0])
