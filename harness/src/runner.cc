@@ -17,10 +17,10 @@
 #include <thread>
 #include <tuple>
 
+#include "trajbench/algorithms/staged.h"
 #include "trajbench/core/error.h"
 #include "trajbench/core/json.h"
 #include "trajbench/core/rng.h"
-#include "trajbench/algorithms/staged.h"
 #include "trajbench/core/version.h"
 #include "trajbench/harness/progress.h"
 #include "trajbench/problems/committed_reference.h"
@@ -104,22 +104,25 @@ void ValidateAgainstProblems(const ExperimentSpec& spec,
 void ResolveBudgets(ExperimentSpec& spec, const std::vector<std::unique_ptr<Problem>>& problems,
                     const Registries& registries) {
   if (spec.budget_from.empty()) return;
-  const auto& source = *std::find_if(spec.algorithms.begin(), spec.algorithms.end(),
-                                     [&](const AlgorithmSpec& a) { return a.label == spec.budget_from; });
+  const auto& source =
+      *std::find_if(spec.algorithms.begin(), spec.algorithms.end(),
+                    [&](const AlgorithmSpec& a) { return a.label == spec.budget_from; });
   for (std::size_t i = 0; i < spec.problems.size(); ++i) {
     const auto algorithm = CreateAlgorithm(registries, source, spec.problems[i].label);
     const auto count = algorithm->EvaluationsPerRun(problems[i]->dimension());
     if (!count) {
-      throw InputError(fmt::format("budget_from: '{}' runs until its budget is spent and has no "
-                                   "evaluation count of its own",
-                                   spec.budget_from));
+      throw InputError(
+          fmt::format("budget_from: '{}' runs until its budget is spent and has no "
+                      "evaluation count of its own",
+                      spec.budget_from));
     }
     spec.problems[i].budget = *count;
   }
 }
 
-TrialRecord RunTrial(const ExperimentSpec& spec, const Problem& problem, const Registries& registries,
-                     const Task& task, int threads, const std::atomic<bool>* stop) {
+TrialRecord RunTrial(const ExperimentSpec& spec, const Problem& problem,
+                     const Registries& registries, const Task& task, int threads,
+                     const std::atomic<bool>* stop) {
   const ProblemSpec& p = spec.problems[task.problem];
   const AlgorithmSpec& a = spec.algorithms[task.algorithm];
   TrialRecord record;
@@ -137,7 +140,8 @@ TrialRecord RunTrial(const ExperimentSpec& spec, const Problem& problem, const R
   const auto algorithm = CreateAlgorithm(registries, a, p.label);
   record.result =
       algorithm->Run(problem, {.budget = spec.BudgetFor(p), .threads = threads, .stop = stop}, rng);
-  record.feasible = !record.result.best_point.empty() && problem.IsFeasible(record.result.best_point);
+  record.feasible =
+      !record.result.best_point.empty() && problem.IsFeasible(record.result.best_point);
   return record;
 }
 
@@ -219,27 +223,12 @@ std::vector<Task> ChosenTasks(const ExperimentSpec& spec, const std::vector<std:
   }
   std::vector<Task> tasks;
   for (const Task& task : AllTasks(spec)) {
-    if (only.empty() || std::find(only.begin(), only.end(),
-                                  spec.algorithms[task.algorithm].label) != only.end()) {
+    if (only.empty() ||
+        std::find(only.begin(), only.end(), spec.algorithms[task.algorithm].label) != only.end()) {
       tasks.push_back(task);
     }
   }
   return tasks;
-}
-
-std::string NowUtc() {
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return text;
-}
-
-std::string HostName() {
-  char name[256] = {};
-  if (gethostname(name, sizeof name - 1) != 0) return "unknown";
-  return name;
 }
 
 nlohmann::json ManifestJson(const ExperimentSpec& spec,
@@ -249,16 +238,19 @@ nlohmann::json ManifestJson(const ExperimentSpec& spec,
     const Problem& problem = *problems[i];
     nlohmann::json parameters = nlohmann::json::array();
     for (const auto& parameter : problem.Describe()) {
-      parameters.push_back({{"name", parameter.name}, {"value", parameter.value},
-                            {"unit", parameter.unit}, {"description", parameter.description}});
+      parameters.push_back({{"name", parameter.name},
+                            {"value", parameter.value},
+                            {"unit", parameter.unit},
+                            {"description", parameter.description}});
     }
     problem_info[spec.problems[i].label] = {
         {"name", spec.problems[i].name},
         {"dimension", problem.dimension()},
         {"lower", problem.bounds().lower},
         {"upper", problem.bounds().upper},
-        {"best_known_value", problem.best_known_value() ? nlohmann::json(*problem.best_known_value())
-                                                         : nlohmann::json(nullptr)},
+        {"best_known_value", problem.best_known_value()
+                                 ? nlohmann::json(*problem.best_known_value())
+                                 : nlohmann::json(nullptr)},
         {"parameters", parameters},
     };
     // Issue #10: where a reference is committed for this exact instance, best_known_value is
@@ -289,7 +281,7 @@ nlohmann::json ManifestJson(const ExperimentSpec& spec,
                                __VERSION__)},
       {"nlopt_version", std::string(kNloptVersion)},
       {"host", HostName()},
-      {"started_at", NowUtc()},
+      {"started_at", UtcTimestamp()},
       {"spec_hash", SpecHash(spec)},
       {"spec", ToJson(spec)},
       {"problem_info", problem_info},

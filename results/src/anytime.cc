@@ -106,17 +106,6 @@ std::uint64_t LabelHash(const std::string& problem, const std::string& algorithm
   return hash;
 }
 
-std::vector<const TrialRecord*> TrialsOf(const ResultFolder& folder, const std::string& problem,
-                                         const std::string& algorithm) {
-  std::vector<const TrialRecord*> trials;
-  for (const auto& record : folder.trials) {
-    if (record.problem == problem && record.algorithm == algorithm) trials.push_back(&record);
-  }
-  std::sort(trials.begin(), trials.end(),
-            [](const TrialRecord* a, const TrialRecord* b) { return a->trial < b->trial; });
-  return trials;
-}
-
 int DimensionOf(const ResultFolder& folder, const std::string& problem,
                 const std::vector<const TrialRecord*>& trials) {
   const auto& manifest = folder.manifest;
@@ -254,7 +243,7 @@ void Aggregate(AnytimeReport& report, const ResultFolder& folder) {
       if (cell == p.cells.end()) continue;
       ++agg.problems;
       // The pairs' runtimes again, per dimension.
-      const auto trials = TrialsOf(folder, p.label, algorithm);
+      const auto trials = folder.TrialsOf(p.label, algorithm);
       std::vector<double> reached;
       for (const auto* record : trials) {
         for (const std::int64_t r : Runtimes(*record, p.targets)) {
@@ -465,7 +454,7 @@ AnytimeReport BuildAnytime(const ResultFolder& folder, const AnytimeOptions& opt
     std::vector<std::pair<std::string, std::vector<const TrialRecord*>>> cells;
     double best_found = kInfinity;
     for (const auto& algorithm : folder.algorithms) {
-      auto trials = TrialsOf(folder, label, algorithm);
+      auto trials = folder.TrialsOf(label, algorithm);
       if (trials.empty()) continue;
       for (const auto* record : trials) {
         best_found = std::min(best_found, record->result.best_value);

@@ -33,21 +33,12 @@ std::string Number(double value) {
   return fmt::format("{:.7g}", value);
 }
 
-std::string Probability(double p) { return p < 1e-4 ? fmt::format("{:.1e}", p) : fmt::format("{:.4f}", p); }
+std::string Probability(double p) {
+  return p < 1e-4 ? fmt::format("{:.1e}", p) : fmt::format("{:.4f}", p);
+}
 
 nlohmann::json JsonNumber(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-}
-
-std::vector<const TrialRecord*> TrialsOf(const ResultFolder& folder, const std::string& problem,
-                                         const std::string& algorithm) {
-  std::vector<const TrialRecord*> trials;
-  for (const auto& record : folder.trials) {
-    if (record.problem == problem && record.algorithm == algorithm) trials.push_back(&record);
-  }
-  std::sort(trials.begin(), trials.end(),
-            [](const TrialRecord* a, const TrialRecord* b) { return a->trial < b->trial; });
-  return trials;
 }
 
 std::vector<double> BestValues(const std::vector<const TrialRecord*>& trials) {
@@ -63,7 +54,7 @@ ProblemReport BuildProblem(const ResultFolder& folder, const std::string& label,
   std::vector<std::vector<double>> samples;
   double best_found = kInfinity;
   for (const auto& algorithm : folder.algorithms) {
-    const auto trials = TrialsOf(folder, label, algorithm);
+    const auto trials = folder.TrialsOf(label, algorithm);
     if (trials.empty()) continue;
     samples.push_back(BestValues(trials));
     for (double v : samples.back()) best_found = std::min(best_found, v);
@@ -132,8 +123,8 @@ ProblemReport BuildProblem(const ResultFolder& folder, const std::string& label,
     for (std::size_t k = 0; k < pairs.size(); ++k) {
       const auto [a, b] = pairs[k];
       if (!((a == i && b == best) || (a == best && b == i))) continue;
-      const double a12_of_cell = a == i ? problem.comparisons[k].effect.a12
-                                        : 1.0 - problem.comparisons[k].effect.a12;
+      const double a12_of_cell =
+          a == i ? problem.comparisons[k].effect.a12 : 1.0 - problem.comparisons[k].effect.a12;
       cell.versus_best = problem.comparisons[k].p_holm < options.alpha && a12_of_cell > 0.5
                              ? VersusBest::kWorse
                              : VersusBest::kNotSignificant;
@@ -150,10 +141,11 @@ void BuildAcross(Report& report) {
   // Algorithms present on every problem.
   std::vector<std::string> algorithms;
   for (const auto& cell : report.problems.front().cells) {
-    const bool everywhere = std::all_of(report.problems.begin(), report.problems.end(), [&](const ProblemReport& p) {
-      return std::any_of(p.cells.begin(), p.cells.end(),
-                         [&](const CellReport& c) { return c.algorithm == cell.algorithm; });
-    });
+    const bool everywhere =
+        std::all_of(report.problems.begin(), report.problems.end(), [&](const ProblemReport& p) {
+          return std::any_of(p.cells.begin(), p.cells.end(),
+                             [&](const CellReport& c) { return c.algorithm == cell.algorithm; });
+        });
     if (everywhere) algorithms.push_back(cell.algorithm);
   }
   if (algorithms.size() < 2) {
@@ -173,9 +165,9 @@ void BuildAcross(Report& report) {
   across.friedman = FriedmanTest(medians);
   across.alpha = report.options.alpha == 0.10 ? 0.10 : 0.05;
   if (algorithms.size() <= 20) {
-    across.critical_difference = NemenyiCriticalDifference(static_cast<int>(algorithms.size()),
-                                                           static_cast<int>(report.problems.size()),
-                                                           across.alpha);
+    across.critical_difference =
+        NemenyiCriticalDifference(static_cast<int>(algorithms.size()),
+                                  static_cast<int>(report.problems.size()), across.alpha);
   } else {
     across.critical_difference = std::numeric_limits<double>::quiet_NaN();
     report.across_note = "more than 20 algorithms: no Nemenyi critical difference";
@@ -222,7 +214,8 @@ Report BuildReport(const ResultFolder& folder, const ReportOptions& options) {
 }
 
 std::string FormatMarkdown(const Report& report) {
-  std::string out = fmt::format("# trajbench report: {}\n\n", report.name.empty() ? "experiment" : report.name);
+  std::string out =
+      fmt::format("# trajbench report: {}\n\n", report.name.empty() ? "experiment" : report.name);
   out += fmt::format(
       "{} trials from `{}`. A trial succeeds within max({:g} x |reference|, {:g}) of the "
       "problem's reference value. Marks compare each algorithm with the problem's best (lowest "
@@ -240,8 +233,9 @@ std::string FormatMarkdown(const Report& report) {
                        problem.reference_source == ReferenceSource::kBestKnown
                            ? "the problem's best-known value"
                            : "the best value found in these trials");
-    out += "| algorithm | n | mean | std | median | q1 | q3 | best | worst | feasible | success | "
-           "evaluations | seconds | vs best |\n";
+    out +=
+        "| algorithm | n | mean | std | median | q1 | q3 | best | worst | feasible | success | "
+        "evaluations | seconds | vs best |\n";
     out += "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
     double min_mean = kInfinity, min_median = kInfinity, min_best = kInfinity;
     for (const auto& cell : problem.cells) {
@@ -257,12 +251,13 @@ std::string FormatMarkdown(const Report& report) {
       const char* mark = cell.versus_best == VersusBest::kBest    ? "best"
                          : cell.versus_best == VersusBest::kWorse ? "worse"
                                                                   : "≈";
-      out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.0f}% | {:.0f}% | {:.0f} | "
-                         "{:.3f} | {} |\n",
-                         cell.algorithm, v.n, bold(v.mean, min_mean), Number(v.stddev),
-                         bold(v.median, min_median), Number(v.q1), Number(v.q3),
-                         bold(v.min, min_best), Number(v.max), 100 * cell.feasibility_rate,
-                         100 * cell.success_rate, cell.mean_evaluations, cell.mean_seconds, mark);
+      out += fmt::format(
+          "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.0f}% | {:.0f}% | {:.0f} | "
+          "{:.3f} | {} |\n",
+          cell.algorithm, v.n, bold(v.mean, min_mean), Number(v.stddev), bold(v.median, min_median),
+          Number(v.q1), Number(v.q3), bold(v.min, min_best), Number(v.max),
+          100 * cell.feasibility_rate, 100 * cell.success_rate, cell.mean_evaluations,
+          cell.mean_seconds, mark);
     }
     if (!problem.comparisons.empty()) {
       out += "\n| A | B | U | p | p (Holm) | A12 | effect |\n|---|---|---:|---:|---:|---:|---|\n";
@@ -277,9 +272,10 @@ std::string FormatMarkdown(const Report& report) {
   out += "\n## Across problems\n\n";
   if (report.across) {
     const auto& a = *report.across;
-    out += fmt::format("Friedman test over {} problems on the median final values (rank 1 = "
-                       "best).\n\n| algorithm | mean rank |\n|---|---:|\n",
-                       a.friedman.blocks);
+    out += fmt::format(
+        "Friedman test over {} problems on the median final values (rank 1 = "
+        "best).\n\n| algorithm | mean rank |\n|---|---:|\n",
+        a.friedman.blocks);
     std::vector<std::size_t> order(a.algorithms.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
@@ -306,15 +302,16 @@ std::string FormatMarkdown(const Report& report) {
                              fmt::join(different, ", "));
   }
   if (!report.across_note.empty()) out += report.across_note + ".\n";
-  out += "\n### Legend\n\n"
-         "- **bold**: the lowest mean, median or best value of the problem.\n"
-         "- vs best: `best` has the lowest median; `≈` is not significantly different from it; "
-         "`worse` is significantly worse (Holm-adjusted p < alpha).\n"
-         "- `*`: Holm-adjusted p < alpha. A12 is the Vargha-Delaney effect size of A against B: "
-         "above 0.5, A tends to the larger (worse) costs; effect labels after Vargha and Delaney "
-         "(2000).\n"
-         "- feasible: trials whose best point meets the problem's constraints; success: trials "
-         "within the tolerance of the reference value.\n";
+  out +=
+      "\n### Legend\n\n"
+      "- **bold**: the lowest mean, median or best value of the problem.\n"
+      "- vs best: `best` has the lowest median; `≈` is not significantly different from it; "
+      "`worse` is significantly worse (Holm-adjusted p < alpha).\n"
+      "- `*`: Holm-adjusted p < alpha. A12 is the Vargha-Delaney effect size of A against B: "
+      "above 0.5, A tends to the larger (worse) costs; effect labels after Vargha and Delaney "
+      "(2000).\n"
+      "- feasible: trials whose best point meets the problem's constraints; success: trials "
+      "within the tolerance of the reference value.\n";
   if (report.anytime) out += FormatAnytimeMarkdown(*report.anytime);
   return out;
 }
@@ -457,13 +454,14 @@ std::string FormatConvergenceCsv(const ResultFolder& folder, int points) {
     // Log-spaced counts from 1 to the longest run, each once.
     std::vector<std::int64_t> counts;
     for (int i = 0; i < points; ++i) {
-      const double exponent = points > 1 ? std::log10(static_cast<double>(longest)) * i / (points - 1) : 0;
+      const double exponent =
+          points > 1 ? std::log10(static_cast<double>(longest)) * i / (points - 1) : 0;
       const auto count = static_cast<std::int64_t>(std::llround(std::pow(10.0, exponent)));
       if (counts.empty() || count > counts.back()) counts.push_back(count);
     }
     counts.back() = longest;
     for (const auto& algorithm : folder.algorithms) {
-      const auto trials = TrialsOf(folder, problem, algorithm);
+      const auto trials = folder.TrialsOf(problem, algorithm);
       if (trials.empty()) continue;
       std::vector<double> best(trials.size());
       for (const std::int64_t count : counts) {
@@ -484,7 +482,8 @@ std::string FormatConvergenceCsv(const ResultFolder& folder, int points) {
   return out;
 }
 
-std::vector<std::filesystem::path> WriteReportFiles(const Report& report, const ResultFolder& folder,
+std::vector<std::filesystem::path> WriteReportFiles(const Report& report,
+                                                    const ResultFolder& folder,
                                                     const std::filesystem::path& dir) {
   std::error_code error;
   std::filesystem::create_directories(dir, error);

@@ -5,6 +5,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <ctime>
@@ -124,21 +125,6 @@ ProblemInfo ProblemInfoFromJson(const Fields& p) {
 
 std::string ErrnoText() { return std::strerror(errno); }
 
-std::string NowUtc() {
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return text;
-}
-
-std::string HostName() {
-  char name[256] = {};
-  if (gethostname(name, sizeof name - 1) != 0) return "unknown";
-  return name;
-}
-
 // The holder a lock file names, as "pid 123 on host h since 2026-...", or what is known.
 std::string LockHolder(int fd) {
   std::string text(512, '\0');
@@ -168,6 +154,32 @@ void WriteAll(int fd, const std::string& text, const std::filesystem::path& path
 }
 
 }  // namespace
+
+std::string UtcTimestamp() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+std::string HostName() {
+  char name[256] = {};
+  if (gethostname(name, sizeof name - 1) != 0) return "unknown";
+  return name;
+}
+
+std::vector<const TrialRecord*> ResultFolder::TrialsOf(const std::string& problem,
+                                                       const std::string& algorithm) const {
+  std::vector<const TrialRecord*> cell;
+  for (const auto& record : trials) {
+    if (record.problem == problem && record.algorithm == algorithm) cell.push_back(&record);
+  }
+  std::sort(cell.begin(), cell.end(),
+            [](const TrialRecord* a, const TrialRecord* b) { return a->trial < b->trial; });
+  return cell;
+}
 
 Manifest ManifestFromJson(const nlohmann::json& json, const std::string& where) {
   const Fields root(json, where);
@@ -372,7 +384,7 @@ ResultWriter::ResultWriter(const std::filesystem::path& dir) : dir_(dir) {
   }
   // Ours now: say who holds it, for the message another run prints.
   const nlohmann::json holder = {
-      {"pid", static_cast<long>(::getpid())}, {"host", HostName()}, {"started_at", NowUtc()}};
+      {"pid", static_cast<long>(::getpid())}, {"host", HostName()}, {"started_at", UtcTimestamp()}};
   if (::ftruncate(lock_fd_, 0) != 0) {
     throw IoError(fmt::format("cannot write {}: {}", lock_path.string(), ErrnoText()));
   }

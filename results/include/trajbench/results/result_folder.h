@@ -82,12 +82,19 @@ struct ResultFolder {
 
   bool complete() const { return missing.empty(); }
   int expected_trials() const { return static_cast<int>(trials.size() + missing.size()); }
+  // The trials of one (problem, algorithm) cell, by trial index.
+  std::vector<const TrialRecord*> TrialsOf(const std::string& problem,
+                                           const std::string& algorithm) const;
 };
 
 // Throws InputError naming the folder, the file, the line and the broken rule: no
 // manifest.json, a malformed one, a malformed or invalid record, a duplicate trial. Missing
 // trials are not an error: see `missing`.
 ResultFolder LoadResultFolder(const std::filesystem::path& dir);
+
+// The manifest's "started_at" and "host": UTC now as ISO 8601, and this machine's name.
+std::string UtcTimestamp();
+std::string HostName();
 
 // "N of M trials; missing: P / A trials 3-9, ..." for a partial folder, "" for a complete one.
 std::string DescribeMissing(const ResultFolder& folder, std::size_t max_cells = 8);
