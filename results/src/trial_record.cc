@@ -1,11 +1,11 @@
 #include "trajbench/results/trial_record.h"
 
+#include <fmt/format.h>
+
 #include <fstream>
 #include <iterator>
 #include <limits>
 #include <sstream>
-
-#include <fmt/format.h>
 
 #include "trajbench/core/error.h"
 #include "trajbench/core/json.h"
@@ -86,7 +86,13 @@ TrialRecord TrialRecordFromJson(const nlohmann::json& json) {
     r.termination = TerminationFromString(Field(json, "termination").get<std::string>());
     r.message = json.value("message", "");
     for (const auto& point : Field(json, "trace")) {
-      r.trace.push_back({point.at(0).get<std::int64_t>(), NumberFrom(point.at(1))});
+      // A count that is not an integer in range (1e102) is refused, not converted (UB).
+      const auto evaluations = JsonInteger<std::int64_t>(point.at(0));
+      if (!evaluations) {
+        throw InputError(fmt::format("trial record field 'trace' evaluations = {}: must be {}",
+                                     JsonExcerpt(point.at(0)), IntegerRangeText<std::int64_t>()));
+      }
+      r.trace.push_back({*evaluations, NumberFrom(point.at(1))});
     }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(fmt::format("malformed trial record: {}", e.what()));

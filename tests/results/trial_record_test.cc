@@ -78,6 +78,11 @@ TEST(TrialRecord, RefusesIntegersThatDoNotFit) {
   EXPECT_EQ(error_of(json),
             "trial record field 'evaluations' = 18446744073709551615: must be an integer in "
             "[-2^63, 2^63 - 1]");
+  json = ToJson(Example());
+  json["trace"][1][0] = 1e102;  // found by fuzz_trial_record: converted to int64 before (UB)
+  EXPECT_EQ(error_of(json),
+            "trial record field 'trace' evaluations = " + json["trace"][1][0].dump() +
+                ": must be an integer in [-2^63, 2^63 - 1]");
 }
 
 TEST(ReadTrialFile, RefusesALineNestedTooDeepNamingIt) {
