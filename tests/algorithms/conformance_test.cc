@@ -19,8 +19,16 @@
 
 // Counts heap allocations, to show that the steady state allocates nothing. Replacing malloc
 // in the test program catches both operator new and Eigen's aligned_malloc. Not under
-// AddressSanitizer, which owns malloc.
-#if !defined(__SANITIZE_ADDRESS__)
+// AddressSanitizer or ThreadSanitizer, which own malloc (clang 14 names TSan by __has_feature
+// only; replacing malloc under it crashes the runtime's start).
+#if defined(__SANITIZE_THREAD__)
+#define TRAJBENCH_TSAN_BUILD 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define TRAJBENCH_TSAN_BUILD 1
+#endif
+#endif
+#if !defined(__SANITIZE_ADDRESS__) && !defined(TRAJBENCH_TSAN_BUILD)
 #define TRAJBENCH_COUNT_ALLOCATIONS 1
 namespace {
 std::atomic<bool> counting_allocations{false};

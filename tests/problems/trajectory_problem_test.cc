@@ -17,10 +17,20 @@
 
 // Counts heap allocations, to check that Evaluate makes none. (GCC cannot see that the
 // replaced operator new returns malloc's memory, hence the silenced mismatch warning.)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+// Not under ThreadSanitizer: clang's static TSan runtime defines operator new itself (a
+// duplicate definition at link time), so there the count stays 0 and only the rest is checked.
+#if defined(__SANITIZE_THREAD__)
+#define TRAJBENCH_TSAN_BUILD 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define TRAJBENCH_TSAN_BUILD 1
+#endif
+#endif
 namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
+#ifndef TRAJBENCH_TSAN_BUILD
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t size) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
@@ -42,6 +52,7 @@ void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept {
 }
 void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+#endif  // TRAJBENCH_TSAN_BUILD
 
 namespace trajbench {
 namespace {
