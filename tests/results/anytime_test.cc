@@ -176,7 +176,8 @@ TEST(BuildAnytime, BootstrapIsSeededAndCollapsesOnEqualTrials) {
   EXPECT_GE(e.ci_low, 7);
 
   folder.trials.pop_back();
-  const TargetErt& all = BuildAnytime(folder, options).problems[0].cells[0].ert[0];
+  const AnytimeReport without_failure = BuildAnytime(folder, options);
+  const TargetErt& all = without_failure.problems[0].cells[0].ert[0];
   EXPECT_DOUBLE_EQ(all.ci_low, 7);
   EXPECT_DOUBLE_EQ(all.ci_high, 7);
 }
