@@ -40,9 +40,14 @@ find_package(CLI11 2.1 REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math distributions
 find_package(Pagmo 2.18 REQUIRED)  # the pagmo2 peers (algorithms/src/pagmo_*.cc)
 
+# Under ASan, Eigen assumes malloc is not 16-byte aligned and switches to its hand-made aligned
+# allocator, while libpagmo (built without ASan) uses plain malloc: pagmo::cmaes's inline
+# destructor, compiled here, would then free pagmo's vectors with the wrong function. ASan's
+# malloc is 16-byte aligned on x86-64, so tell Eigen, and both sides agree.
+set(TRAJBENCH_ASAN_EIGEN_FIX -DEIGEN_MALLOC_ALREADY_ALIGNED=1)
 if(TRAJBENCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
+                      -fno-sanitize-recover=undefined ${TRAJBENCH_ASAN_EIGEN_FIX})
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -51,7 +56,7 @@ if(TRAJBENCH_FUZZ)
     message(FATAL_ERROR "TRAJBENCH_FUZZ needs clang (libFuzzer): CXX=clang++-14")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
+                      -fno-sanitize-recover=undefined ${TRAJBENCH_ASAN_EIGEN_FIX})
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(TRAJBENCH_TSAN)

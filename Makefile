@@ -27,13 +27,11 @@ sanitize: setup
 	  -DTRAJBENCH_BUILD_PYTHON=OFF $(CMAKE_FLAGS)
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --test-dir $(SANITIZE_BUILD) -j $(JOBS) --output-on-failure -E '$(SANITIZE_EXCLUDE)'
+	  ctest --test-dir $(SANITIZE_BUILD) -j $(JOBS) --output-on-failure \
+	  $(if $(SANITIZE_EXCLUDE),-E '$(SANITIZE_EXCLUDE)')
 
-# Left out under ASan until understood (issue 14): pagmo::cmaes and pagmo::xnes hold Eigen
-# vectors that libpagmo (not built with our flags) allocates; their inline destructor, compiled
-# in our sanitized code, frees them with Eigen's hand-made aligned free, which ASan reports as a
-# heap-buffer-overflow. The Release suite runs these tests.
-SANITIZE_EXCLUDE ?= pagmo_cmaes|pagmo_xnes|PagmoPeers\.|PaperSpec\.Peers
+# Tests to leave out under ASan (a ctest -E regex); none by default.
+SANITIZE_EXCLUDE ?=
 
 # The libFuzzer targets of fuzz/ (clang, ASan, UBSan), each run for FUZZ_SECONDS from seeds made
 # of the real files; fails on any crash, which it leaves in $(FUZZ_BUILD)/crashes.
