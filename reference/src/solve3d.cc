@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <vector>
 
 #include "trajbench/core/error.h"
@@ -23,8 +25,6 @@ namespace {
 using Point = std::array<double, 3>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kMaxFreeVertices = 8;
-// The branch and bound aims at this relative gap below the UB (issue #10 asks for 2e-2).
-constexpr double kTargetGap = 0.019;
 // Boxes are not split below this side, in cells.
 constexpr double kSmallestBox = 1.0 / 64.0;
 // The finest sub-cells of the blocked test (2): 2^-6 of a cell.
@@ -32,8 +32,6 @@ constexpr int kDeepestLevel = 6;
 // The UB's polish: the best DP paths polished, and the kicks per path.
 constexpr int kPolishedPaths = 8;
 constexpr int kKicks = 40;
-// The box count the branch and bound aims to stay near.
-constexpr std::size_t kBoxBudget = 12000;
 
 using Clock = std::chrono::steady_clock;
 
@@ -56,6 +54,22 @@ class Geometry {
         epsilon_(problem.weights().epsilon),
         member_clearance_(grid_),
         blocked_clearance_(Complement(grid_)) {
+    // Prefix sums of the workspace cells: members_[(i, j, k)] counts the cells below (i, j, k).
+    const Cell<3> size = grid_.size();
+    stride_ = {1, static_cast<std::size_t>(size[0]) + 1,
+               (static_cast<std::size_t>(size[0]) + 1) * (static_cast<std::size_t>(size[1]) + 1)};
+    members_.assign(stride_[2] * (static_cast<std::size_t>(size[2]) + 1), 0);
+    for (int k = 0; k < size[2]; ++k)
+      for (int j = 0; j < size[1]; ++j)
+        for (int i = 0; i < size[0]; ++i) {
+          const std::size_t at = Index(i + 1, j + 1, k + 1);
+          members_[at] = (grid_.Contains(Cell<3>{i, j, k}) ? 1 : 0) + members_[at - stride_[0]] +
+                         members_[at - stride_[1]] + members_[at - stride_[2]] -
+                         members_[at - stride_[0] - stride_[1]] -
+                         members_[at - stride_[0] - stride_[2]] -
+                         members_[at - stride_[1] - stride_[2]] +
+                         members_[at - stride_[0] - stride_[1] - stride_[2]];
+        }
     for (int axis = 0; axis < 3; ++axis) {
       start_[axis] = grid_.ToGrid(axis, problem.start()[static_cast<std::size_t>(axis)]);
       end_[axis] = grid_.ToGrid(axis, problem.end()[static_cast<std::size_t>(axis)]);
@@ -80,6 +94,45 @@ class Geometry {
     return q;
   }
   bool Member(int i, int j, int k) const { return grid_.Contains(Cell<3>{i, j, k}); }
+
+  // Workspace cells with indices in [first, last] per axis (clamped to the grid).
+  std::int64_t MembersIn(Cell<3> first, Cell<3> last) const {
+    const Cell<3> size = grid_.size();
+    for (int axis = 0; axis < 3; ++axis) {
+      first[axis] = std::max(first[axis], 0);
+      last[axis] = std::min(last[axis], size[axis] - 1);
+      if (last[axis] < first[axis]) return 0;
+    }
+    const int x0 = first[0], y0 = first[1], z0 = first[2];
+    const int x1 = last[0] + 1, y1 = last[1] + 1, z1 = last[2] + 1;
+    return std::int64_t{members_[Index(x1, y1, z1)]} - members_[Index(x0, y1, z1)] -
+           members_[Index(x1, y0, z1)] - members_[Index(x1, y1, z0)] + members_[Index(x0, y0, z1)] +
+           members_[Index(x0, y1, z0)] + members_[Index(x1, y0, z0)] - members_[Index(x0, y0, z0)];
+  }
+
+  // The header's test (3): true when, at some sampled parameter t, every cell of the swept
+  // box (1 - t) A + t B's index range is blocked. Boxes in grid coordinates.
+  bool SweptBoxBlocked(const Point& a_lo, const Point& a_hi, const Point& b_lo,
+                       const Point& b_hi) const {
+    double travel = 0.0;
+    for (int axis = 0; axis < 3; ++axis)
+      travel = std::max(travel, std::abs(b_lo[axis] + b_hi[axis] - a_lo[axis] - a_hi[axis]) / 2);
+    const int samples = std::min(1024, static_cast<int>(std::ceil(travel / 0.5)) + 1);
+    for (int s = 1; s <= samples; ++s) {
+      const double t = static_cast<double>(s) / static_cast<double>(samples + 1);
+      Cell<3> first, last;
+      for (int axis = 0; axis < 3; ++axis) {
+        // Widened by a hair for the rounding of t's interpolation (a larger box only makes
+        // the test more conservative) and so that no side is empty.
+        const double lo = (1 - t) * a_lo[axis] + t * b_lo[axis] - 1e-9;
+        const double hi = (1 - t) * a_hi[axis] + t * b_hi[axis] + 1e-9;
+        first[axis] = FloorToInt(lo);
+        last[axis] = static_cast<int>(std::ceil(hi)) - 1;
+      }
+      if (MembersIn(first, last) == 0) return true;
+    }
+    return false;
+  }
 
   // True when the header's test (2) proves that no segment between boxes of half-size <= R
   // centred at a and b (grid coordinates) is feasible.
@@ -143,8 +196,15 @@ class Geometry {
   const CellGrid<3>& grid_;
   double epsilon_;
   Point start_{}, end_{};
+  std::size_t Index(int i, int j, int k) const {
+    return static_cast<std::size_t>(i) * stride_[0] + static_cast<std::size_t>(j) * stride_[1] +
+           static_cast<std::size_t>(k) * stride_[2];
+  }
+
   ClearanceGrid<3> member_clearance_;
   ClearanceGrid<3> blocked_clearance_;
+  std::array<std::size_t, 3> stride_{};
+  std::vector<std::int32_t> members_;  // prefix sums, (size + 1)^3
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -202,31 +262,33 @@ std::vector<double> VertexVector(const std::vector<Point>& vertices) {
 }
 
 // The (n + 1)-hop DP over the candidates: the best `keep` paths, each with a different last
-// vertex, as vertex lists (n points, a stay repeated), feasible by construction.
+// vertex, as vertex lists (n points, a stay repeated), feasible by construction. Visibility is
+// tested lazily, only for a pair that would improve a DP value (u in increasing d_{j-1}[u]),
+// and remembered; past the deadline an untested pair counts as invisible, which only removes
+// edges, so every path returned is still feasible.
 std::vector<std::vector<Point>> CandidatePaths(const Geometry& geometry, const Candidates& c, int n,
-                                               int keep, int threads) {
+                                               int keep, int threads, Clock::time_point deadline) {
   const auto& problem = geometry.problem();
   const std::size_t m = c.points.size();
-  // Visibility, symmetric, one bit per pair.
-  std::vector<std::uint8_t> visible(m * m, 0);
-#pragma omp parallel for schedule(dynamic, 16) num_threads(threads)
-  for (std::size_t a = 0; a < m; ++a) {
-    visible[a * m + a] = 1;
-    for (std::size_t b = a + 1; b < m; ++b) {
-      visible[a * m + b] = problem.SegmentInside(c.points[a], c.points[b]) ? 1 : 0;
+  // 0: not tested yet, 1: visible, 2: not (the task's SegmentInside), per ordered pair index.
+  std::vector<std::atomic<std::uint8_t>> seen(m * m);
+  const auto visible = [&](std::size_t a, std::size_t b) {
+    if (a == b) return true;
+    const std::size_t key = std::min(a, b) * m + std::max(a, b);
+    std::uint8_t state = seen[key].load(std::memory_order_relaxed);
+    if (state == 0) {
+      if (Clock::now() > deadline) return false;
+      state = problem.SegmentInside(c.points[a], c.points[b]) ? 1 : 2;
+      seen[key].store(state, std::memory_order_relaxed);
     }
-  }
-  for (std::size_t a = 0; a < m; ++a)
-    for (std::size_t b = 0; b < a; ++b) visible[a * m + b] = visible[b * m + a];
-  std::vector<double> cost(m * m);
+    return state == 1;
+  };
   const double epsilon = geometry.epsilon();
-  for (std::size_t a = 0; a < m; ++a)
-    for (std::size_t b = 0; b < m; ++b) {
-      const Point& p = c.points[a];
-      const Point& q = c.points[b];
-      cost[a * m + b] =
-          visible[a * m + b] ? Norm({q[0] - p[0], q[1] - p[1], q[2] - p[2]}, epsilon) : kInf;
-    }
+  const auto cost = [&](std::size_t a, std::size_t b) {
+    const Point& p = c.points[a];
+    const Point& q = c.points[b];
+    return Norm({q[0] - p[0], q[1] - p[1], q[2] - p[2]}, epsilon);
+  };
   // d[j][v]: the cheapest j-hop path from the start (index 0) to v; parent for backtracking.
   std::vector<std::vector<double>> d(static_cast<std::size_t>(n + 1), std::vector<double>(m, kInf));
   std::vector<std::vector<std::size_t>> parent(static_cast<std::size_t>(n + 1),
@@ -235,13 +297,20 @@ std::vector<std::vector<Point>> CandidatePaths(const Geometry& geometry, const C
   for (int j = 1; j <= n; ++j) {
     auto& now = d[static_cast<std::size_t>(j)];
     const auto& before = d[static_cast<std::size_t>(j - 1)];
-#pragma omp parallel for schedule(static) num_threads(threads)
+    std::vector<std::size_t> order;
+    for (std::size_t u = 0; u < m; ++u)
+      if (before[u] < kInf) order.push_back(u);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t x, std::size_t y) { return before[x] < before[y]; });
+#pragma omp parallel for schedule(dynamic, 32) num_threads(threads)
     for (std::size_t v = 0; v < m; ++v) {
       double best = kInf;
       std::size_t from = 0;
-      for (std::size_t u = 0; u < m; ++u) {
-        const double value = before[u] + cost[u * m + v];
-        if (value < best) best = value, from = u;
+      const bool late = v % 32 == 0 && Clock::now() > deadline;
+      for (const std::size_t u : order) {
+        if (late || before[u] >= best) break;
+        const double value = before[u] + cost(u, v);
+        if (value < best && visible(u, v)) best = value, from = u;
       }
       now[v] = best;
       parent[static_cast<std::size_t>(j)][v] = from;
@@ -249,13 +318,14 @@ std::vector<std::vector<Point>> CandidatePaths(const Geometry& geometry, const C
   }
   std::vector<std::pair<double, std::size_t>> finals;
   for (std::size_t v = 0; v < m; ++v) {
-    const double value = d[static_cast<std::size_t>(n)][v] + cost[v * m + 1];
+    const double value = d[static_cast<std::size_t>(n)][v] + cost(v, 1);
     if (value < kInf) finals.push_back({value, v});
   }
   std::sort(finals.begin(), finals.end());
   std::vector<std::vector<Point>> paths;
   for (const auto& [value, last] : finals) {
     if (static_cast<int>(paths.size()) >= keep) break;
+    if (!visible(last, 1)) continue;
     std::vector<std::size_t> chain(static_cast<std::size_t>(n));
     std::size_t v = last;
     for (int j = n; j >= 1; --j) {
@@ -297,7 +367,8 @@ std::vector<std::vector<Point>> CandidatePaths(const Geometry& geometry, const C
 // directions; the step halves when nothing improves. F' of an infeasible point carries the
 // p2 penalty, so a lower value is feasible unless p2 is tiny: IsFeasible checks anyway.
 double PatternSearch(const GridTrajectoryProblem<3>& problem, std::vector<double>& x, double step,
-                     double smallest_step, std::int64_t budget, Rng& rng) {
+                     double smallest_step, std::int64_t budget, Rng& rng,
+                     Clock::time_point deadline) {
   double fx = problem.Evaluate(x);
   std::int64_t evaluations = 0;
   const std::size_t dimension = x.size();
@@ -313,7 +384,7 @@ double PatternSearch(const GridTrajectoryProblem<3>& problem, std::vector<double
     }
     return false;
   };
-  while (step > smallest_step && evaluations < budget) {
+  while (step > smallest_step && evaluations < budget && Clock::now() < deadline) {
     bool improved = false;
     for (std::size_t first = 0; first < vertices; ++first) {
       for (std::size_t count = 1; count <= 2 && first + count <= vertices; ++count) {
@@ -350,18 +421,18 @@ double PatternSearch(const GridTrajectoryProblem<3>& problem, std::vector<double
 // The pattern search, then kicks: one vertex moved at random by a few cells and the search
 // run again, kept when better (iterated local search).
 double Polish(const GridTrajectoryProblem<3>& problem, std::vector<double>& x, double step,
-              double smallest_step, int kicks, std::uint64_t seed) {
+              double smallest_step, int kicks, std::uint64_t seed, Clock::time_point deadline) {
   Rng rng(seed);
-  double fx = PatternSearch(problem, x, step, smallest_step, 400000, rng);
+  double fx = PatternSearch(problem, x, step, smallest_step, 400000, rng, deadline);
   const std::size_t vertices = x.size() / 3;
-  for (int kick = 0; kick < kicks; ++kick) {
+  for (int kick = 0; kick < kicks && Clock::now() < deadline; ++kick) {
     std::vector<double> y = x;
     const std::size_t vertex = static_cast<std::size_t>(rng.UniformInt(vertices));
     const double size = step * (kick % 2 ? 0.25 : 1.0);
     for (int axis = 0; axis < 3; ++axis)
       y[3 * vertex + static_cast<std::size_t>(axis)] += size * rng.Normal();
     if (!problem.IsFeasible(y)) continue;
-    const double fy = PatternSearch(problem, y, 0.25 * step, smallest_step, 100000, rng);
+    const double fy = PatternSearch(problem, y, 0.25 * step, smallest_step, 100000, rng, deadline);
     if (fy < fx && problem.IsFeasible(y)) x = y, fx = fy;
   }
   return fx;
@@ -418,62 +489,102 @@ double BoxWeight(const Geometry& geometry, const Box& a, const Box& b) {
   return geometry.GridNorm(d);
 }
 
+// The branch and bound of the header, with one box set per free vertex: set i covers (the
+// part still possible of) X for vertex i, so each vertex's set shrinks around where that
+// vertex can still be, and a DP layer i -> i + 1 pairs set i with set i + 1 only.
 class BoxBranchAndBound {
  public:
-  BoxBranchAndBound(const Geometry& geometry, int n, int threads)
-      : geometry_(geometry), n_(n), threads_(threads) {
+  BoxBranchAndBound(const Geometry& geometry, int n, int threads, std::size_t budget)
+      : geometry_(geometry), n_(n), threads_(threads), budget_(budget) {
     start_ = {geometry.start(), geometry.start()};
     end_ = {geometry.end(), geometry.end()};
     const Cell<3> size = geometry.grid().size();
     const int largest = std::max({size[0], size[1], size[2]});
     int side = 1;
     while (largest / side > 24) side *= 2;
+    std::vector<Box> first;
     for (int k = 0; k < size[2]; k += side)
       for (int j = 0; j < size[1]; j += side)
         for (int i = 0; i < size[0]; i += side) {
           Box box{{double(i), double(j), double(k)},
                   {double(std::min(i + side, size[0])), double(std::min(j + side, size[1])),
                    double(std::min(k + side, size[2]))}};
-          if (Shrink(geometry, box)) boxes_.push_back(box);
+          if (Shrink(geometry, box)) first.push_back(box);
         }
+    sets_.assign(static_cast<std::size_t>(n), first);
   }
 
-  std::size_t box_count() const { return boxes_.size(); }
+  std::size_t box_count() const {
+    std::size_t count = 0;
+    for (const auto& set : sets_) count += set.size();
+    return count;
+  }
 
-  // One round: the capped DP; returns min(target, DP value). Prunes and splits; sets done()
-  // when nothing is left to split (the value reached target, or every live box is smallest).
-  double Round(double target) {
-    const std::size_t m = boxes_.size();
-    // forward[i][B]: the cheapest relaxed cost start -> vertex i in B (i = 1..n);
-    // backward[k][B]: B as vertex n + 1 - k -> end in k hops.
-    std::vector<std::vector<double>> forward(static_cast<std::size_t>(n_ + 1),
-                                             std::vector<double>(m, target));
-    std::vector<std::vector<double>> backward(static_cast<std::size_t>(n_ + 1),
-                                              std::vector<double>(m, target));
-#pragma omp parallel for schedule(dynamic, 64) num_threads(threads_)
-    for (std::size_t b = 0; b < m; ++b) {
-      forward[1][b] = std::min(target, Weight(start_, boxes_[b]));
-      backward[1][b] = std::min(target, Weight(boxes_[b], end_));
+  // One round: the capped DP; returns min(target, DP value), or std::nullopt when the
+  // deadline cut the DP short (the boxes are then left as they were). Prunes and splits; sets
+  // done() when nothing is left to split (the value reached target, or every live box is
+  // smallest).
+  std::optional<double> Round(double target, Clock::time_point deadline) {
+    const auto count = [&](int i) { return sets_[static_cast<std::size_t>(i - 1)].size(); };
+    // forward[i][B]: the cheapest relaxed cost start -> vertex i in B (B in set i);
+    // backward[i][B]: vertex i in B -> end (i = 1..n; index 0 unused).
+    std::vector<std::vector<double>> forward(static_cast<std::size_t>(n_ + 1));
+    std::vector<std::vector<double>> backward(static_cast<std::size_t>(n_ + 1));
+    for (int i = 1; i <= n_; ++i) {
+      forward[static_cast<std::size_t>(i)].assign(count(i), target);
+      backward[static_cast<std::size_t>(i)].assign(count(i), target);
     }
-    for (int j = 2; j <= n_; ++j) {
-      Layer(forward[static_cast<std::size_t>(j - 1)], forward[static_cast<std::size_t>(j)], target);
-      Layer(backward[static_cast<std::size_t>(j - 1)], backward[static_cast<std::size_t>(j)],
-            target);
+    const std::vector<Box>& first = sets_.front();
+    const std::vector<Box>& last = sets_.back();
+#pragma omp parallel for schedule(dynamic, 64) num_threads(threads_)
+    for (std::size_t b = 0; b < first.size(); ++b)
+      forward[1][b] = std::min(target, Weight(start_, first[b]));
+#pragma omp parallel for schedule(dynamic, 64) num_threads(threads_)
+    for (std::size_t b = 0; b < last.size(); ++b)
+      backward[static_cast<std::size_t>(n_)][b] = std::min(target, Weight(last[b], end_));
+    for (int i = 2; i <= n_; ++i) {
+      if (!Layer(Set(i - 1), forward[static_cast<std::size_t>(i - 1)], Set(i),
+                 forward[static_cast<std::size_t>(i)], target, deadline))
+        return std::nullopt;
+    }
+    for (int i = n_ - 1; i >= 1; --i) {
+      // backward[i][B] = min over C in set i + 1 of w(B, C) + backward[i + 1][C] (w symmetric).
+      if (!Layer(Set(i + 1), backward[static_cast<std::size_t>(i + 1)], Set(i),
+                 backward[static_cast<std::size_t>(i)], target, deadline))
+        return std::nullopt;
     }
     double value = target;
-    for (std::size_t b = 0; b < m; ++b)
-      value = std::min(value, forward[static_cast<std::size_t>(n_)][b] + backward[1][b]);
-    // Through-values: the cheapest relaxed trajectory with some vertex in B.
-    std::vector<double> through(m, target);
-    for (std::size_t b = 0; b < m; ++b)
-      for (int i = 1; i <= n_; ++i)
-        through[b] = std::min(through[b], forward[static_cast<std::size_t>(i)][b] +
-                                              backward[static_cast<std::size_t>(n_ + 1 - i)][b]);
+    for (std::size_t b = 0; b < last.size(); ++b)
+      value = std::min(value, forward[static_cast<std::size_t>(n_)][b] +
+                                  backward[static_cast<std::size_t>(n_)][b]);
     done_ = value >= target;
     if (done_) return target;
-    // Best first: split the live boxes below the middle of [value, target] in increasing
-    // through-value (the DP's own path first), as many as keep the box count near the budget
-    // (the DP costs the square of it); the count still grows by an eighth per round.
+    bool split_any = false;
+    for (int i = 1; i <= n_; ++i) {
+      const auto& f = forward[static_cast<std::size_t>(i)];
+      const auto& g = backward[static_cast<std::size_t>(i)];
+      std::vector<double> through(f.size());
+      for (std::size_t b = 0; b < f.size(); ++b) through[b] = f[b] + g[b];
+      split_any =
+          Refine(sets_[static_cast<std::size_t>(i - 1)], through, value, target) || split_any;
+    }
+    done_ = !split_any;
+    return value;
+  }
+
+  bool done() const { return done_; }
+
+ private:
+  const std::vector<Box>& Set(int i) const { return sets_[static_cast<std::size_t>(i - 1)]; }
+
+  // Drops the boxes of one set whose through-value reached the target (no vertex of a
+  // trajectory cheaper than it lies there), and splits the live ones best first: those below
+  // the middle of [value, target] in increasing through-value (the DP's own path first), as
+  // many as keep the set near the budget (the DP costs the product of neighbouring sets); the
+  // set still grows by an eighth per round. True when some box was split.
+  bool Refine(std::vector<Box>& boxes, const std::vector<double>& through, double value,
+              double target) const {
+    const std::size_t m = boxes.size();
     const double split_below = value + 0.5 * (target - value);
     std::vector<std::size_t> live;
     for (std::size_t b = 0; b < m; ++b)
@@ -482,19 +593,19 @@ class BoxBranchAndBound {
     std::stable_sort(by_value.begin(), by_value.end(),
                      [&](std::size_t x, std::size_t y) { return through[x] < through[y]; });
     const std::size_t growth =
-        std::max(kBoxBudget > live.size() ? kBoxBudget - live.size() : 0, live.size() / 8 + 64);
+        std::max(budget_ > live.size() ? budget_ - live.size() : 0, live.size() / 8 + 64);
     std::vector<char> split(m, 0);
     std::size_t added = 0;
     for (const std::size_t b : by_value) {
       if (through[b] > split_below || added + 7 > growth) break;
-      if (boxes_[b].Radius() * 2 <= kSmallestBox) continue;
+      if (boxes[b].Radius() * 2 <= kSmallestBox) continue;
       split[b] = 1;
       added += 7;
     }
     std::vector<Box> next;
     bool split_any = false;
     for (const std::size_t b : live) {
-      const Box& box = boxes_[b];
+      const Box& box = boxes[b];
       if (!split[b]) {
         next.push_back(box);
         continue;
@@ -520,60 +631,69 @@ class BoxBranchAndBound {
             if (Shrink(geometry_, child)) next.push_back(child);
           }
     }
-    boxes_ = std::move(next);
-    done_ = !split_any;
-    return value;
+    boxes = std::move(next);
+    return split_any;
   }
 
-  bool done() const { return done_; }
+  bool Blocked(const Box& a, const Box& b) const {
+    return geometry_.CertainlyBlocked(a.Centre(), b.Centre(), std::max(a.Radius(), b.Radius())) ||
+           geometry_.SweptBoxBlocked(a.lo, a.hi, b.lo, b.hi);
+  }
 
- private:
   double Weight(const Box& a, const Box& b) const {
-    const double w = BoxWeight(geometry_, a, b);
-    if (geometry_.CertainlyBlocked(a.Centre(), b.Centre(), std::max(a.Radius(), b.Radius())))
-      return kInf;
-    return w;
+    if (Blocked(a, b)) return kInf;
+    return BoxWeight(geometry_, a, b);
   }
 
-  // after[B] = min(target, min_A before[A] + w(A, B)), trying A in increasing before[A] and
-  // testing feasibility only where the box distance alone could still improve.
-  void Layer(const std::vector<double>& before, std::vector<double>& after, double target) {
-    const std::size_t m = boxes_.size();
+  // after[B] = min(target, min_A before[A] + w(A, B)) for B in `to`, A in `from`, trying A in
+  // increasing before[A] and testing feasibility only where the box distance alone could
+  // still improve. False when the deadline passed before the layer was complete.
+  bool Layer(const std::vector<Box>& from, const std::vector<double>& before,
+             const std::vector<Box>& to, std::vector<double>& after, double target,
+             Clock::time_point deadline) const {
+    std::atomic<bool> late{false};
     std::vector<std::size_t> order;
-    for (std::size_t a = 0; a < m; ++a)
+    for (std::size_t a = 0; a < from.size(); ++a)
       if (before[a] < target) order.push_back(a);
     std::sort(order.begin(), order.end(),
               [&](std::size_t x, std::size_t y) { return before[x] < before[y]; });
 #pragma omp parallel for schedule(dynamic, 16) num_threads(threads_)
-    for (std::size_t b = 0; b < m; ++b) {
+    for (std::size_t b = 0; b < to.size(); ++b) {
+      if (late.load(std::memory_order_relaxed)) continue;
+      if (b % 64 == 0 && Clock::now() > deadline) late.store(true, std::memory_order_relaxed);
       double best = target;
       for (const std::size_t a : order) {
         if (before[a] >= best) break;
-        const double distance = BoxWeight(geometry_, boxes_[a], boxes_[b]);
+        const double distance = BoxWeight(geometry_, from[a], to[b]);
         if (before[a] + distance >= best) continue;
-        if (geometry_.CertainlyBlocked(boxes_[a].Centre(), boxes_[b].Centre(),
-                                       std::max(boxes_[a].Radius(), boxes_[b].Radius())))
-          continue;
+        if (Blocked(from[a], to[b])) continue;
         best = before[a] + distance;
       }
       after[b] = best;
     }
+    return !late.load();
   }
 
   const Geometry& geometry_;
   int n_;
   int threads_;
+  std::size_t budget_;  // the box count each set aims to stay near
   Box start_, end_;
-  std::vector<Box> boxes_;
+  std::vector<std::vector<Box>> sets_;  // sets_[i - 1]: the boxes of free vertex i
   bool done_ = false;
 };
 
 }  // namespace
 
 ReferenceBracket SolveReference3d(const GridTrajectoryProblem<3>& problem,
-                                  const ReferenceOptions& options) {
+                                  const ReferenceOptions& options,
+                                  const Reference3dSettings& settings) {
   const Clock::time_point began = Clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - began).count(); };
+  const auto after = [&](double seconds) {
+    return began + std::chrono::duration_cast<Clock::duration>(
+                       std::chrono::duration<double>(std::max(0.0, seconds)));
+  };
   const int n = problem.free_vertices();
   if (n > kMaxFreeVertices) {
     throw InputError(
@@ -584,6 +704,8 @@ ReferenceBracket SolveReference3d(const GridTrajectoryProblem<3>& problem,
   if (problem.workspace().cell_count() == 0)
     throw InputError(fmt::format("{}: the workspace grid is empty", problem.name()));
   const int threads = std::max(1, options.threads);
+  const Clock::time_point deadline = after(options.time_limit_seconds);
+  const Clock::time_point upper_deadline = after(settings.upper_share * options.time_limit_seconds);
   const Geometry geometry(problem);
   ReferenceBracket bracket;
   const Point straight = {geometry.end()[0] - geometry.start()[0],
@@ -595,48 +717,65 @@ ReferenceBracket SolveReference3d(const GridTrajectoryProblem<3>& problem,
     bracket.seconds = elapsed();
     if (options.progress) options.progress(bracket);
   };
+  const auto offer = [&](const std::vector<double>& x, const std::string& method) {
+    if (x.size() != static_cast<std::size_t>(3 * n) || !problem.IsFeasible(x)) return false;
+    const double value = problem.Evaluate(x);
+    if (!(value < bracket.upper_bound)) return false;
+    bracket.upper_bound = value;
+    bracket.x = x;
+    bracket.upper_method = method;
+    return true;
+  };
+  if (!settings.initial_x.empty()) offer(settings.initial_x, "the given start trajectory");
 
-  // Upper bound: candidate DP, then the polish of the best few paths.
+  // Upper bound: candidate DP, then the polish of the best few paths, all by upper_deadline.
   const Cell<3> size = problem.workspace().size();
   const int largest = std::max({size[0], size[1], size[2]});
-  const int spacing = std::max(1, largest / 30);
+  const int spacing = std::max(1, (largest + 29) / 30);  // about 30 buckets per axis
   const Candidates candidates = MakeCandidates(geometry, spacing);
-  const std::vector<std::vector<Point>> paths =
-      CandidatePaths(geometry, candidates, n, kPolishedPaths, threads);
+  std::vector<std::vector<Point>> paths =
+      CandidatePaths(geometry, candidates, n, kPolishedPaths, threads, upper_deadline);
+  const std::string dp_method =
+      fmt::format("{}-hop DP over {} boundary and lattice points", n + 1, candidates.points.size());
+  for (const auto& path : paths) offer(VertexVector(path), dp_method);
+  report();
   double scale = 0.0;
   for (int axis = 0; axis < 3; ++axis)
     scale = std::max(scale, problem.workspace().resolution()[axis]);
   // Small grids (the tests') need fewer kicks.
   const int kicks = largest >= 64 ? kKicks : kKicks / 8;
-  std::vector<std::vector<double>> polished(paths.size());
-  std::vector<double> values(paths.size(), kInf);
+  std::vector<std::vector<double>> starts;
+  if (!bracket.x.empty() && !settings.initial_x.empty()) starts.push_back(bracket.x);
+  for (const auto& path : paths) starts.push_back(VertexVector(path));
+  std::vector<double> values(starts.size(), kInf);
+  std::size_t polished = 0;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (std::size_t p = 0; p < paths.size(); ++p) {
-    polished[p] = VertexVector(paths[p]);
-    values[p] = Polish(problem, polished[p], spacing * scale, 1e-7 * scale, kicks, 1 + p);
-  }
-  for (std::size_t p = 0; p < paths.size(); ++p) {
-    if (values[p] < bracket.upper_bound && problem.IsFeasible(polished[p])) {
-      bracket.upper_bound = values[p];
-      bracket.x = polished[p];
+  for (std::size_t p = 0; p < starts.size(); ++p) {
+    if (Clock::now() > upper_deadline) continue;
+    values[p] =
+        Polish(problem, starts[p], spacing * scale, 1e-7 * scale, kicks, 1 + p, upper_deadline);
+#pragma omp critical
+    {
+      ++polished;
+      offer(starts[p], fmt::format("{}, pattern search polish of {} of {} paths", dp_method,
+                                   polished, starts.size()));
+      report();
     }
   }
-  bracket.upper_method = fmt::format(
-      "{}-hop DP over {} boundary and lattice points, pattern search polish of {} paths", n + 1,
-      candidates.points.size(), paths.size());
   report();
 
-  // Lower bound: the box branch and bound against T = UB (1 - target gap).
+  // Lower bound: the box branch and bound against T = UB (1 - aim gap), until the deadline.
   const double target =
-      std::isfinite(bracket.upper_bound) ? bracket.upper_bound * (1.0 - kTargetGap) : kInf;
-  BoxBranchAndBound search(geometry, n, threads);
+      std::isfinite(bracket.upper_bound) ? bracket.upper_bound * (1.0 - settings.aim_gap) : kInf;
+  BoxBranchAndBound search(geometry, n, threads, static_cast<std::size_t>(settings.box_budget));
   int rounds = 0;
   bool finished = false;
-  while (elapsed() < options.time_limit_seconds) {
-    const double value = search.Round(target);
+  while (Clock::now() < deadline && (settings.max_rounds == 0 || rounds < settings.max_rounds)) {
+    const std::optional<double> value = search.Round(target, deadline);
+    if (!value) break;  // cut by the deadline: the last complete round's LB stands
     ++rounds;
-    if (value > bracket.lower_bound) {
-      bracket.lower_bound = value;
+    if (*value > bracket.lower_bound) {
+      bracket.lower_bound = *value;
       bracket.lower_method = fmt::format(
           "{}-hop DP over certified box-to-box weights, {} rounds of box branch and bound, {} "
           "boxes",
@@ -648,7 +787,9 @@ ReferenceBracket SolveReference3d(const GridTrajectoryProblem<3>& problem,
       break;
     }
   }
-  bracket.certified = finished;
+  // Certified: the gap target is met (or no trajectory exists, proven by LB = +inf).
+  bracket.certified = (std::isinf(bracket.lower_bound) && bracket.lower_bound > 0) ||
+                      (finished && bracket.relative_gap() <= settings.target_gap);
   bracket.seconds = elapsed();
   return bracket;
 }

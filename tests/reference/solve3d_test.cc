@@ -36,10 +36,20 @@ std::unique_ptr<GridTrajectoryProblem<3>> MakeTask(int size, const std::vector<B
                                                     CostWeights{}, bounds, "u");
 }
 
-ReferenceOptions QuickOptions(double seconds = 4.0) {
+// A limit that does not bind on these grids (so that the tests do not depend on the machine's
+// load): the solve ends after a few rounds of a small branch and bound.
+ReferenceOptions QuickOptions(double seconds = 120.0) {
   ReferenceOptions options;
   options.time_limit_seconds = seconds;
+  options.threads = 2;
   return options;
+}
+
+Reference3dSettings QuickSettings(int rounds = 10) {
+  Reference3dSettings settings;
+  settings.box_budget = 1500;
+  settings.max_rounds = rounds;
+  return settings;
 }
 
 // The exact minimum of F over feasible trajectories whose free vertices lie on the lattice
@@ -100,7 +110,7 @@ TEST(SolveReference3d, OneBoxOneVertexAgreesWithTheLattice) {
   // A cube in the way of the straight line; one free vertex goes around it.
   const auto task = MakeTask(14, {{5, 9, 4, 10, 4, 10}}, {1.5, 7.0, 7.0}, {12.5, 7.0, 7.0}, 1);
   ASSERT_FALSE(task->SegmentInside({1.5, 7.0, 7.0}, {12.5, 7.0, 7.0}));
-  const ReferenceBracket b = SolveReference3d(*task, QuickOptions());
+  const ReferenceBracket b = SolveReference3d(*task, QuickOptions(), QuickSettings());
   ExpectBracketHolds(*task, b);
   const double step = 0.25;
   const double lattice = LatticeOptimum(*task, step);
@@ -116,7 +126,7 @@ TEST(SolveReference3d, TwoBoxesTwoVerticesAgreeWithTheLattice) {
   // Two staggered walls: the path weaves between them.
   const auto task = MakeTask(10, {{3, 4, 0, 6, 0, 10}, {6, 7, 4, 10, 0, 10}}, {1.5, 1.5, 5.0},
                              {8.5, 8.5, 5.0}, 2);
-  const ReferenceBracket b = SolveReference3d(*task, QuickOptions());
+  const ReferenceBracket b = SolveReference3d(*task, QuickOptions(), QuickSettings(4));
   ExpectBracketHolds(*task, b);
   const double step = 0.5;
   const double lattice = LatticeOptimum(*task, step);
@@ -128,7 +138,7 @@ TEST(SolveReference3d, TwoBoxesTwoVerticesAgreeWithTheLattice) {
 
 TEST(SolveReference3d, NoRandomFeasibleTrajectoryBeatsTheLowerBound) {
   const auto task = MakeTask(10, {{3, 7, 2, 8, 0, 7}}, {1.5, 5.0, 3.0}, {8.5, 5.0, 3.0}, 2);
-  const ReferenceBracket b = SolveReference3d(*task, QuickOptions());
+  const ReferenceBracket b = SolveReference3d(*task, QuickOptions(), QuickSettings());
   ExpectBracketHolds(*task, b);
   Rng rng(10);
   int feasible = 0;
@@ -150,29 +160,64 @@ TEST(SolveReference3d, NoRandomFeasibleTrajectoryBeatsTheLowerBound) {
 
 TEST(SolveReference3d, AWallWithoutAGapIsProvenUnreachable) {
   const auto task = MakeTask(8, {{3, 5, 0, 8, 0, 8}}, {1.5, 4.0, 4.0}, {6.5, 4.0, 4.0}, 2);
-  const ReferenceBracket b = SolveReference3d(*task, QuickOptions());
+  const ReferenceBracket b = SolveReference3d(*task, QuickOptions(), QuickSettings());
   EXPECT_TRUE(b.x.empty());
   EXPECT_EQ(b.upper_bound, std::numeric_limits<double>::infinity());
   EXPECT_EQ(b.lower_bound, std::numeric_limits<double>::infinity());
   EXPECT_TRUE(b.certified);
 }
 
-TEST(SolveReference3d, ATimeLimitGivesSoundBoundsNotCertified) {
+TEST(SolveReference3d, AZeroTimeLimitGivesSoundBoundsNotCertified) {
   const auto task = MakeTask(12, {{4, 8, 3, 9, 3, 9}}, {1.5, 6.0, 6.0}, {10.5, 6.0, 6.0}, 2);
   int calls = 0;
   ReferenceOptions options = QuickOptions(0.0);
   options.progress = [&](const ReferenceBracket&) { ++calls; };
   const ReferenceBracket b = SolveReference3d(*task, options);
-  ExpectBracketHolds(*task, b);
+  // No time for the UB phase: no trajectory (or, if one was found, a real one).
+  if (std::isfinite(b.upper_bound)) ExpectBracketHolds(*task, b);
   EXPECT_FALSE(b.certified);
   EXPECT_DOUBLE_EQ(b.lower_bound, 9.9);  // only N(end - start) = 9 + 0.1 * 9
   EXPECT_GE(calls, 1);
 }
 
+// The limit holds for the whole solve, the UB phase included (it once ignored it): on a grid
+// whose visibility matrix alone takes longer than the limit, the solve stops near the limit
+// with valid bounds, marked not certified, and the progress bounds only ever tighten.
+TEST(SolveReference3d, TheTimeLimitHoldsForTheWholeSolve) {
+  const auto task = MakeTask(48, {{10, 38, 8, 40, 0, 30}, {20, 28, 0, 20, 30, 44}},
+                             {4.5, 24.0, 20.0}, {43.5, 24.0, 20.0}, 3);
+  const double limit = 1.0;
+  double last_lb = 0.0, last_ub = std::numeric_limits<double>::infinity();
+  bool monotone = true;
+  ReferenceOptions options = QuickOptions(limit);
+  options.progress = [&](const ReferenceBracket& b) {
+    monotone = monotone && b.lower_bound >= last_lb && b.upper_bound <= last_ub;
+    last_lb = b.lower_bound;
+    last_ub = b.upper_bound;
+  };
+  const ReferenceBracket b = SolveReference3d(*task, options);
+  // Slack for a loaded machine: the deadline is checked every row of a DP layer.
+  EXPECT_LT(b.seconds, limit + 3.0);
+  EXPECT_FALSE(b.certified);
+  EXPECT_TRUE(monotone);
+  EXPECT_GE(b.lower_bound, 39.0 * 1.1 - 1e-9);  // at least N(end - start)
+  if (std::isfinite(b.upper_bound)) ExpectBracketHolds(*task, b);
+}
+
+// Certified means the gap target is met: a single vertex around one cube, run to the end.
+TEST(SolveReference3d, CertifiedWhenTheGapTargetIsMet) {
+  const auto task = MakeTask(14, {{5, 9, 4, 10, 4, 10}}, {1.5, 7.0, 7.0}, {12.5, 7.0, 7.0}, 1);
+  const ReferenceBracket b = SolveReference3d(*task, QuickOptions(), QuickSettings(40));
+  ExpectBracketHolds(*task, b);
+  EXPECT_TRUE(b.certified) << "LB " << b.lower_bound << " UB " << b.upper_bound;
+  EXPECT_LE(b.relative_gap(), Reference3dSettings{}.target_gap);
+  EXPECT_GE(LatticeOptimum(*task, 0.25), b.lower_bound);
+}
+
 TEST(SolveReference3d, RefusesTooManyVertices) {
   const auto task = MakeTask(6, {}, {1.5, 1.5, 1.5}, {4.5, 4.5, 4.5}, 9);
   try {
-    SolveReference3d(*task, QuickOptions());
+    SolveReference3d(*task, QuickOptions(), QuickSettings());
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),

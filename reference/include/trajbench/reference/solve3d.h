@@ -1,9 +1,23 @@
 #pragma once
 
+#include <vector>
+
 #include "trajbench/problems/trajectory_problem.h"
 #include "trajbench/reference/bracket.h"
 
 namespace trajbench {
+
+// What the 3D solver aims for; the defaults are issue #10's target on delta3d.
+struct Reference3dSettings {
+  double target_gap = 2e-2;   // certified when (UB - LB) / UB is at most this
+  double aim_gap = 0.019;     // the branch and bound's target T = UB (1 - aim_gap)
+  double upper_share = 0.35;  // the UB phase stops at this share of the time limit
+  int box_budget = 5000;      // boxes per vertex's set the branch and bound aims to stay near
+  int max_rounds = 0;         // branch-and-bound rounds at most (0: until the time limit)
+  // A feasible trajectory to start from (n * 3 coordinates), e.g. a trial's best point; the
+  // UB is at most its value and it is polished too. Empty: none.
+  std::vector<double> initial_x;
+};
 
 // Brackets the optimum of a 3D grid trajectory task (delta3d): LB <= F'* <= UB, where F'* is
 // the infimum of F' over feasible polylines with the task's n free vertices. Notation: the
@@ -13,9 +27,10 @@ namespace trajbench {
 //
 // Upper bound (a real trajectory). Candidate points at the centres of workspace cells on the
 // boundary of the blocked set (one per bucket of a few cells, plus a sparser lattice of free
-// cells), a visibility matrix between them by SegmentInside, and an (n + 1)-hop dynamic
-// programme d_j[v] = min_u d_{j-1}[u] + N(v - u) over visible pairs, a vertex allowed to stay
-// (the cost is additive along a straight line, so a vertex may sit on a segment). The best
+// cells) and an (n + 1)-hop dynamic programme d_j[v] = min_u d_{j-1}[u] + N(v - u) over
+// visible pairs (SegmentInside, tested lazily: only a pair that would improve d_j[v], u taken
+// in increasing d_{j-1}[u], and remembered), a vertex allowed to stay (the cost is additive
+// along a straight line, so a vertex may sit on a segment). The best
 // few DP paths are polished by a pattern search over the 3n coordinates (coordinate steps and
 // seeded random directions, step halved when nothing improves) that accepts a move only when
 // the task's own Evaluate finds it feasible and lower. x is the best polished vector; UB is
@@ -39,19 +54,41 @@ namespace trajbench {
 //      (TraverseSegment's conservative set): for R <= 1/2 over half cells, a half cell
 //      [s/2, (s + 1)/2] whose open R-neighbourhood meets only blocked cells (2 per axis); for
 //      R > 1/2 over whole cells, a cell whose blocked Chebyshev clearance is >= ceil(R).
+//  (3) The swept box. Per axis, the point of [a, b] at t lies in S(t) = (1 - t) A + t B, the
+//      box [(1 - t) lo_A + t lo_B, (1 - t) hi_A + t hi_B] (tighter than (2): per axis, and
+//      shrinking to a point towards the start and end). Every point q of a closed box S
+//      lies in a closed cell whose index is, per axis, in [floor(lo), ceil(hi) - 1] (for
+//      lo < hi: the cell floor(q_j), or q_j - 1 when q_j = hi is an integer). So when all
+//      the cells of that index range are blocked (a count of workspace cells by prefix sums
+//      is 0), no point of S(t) is in X and w(A, B) = +inf. The range is taken of S(t) widened
+//      by 1e-9 (a larger box only weakens the test; it absorbs the rounding of t), at a few
+//      sampled t (any subset of t is sound; the samples only decide how tight it is).
 // So F'(x) = sum_i N(v_{i+1} - v_i) >= sum_i w(B_i, B_{i+1}) >= the (n + 1)-hop DP value
 // min over box sequences, start -> n boxes -> end (exactly n + 1 hops: without the limit,
 // chains of zero-weight edges between touching boxes would leak to the trivial bound).
-// Branch and bound: with a target T < UB, the DP runs capped at T, forwards (f_i[B]) and
-// backwards (g_k[B]); a box with f_i[B] + g_{n+1-i}[B] >= T for every i holds no vertex of a
-// trajectory cheaper than T (the boxes pruned before hold none either, by induction), so it
-// is dropped for good; boxes whose value is below T are split into eight and shrunk again.
-// LB = min(T, DP value) over the boxes left, and never below N(end - start). It is certified
-// when the refinement ends by reaching T or the smallest box size, not by the time limit.
+// Branch and bound, one box set S_i per free vertex i (each starts as the whole partition):
+// with a target T < UB, the DP runs capped at T, forwards (f_i[B], B in S_i: the cheapest
+// relaxed cost start -> S_1 -> ... -> B) and backwards (g_i[B]: B -> S_{i+1} -> ... -> end).
+// Induction: every trajectory cheaper than T has each vertex i in some box of S_i. Then a box
+// B of S_i with f_i[B] + g_i[B] >= T holds no vertex i of such a trajectory (its cost is at
+// least that sum), so it is dropped from S_i for good, and the invariant holds again. Boxes
+// of S_i below T are split into eight (best first, up to settings.box_budget per set) and
+// shrunk again; a layer i -> i + 1 pairs S_i with S_{i+1} only, so each vertex's set shrinks
+// around where that vertex can still be.
+// LB = min(T, DP value) over the boxes left, and never below N(end - start); a round cut by
+// the deadline is dropped (the last complete round's value stands).
+//
+// Time. Everything runs against options.time_limit_seconds: the UB phase (visibility tests,
+// DP, polish) stops at settings.upper_share of it and keeps what it has (a pair not tested by
+// then counts as invisible, which only removes DP edges), the branch and bound takes the rest
+// (a round the deadline cuts is dropped). Progress is reported at each UB and LB step. The result
+// is certified when the gap is at most settings.target_gap (or LB = +inf proves the task
+// infeasible); otherwise it holds the valid bounds reached so far, marked not certified.
 //
 // Throws InputError when the problem's free vertex count is above 8 (the DP's state is per
 // vertex) or its grid is empty.
 ReferenceBracket SolveReference3d(const GridTrajectoryProblem<3>& problem,
-                                  const ReferenceOptions& options);
+                                  const ReferenceOptions& options,
+                                  const Reference3dSettings& settings = {});
 
 }  // namespace trajbench
