@@ -645,31 +645,43 @@ class BoxBranchAndBound {
     return BoxWeight(geometry_, a, b);
   }
 
-  // after[B] = min(target, min_A before[A] + w(A, B)) for B in `to`, A in `from`, trying A in
-  // increasing before[A] and testing feasibility only where the box distance alone could
-  // still improve. False when the deadline passed before the layer was complete.
+  // after[B] = min(target, min_A before[A] + w(A, B)) for B in `to`, A in `from`: the pairs
+  // in increasing before[A] + (box distance), so the first one not blocked is the minimum and
+  // the (costly) blocked test runs only on the pairs below it. False when the deadline passed
+  // before the layer was complete.
   bool Layer(const std::vector<Box>& from, const std::vector<double>& before,
              const std::vector<Box>& to, std::vector<double>& after, double target,
              Clock::time_point deadline) const {
     std::atomic<bool> late{false};
-    std::vector<std::size_t> order;
+    std::vector<std::size_t> live;
     for (std::size_t a = 0; a < from.size(); ++a)
-      if (before[a] < target) order.push_back(a);
-    std::sort(order.begin(), order.end(),
-              [&](std::size_t x, std::size_t y) { return before[x] < before[y]; });
-#pragma omp parallel for schedule(dynamic, 16) num_threads(threads_)
-    for (std::size_t b = 0; b < to.size(); ++b) {
-      if (late.load(std::memory_order_relaxed)) continue;
-      if (b % 64 == 0 && Clock::now() > deadline) late.store(true, std::memory_order_relaxed);
-      double best = target;
-      for (const std::size_t a : order) {
-        if (before[a] >= best) break;
-        const double distance = BoxWeight(geometry_, from[a], to[b]);
-        if (before[a] + distance >= best) continue;
-        if (Blocked(from[a], to[b])) continue;
-        best = before[a] + distance;
+      if (before[a] < target) live.push_back(a);
+#pragma omp parallel num_threads(threads_)
+    {
+      std::vector<std::pair<double, std::size_t>> keys;
+#pragma omp for schedule(dynamic, 16)
+      for (std::size_t b = 0; b < to.size(); ++b) {
+        if (late.load(std::memory_order_relaxed)) continue;
+        if (b % 64 == 0 && Clock::now() > deadline) late.store(true, std::memory_order_relaxed);
+        keys.clear();
+        for (const std::size_t a : live) {
+          const double key = before[a] + BoxWeight(geometry_, from[a], to[b]);
+          if (key < target) keys.push_back({key, a});
+        }
+        const auto greater = [](const auto& x, const auto& y) { return x > y; };
+        std::make_heap(keys.begin(), keys.end(), greater);
+        double best = target;
+        while (!keys.empty()) {
+          std::pop_heap(keys.begin(), keys.end(), greater);
+          const auto [key, a] = keys.back();
+          keys.pop_back();
+          if (!Blocked(from[a], to[b])) {
+            best = key;
+            break;
+          }
+        }
+        after[b] = best;
       }
-      after[b] = best;
     }
     return !late.load();
   }
