@@ -761,6 +761,7 @@ ReferenceBracket SolveReference3d(const GridTrajectoryProblem<3>& problem,
   for (const auto& path : paths) starts.push_back(VertexVector(path));
   std::vector<double> values(starts.size(), kInf);
   std::size_t polished = 0;
+  const std::string polish_method = dp_method + ", pattern search polish";
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (std::size_t p = 0; p < starts.size(); ++p) {
     if (Clock::now() > upper_deadline) continue;
@@ -769,10 +770,13 @@ ReferenceBracket SolveReference3d(const GridTrajectoryProblem<3>& problem,
 #pragma omp critical
     {
       ++polished;
-      offer(starts[p], fmt::format("{}, pattern search polish of {} of {} paths", dp_method,
-                                   polished, starts.size()));
+      offer(starts[p], polish_method);
       report();
     }
+  }
+  if (bracket.upper_method == polish_method) {
+    bracket.upper_method = fmt::format("{}, the best of {} pattern-search polishes (of {} paths)",
+                                       dp_method, polished, starts.size());
   }
   report();
 
