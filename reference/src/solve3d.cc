@@ -581,7 +581,7 @@ class BoxBranchAndBound {
   // trajectory cheaper than it lies there), and splits the live ones best first: those below
   // the middle of [value, target] in increasing through-value (the DP's own path first), as
   // many as keep the set near the budget (the DP costs the product of neighbouring sets); the
-  // set still grows by an eighth per round. True when some box was split.
+  // set still grows by a third per round. True when some box was split.
   bool Refine(std::vector<Box>& boxes, const std::vector<double>& through, double value,
               double target) const {
     const std::size_t m = boxes.size();
@@ -593,7 +593,7 @@ class BoxBranchAndBound {
     std::stable_sort(by_value.begin(), by_value.end(),
                      [&](std::size_t x, std::size_t y) { return through[x] < through[y]; });
     const std::size_t growth =
-        std::max(budget_ > live.size() ? budget_ - live.size() : 0, live.size() / 8 + 64);
+        std::max(budget_ > live.size() ? budget_ - live.size() : 0, live.size() / 3 + 64);
     std::vector<char> split(m, 0);
     std::size_t added = 0;
     for (const std::size_t b : by_value) {
