@@ -39,14 +39,19 @@ add_executable(trajbench_tests
   harness/paper_test.cc
   results/anytime_test.cc
   results/compare_test.cc
+  results/format_test.cc
   results/ioh_export_test.cc
   results/statistics_test.cc
+  results/success_test.cc
+  results/reference_gap_test.cc
   results/report_test.cc
   results/result_folder_test.cc
   results/trial_record_test.cc
 )
 target_link_libraries(trajbench_tests PRIVATE trajbench::harness trajbench::results
                                               GTest::gtest GTest::gtest_main)
+# The private headers of results/ (format.h, reference_gap.h) have tests of their own.
+target_include_directories(trajbench_tests PRIVATE ${PROJECT_SOURCE_DIR}/results/src)
 
 # The reference optima (issue #10): the solver and the committed references, in a binary of
 # their own so that `ctest -R reference` runs them alone (they build the tasks' workspaces).

@@ -17,7 +17,7 @@ Command AddReportCommand(CLI::App& app, const Registries& registries) {
   auto options = std::make_shared<ReportOptions>();
   command->add_option("dir", *dir, "result folder")->required();
   command->add_option("--out", *out, "where to write the report files (default: the folder)");
-  AddRealFlag(command, "--tolerance", options->success_relative,
+  AddRealFlag(command, "--tolerance", options->success.relative,
               "success: relative distance to the reference value", 0.0, false);
   command->add_option("--alpha", options->alpha, "significance level (0.05 or 0.10)")
       ->capture_default_str()

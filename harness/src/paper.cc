@@ -6,6 +6,8 @@
 #include <cmath>
 #include <map>
 
+#include "trajbench/results/success.h"
+
 namespace trajbench {
 namespace {
 
@@ -42,9 +44,7 @@ double Average(const std::vector<double>& values) {
 std::map<int, const TrialRecord*> ByTrial(const ResultFolder& folder, const std::string& problem,
                                           const std::string& algorithm) {
   std::map<int, const TrialRecord*> trials;
-  for (const auto& record : folder.trials) {
-    if (record.problem == problem && record.algorithm == algorithm) trials[record.trial] = &record;
-  }
+  for (const auto* record : folder.TrialsOf(problem, algorithm)) trials[record->trial] = record;
   return trials;
 }
 
@@ -76,9 +76,22 @@ std::string PaperLayout(const ResultFolder& folder, const PaperTable& paper, int
   }
   out += fmt::format("{:>6}  {:>10.3f}  {:>10.3f}  {:>10.3f}\n", "avg", Average(values["GA"]),
                      Average(values["GWO"]), Average(values["PSO"]));
-  out += fmt::format("{:>6}  {:>10.3f}  {:>10.3f}  {:>10.3f}\n\n", "paper", paper.ga, paper.gwo,
+  out += fmt::format("{:>6}  {:>10.3f}  {:>10.3f}  {:>10.3f}\n", "paper", paper.ga, paper.gwo,
                      paper.pso);
-  return out;
+  // Beside the averages, their gap to the certified reference (success.h), where there is one.
+  const ProblemReference reference = ReferenceOf(folder, paper.problem);
+  if (reference.bracket) {
+    out += fmt::format("{:>6}", "gap");
+    for (const char* algorithm : kInHouse) {
+      const auto& v = values[algorithm];
+      out += fmt::format("  {:>10}",
+                         v.empty() ? "-" : fmt::format("{:.2e}", reference.GapOf(Average(v))));
+    }
+    out += fmt::format(
+        "\n  (gap: (avg - UB) / UB, UB = {:.7g} of the certified reference, LB = {:.7g})\n",
+        reference.bracket->ub, reference.bracket->lb);
+  }
+  return out + "\n";
 }
 
 // The in-house algorithm with the lowest average on `problem`, or "" when none ran.

@@ -490,7 +490,7 @@ PYBIND11_MODULE(_trajbench, m) {
         [](const std::string& dir, const std::string& out, double tolerance, double alpha) {
           const ResultFolder folder = LoadResultFolder(dir);
           ReportOptions options;
-          options.success_relative = tolerance;
+          options.success.relative = tolerance;
           options.alpha = alpha;
           const Report report = BuildReport(folder, options);
           WriteReportFiles(report, folder, out.empty() ? dir : out);

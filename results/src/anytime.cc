@@ -8,9 +8,11 @@
 #include <limits>
 #include <numeric>
 
+#include "format.h"
 #include "trajbench/core/error.h"
 #include "trajbench/core/rng.h"
 #include "trajbench/results/statistics.h"
+#include "trajbench/results/success.h"
 
 namespace trajbench {
 namespace {
@@ -18,24 +20,11 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string Number(double value) {
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  if (std::isnan(value)) return "nan";
-  return fmt::format("{:.7g}", value);
-}
-
-// Four significant digits for a table cell.
-std::string Short(double value) {
-  return std::isfinite(value) ? fmt::format("{:.4g}", value) : Number(value);
-}
-
-std::string CsvNumber(double value) {
-  return std::isfinite(value) ? fmt::format("{}", value) : Number(value);
-}
-
-nlohmann::json JsonNumber(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-}
+using detail::CsvField;
+using detail::CsvNumber;
+using detail::JsonNumber;
+using detail::Number;
+using detail::ShortNumber;
 
 double ParseNumber(std::string_view text, std::string_view whole) {
   const auto trimmed = text.substr(0, text.find_last_not_of(' ') + 1);
@@ -286,7 +275,11 @@ std::string TargetName(const AnytimeProblem& problem, const TargetErt& e) {
 }
 
 std::string ReferenceText(const AnytimeProblem& p) {
-  return p.reference_source == "best_known"
+  if (p.reference_source == ToString(ReferenceSource::kReference)) {
+    return fmt::format("f_ref = {} (the UB of the problem's certified reference)",
+                       Number(p.reference_value));
+  }
+  return p.reference_source == ToString(ReferenceSource::kBestKnown)
              ? fmt::format("f_ref = {} (the problem's best-known value)", Number(p.reference_value))
              : fmt::format("f_ref = {} (the best value found in this folder: no best-known value)",
                            Number(p.reference_value));
@@ -452,25 +445,17 @@ AnytimeReport BuildAnytime(const ResultFolder& folder, const AnytimeOptions& opt
     AnytimeProblem p;
     p.label = label;
     std::vector<std::pair<std::string, std::vector<const TrialRecord*>>> cells;
-    double best_found = kInfinity;
     for (const auto& algorithm : folder.algorithms) {
       auto trials = folder.TrialsOf(label, algorithm);
       if (trials.empty()) continue;
-      for (const auto* record : trials) {
-        best_found = std::min(best_found, record->result.best_value);
-        p.budget = std::max(p.budget, record->result.evaluations);
-      }
+      for (const auto* record : trials) p.budget = std::max(p.budget, record->result.evaluations);
       cells.emplace_back(algorithm, std::move(trials));
     }
     if (cells.empty()) continue;
     p.dimension = DimensionOf(folder, label, cells.front().second);
-    if (const auto it = folder.best_known.find(label); it != folder.best_known.end()) {
-      p.reference_value = it->second;
-      p.reference_source = "best_known";
-    } else {
-      p.reference_value = best_found;
-      p.reference_source = "best_found";
-    }
+    const ProblemReference reference = ReferenceOf(folder, label);  // success.h
+    p.reference_value = reference.value;
+    p.reference_source = ToString(reference.source);
     if (options.targets.kind == TargetSpec::Kind::kRelative && !std::isfinite(p.reference_value)) {
       throw InputError(
           fmt::format("{}: problem {}: reference value {} is not finite: no relative "
@@ -536,10 +521,10 @@ std::string FormatAnytimeMarkdown(const AnytimeReport& report) {
       out += fmt::format("| {} | {:.3f} |", cell.algorithm, cell.auc);
       for (const std::size_t i : shown) {
         const auto& e = cell.ert[i];
-        out += e.successes == 0
-                   ? fmt::format(" inf (0/{}) |", e.trials)
-                   : fmt::format(" {} [{}, {}] ({}/{}) |", Short(e.ert), Short(e.ci_low),
-                                 Short(e.ci_high), e.successes, e.trials);
+        out += e.successes == 0 ? fmt::format(" inf (0/{}) |", e.trials)
+                                : fmt::format(" {} [{}, {}] ({}/{}) |", ShortNumber(e.ert),
+                                              ShortNumber(e.ci_low), ShortNumber(e.ci_high),
+                                              e.successes, e.trials);
       }
       out += "\n";
     }
@@ -577,7 +562,8 @@ std::string FormatAnytimeCsvRows(const AnytimeReport& report) {
   for (const auto& p : report.problems) {
     for (const auto& cell : p.cells) {
       const auto row = [&](const std::string& statistic, double value) {
-        out += fmt::format("{},{},{},{}\n", p.label, cell.algorithm, statistic, CsvNumber(value));
+        out += fmt::format("{},{},{},{}\n", CsvField(p.label), CsvField(cell.algorithm), statistic,
+                           CsvNumber(value));
       };
       row("ecdf_auc", cell.auc);
       for (const auto& e : cell.ert) {
@@ -598,8 +584,9 @@ std::string FormatAnytimeCsvRows(const AnytimeReport& report) {
     }
   }
   for (const auto& agg : report.aggregated) {
-    out += fmt::format("all,{},ecdf_auc_aggregated,{}\n", agg.algorithm, CsvNumber(agg.auc));
-    out += fmt::format("all,{},ecdf_auc_rank,{}\n", agg.algorithm, agg.rank);
+    out +=
+        fmt::format("all,{},ecdf_auc_aggregated,{}\n", CsvField(agg.algorithm), CsvNumber(agg.auc));
+    out += fmt::format("all,{},ecdf_auc_rank,{}\n", CsvField(agg.algorithm), agg.rank);
   }
   return out;
 }

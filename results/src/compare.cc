@@ -10,8 +10,10 @@
 #include <set>
 #include <tuple>
 
+#include "format.h"
 #include "trajbench/core/error.h"
 #include "trajbench/results/anytime.h"
+#include "trajbench/results/success.h"
 
 namespace trajbench {
 namespace {
@@ -21,15 +23,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Rows of a Markdown table in a CI log: enough to see the pattern, not a wall of text.
 constexpr std::size_t kMaxChangeRows = 100;
 
-std::string Number(double value) {
-  if (std::isnan(value)) return "-";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  return fmt::format("{:.7g}", value);
-}
-
-std::string Probability(double p) {
-  return p < 1e-4 ? fmt::format("{:.1e}", p) : fmt::format("{:.4f}", p);
-}
+using detail::Number;
+using detail::Probability;
 
 std::string Percent(double fraction) {
   if (std::isinf(fraction)) return fraction > 0 ? "+inf" : "-inf";
@@ -50,15 +45,47 @@ std::string TrialsFile(const ResultFolder& folder) {
   return (folder.path / "trials.jsonl").string();
 }
 
+// Labels in the order the manifests list them, then any others the trials use.
+std::vector<std::string> Labels(const ResultFolder& base, const ResultFolder& candidate,
+                                bool problems) {
+  std::vector<std::string> labels;
+  auto add = [&](const std::string& label) {
+    if (std::find(labels.begin(), labels.end(), label) == labels.end()) labels.push_back(label);
+  };
+  for (const auto* folder : {&base, &candidate}) {
+    for (const auto& label : problems ? folder->problems : folder->algorithms) add(label);
+  }
+  for (const auto* folder : {&base, &candidate}) {
+    for (const auto& record : folder->trials) add(problems ? record.problem : record.algorithm);
+  }
+  return labels;
+}
+
+using Cells = std::map<std::pair<std::string, std::string>, std::vector<const TrialRecord*>>;
+
+// The folder's cells that have trials, each by trial index (ResultFolder::TrialsOf).
+Cells GroupCells(const ResultFolder& folder) {
+  Cells cells;
+  for (const auto& problem : Labels(folder, folder, true)) {
+    for (const auto& algorithm : Labels(folder, folder, false)) {
+      auto trials = folder.TrialsOf(problem, algorithm);
+      if (!trials.empty()) cells[{problem, algorithm}] = std::move(trials);
+    }
+  }
+  return cells;
+}
+
 // Trials by (problem, algorithm, trial); a key twice is a broken folder (two runs appended).
 std::map<TrialKey, const TrialRecord*> IndexTrials(const ResultFolder& folder) {
   std::map<TrialKey, const TrialRecord*> index;
-  for (const auto& record : folder.trials) {
-    const auto [it, inserted] =
-        index.emplace(TrialKey{record.problem, record.algorithm, record.trial}, &record);
-    if (!inserted) {
-      throw InputError(fmt::format("{}: trial {} of {} / {} appears twice", TrialsFile(folder),
-                                   record.trial, record.problem, record.algorithm));
+  for (const auto& [cell, trials] : GroupCells(folder)) {
+    for (const TrialRecord* record : trials) {
+      const auto [it, inserted] =
+          index.emplace(TrialKey{record->problem, record->algorithm, record->trial}, record);
+      if (!inserted) {
+        throw InputError(fmt::format("{}: trial {} of {} / {} appears twice", TrialsFile(folder),
+                                     record->trial, record->problem, record->algorithm));
+      }
     }
   }
   return index;
@@ -114,36 +141,16 @@ ExactComparison CompareExact(const ResultFolder& base, const ResultFolder& candi
   return exact;
 }
 
-// Labels in the order the manifests list them, then any others the trials use.
-std::vector<std::string> Labels(const ResultFolder& base, const ResultFolder& candidate,
-                                bool problems) {
-  std::vector<std::string> labels;
-  auto add = [&](const std::string& label) {
-    if (std::find(labels.begin(), labels.end(), label) == labels.end()) labels.push_back(label);
-  };
-  for (const auto* folder : {&base, &candidate}) {
-    for (const auto& label : problems ? folder->problems : folder->algorithms) add(label);
-  }
-  for (const auto* folder : {&base, &candidate}) {
-    for (const auto& record : folder->trials) add(problems ? record.problem : record.algorithm);
-  }
-  return labels;
-}
-
-using Cells = std::map<std::pair<std::string, std::string>, std::vector<const TrialRecord*>>;
-
-Cells GroupCells(const ResultFolder& folder) {
-  Cells cells;
-  for (const auto& record : folder.trials) {
-    cells[{record.problem, record.algorithm}].push_back(&record);
-  }
-  return cells;
-}
-
 std::string CellList(const Cells& cells) {
   std::vector<std::string> names;
   for (const auto& [key, trials] : cells) names.push_back(key.first + " / " + key.second);
   return fmt::format("{}", fmt::join(names, ", "));
+}
+
+std::vector<double> BestValues(const std::vector<const TrialRecord*>& trials) {
+  std::vector<double> values;
+  for (const auto* record : trials) values.push_back(record->result.best_value);
+  return values;
 }
 
 double MedianChange(double base, double candidate) {
@@ -160,22 +167,6 @@ double SmallestPValue(int n1, int n2) {
   const double log_choose =
       std::lgamma(n1 + n2 + 1.0) - std::lgamma(n1 + 1.0) - std::lgamma(n2 + 1.0);
   return std::exp(-log_choose);
-}
-
-double ReferenceValue(const ResultFolder& base, const ResultFolder& candidate,
-                      const std::string& problem) {
-  for (const auto* folder : {&base, &candidate}) {
-    if (const auto it = folder->best_known.find(problem); it != folder->best_known.end()) {
-      return it->second;
-    }
-  }
-  double best = kInfinity;
-  for (const auto* folder : {&base, &candidate}) {
-    for (const auto& record : folder->trials) {
-      if (record.problem == problem) best = std::min(best, record.result.best_value);
-    }
-  }
-  return best;
 }
 
 // The anytime check's samples: each trial's AUC over the default relative targets and the
@@ -220,13 +211,14 @@ StatisticalComparison CompareStatistical(const ResultFolder& base, const ResultF
   const Cells base_cells = GroupCells(base);
   const Cells new_cells = GroupCells(candidate);
   for (const auto& problem : Labels(base, candidate, true)) {
-    const double reference = ReferenceValue(base, candidate, problem);
-    const double tolerance =
-        std::max(options.success_relative * std::fabs(reference), options.success_absolute);
+    const ResultFolder* folders[] = {&base, &candidate};
+    const SuccessCriterion success(ReferenceOf(folders, problem), options.success);
+    const double reference = success.reference.value;
     std::int64_t budget = 1;
-    for (const auto* folder : {&base, &candidate}) {
-      for (const auto& record : folder->trials) {
-        if (record.problem == problem) budget = std::max(budget, record.result.evaluations);
+    for (const Cells* cells : {&base_cells, &new_cells}) {
+      for (const auto& [key, trials] : *cells) {
+        if (key.first != problem) continue;
+        for (const auto* record : trials) budget = std::max(budget, record->result.evaluations);
       }
     }
     for (const auto& algorithm : Labels(base, candidate, false)) {
@@ -246,12 +238,12 @@ StatisticalComparison CompareStatistical(const ResultFolder& base, const ResultF
       for (const auto* record : b->second) {
         base_values.push_back(record->result.best_value);
         base_feasible += record->feasible ? 1 : 0;
-        base_success += record->result.best_value <= reference + tolerance ? 1 : 0;
+        base_success += success.Succeeds(record->result.best_value) ? 1 : 0;
       }
       for (const auto* record : n->second) {
         new_values.push_back(record->result.best_value);
         new_feasible += record->feasible ? 1 : 0;
-        new_success += record->result.best_value <= reference + tolerance ? 1 : 0;
+        new_success += success.Succeeds(record->result.best_value) ? 1 : 0;
       }
       const int nb = static_cast<int>(base_values.size());
       const int nn = static_cast<int>(new_values.size());
@@ -329,6 +321,55 @@ StatisticalComparison CompareStatistical(const ResultFolder& base, const ResultF
     }
   }
   return result;
+}
+
+std::vector<CellGap> Gaps(const ResultFolder& base, const ResultFolder& candidate) {
+  std::vector<CellGap> gaps;
+  for (const auto& problem : Labels(base, candidate, true)) {
+    const ProblemReference base_ref = ReferenceOf(base, problem);
+    const ProblemReference new_ref = ReferenceOf(candidate, problem);
+    if (!base_ref.bracket && !new_ref.bracket) continue;
+    for (const auto& algorithm : Labels(base, candidate, false)) {
+      const auto base_trials = base.TrialsOf(problem, algorithm);
+      const auto new_trials = candidate.TrialsOf(problem, algorithm);
+      if (base_trials.empty() && new_trials.empty()) continue;
+      CellGap gap{problem, algorithm, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN};
+      const auto side = [](const ProblemReference& reference,
+                           const std::vector<const TrialRecord*>& trials, double& ub,
+                           double& median, double& best) {
+        if (!reference.bracket) return;
+        ub = reference.bracket->ub;
+        if (trials.empty()) return;
+        const Descriptive values = Describe(BestValues(trials));
+        median = reference.GapOf(values.median);
+        best = reference.GapOf(values.min);
+      };
+      side(base_ref, base_trials, gap.base_ub, gap.base_gap_median, gap.base_gap_best);
+      side(new_ref, new_trials, gap.new_ub, gap.new_gap_median, gap.new_gap_best);
+      gaps.push_back(std::move(gap));
+    }
+  }
+  return gaps;
+}
+
+std::string Gap(double gap) { return std::isnan(gap) ? "-" : fmt::format("{:.3e}", gap); }
+
+std::string FormatGaps(const Comparison& c) {
+  if (c.gaps.empty()) return "";
+  std::string out =
+      "\n## Gap to the reference\n\nThe relative gap (f - UB) / UB of each side's median and "
+      "best final value, UB the value of the reference trajectory in that side's own manifest "
+      "(`trajbench reference`; `-`: no reference or no trials on that side).\n\n"
+      "| problem | algorithm | UB base | UB new | median gap base | median gap new | best gap "
+      "base | best gap new |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const auto& g : c.gaps) {
+    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", g.problem, g.algorithm,
+                       std::isnan(g.base_ub) ? "-" : fmt::format("{:.9g}", g.base_ub),
+                       std::isnan(g.new_ub) ? "-" : fmt::format("{:.9g}", g.new_ub),
+                       Gap(g.base_gap_median), Gap(g.new_gap_median), Gap(g.base_gap_best),
+                       Gap(g.new_gap_best));
+  }
+  return out;
 }
 
 std::string FolderTable(const Comparison& c) {
@@ -518,9 +559,7 @@ void CompareOptions::Validate() const {
   if (!(median_loss >= 0)) {
     throw InputError(fmt::format("compare.median_loss = {}: must be >= 0", median_loss));
   }
-  if (!(success_relative >= 0) || !(success_absolute >= 0)) {
-    throw InputError("compare.success tolerances must be >= 0");
-  }
+  success.Validate();
 }
 
 bool Comparison::Failed() const {
@@ -575,6 +614,7 @@ Comparison CompareFolders(const ResultFolder& base, const ResultFolder& candidat
   } else {
     c.statistical = CompareStatistical(base, candidate, options);
   }
+  c.gaps = Gaps(base, candidate);
   return c;
 }
 
@@ -597,8 +637,9 @@ Comparison CompareResultFolders(const std::filesystem::path& base_dir,
 }
 
 std::string FormatMarkdown(const Comparison& comparison) {
-  return comparison.mode == CompareMode::kExact ? FormatExact(comparison)
-                                                : FormatStatistical(comparison);
+  return (comparison.mode == CompareMode::kExact ? FormatExact(comparison)
+                                                 : FormatStatistical(comparison)) +
+         FormatGaps(comparison);
 }
 
 }  // namespace trajbench

@@ -7,14 +7,14 @@
 #include <cmath>
 #include <map>
 
+#include "format.h"
 #include "trajbench/results/compare.h"
 
 namespace trajbench {
 namespace {
 
-nlohmann::json JsonNumber(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-}
+using detail::JsonNumber;
+using detail::Number;
 
 nlohmann::json ToJson(const Descriptive& d) {
   return {{"n", d.n},
@@ -71,12 +71,6 @@ std::string Xml(std::string_view text) {
   return out;
 }
 
-std::string Number(double value) {
-  if (std::isnan(value)) return "-";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  return fmt::format("{:.7g}", value);
-}
-
 // What regressed in a statistical cell, one clause per test that failed.
 std::string RegressionText(const CellComparison& c) {
   std::string text;
@@ -122,8 +116,20 @@ nlohmann::json ToJson(const Comparison& c) {
         {"a12_threshold", o.a12_threshold},
         {"median_loss", o.median_loss},
         {"auc_loss", o.auc_loss},
-        {"success_relative", o.success_relative},
-        {"success_absolute", o.success_absolute}}}};
+        {"success_relative", o.success.relative},
+        {"success_absolute", o.success.absolute}}}};
+  nlohmann::json gaps = nlohmann::json::array();
+  for (const auto& g : c.gaps) {
+    gaps.push_back({{"problem", g.problem},
+                    {"algorithm", g.algorithm},
+                    {"base_ub", JsonNumber(g.base_ub)},
+                    {"new_ub", JsonNumber(g.new_ub)},
+                    {"base_gap_median", JsonNumber(g.base_gap_median)},
+                    {"new_gap_median", JsonNumber(g.new_gap_median)},
+                    {"base_gap_best", JsonNumber(g.base_gap_best)},
+                    {"new_gap_best", JsonNumber(g.new_gap_best)}});
+  }
+  out["gaps"] = gaps;
   if (c.mode == CompareMode::kExact) {
     nlohmann::json changes = nlohmann::json::array();
     for (const auto& t : c.exact.changes) {

@@ -7,39 +7,20 @@
 #include <fstream>
 #include <limits>
 
+#include "format.h"
+#include "reference_gap.h"
 #include "trajbench/core/error.h"
-#include "trajbench/results/reference_gap.h"
 
 namespace trajbench {
 namespace {
 
-// A CSV field per RFC 4180: quoted, with quotes doubled, when it holds a comma, a quote or a
-// line break. Specs refuse such labels, but folders written before that may hold them.
-std::string CsvField(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (const char c : text) {
-    if (c == '"') quoted += '"';
-    quoted += c;
-  }
-  return quoted + '"';
-}
+using detail::CsvField;
+using detail::CsvNumber;
+using detail::JsonNumber;
+using detail::Number;
+using detail::Probability;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-std::string Number(double value) {
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  if (std::isnan(value)) return "nan";
-  return fmt::format("{:.7g}", value);
-}
-
-std::string Probability(double p) {
-  return p < 1e-4 ? fmt::format("{:.1e}", p) : fmt::format("{:.4f}", p);
-}
-
-nlohmann::json JsonNumber(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-}
 
 std::vector<double> BestValues(const std::vector<const TrialRecord*>& trials) {
   std::vector<double> values;
@@ -52,12 +33,10 @@ ProblemReport BuildProblem(const ResultFolder& folder, const std::string& label,
   ProblemReport problem;
   problem.label = label;
   std::vector<std::vector<double>> samples;
-  double best_found = kInfinity;
   for (const auto& algorithm : folder.algorithms) {
     const auto trials = folder.TrialsOf(label, algorithm);
     if (trials.empty()) continue;
     samples.push_back(BestValues(trials));
-    for (double v : samples.back()) best_found = std::min(best_found, v);
     CellReport cell;
     cell.algorithm = algorithm;
     cell.values = Describe(samples.back());
@@ -73,19 +52,16 @@ ProblemReport BuildProblem(const ResultFolder& folder, const std::string& label,
     cell.mean_seconds = seconds / n;
     problem.cells.push_back(cell);
   }
-  if (const auto it = folder.best_known.find(label); it != folder.best_known.end()) {
-    problem.reference_value = it->second;
-    problem.reference_source = ReferenceSource::kBestKnown;
-  } else {
-    problem.reference_value = best_found;
-    problem.reference_source = ReferenceSource::kBestFound;
-  }
-  const double tolerance = std::max(options.success_relative * std::fabs(problem.reference_value),
-                                    options.success_absolute);
+  const SuccessCriterion success(ReferenceOf(folder, label), options.success);
+  problem.reference_value = success.reference.value;
+  problem.reference_source = success.reference.source;
+  problem.reference = success.reference.bracket;
   for (std::size_t i = 0; i < problem.cells.size(); ++i) {
     auto& cell = problem.cells[i];
-    for (double v : samples[i]) cell.successes += v <= problem.reference_value + tolerance ? 1 : 0;
+    for (double v : samples[i]) cell.successes += success.Succeeds(v) ? 1 : 0;
     cell.success_rate = static_cast<double>(cell.successes) / cell.values.n;
+    cell.gap_median = success.reference.GapOf(cell.values.median);
+    cell.gap_best = success.reference.GapOf(cell.values.min);
   }
   if (problem.cells.empty()) return problem;
 
@@ -133,6 +109,19 @@ ProblemReport BuildProblem(const ResultFolder& folder, const std::string& label,
   return problem;
 }
 
+// Where the reference value comes from, for report.md.
+std::string ReferenceText(const ProblemReport& problem) {
+  switch (problem.reference_source) {
+    case ReferenceSource::kReference:
+      return "the UB of the problem's certified reference";
+    case ReferenceSource::kBestKnown:
+      return "the problem's best-known value";
+    case ReferenceSource::kBestFound:
+      break;
+  }
+  return "the best value found in these trials";
+}
+
 void BuildAcross(Report& report) {
   if (report.problems.size() < 2) {
     report.across_note = "one problem only: no comparison across problems";
@@ -177,10 +166,6 @@ void BuildAcross(Report& report) {
 
 }  // namespace
 
-std::string_view ToString(ReferenceSource source) {
-  return source == ReferenceSource::kBestKnown ? "best_known" : "best_found";
-}
-
 std::string_view ToString(VersusBest versus) {
   switch (versus) {
     case VersusBest::kBest:
@@ -197,6 +182,7 @@ Report BuildReport(const ResultFolder& folder, const ReportOptions& options) {
   if (folder.trials.empty()) {
     throw InputError(fmt::format("{}: no finished trial to report on", folder.path.string()));
   }
+  options.success.Validate();
   Report report;
   report.name = folder.info.spec_name;
   report.folder = folder.path.string();
@@ -221,18 +207,15 @@ std::string FormatMarkdown(const Report& report) {
       "problem's reference value. Marks compare each algorithm with the problem's best (lowest "
       "median) by a two-sided Mann-Whitney U test, Holm-adjusted over the problem's pairs, at "
       "alpha = {:g}.\n",
-      report.trials, report.folder, report.options.success_relative,
-      report.options.success_absolute, report.options.alpha);
+      report.trials, report.folder, report.options.success.relative,
+      report.options.success.absolute, report.options.alpha);
   if (!report.partial.empty()) {
     out += fmt::format("\n**Incomplete**: {} (`trajbench run --resume` finishes it).\n",
                        report.partial);
   }
   for (const auto& problem : report.problems) {
     out += fmt::format("\n## {}\n\nReference value {} ({}).\n\n", problem.label,
-                       Number(problem.reference_value),
-                       problem.reference_source == ReferenceSource::kBestKnown
-                           ? "the problem's best-known value"
-                           : "the best value found in these trials");
+                       Number(problem.reference_value), ReferenceText(problem));
     out +=
         "| algorithm | n | mean | std | median | q1 | q3 | best | worst | feasible | success | "
         "evaluations | seconds | vs best |\n";
@@ -313,7 +296,7 @@ std::string FormatMarkdown(const Report& report) {
       "- feasible: trials whose best point meets the problem's constraints; success: trials "
       "within the tolerance of the reference value.\n";
   if (report.anytime) out += FormatAnytimeMarkdown(*report.anytime);
-  return out;
+  return out + detail::FormatReferenceGapsMarkdown(report);
 }
 
 std::string FormatCsv(const Report& report) {
@@ -336,9 +319,20 @@ std::string FormatCsv(const Report& report) {
           {"mean_seconds", cell.mean_seconds},
       };
       for (const auto& [statistic, value] : rows) {
-        out +=
-            fmt::format("{},{},{},{}\n", CsvField(problem.label), CsvField(cell.algorithm),
-                        statistic, std::isfinite(value) ? fmt::format("{}", value) : Number(value));
+        out += fmt::format("{},{},{},{}\n", CsvField(problem.label), CsvField(cell.algorithm),
+                           statistic, CsvNumber(value));
+      }
+      if (problem.reference) {  // the gap to the certified optimum, (f - UB) / |UB|
+        const std::pair<const char*, double> gaps[] = {
+            {"reference_lb", problem.reference->lb},
+            {"reference_ub", problem.reference->ub},
+            {"gap_median", cell.gap_median},
+            {"gap_best", cell.gap_best},
+        };
+        for (const auto& [statistic, value] : gaps) {
+          out += fmt::format("{},{},{},{}\n", CsvField(problem.label), CsvField(cell.algorithm),
+                             statistic, CsvNumber(value));
+        }
       }
     }
   }
@@ -367,6 +361,8 @@ nlohmann::json ToJson(const Report& report) {
                        {"success_rate", cell.success_rate},
                        {"mean_evaluations", cell.mean_evaluations},
                        {"mean_seconds", cell.mean_seconds},
+                       {"gap_median", JsonNumber(cell.gap_median)},
+                       {"gap_best", JsonNumber(cell.gap_best)},
                        {"versus_best", std::string(ToString(cell.versus_best))}});
     }
     nlohmann::json comparisons = nlohmann::json::array();
@@ -383,6 +379,8 @@ nlohmann::json ToJson(const Report& report) {
     problems.push_back({{"label", problem.label},
                         {"reference_value", JsonNumber(problem.reference_value)},
                         {"reference_source", std::string(ToString(problem.reference_source))},
+                        {"reference", problem.reference ? detail::ToJson(*problem.reference)
+                                                        : nlohmann::json(nullptr)},
                         {"best_algorithm", problem.best_algorithm},
                         {"cells", cells},
                         {"comparisons", comparisons}});
@@ -406,8 +404,8 @@ nlohmann::json ToJson(const Report& report) {
           {"expected_trials", report.expected_trials},
           {"partial", report.partial},
           {"options",
-           {{"success_relative", report.options.success_relative},
-            {"success_absolute", report.options.success_absolute},
+           {{"success_relative", report.options.success.relative},
+            {"success_absolute", report.options.success.absolute},
             {"alpha", report.options.alpha}}},
           {"problems", problems},
           {"across", across},
@@ -492,7 +490,7 @@ std::vector<std::filesystem::path> WriteReportFiles(const Report& report,
                               error ? error.message() : "it exists and is not a folder"));
   }
   const std::pair<const char*, std::string> files[] = {
-      {"report.md", FormatMarkdown(report) + FormatReferenceGapsMarkdown(report, folder)},
+      {"report.md", FormatMarkdown(report)},
       {"summary.csv", FormatCsv(report)},
       {"report.json", ToJson(report).dump(2) + "\n"},
       {"convergence.csv", FormatConvergenceCsv(folder)},

@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "format.h"
 #include "trajbench/core/error.h"
 #include "trajbench/core/json.h"
 #include "trajbench/core/parse.h"
@@ -14,14 +15,9 @@
 namespace trajbench {
 namespace {
 
-// JSON has no infinity: a cost of +inf (a point never evaluated, a NaN cost) is written as
-// null and read back as +inf.
-nlohmann::json Number(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-}
-double NumberFrom(const nlohmann::json& json) {
-  return json.is_null() ? std::numeric_limits<double>::infinity() : json.get<double>();
-}
+// A cost of +inf (a point never evaluated, a NaN cost) is written as null, read back as +inf.
+using detail::JsonNumber;
+using detail::NumberFromJson;
 
 const nlohmann::json& Field(const nlohmann::json& json, const char* name) {
   const auto it = json.find(name);
@@ -46,7 +42,8 @@ Int IntegerField(const nlohmann::json& json, const char* name) {
 nlohmann::json ToJson(const TrialRecord& record) {
   const RunResult& r = record.result;
   nlohmann::json trace = nlohmann::json::array();
-  for (const auto& point : r.trace) trace.push_back({point.evaluations, Number(point.best_value)});
+  for (const auto& point : r.trace)
+    trace.push_back({point.evaluations, JsonNumber(point.best_value)});
   return {
       {"problem", record.problem},
       {"problem_name", record.problem_name},
@@ -55,7 +52,7 @@ nlohmann::json ToJson(const TrialRecord& record) {
       {"options", record.options},
       {"trial", record.trial},
       {"seed", record.seed},
-      {"best_value", Number(r.best_value)},
+      {"best_value", JsonNumber(r.best_value)},
       {"best_point", r.best_point},
       {"feasible", record.feasible},
       {"evaluations", r.evaluations},
@@ -79,7 +76,7 @@ TrialRecord TrialRecordFromJson(const nlohmann::json& json) {
     record.seed = IntegerField<std::uint64_t>(json, "seed");
     record.feasible = Field(json, "feasible").get<bool>();
     RunResult& r = record.result;
-    r.best_value = NumberFrom(Field(json, "best_value"));
+    r.best_value = NumberFromJson(Field(json, "best_value"));
     r.best_point = Field(json, "best_point").get<std::vector<double>>();
     r.evaluations = IntegerField<std::int64_t>(json, "evaluations");
     r.wall_seconds = Field(json, "wall_seconds").get<double>();
@@ -92,7 +89,7 @@ TrialRecord TrialRecordFromJson(const nlohmann::json& json) {
         throw InputError(fmt::format("trial record field 'trace' evaluations = {}: must be {}",
                                      JsonExcerpt(point.at(0)), IntegerRangeText<std::int64_t>()));
       }
-      r.trace.push_back({*evaluations, NumberFrom(point.at(1))});
+      r.trace.push_back({*evaluations, NumberFromJson(point.at(1))});
     }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(fmt::format("malformed trial record: {}", e.what()));

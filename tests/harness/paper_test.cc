@@ -65,5 +65,32 @@ TEST(PaperSpec, PeersTrialsAreIdenticalOnOneAndTwoThreads) {
   }
 }
 
+// Tables 1 and 2 give each in-house algorithm's gap of its average to the certified UB where
+// the folder's manifest has a reference, and no gap row where it has none.
+TEST(FormatPaperComparison, GivesTheGapOfEachAverageBesideTable1) {
+  ResultFolder folder;
+  folder.problems = {"delta2d", "delta3d"};
+  folder.algorithms = {"GA", "GWO", "PSO"};
+  ReferenceInfo r;
+  r.lb = 150.0;
+  r.ub = 160.0;
+  folder.info.problem_info["delta2d"].reference = r;
+  for (const char* problem : {"delta2d", "delta3d"}) {
+    for (int t = 0; t < 2; ++t) {
+      TrialRecord record;
+      record.problem = problem;
+      record.algorithm = "GA";
+      record.trial = t;
+      record.result.best_value = t == 0 ? 160.0 : 168.0;  // average 164: gap 0.025
+      folder.trials.push_back(record);
+    }
+  }
+  const std::string text = FormatPaperComparison(folder);
+  EXPECT_NE(text.find("   gap    2.50e-02           -           -\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("UB = 160 of the certified reference, LB = 150"), std::string::npos);
+  // delta3d (Table 2) has no reference: one gap row in all.
+  EXPECT_EQ(text.find("gap ", text.find("gap ") + 1), std::string::npos) << text;
+}
+
 }  // namespace
 }  // namespace trajbench

@@ -358,6 +358,39 @@ TEST(CompareStatistical, MeasuresSuccessAgainstOneReferenceForBothFolders) {
   EXPECT_NE(FormatMarkdown(c).find("**REGRESSION**: quality, success"), std::string::npos);
 }
 
+TEST(CompareFolders, ShowsEachSidesGapToItsOwnReference) {
+  ResultFolder base = Baseline();
+  ResultFolder candidate = Baseline("new", "h1");
+  const Comparison none = CompareFolders(base, candidate);
+  EXPECT_TRUE(none.gaps.empty());
+  EXPECT_EQ(FormatMarkdown(none).find("Gap to the reference"), std::string::npos);
+  ReferenceInfo r;
+  r.lb = 0.9;
+  r.ub = 1.0;
+  candidate.info.problem_info["p1"].reference = r;  // only NEW's manifest has one
+  const Comparison c = CompareFolders(base, candidate);
+  EXPECT_EQ(c.mode, CompareMode::kExact);
+  ASSERT_EQ(c.gaps.size(), 2u);  // p1 / A and p1 / B; p2 has no reference
+  const CellGap& a = c.gaps[0];
+  EXPECT_EQ(a.algorithm, "A");
+  EXPECT_TRUE(std::isnan(a.base_ub));
+  EXPECT_TRUE(std::isnan(a.base_gap_median));
+  EXPECT_EQ(a.new_ub, 1.0);
+  EXPECT_NEAR(a.new_gap_median, 0.045, 1e-12);  // median of 1.00 .. 1.09
+  EXPECT_NEAR(a.new_gap_best, 0.0, 1e-12);
+  EXPECT_NEAR(c.gaps[1].new_gap_best, 1.0, 1e-12);  // B's best is 2.0
+  const std::string md = FormatMarkdown(c);
+  EXPECT_NE(md.find("| p1 | A | - | 1 | - | 4.500e-02 | - | 0.000e+00 |"), std::string::npos) << md;
+  const auto json = ToJson(c);
+  EXPECT_TRUE(json["gaps"][0]["base_ub"].is_null());
+  EXPECT_EQ(json["gaps"][1]["new_ub"], 1.0);
+  // Success in statistical mode is then measured against NEW's UB for both sides.
+  candidate.info.spec_hash = "h2";
+  const Comparison s = CompareFolders(base, candidate);
+  EXPECT_EQ(s.statistical.cells[0].reference_value, 1.0);
+  EXPECT_EQ(s.statistical.cells[0].success.base_count, 1);  // 1.00 only, within 0.1%
+}
+
 TEST(CompareStatistical, AnInfiniteMedianIsAnInfiniteLoss) {
   const ResultFolder base = Folder("base", "h1", {{"p", "A", 6, [](int t) { return 1.0 + t; }}});
   const ResultFolder none = Folder("new", "h2", {{"p", "A", 6, [](int) { return kInf; }}});

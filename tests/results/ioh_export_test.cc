@@ -1,9 +1,9 @@
 #include "trajbench/results/ioh_export.h"
 
-#include <fstream>
-
 #include <gtest/gtest.h>
 #include <unistd.h>
+
+#include <fstream>
 
 namespace trajbench {
 namespace {
@@ -38,8 +38,8 @@ TEST(ExportIoh, WritesMetaDataAndDataFilesPerAlgorithmAndProblem) {
     folder.trials.push_back(Trial("delta2d", "GA", t));
     folder.trials.push_back(Trial("maze 2d", "PSO", t));
   }
-  const auto out = std::filesystem::temp_directory_path() /
-                   ("trajbench_ioh_" + std::to_string(::getpid()));
+  const auto out =
+      std::filesystem::temp_directory_path() / ("trajbench_ioh_" + std::to_string(::getpid()));
   std::filesystem::remove_all(out);
   EXPECT_EQ(ExportIoh(folder, out), 4);
 
@@ -65,6 +65,38 @@ TEST(ExportIoh, WritesMetaDataAndDataFilesPerAlgorithmAndProblem) {
   EXPECT_EQ(lines[1], "1 10 10 10 10");
   EXPECT_EQ(lines[3], "100 2 2 2 2");
   EXPECT_EQ(lines[6], "40 1 1 1 1");
+  // No reference: no gap attribute.
+  EXPECT_EQ(meta["experiment_attributes"].size(), 1u);
+  EXPECT_EQ(meta["run_attributes"], nlohmann::json::array({"seed", "trial"}));
+  std::filesystem::remove_all(out);
+}
+
+TEST(ExportIoh, CarriesTheReferenceBracketAndEachRunsGap) {
+  ResultFolder folder;
+  folder.problems = {"delta2d"};
+  folder.algorithms = {"GA"};
+  folder.info.spec_hash = "abc";
+  ReferenceInfo r;
+  r.lb = 0.5;
+  r.ub = 0.8;
+  r.certified = true;
+  folder.info.problem_info["delta2d"].reference = r;
+  for (int t = 0; t < 2; ++t) folder.trials.push_back(Trial("delta2d", "GA", t));  // 2, 1
+  const auto out =
+      std::filesystem::temp_directory_path() / ("trajbench_ioh_gap_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(out);
+  ASSERT_EQ(ExportIoh(folder, out), 2);
+  const auto meta =
+      nlohmann::json::parse(std::ifstream(out / "GA" / "IOHprofiler_f1_delta2d.json"));
+  const auto& attributes = meta["experiment_attributes"];
+  ASSERT_EQ(attributes.size(), 4u);
+  EXPECT_EQ(attributes[1]["reference_lb"], 0.5);
+  EXPECT_EQ(attributes[2]["reference_ub"], 0.8);
+  EXPECT_EQ(attributes[3]["reference_certified"], true);
+  EXPECT_EQ(meta["run_attributes"], nlohmann::json::array({"seed", "trial", "gap"}));
+  const auto& runs = meta["scenarios"][0]["runs"];
+  EXPECT_DOUBLE_EQ(runs[0]["gap"].get<double>(), (2.0 - 0.8) / 0.8);
+  EXPECT_DOUBLE_EQ(runs[1]["gap"].get<double>(), (1.0 - 0.8) / 0.8);
   std::filesystem::remove_all(out);
 }
 

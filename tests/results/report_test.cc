@@ -2,13 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "trajbench/core/error.h"
 
 namespace trajbench {
 namespace {
 
-TrialRecord Trial(const std::string& problem, const std::string& algorithm, int trial,
-                  double value, bool feasible = true) {
+TrialRecord Trial(const std::string& problem, const std::string& algorithm, int trial, double value,
+                  bool feasible = true) {
   TrialRecord record;
   record.problem = problem;
   record.algorithm = algorithm;
@@ -72,7 +74,7 @@ TEST(BuildReport, SuccessIsMeasuredAgainstTheReferenceValue) {
   EXPECT_EQ(p2.reference_source, ReferenceSource::kBestKnown);
   EXPECT_EQ(p2.cells[1].successes, 1);
   ReportOptions loose;
-  loose.success_absolute = 1.0;
+  loose.success.absolute = 1.0;
   EXPECT_EQ(BuildReport(Folder(), loose).problems[1].cells[1].successes, 3);  // 0, 0.5, 1.0
 }
 
@@ -138,6 +140,64 @@ TEST(ReportJson, CarriesCellsComparisonsAndRanks) {
   EXPECT_EQ(json["problems"][0]["cells"][1]["versus_best"], "best");
   EXPECT_EQ(json["problems"][0]["comparisons"][0]["a12"], 1.0);
   EXPECT_EQ(json["across"]["mean_ranks"][1], 1.0);
+}
+
+// p1 with a certified bracket LB 0.95 <= F'* <= UB 1.0: its trials are judged against UB.
+ResultFolder FolderWithReference() {
+  ResultFolder folder = Folder();
+  ReferenceInfo r;
+  r.lb = 0.95;
+  r.ub = 1.0;
+  r.gap = 0.05;
+  r.certified = true;
+  r.source = "unit.json";
+  folder.info.problem_info["p1"].reference = r;
+  return folder;
+}
+
+TEST(BuildReport, GivesEachCellsGapToTheReference) {
+  const Report report = BuildReport(FolderWithReference());
+  const ProblemReport& p1 = report.problems[0];
+  EXPECT_EQ(p1.reference_source, ReferenceSource::kReference);
+  EXPECT_EQ(p1.reference_value, 1.0);
+  ASSERT_TRUE(p1.reference.has_value());
+  // good: median of 1.00 .. 1.09 is 1.045, best 1.0; bad: median 2.045, best 2.0.
+  EXPECT_NEAR(p1.cells[1].gap_median, 0.045, 1e-12);
+  EXPECT_DOUBLE_EQ(p1.cells[1].gap_best, 0.0);
+  EXPECT_NEAR(p1.cells[0].gap_median, 1.045, 1e-12);
+  EXPECT_DOUBLE_EQ(p1.cells[0].gap_best, 1.0);
+  // p2 has none: NaN, and null in report.json.
+  EXPECT_TRUE(std::isnan(report.problems[1].cells[0].gap_median));
+  const auto json = ToJson(report);
+  EXPECT_EQ(json["problems"][0]["reference"]["lb"], 0.95);
+  EXPECT_EQ(json["problems"][0]["reference_source"], "reference");
+  EXPECT_NEAR(json["problems"][0]["cells"][1]["gap_median"].get<double>(), 0.045, 1e-12);
+  EXPECT_TRUE(json["problems"][1]["reference"].is_null());
+  EXPECT_TRUE(json["problems"][1]["cells"][0]["gap_best"].is_null());
+}
+
+TEST(FormatCsv, AddsTheBracketAndTheGapsWhereThereIsAReference) {
+  ReportOptions quality_only;
+  quality_only.anytime.reset();
+  const std::string csv = FormatCsv(BuildReport(FolderWithReference(), quality_only));
+  EXPECT_NE(csv.find("p1,good,reference_lb,0.95\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("p1,good,reference_ub,1\n"), std::string::npos);
+  EXPECT_NE(csv.find("p1,bad,gap_best,1\n"), std::string::npos);
+  EXPECT_EQ(csv.find("p2,good,gap_median"), std::string::npos);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 4 * 12 + 2 * 4);
+}
+
+TEST(FormatMarkdown, EndsWithTheGapToTheCertifiedOptimum) {
+  const std::string md = FormatMarkdown(BuildReport(FolderWithReference()));
+  EXPECT_NE(md.find("Reference value 1 (the UB of the problem's certified reference)"),
+            std::string::npos);
+  const auto section = md.find("## Gap to the certified optimum");
+  ASSERT_NE(section, std::string::npos);
+  EXPECT_NE(md.find("| good | 4.500e-02 | 0.000e+00 |", section), std::string::npos) << md;
+  EXPECT_NE(md.find("p2: no certified reference; its success rate is against the problem's "
+                    "best-known value.",
+                    section),
+            std::string::npos);
 }
 
 TEST(FormatConvergenceCsv, GivesQuartilesOfBestSoFarAtLogSpacedCounts) {

@@ -97,7 +97,9 @@ struct AnytimeProblem {
   std::string label;
   int dimension = 0;  // manifest's problem_info dimension, else the best point's size
   double reference_value = 0;
-  std::string reference_source;    // "best_known" (the manifest) or "best_found" (this folder)
+  // ToString(ReferenceSource) of success.h: "reference" (the UB of the manifest's bracket),
+  // "best_known" (the manifest's best-known value) or "best_found" (this folder).
+  std::string reference_source;
   std::int64_t budget = 0;         // B: the most evaluations a trial of the problem used
   std::vector<double> targets;     // absolute, from the easiest (largest) on
   std::vector<AnytimeCell> cells;  // in the spec's algorithm order

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "trajbench/results/statistics.h"
+#include "trajbench/results/success.h"
 #include "trajbench/results/trial_record.h"
 
 namespace trajbench {
@@ -43,10 +44,8 @@ struct CompareOptions {
   // over 10+ trials on the paper's tasks, well below a change a user would care about).
   double a12_threshold = 0.64;
   double median_loss = 0.01;
-  // A trial succeeds within max(relative * |reference|, absolute) of the problem's reference
-  // value; the same defaults as the report (ReportOptions).
-  double success_relative = 1e-3;
-  double success_absolute = 1e-8;
+  // When a trial succeeds (success.h): the same options and rule as the report.
+  SuccessOptions success;
   // Anytime check: a drop of the mean trial AUC (in [0, 1]) by more than this is practically
   // large, as is A12(new, base) <= 1 - a12_threshold on the trials' AUCs.
   double auc_loss = 0.01;
@@ -140,6 +139,19 @@ struct StatisticalComparison {
 
 // ---------------------------------------------------------------------------------------------
 
+// One problem x algorithm of either folder against the reference bracket of each side's own
+// manifest (problem_info[label].reference, issue #10): the relative gap (f - UB) / |UB| of its
+// median and best final value. Listed for the problems that have a bracket in either manifest;
+// NaN on a side without a bracket or without trials of the cell.
+struct CellGap {
+  std::string problem, algorithm;
+  double base_ub = 0, new_ub = 0;  // NaN: no bracket on that side
+  double base_gap_median = 0, new_gap_median = 0;
+  double base_gap_best = 0, new_gap_best = 0;
+};
+
+// ---------------------------------------------------------------------------------------------
+
 struct FolderSummary {
   std::string path;
   std::string spec_name, spec_hash, git_commit;
@@ -153,6 +165,7 @@ struct Comparison {
   std::string mode_reason;                 // why that mode
   ExactComparison exact;                   // filled in exact mode
   StatisticalComparison statistical;       // filled in statistical mode
+  std::vector<CellGap> gaps;               // in both modes; empty when no side has a bracket
 
   // Exact: a trial changed or is missing on one side. Statistical: a cell regressed.
   bool Failed() const;
@@ -163,8 +176,9 @@ struct Comparison {
 // a folder without trials, a duplicate trial, exact mode forced on different spec hashes, or
 // (statistical) no problem x algorithm cell with trials in both, naming each folder's cells.
 //
-// Success is measured against one reference per problem for both folders: BASE's best-known
-// value, else NEW's, else the best value any trial of either folder found.
+// Success is measured against one reference per problem for both folders (success.h): the UB
+// of BASE's reference bracket, else NEW's, else BASE's best-known value, else NEW's, else the
+// best value any trial of either folder found.
 Comparison CompareFolders(const ResultFolder& base, const ResultFolder& candidate,
                           const CompareOptions& options = {});
 

@@ -9,23 +9,18 @@
 
 #include "trajbench/results/anytime.h"
 #include "trajbench/results/statistics.h"
+#include "trajbench/results/success.h"
 #include "trajbench/results/trial_record.h"
 
 namespace trajbench {
 
 struct ReportOptions {
-  // A trial succeeds when its best value is within max(relative * |reference|, absolute) of
-  // the problem's reference value (its best-known value, or else the best value of any trial).
-  double success_relative = 1e-3;
-  double success_absolute = 1e-8;
+  // When a trial succeeds, against which reference value (success.h).
+  SuccessOptions success;
   double alpha = 0.05;  // significance level of the marks, after Holm's adjustment
   // The anytime analysis (anytime.h); none when not wanted. With it, the folder must have traces.
   std::optional<AnytimeOptions> anytime = AnytimeOptions{};
 };
-
-// Where a problem's reference value comes from.
-enum class ReferenceSource { kBestKnown, kBestFound };
-std::string_view ToString(ReferenceSource source);
 
 // How an algorithm compares with the problem's best one (lowest median), by the Holm-adjusted
 // two-sided Mann-Whitney test.
@@ -42,6 +37,9 @@ struct CellReport {
   double success_rate = 0;
   double mean_evaluations = 0;
   double mean_seconds = 0;
+  // The relative gap (f - UB) / |UB| of the median and of the best final value to the problem's
+  // reference bracket; NaN when the problem has none.
+  double gap_median = 0, gap_best = 0;
   VersusBest versus_best = VersusBest::kNotSignificant;
 };
 
@@ -55,9 +53,10 @@ struct PairComparison {
 
 struct ProblemReport {
   std::string label;
-  double reference_value = 0;
+  double reference_value = 0;  // what success is measured against (SuccessCriterion)
   ReferenceSource reference_source = ReferenceSource::kBestFound;
-  std::vector<CellReport> cells;  // in the spec's algorithm order
+  std::optional<ReferenceInfo> reference;  // the bracket LB <= F'* <= UB, where the folder has one
+  std::vector<CellReport> cells;           // in the spec's algorithm order
   std::vector<PairComparison> comparisons;
   std::string best_algorithm;  // the lowest median
 };
@@ -86,6 +85,7 @@ struct Report {
 // Throws InputError when the folder has no finished trial.
 Report BuildReport(const ResultFolder& folder, const ReportOptions& options = {});
 
+// report.md: the tables, the anytime section and "Gap to the certified optimum" last.
 std::string FormatMarkdown(const Report& report);
 // One row per (problem, algorithm, statistic): problem,algorithm,statistic,value.
 std::string FormatCsv(const Report& report);
