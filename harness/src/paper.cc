@@ -90,6 +90,9 @@ std::string PaperLayout(const ResultFolder& folder, const PaperTable& paper, int
     out += fmt::format(
         "\n  (gap: (avg - UB) / UB, UB = {:.7g} of the certified reference, LB = {:.7g})\n",
         reference.bracket->ub, reference.bracket->lb);
+  } else {
+    out +=
+        "  (no certified reference for this task, so no gap: `trajbench reference` computes one)\n";
   }
   return out + "\n";
 }

@@ -9,6 +9,7 @@
 
 #include "trajbench/core/error.h"
 #include "trajbench/harness/spec.h"
+#include "trajbench/problems/committed_reference.h"
 #include "trajbench/problems/export.h"
 
 namespace trajbench {
@@ -70,10 +71,27 @@ std::vector<TaskExport> ExportFolderTasks(const ResultFolder& folder, const Regi
                        {"file", fmt::format("trajectory_{}.json", points.size())}});
       points.push_back(record.result.best_point);
     }
+    // Issue #10: the UB trajectory of the reference this folder was judged against (the
+    // committed one for this exact instance, when the manifest names the same UB), for the
+    // figures' dashed black line.
+    nlohmann::json reference_index;
+    const auto info = folder.info.problem_info.find(p.label);
+    const auto committed = FindCommittedReference(p.name, p.options);
+    if (committed && info != folder.info.problem_info.end() && info->second.reference &&
+        info->second.reference->ub == committed->ub &&
+        static_cast<int>(committed->x.size()) == task->dimension()) {
+      reference_index = {{"file", fmt::format("trajectory_{}.json", points.size())},
+                         {"lb", committed->lb},
+                         {"ub", committed->ub},
+                         {"certified", committed->certified},
+                         {"source", committed->source}};
+      points.push_back(committed->x);
+    }
     const std::filesystem::path directory = dir / FolderName(p.label);
     ExportTask(*task, directory.string(), points, threads);
     WriteJson(directory / "best.json", index);
-    exports.push_back({p.label, directory, static_cast<int>(points.size())});
+    if (!reference_index.is_null()) WriteJson(directory / "reference.json", reference_index);
+    exports.push_back({p.label, directory, static_cast<int>(index.size())});
   }
   nlohmann::json tasks = nlohmann::json::array();
   for (const TaskExport& e : exports)

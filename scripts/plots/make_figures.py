@@ -144,12 +144,17 @@ def log_y(ax):
     ax.yaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
 
 
+REFERENCE_SOURCES = {"reference": "reference UB", "best_known": "best known",
+                     "best_found": "best found"}
+
+
 def reference_line(ax, problem):
-    """Marks the problem's reference value (best known, or best found by any trial)."""
+    """Marks the problem's reference value (the UB of its certified reference, its best-known
+    value, or the best found by any trial)."""
     value = problem.get("reference_value")
     if value is None:
         return
-    source = "best known" if problem.get("reference_source") == "best_known" else "best found"
+    source = REFERENCE_SOURCES.get(problem.get("reference_source"), "best found")
     ax.axhline(value, color="black", linestyle="--", linewidth=1, zorder=1,
                label=f"{source}: {value:.6g}")
 
@@ -281,7 +286,22 @@ def load_task(export_dir):
     for entry in best:
         entry["vertices"] = np.array(read_json(export_dir / entry["file"])["vertices"], float)
     grids = {g["name"]: export_dir / g["file"] for g in task["grids"]}
+    reference_file = export_dir / "reference.json"  # the certified reference's UB trajectory
+    if reference_file.exists():
+        reference = read_json(reference_file)
+        reference["vertices"] = np.array(read_json(export_dir / reference["file"])["vertices"],
+                                         float)
+        task["reference_trajectory"] = reference
     return task, best, grids
+
+
+REFERENCE_STYLE = dict(color="black", linestyle="--", linewidth=1.4, marker="x", markersize=4,
+                       zorder=6)
+
+
+def reference_label(reference):
+    """Legend text of the reference (UB) trajectory."""
+    return f"reference (UB, F' = {reference['ub']:.4f})"
 
 
 def trajectory_label(entry):
@@ -303,6 +323,11 @@ def plot_trajectories_2d(label, task, best, grids, colours):
         line, = ax.plot(v[:, 0], v[:, 1], color=colours[entry["algorithm"]], linewidth=1.8,
                         marker="o", markersize=3.5, label=trajectory_label(entry), zorder=5,
                         linestyle="-" if entry["feasible"] else ":")
+        handles.append(line)
+    reference = task.get("reference_trajectory")
+    if reference:
+        v = reference["vertices"]
+        line, = ax.plot(v[:, 0], v[:, 1], label=reference_label(reference), **REFERENCE_STYLE)
         handles.append(line)
     ax.plot(*task["start"], **START_STYLE)
     ax.plot(*task["end"], **END_STYLE)
@@ -359,6 +384,9 @@ def plot_trajectories_3d(label, task, best, grids, colours):
             ax.plot(vert[:, h], vert[:, v], color=colours[entry["algorithm"]], linewidth=1.6,
                     marker="o", markersize=3, zorder=5,
                     linestyle="-" if entry["feasible"] else ":")
+        if task.get("reference_trajectory"):
+            vert = task["reference_trajectory"]["vertices"]
+            ax.plot(vert[:, h], vert[:, v], **REFERENCE_STYLE)
         ax.plot(task["start"][h], task["start"][v], **START_STYLE)
         ax.plot(task["end"][h], task["end"][v], **END_STYLE)
         ax.set_xlabel(f"{names[h]} (deg)")
@@ -368,6 +396,9 @@ def plot_trajectories_3d(label, task, best, grids, colours):
     handles = [Line2D([], [], color=colours[e["algorithm"]], marker="o", markersize=3,
                       linestyle="-" if e["feasible"] else ":", label=trajectory_label(e))
                for e in best]
+    if task.get("reference_trajectory"):
+        handles.append(Line2D([], [], label=reference_label(task["reference_trajectory"]),
+                              **REFERENCE_STYLE))
     handles += [Patch(facecolor=FREE_COLOUR, edgecolor="black", linewidth=0.5,
                       label="free (A_theta)"),
                 Patch(facecolor=OBSTACLE_COLOUR, label="obstacle's image"),
@@ -554,10 +585,32 @@ details { margin: 0.5em 0; }
 """
 
 
+def gap_text(gap):
+    """A relative gap to the reference UB as a table cell."""
+    return "&mdash;" if gap is None else f"{gap:.3e}"
+
+
+def reference_html(problem):
+    """Where the reference value comes from, with the certified bracket when there is one."""
+    value = number(problem["reference_value"])
+    reference = problem.get("reference")
+    if reference:
+        state = "certified" if reference["certified"] else "not certified"
+        return (f"Reference value {value}: the UB of the problem's {state} reference, "
+                f"LB = {reference['lb']:.9g} &le; F'* &le; UB = {reference['ub']:.9g} "
+                f"(<code>{html.escape(reference['source'])}</code>); gaps are (f - UB) / UB")
+    if problem["reference_source"] == "best_known":
+        return f"Reference value {value} (best known)"
+    return f"Reference value {value} (best found by any trial; no certified reference)"
+
+
 def cell_table(problem, colours):
     """The per-algorithm statistics of one problem as an HTML table."""
     head = ["algorithm", "n", "mean", "std", "median", "q1", "q3", "best", "worst",
             "feasible", "success", "evaluations", "seconds", "vs best"]
+    gaps = problem.get("reference") is not None  # the gap (f - UB) / UB to the certified UB
+    if gaps:
+        head += ["median gap", "best gap"]
     rows = ["<tr>" + "".join(f"<th>{h}</th>" for h in head) + "</tr>"]
     for c in problem["cells"]:
         name = html.escape(c["algorithm"])
@@ -568,6 +621,8 @@ def cell_table(problem, colours):
                  number(c["max"]), f"{100 * c['feasibility_rate']:.0f}%",
                  f"{100 * c['success_rate']:.0f}%", f"{c['mean_evaluations']:.0f}",
                  f"{c['mean_seconds']:.3g}", c["versus_best"].replace("_", " ")]
+        if gaps:
+            cells += [gap_text(c.get("gap_median")), gap_text(c.get("gap_best"))]
         css = ' class="best"' if c["versus_best"] == "best" else ""
         rows.append(f"<tr{css}>" + "".join(f"<td>{x}</td>" for x in cells) + "</tr>")
     return "<table>\n" + "\n".join(rows) + "\n</table>"
@@ -612,7 +667,8 @@ CAPTIONS = {
              "a box of the quartiles; dashed: the reference value.",
     "trajectories": "Each algorithm's best trial as a polyline from start (circle) to end "
                     "(star) over the cells of the workspace: free white, outside grey, the "
-                    "obstacle's image red; dotted: an infeasible trajectory.",
+                    "obstacle's image red; dotted: an infeasible trajectory; dashed black: the "
+                    "certified reference's UB trajectory, where the task has one.",
     "trajectories3d": "Each algorithm's best trial in joint space, projected on each pair of "
                       "drive angles: blue shading is the share of free configurations along the "
                       "third angle (grey: none), red the image of the obstacle.",
@@ -675,10 +731,8 @@ def write_page(out, manifest, report, figures, exports, colours):
     for problem in report["problems"]:
         label = problem["label"]
         got = figures.get(label, {})
-        source = "best known" if problem["reference_source"] == "best_known" else \
-            "best found by any trial"
         parts.append(f'<h2 id="{html.escape(slug(label))}">{html.escape(label)}</h2>')
-        parts.append(f"<p>Reference value {number(problem['reference_value'])} ({source}); "
+        parts.append(f"<p>{reference_html(problem)}; "
                      f"lowest median: {html.escape(problem['best_algorithm'])}.</p>")
         parts.append(cell_table(problem, colours))
         parts.append(comparison_table(problem))
@@ -708,6 +762,9 @@ def write_page(out, manifest, report, figures, exports, colours):
 
 def anytime_reference_text(problem):
     """What the targets are relative to, said in every caption."""
+    if problem["reference_source"] == "reference":
+        return (f"f_ref = {problem['reference_value']:.6g}, the UB of the problem's certified "
+                "reference")
     if problem["reference_source"] == "best_known":
         return f"f_ref = {problem['reference_value']:.6g}, the problem's best-known value"
     return (f"f_ref = {problem['reference_value']:.6g}, the best value found in this folder "

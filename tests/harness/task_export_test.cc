@@ -68,6 +68,17 @@ TEST(ExportFolderTasks, ExportsEachAlgorithmsBestTrialOfEachTrajectoryTask) {
   }
   for (const char* file : {"task.json", "free.json"})
     EXPECT_TRUE(std::filesystem::is_regular_file(exports[0].directory / file)) << file;
+
+  // The maze at its default options has a committed reference (issue #10): its UB trajectory
+  // is exported beside the best ones, and evaluates to the manifest's UB.
+  const auto& info = folder.info.problem_info.at("maze/../a b");
+  ASSERT_TRUE(info.reference.has_value());
+  const auto reference = ReadJson(exports[0].directory / "reference.json");
+  EXPECT_EQ(reference["ub"].get<double>(), info.reference->ub);
+  EXPECT_EQ(reference["file"], "trajectory_2.json");
+  const auto trajectory = ReadJson(exports[0].directory / reference["file"].get<std::string>());
+  EXPECT_NEAR(trajectory["penalised_cost"].get<double>(), info.reference->ub,
+              1e-9 * info.reference->ub);
 }
 
 }  // namespace
