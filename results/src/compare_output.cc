@@ -16,16 +16,7 @@ namespace {
 using detail::JsonNumber;
 using detail::Number;
 
-nlohmann::json ToJson(const Descriptive& d) {
-  return {{"n", d.n},
-          {"mean", JsonNumber(d.mean)},
-          {"stddev", JsonNumber(d.stddev)},
-          {"min", JsonNumber(d.min)},
-          {"q1", JsonNumber(d.q1)},
-          {"median", JsonNumber(d.median)},
-          {"q3", JsonNumber(d.q3)},
-          {"max", JsonNumber(d.max)}};
-}
+using detail::ToJson;
 
 nlohmann::json ToJson(const MannWhitneyResult& test, double p_holm) {
   return {{"u", test.u},

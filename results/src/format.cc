@@ -40,6 +40,17 @@ nlohmann::json JsonNumber(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
+nlohmann::json ToJson(const Descriptive& d) {
+  return {{"n", d.n},
+          {"mean", JsonNumber(d.mean)},
+          {"stddev", JsonNumber(d.stddev)},
+          {"min", JsonNumber(d.min)},
+          {"q1", JsonNumber(d.q1)},
+          {"median", JsonNumber(d.median)},
+          {"q3", JsonNumber(d.q3)},
+          {"max", JsonNumber(d.max)}};
+}
+
 double NumberFromJson(const nlohmann::json& json) {
   return json.is_null() ? std::numeric_limits<double>::infinity() : json.get<double>();
 }

@@ -12,6 +12,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "trajbench/results/statistics.h"
+
 namespace trajbench::detail {
 
 // For people (Markdown, the terminal): 7 significant digits; "inf", "-inf"; NaN as "-".
@@ -28,6 +30,10 @@ std::string CsvField(const std::string& text);
 
 // JSON has no infinity or NaN: a non-finite number is written as null ...
 nlohmann::json JsonNumber(double value);
+// A sample's descriptive statistics as report.json and compare --json write them: n, mean,
+// stddev, min, q1, median, q3, max (non-finite ones null).
+nlohmann::json ToJson(const Descriptive& d);
+
 // ... and null is read back as +inf (a cost never evaluated, the only non-finite value a result
 // file holds).
 double NumberFromJson(const nlohmann::json& json);

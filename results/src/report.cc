@@ -345,25 +345,18 @@ nlohmann::json ToJson(const Report& report) {
   for (const auto& problem : report.problems) {
     nlohmann::json cells = nlohmann::json::array();
     for (const auto& cell : problem.cells) {
-      const auto& v = cell.values;
-      cells.push_back({{"algorithm", cell.algorithm},
-                       {"n", v.n},
-                       {"mean", JsonNumber(v.mean)},
-                       {"stddev", JsonNumber(v.stddev)},
-                       {"min", JsonNumber(v.min)},
-                       {"q1", JsonNumber(v.q1)},
-                       {"median", JsonNumber(v.median)},
-                       {"q3", JsonNumber(v.q3)},
-                       {"max", JsonNumber(v.max)},
-                       {"feasible", cell.feasible},
-                       {"feasibility_rate", cell.feasibility_rate},
-                       {"successes", cell.successes},
-                       {"success_rate", cell.success_rate},
-                       {"mean_evaluations", cell.mean_evaluations},
-                       {"mean_seconds", cell.mean_seconds},
-                       {"gap_median", JsonNumber(cell.gap_median)},
-                       {"gap_best", JsonNumber(cell.gap_best)},
-                       {"versus_best", std::string(ToString(cell.versus_best))}});
+      nlohmann::json json = detail::ToJson(cell.values);  // n, mean, ..., max
+      json.update({{"algorithm", cell.algorithm},
+                   {"feasible", cell.feasible},
+                   {"feasibility_rate", cell.feasibility_rate},
+                   {"successes", cell.successes},
+                   {"success_rate", cell.success_rate},
+                   {"mean_evaluations", cell.mean_evaluations},
+                   {"mean_seconds", cell.mean_seconds},
+                   {"gap_median", JsonNumber(cell.gap_median)},
+                   {"gap_best", JsonNumber(cell.gap_best)},
+                   {"versus_best", std::string(ToString(cell.versus_best))}});
+      cells.push_back(std::move(json));
     }
     nlohmann::json comparisons = nlohmann::json::array();
     for (const auto& pair : problem.comparisons) {
