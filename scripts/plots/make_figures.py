@@ -771,39 +771,39 @@ def anytime_reference_text(problem):
             "(no best-known value)")
 
 
-def plot_ecdf(label, problem, colours):
-    """Runtime ECDF of one problem: fraction of (trial, target) pairs reached by budget b."""
+def ecdf_figure(curves, xlabel, title):
+    """An ECDF figure: `curves` as (points [[budget, fraction], ...], colour, legend label)
+    steps on a log budget axis."""
     fig, ax = plt.subplots(figsize=(7, 4.2))
-    for cell in problem["cells"]:
-        data = np.array(cell["ecdf"], dtype=float)
-        ax.plot(data[:, 0], data[:, 1], drawstyle="steps-post", linewidth=1.8,
-                color=colours.get(cell["algorithm"]), label=f"{cell['algorithm']} (AUC "
-                f"{cell['auc']:.3f})")
+    for points, colour, name in curves:
+        data = np.array(points, dtype=float)
+        ax.plot(data[:, 0], data[:, 1], drawstyle="steps-post", linewidth=1.8, color=colour,
+                label=name)
     ax.set_xscale("log")
     ax.set_ylim(-0.02, 1.02)
-    ax.set_xlabel("evaluations (log scale)")
+    ax.set_xlabel(xlabel)
     ax.set_ylabel("fraction of (trial, target) pairs")
-    ax.set_title(f"{label}: runtime ECDF over {len(problem['targets'])} targets")
+    ax.set_title(title)
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
     return fig
+
+
+def plot_ecdf(label, problem, colours):
+    """Runtime ECDF of one problem: fraction of (trial, target) pairs reached by budget b."""
+    curves = [(cell["ecdf"], colours.get(cell["algorithm"]),
+               f"{cell['algorithm']} (AUC {cell['auc']:.3f})") for cell in problem["cells"]]
+    return ecdf_figure(curves, "evaluations (log scale)",
+                       f"{label}: runtime ECDF over {len(problem['targets'])} targets")
 
 
 def plot_ecdf_aggregated(anytime, colours):
     """The ECDF over all problems, budget per dimension, each problem weighted equally."""
-    fig, ax = plt.subplots(figsize=(7, 4.2))
-    for agg in sorted(anytime["aggregated"], key=lambda a: a["rank"]):
-        data = np.array(agg["ecdf"], dtype=float)
-        ax.plot(data[:, 0], data[:, 1], drawstyle="steps-post", linewidth=1.8,
-                color=colours.get(agg["algorithm"]),
-                label=f"{agg['rank']}. {agg['algorithm']} (AUC {agg['auc']:.3f}, "
-                      f"{agg['problems']} problems)")
-    ax.set_xscale("log")
-    ax.set_ylim(-0.02, 1.02)
-    ax.set_xlabel("evaluations / dimension (log scale)")
-    ax.set_ylabel("fraction of (trial, target) pairs")
-    ax.set_title(f"runtime ECDF over {len(anytime['problems'])} problems")
-    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
-    return fig
+    curves = [(agg["ecdf"], colours.get(agg["algorithm"]),
+               f"{agg['rank']}. {agg['algorithm']} (AUC {agg['auc']:.3f}, "
+               f"{agg['problems']} problems)")
+              for agg in sorted(anytime["aggregated"], key=lambda a: a["rank"])]
+    return ecdf_figure(curves, "evaluations / dimension (log scale)",
+                       f"runtime ECDF over {len(anytime['problems'])} problems")
 
 
 def plot_ert(label, problem, colours):
