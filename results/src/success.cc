@@ -20,15 +20,10 @@ void SuccessOptions::Validate() const {
 }
 
 std::string_view ToString(ReferenceSource source) {
-  switch (source) {
-    case ReferenceSource::kReference:
-      return "reference";
-    case ReferenceSource::kBestKnown:
-      return "best_known";
-    case ReferenceSource::kBestFound:
-      return "best_found";
-  }
-  return "unknown";
+  // In the enum's order.
+  constexpr std::string_view kNames[] = {"reference", "best_known", "best_found"};
+  const auto i = static_cast<std::size_t>(source);
+  return i < std::size(kNames) ? kNames[i] : "unknown";
 }
 
 double ProblemReference::GapOf(double f) const {

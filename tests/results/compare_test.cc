@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "trajbench/core/error.h"
+#include "trial_fixture.h"
 
 namespace trajbench {
 namespace {
@@ -17,13 +18,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 TrialRecord Trial(const std::string& problem, const std::string& algorithm, int trial, double value,
                   bool feasible = true) {
-  TrialRecord record;
-  record.problem = problem;
-  record.algorithm = algorithm;
-  record.trial = trial;
+  TrialRecord record = fixture::MakeTrial(problem, algorithm, trial, value, feasible);
   record.seed = 1000 + trial;
-  record.feasible = feasible;
-  record.result.best_value = value;
   record.result.best_point = {value, -value};
   record.result.evaluations = 500;
   record.result.wall_seconds = 0.1;

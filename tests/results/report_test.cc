@@ -5,18 +5,14 @@
 #include <cmath>
 
 #include "trajbench/core/error.h"
+#include "trial_fixture.h"
 
 namespace trajbench {
 namespace {
 
 TrialRecord Trial(const std::string& problem, const std::string& algorithm, int trial, double value,
                   bool feasible = true) {
-  TrialRecord record;
-  record.problem = problem;
-  record.algorithm = algorithm;
-  record.trial = trial;
-  record.feasible = feasible;
-  record.result.best_value = value;
+  TrialRecord record = fixture::MakeTrial(problem, algorithm, trial, value, feasible);
   record.result.best_point = {value};
   record.result.evaluations = 1000;
   record.result.wall_seconds = 0.25;

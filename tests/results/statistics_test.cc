@@ -36,6 +36,21 @@ void ExpectInputError(F f, const std::string& fragment) {
   }
 }
 
+// U, the method and the p-values (two-sided, less, greater) of MannWhitneyU(x, y), against
+// scipy's (the command beside each call).
+struct PValues {
+  double two_sided, less, greater;
+};
+void ExpectMannWhitney(const std::vector<double>& x, const std::vector<double>& y, double u,
+                       MannWhitneyMethod method, const PValues& p) {
+  const MannWhitneyResult two = MannWhitneyU(x, y);
+  EXPECT_EQ(two.u, u);
+  EXPECT_EQ(two.method, method);
+  ExpectNear(two.p_value, p.two_sided);
+  ExpectNear(MannWhitneyU(x, y, Alternative::kLess).p_value, p.less);
+  ExpectNear(MannWhitneyU(x, y, Alternative::kGreater).p_value, p.greater);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Descriptive statistics
 
@@ -115,12 +130,8 @@ TEST(MannWhitneyU, ExactSmallSamples) {
   // [print(mannwhitneyu(x, y, alternative=a)) for a in ['two-sided', 'less', 'greater']]
   // U 17.0, p 0.1111111111111111 / 0.9682539682539684 / 0.05555555555555555
   const std::vector<double> x = {19, 22, 16, 29, 24}, y = {20, 11, 17, 12};
-  const MannWhitneyResult two = MannWhitneyU(x, y);
-  EXPECT_EQ(two.u, 17);
-  EXPECT_EQ(two.method, MannWhitneyMethod::kExact);
-  ExpectNear(two.p_value, 0.1111111111111111);
-  ExpectNear(MannWhitneyU(x, y, Alternative::kLess).p_value, 0.9682539682539684);
-  ExpectNear(MannWhitneyU(x, y, Alternative::kGreater).p_value, 0.05555555555555555);
+  ExpectMannWhitney(x, y, 17, MannWhitneyMethod::kExact,
+                    {0.1111111111111111, 0.9682539682539684, 0.05555555555555555});
 }
 
 TEST(MannWhitneyU, ExactWhenOneSampleHasEightOrFewer) {
@@ -130,12 +141,8 @@ TEST(MannWhitneyU, ExactWhenOneSampleHasEightOrFewer) {
   std::vector<double> x, y;
   for (int i = 0; i < 8; ++i) x.push_back(i * 0.5);
   for (int i = 0; i < 40; ++i) y.push_back(i * 0.37 + 0.01);
-  const MannWhitneyResult two = MannWhitneyU(x, y);
-  EXPECT_EQ(two.u, 42);
-  EXPECT_EQ(two.method, MannWhitneyMethod::kExact);
-  ExpectNear(two.p_value, 0.0005115741742245111);
-  ExpectNear(MannWhitneyU(x, y, Alternative::kLess).p_value, 0.00025578708711225556);
-  ExpectNear(MannWhitneyU(x, y, Alternative::kGreater).p_value, 0.9997772009430608);
+  ExpectMannWhitney(x, y, 42, MannWhitneyMethod::kExact,
+                    {0.0005115741742245111, 0.00025578708711225556, 0.9997772009430608});
   // Swapping the samples mirrors U and the one-sided alternatives.
   EXPECT_EQ(MannWhitneyU(y, x).u, 8 * 40 - 42);
   ExpectNear(MannWhitneyU(y, x, Alternative::kGreater).p_value, 0.00025578708711225556);
@@ -174,12 +181,8 @@ TEST(MannWhitneyU, TiesUseTheNormalApproximation) {
   // [print(mannwhitneyu(x, y, alternative=a)) for a in ['two-sided', 'less', 'greater']]
   // U 6.0, p 0.11390314458853068 / 0.05695157229426534 / 0.9613756091726351
   const std::vector<double> x = {1, 2, 2, 3, 4}, y = {2, 3, 3, 5, 6, 7};
-  const MannWhitneyResult two = MannWhitneyU(x, y);
-  EXPECT_EQ(two.u, 6);
-  EXPECT_EQ(two.method, MannWhitneyMethod::kAsymptotic);
-  ExpectNear(two.p_value, 0.11390314458853068);
-  ExpectNear(MannWhitneyU(x, y, Alternative::kLess).p_value, 0.05695157229426534);
-  ExpectNear(MannWhitneyU(x, y, Alternative::kGreater).p_value, 0.9613756091726351);
+  ExpectMannWhitney(x, y, 6, MannWhitneyMethod::kAsymptotic,
+                    {0.11390314458853068, 0.05695157229426534, 0.9613756091726351});
 }
 
 TEST(MannWhitneyU, LargeSamplesUseTheNormalApproximation) {
@@ -189,12 +192,8 @@ TEST(MannWhitneyU, LargeSamplesUseTheNormalApproximation) {
   std::vector<double> x, y;
   for (int i = 0; i < 30; ++i) x.push_back((i * 37 % 101) / 10.0);
   for (int i = 0; i < 25; ++i) y.push_back((i * 53 % 103) / 10.0 + 1);
-  const MannWhitneyResult two = MannWhitneyU(x, y);
-  EXPECT_EQ(two.u, 343);
-  EXPECT_EQ(two.method, MannWhitneyMethod::kAsymptotic);
-  ExpectNear(two.p_value, 0.594349797468928);
-  ExpectNear(MannWhitneyU(x, y, Alternative::kLess).p_value, 0.297174898734464);
-  ExpectNear(MannWhitneyU(x, y, Alternative::kGreater).p_value, 0.7086514534097603);
+  ExpectMannWhitney(x, y, 343, MannWhitneyMethod::kAsymptotic,
+                    {0.594349797468928, 0.297174898734464, 0.7086514534097603});
 }
 
 TEST(MannWhitneyU, ForcedMethods) {

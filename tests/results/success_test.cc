@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "trajbench/core/error.h"
+#include "trial_fixture.h"
 
 namespace trajbench {
 namespace {
@@ -15,12 +16,7 @@ ResultFolder FolderWithValues(const std::string& problem, std::vector<double> va
   folder.problems = {problem};
   folder.algorithms = {"A"};
   for (std::size_t t = 0; t < values.size(); ++t) {
-    TrialRecord record;
-    record.problem = problem;
-    record.algorithm = "A";
-    record.trial = static_cast<int>(t);
-    record.result.best_value = values[t];
-    folder.trials.push_back(record);
+    folder.trials.push_back(fixture::MakeTrial(problem, "A", static_cast<int>(t), values[t]));
   }
   return folder;
 }
