@@ -227,6 +227,11 @@ Manifest ManifestFromJson(const nlohmann::json& json, const std::string& where) 
       kMaxTrialsPerSpec) {
     throw InputError(fmt::format("{}: spec: more than {} trials in all", where, kMaxTrialsPerSpec));
   }
+  if (const auto* shard = root.Find("shard"); shard && !shard->is_null()) {
+    const Fields s = root.Object("shard");
+    const auto count = static_cast<int>(s.Integer("count", 1, std::numeric_limits<int>::max()));
+    m.shard = Shard{static_cast<int>(s.Integer("index", 0, count - 1)), count};
+  }
   if (const auto* info = root.Find("problem_info")) {
     const Fields all(*info, root.Name("problem_info"));
     for (const auto& [label, value] : info->items()) {

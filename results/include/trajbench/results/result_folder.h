@@ -35,6 +35,14 @@ struct ProblemInfo {
   std::optional<ReferenceInfo> reference;
 };
 
+// Shard `index` of `count` (0 <= index < count) of a spec's trials: `run --shard K/N` runs only
+// those and records it in the manifest (harness/shard.h has the assignment).
+struct Shard {
+  int index = 0;
+  int count = 1;
+  bool operator==(const Shard&) const = default;
+};
+
 // manifest.json, typed. `spec` keeps the resolved spec as written (the harness turns it back
 // into an ExperimentSpec); the fields below are what readers need from it.
 struct Manifest {
@@ -50,6 +58,7 @@ struct Manifest {
   std::vector<std::string> algorithms;              // labels, in the spec's order
   std::vector<std::string> algorithm_names;         // registry names, same order
   std::map<std::string, ProblemInfo> problem_info;  // by problem label
+  std::optional<Shard> shard;                       // a shard's folder (run --shard); else none
   nlohmann::json spec;
 };
 
