@@ -15,7 +15,7 @@ file(COPY_FILE ${CMAKE_CURRENT_BINARY_DIR}/figures_script.cc.new
 
 add_executable(trajbench trajbench/main.cc trajbench/compare.cc trajbench/eval.cc trajbench/export.cc
                          trajbench/export_ioh.cc trajbench/figures.cc trajbench/interrupt.cc
-                         trajbench/list.cc trajbench/reference.cc trajbench/report.cc trajbench/reproduce.cc
+                         trajbench/list.cc trajbench/merge.cc trajbench/reference.cc trajbench/report.cc trajbench/reproduce.cc
                          trajbench/robot.cc trajbench/run.cc
                          ${CMAKE_CURRENT_BINARY_DIR}/figures_script.cc)
 target_include_directories(trajbench PRIVATE trajbench)

@@ -26,6 +26,7 @@ Command AddListCommand(CLI::App& app, const Registries& registries);
 Command AddRunCommand(CLI::App& app, const Registries& registries);
 Command AddReproduceCommand(CLI::App& app, const Registries& registries);
 Command AddCompareCommand(CLI::App& app);
+Command AddMergeCommand(CLI::App& app);
 Command AddExportIohCommand(CLI::App& app);
 Command AddReportCommand(CLI::App& app, const Registries& registries);
 Command AddEvalCommand(CLI::App& app, const Registries& registries);

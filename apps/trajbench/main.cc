@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
       cli::AddExportCommand(app, registries),
       cli::AddExportIohCommand(app),
       cli::AddListCommand(app, registries),
+      cli::AddMergeCommand(app),
       cli::AddReferenceCommand(app, registries),
       cli::AddReportCommand(app, registries),
       cli::AddReproduceCommand(app, registries),
