@@ -39,6 +39,14 @@ find_package(NLopt 2.7 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math distributions
 find_package(Pagmo 2.18 REQUIRED)  # the pagmo2 peers (algorithms/src/pagmo_*.cc)
+# `mpirun -np N trajbench run` (issue #13; harness/src/mpi_runner.cc). On when an MPI is found
+# (Debian: libopenmpi-dev); OFF builds without any MPI header or library.
+find_package(MPI QUIET COMPONENTS CXX)  # the C API, called from C++
+option(TRAJBENCH_MPI "Run experiments across MPI ranks (mpirun); on when MPI is found" ${MPI_CXX_FOUND})
+if(TRAJBENCH_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "TRAJBENCH_MPI=ON but no MPI was found: apt-get install libopenmpi-dev "
+                      "openmpi-bin (scripts/setup.sh), or configure with -DTRAJBENCH_MPI=OFF")
+endif()
 
 if(TRAJBENCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer

@@ -32,8 +32,10 @@ add_executable(trajbench_tests
   algorithms/pso_test.cc
   algorithms/random_search_test.cc
   algorithms/staged_test.cc
+  harness/merge_test.cc
   harness/progress_test.cc
   harness/runner_test.cc
+  harness/shard_test.cc
   harness/task_export_test.cc
   harness/spec_test.cc
   harness/paper_test.cc
@@ -115,4 +117,17 @@ else()
   add_test(NAME python
            COMMAND bash -c "if py=$(bash '${PROJECT_SOURCE_DIR}/scripts/find_python.sh' numpy); then echo \"python: $py has numpy but the package was not built (TRAJBENCH_BUILD_PYTHON=OFF, or pybind11-dev / python3-dev missing: run scripts/setup.sh)\"; exit 1; fi; echo 'python: skipped: no Python interpreter with numpy (tried /usr/bin/python3, python3; install python3-numpy)'; exit 77")
   set_tests_properties(python PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+
+# Scale-out (issue #13; tests/harness/scale_out_test.sh): shards merged, and with MPI mpirun
+# -np 3 and 5 and killed ranks resumed, all against a single run (compare --mode exact).
+add_test(NAME scale_out.shards
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harness/scale_out_test.sh $<TARGET_FILE:trajbench> shards)
+set_tests_properties(scale_out.shards PROPERTIES LABELS scale_out TIMEOUT 120)
+if(TRAJBENCH_MPI)
+  add_test(NAME scale_out.mpi
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harness/scale_out_test.sh $<TARGET_FILE:trajbench> mpi
+                   ${MPIEXEC_EXECUTABLE})
+  # mpirun -np 5 on a 2-core machine: alone, so that the kill tests' timing holds.
+  set_tests_properties(scale_out.mpi PROPERTIES LABELS "scale_out;mpi" TIMEOUT 180 RUN_SERIAL ON)
 endif()

@@ -1,11 +1,15 @@
 #include <fmt/format.h>
 #include <fmt/std.h>
 
+#include <cstdlib>
+
 #include "commands.h"
 #include "flags.h"
 #include "interrupt.h"
 #include "trajbench/core/error.h"
+#include "trajbench/harness/mpi.h"
 #include "trajbench/harness/runner.h"
+#include "trajbench/harness/shard.h"
 #include "trajbench/results/report.h"
 
 namespace trajbench::cli {
@@ -53,6 +57,15 @@ struct SpecFlags {
   }
 };
 
+// --shard K/N, or auto from Slurm's array variables.
+Shard ParseShardFlag(const std::string& text) {
+  if (text != "auto") return ParseShard(text);
+  return ShardFromSlurm([](const char* name) -> std::optional<std::string> {
+    const char* value = std::getenv(name);
+    return value ? std::optional<std::string>(value) : std::nullopt;
+  });
+}
+
 }  // namespace
 
 Command AddRunCommand(CLI::App& app, const Registries& registries) {
@@ -62,35 +75,67 @@ Command AddRunCommand(CLI::App& app, const Registries& registries) {
   auto output = std::make_shared<std::string>();
   auto resume = std::make_shared<bool>(false);
   auto quiet = std::make_shared<bool>(false);
+  auto shard = std::make_shared<std::string>();
   flags->AddTo(command);
   command->add_option("-o,--output", *output, "result folder (created if missing)")->required();
   command->add_flag("--resume", *resume, "finish the trials missing from the result folder");
   command->add_flag("--quiet,-q", *quiet, "no progress display");
-  return {command, [=, &registries] {
-            ExperimentSpec spec;
-            try {
-              spec = flags->Build();
-            } catch (const InputError& e) {
-              throw InputError(flags->spec_file.empty() || std::string(e.what()).starts_with(flags->spec_file)
-                                   ? e.what()
-                                   : fmt::format("{}: {}", flags->spec_file, e.what()));
-            }
-            RunControl control{.resume = *resume, .quiet = *quiet,
-                               .stop = InstallInterruptHandler()};
-            const RunOutcome outcome = RunExperimentToFolder(spec, registries, *output, control);
-            if (outcome.stopped) {
-              fmt::print(stderr,
-                         "{}: {} of {} trials are in {}; run again with --resume to finish\n",
-                         InterruptedReason(), outcome.already_done + outcome.finished,
-                         outcome.total, *output);
-              return InterruptedExitCode();
-            }
-            fmt::print("{}", FormatTerminalTable(BuildReport(LoadResultFolder(*output))));
-            fmt::print("\n{} trials in {} ({} run now, {} already there{})\n", outcome.total,
-                       *output, outcome.finished, outcome.already_done,
-                       outcome.failed ? fmt::format(", {} failed", outcome.failed) : "");
-            return outcome.failed ? 1 : 0;
-          }};
+  command->add_option("--shard", *shard,
+                      "run only shard K of N (K/N, 0 <= K < N; 'auto': from Slurm's "
+                      "SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT); merge the folders after");
+  return {
+      command, [=, &registries] {
+        // Under mpirun every rank runs this; rank 0 alone prints (the workers end quietly
+        // with the code rank 0 reports).
+        const mpi::Session session;
+        ExperimentSpec spec;
+        RunControl control{.resume = *resume, .quiet = *quiet, .stop = InstallInterruptHandler()};
+        std::exception_ptr error;
+        try {
+          try {
+            spec = flags->Build();
+          } catch (const InputError& e) {
+            throw InputError(flags->spec_file.empty() ||
+                                     std::string(e.what()).starts_with(flags->spec_file)
+                                 ? e.what()
+                                 : fmt::format("{}: {}", flags->spec_file, e.what()));
+          }
+          if (!shard->empty()) control.shard = ParseShardFlag(*shard);
+        } catch (...) {
+          error = std::current_exception();
+        }
+        if (mpi::Rank() != 0) {
+          try {
+            mpi::Agree(error);
+            control.quiet = true;
+            control.progress = nullptr;
+            RunExperimentToFolder(spec, registries, *output, control);
+            return 0;
+          } catch (const mpi::WorkerExit& e) {
+            return e.code();
+          }
+        }
+        mpi::Agree(error);
+        const RunOutcome outcome = RunExperimentToFolder(spec, registries, *output, control);
+        if (outcome.mpi_workers > 0 && !*quiet) {
+          fmt::print(stderr,
+                     "mpi: {} ranks ({} workers); MPI overhead per trial (messages and "
+                     "serialising records): median {:.3f} ms, mean {:.3f} ms\n",
+                     outcome.mpi_workers + 1, outcome.mpi_workers, outcome.mpi_overhead_median_ms,
+                     outcome.mpi_overhead_mean_ms);
+        }
+        if (outcome.stopped) {
+          fmt::print(stderr, "{}: {} of {} trials are in {}; run again with --resume to finish\n",
+                     InterruptedReason(), outcome.already_done + outcome.finished, outcome.total,
+                     *output);
+          return InterruptedExitCode();
+        }
+        fmt::print("{}", FormatTerminalTable(BuildReport(LoadResultFolder(*output))));
+        fmt::print("\n{} trials in {} ({} run now, {} already there{})\n", outcome.total, *output,
+                   outcome.finished, outcome.already_done,
+                   outcome.failed ? fmt::format(", {} failed", outcome.failed) : "");
+        return outcome.failed ? 1 : 0;
+      }};
 }
 
 }  // namespace trajbench::cli

@@ -1,10 +1,9 @@
 #include "trajbench/harness/progress.h"
 
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <string>
-
-#include <fmt/format.h>
 
 namespace trajbench {
 namespace {
@@ -36,6 +35,11 @@ void ProgressDisplay::Advance() {
   if (now - last_print_ >= interval) Print(false);
 }
 
+void ProgressDisplay::SetNote(std::string note) {
+  std::lock_guard lock(mutex_);
+  note_ = std::move(note);
+}
+
 void ProgressDisplay::Finish() {
   std::lock_guard lock(mutex_);
   if (enabled_ && terminal_ && last_printed_ == done_) {
@@ -58,13 +62,13 @@ void ProgressDisplay::Print(bool final_line) {
   if (terminal_) {
     constexpr int kWidth = 30;
     const int filled = kWidth * percent / 100;
-    fmt::print(out_, "\r{:>5}/{} trials [{}{}] {:>3}%  elapsed {}  eta {} ", done_, total_,
-               std::string(filled, '#'), std::string(kWidth - filled, '.'), percent,
-               Clock(elapsed), eta);
+    fmt::print(out_, "\r{:>5}/{} trials [{}{}] {:>3}%  elapsed {}  eta {} {}", done_, total_,
+               std::string(filled, '#'), std::string(kWidth - filled, '.'), percent, Clock(elapsed),
+               eta, note_.empty() ? "" : note_ + " ");
     if (final_line) fmt::print(out_, "\n");
   } else {
-    fmt::print(out_, "progress: {}/{} trials ({}%), elapsed {}, eta {}\n", done_, total_, percent,
-               Clock(elapsed), eta);
+    fmt::print(out_, "progress: {}/{} trials ({}%), elapsed {}, eta {}{}\n", done_, total_, percent,
+               Clock(elapsed), eta, note_.empty() ? "" : ", " + note_);
   }
   std::fflush(out_);
 }

@@ -13,6 +13,7 @@
 #include <functional>
 #include <iterator>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
 #include <tuple>
@@ -22,6 +23,7 @@
 #include "trajbench/core/json.h"
 #include "trajbench/core/rng.h"
 #include "trajbench/core/version.h"
+#include "trajbench/harness/mpi.h"
 #include "trajbench/harness/progress.h"
 #include "trajbench/problems/committed_reference.h"
 
@@ -145,6 +147,28 @@ TrialRecord RunTrial(const ExperimentSpec& spec, const Problem& problem,
   return record;
 }
 
+// A trial's expected cost: budget x dimension (evaluations, each linear in the dimension).
+double ExpectedCost(const ExperimentSpec& spec,
+                    const std::vector<std::unique_ptr<Problem>>& problems, const Task& task) {
+  return static_cast<double>(spec.BudgetFor(spec.problems[task.problem])) *
+         problems[task.problem]->dimension();
+}
+
+// Indices of `tasks`, the longest expected first (ties keep the spec's order), so that the last
+// ones to finish are short and no core idles at the end while one long trial runs alone. The
+// order changes nothing else: each trial's seed is its own, and records are keyed.
+std::vector<std::size_t> LongestFirst(const ExperimentSpec& spec,
+                                      const std::vector<std::unique_ptr<Problem>>& problems,
+                                      const std::vector<Task>& tasks) {
+  std::vector<double> cost(tasks.size());
+  for (std::size_t i = 0; i < tasks.size(); ++i) cost[i] = ExpectedCost(spec, problems, tasks[i]);
+  std::vector<std::size_t> order(tasks.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t x, std::size_t y) { return cost[x] > cost[y]; });
+  return order;
+}
+
 // Runs `tasks` on at most spec.threads cores: W trials at once, each evaluating its batches
 // with spec.threads / W threads, so trial-level and population-level parallelism never
 // oversubscribe. `sink` is called (serialised) with each finished trial; stopped ones are
@@ -153,18 +177,7 @@ bool RunTasks(const ExperimentSpec& spec, const std::vector<std::unique_ptr<Prob
               const Registries& registries, const std::vector<Task>& tasks,
               const std::atomic<bool>* stop, const std::function<void(TrialRecord)>& sink) {
   if (tasks.empty()) return false;
-  // Long trials first, so that the last ones to finish are short and no core idles at the end
-  // while one long trial runs alone. The expected cost is budget x dimension; the order changes
-  // nothing else (each trial's seed is its own, and records are keyed, not positional).
-  std::vector<std::size_t> order(tasks.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  const auto expected_cost = [&](const Task& task) {
-    return static_cast<double>(spec.BudgetFor(spec.problems[task.problem])) *
-           problems[task.problem]->dimension();
-  };
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-    return expected_cost(tasks[x]) > expected_cost(tasks[y]);
-  });
+  const std::vector<std::size_t> order = LongestFirst(spec, problems, tasks);
   const int workers = std::min<int>(spec.threads, static_cast<int>(tasks.size()));
   const int threads_per_trial = std::max(1, spec.threads / workers);
   std::atomic<std::size_t> next{0};
@@ -288,6 +301,91 @@ nlohmann::json ManifestJson(const ExperimentSpec& spec,
   };
 }
 
+std::string DescribeShard(const std::optional<Shard>& shard) {
+  return shard ? fmt::format("as shard {}/{}", shard->index, shard->count) : "unsharded";
+}
+
+// The tasks of `chosen` in `shard` (all without one). The assignment is over the whole spec's
+// trials, so it is the same whatever --only or --resume leave to run.
+std::vector<Task> OfShard(const ExperimentSpec& spec,
+                          const std::vector<std::unique_ptr<Problem>>& problems,
+                          const std::vector<Task>& chosen, const std::optional<Shard>& shard) {
+  if (!shard) return chosen;
+  const std::vector<Task> all = AllTasks(spec);
+  std::vector<double> cost(all.size());
+  for (std::size_t i = 0; i < all.size(); ++i) cost[i] = ExpectedCost(spec, problems, all[i]);
+  const std::vector<int> assigned = AssignShards(cost, shard->count);
+  std::vector<Task> mine;
+  for (const Task& task : chosen) {
+    // AllTasks' order: problem, then algorithm, then trial.
+    const std::size_t index = (task.problem * spec.algorithms.size() + task.algorithm) *
+                                  static_cast<std::size_t>(spec.trials) +
+                              static_cast<std::size_t>(task.trial);
+    if (assigned[index] == shard->index) mine.push_back(task);
+  }
+  return mine;
+}
+
+// A worker rank of an mpirun launch: the same phase 1 as rank 0, then trials on request.
+RunOutcome ServeAsWorker(ExperimentSpec spec, const Registries& registries,
+                         const RunControl& control) {
+  std::vector<std::unique_ptr<Problem>> problems;
+  std::exception_ptr error;
+  try {
+    spec.Resolve(registries);
+    CheckTrialCounts(spec);
+    problems = BuildProblems(spec, registries);
+    ResolveBudgets(spec, problems, registries);
+    ValidateAgainstProblems(spec, problems, registries);
+  } catch (...) {
+    error = std::current_exception();
+  }
+  const std::string hash = error ? std::string() : SpecHash(spec);
+  const std::string root_hash = mpi::Broadcast(hash);
+  if (!error && !root_hash.empty() && root_hash != hash) {
+    error = std::make_exception_ptr(InputError(fmt::format(
+        "spec hash {} here, {} on rank 0: every rank must run the same spec with the same "
+        "trajbench build",
+        hash, root_hash)));
+  }
+  mpi::Agree(error);
+  mpi::Agree(nullptr);  // rank 0's folder
+  mpi::Serve([&](const mpi::WireTask& wire) {
+    mpi::TaskReply reply;
+    try {
+      if (wire.problem < 0 || static_cast<std::size_t>(wire.problem) >= problems.size() ||
+          wire.algorithm < 0 ||
+          static_cast<std::size_t>(wire.algorithm) >= spec.algorithms.size() || wire.trial < 0 ||
+          wire.trial >= spec.trials) {
+        throw std::runtime_error(fmt::format("task ({}, {}, {}) is not in the spec", wire.problem,
+                                             wire.algorithm, wire.trial));
+      }
+      const Task task{static_cast<std::size_t>(wire.problem),
+                      static_cast<std::size_t>(wire.algorithm), static_cast<int>(wire.trial)};
+      const auto start = std::chrono::steady_clock::now();
+      const TrialRecord record =
+          RunTrial(spec, *problems[task.problem], registries, task, spec.threads, control.stop);
+      reply.trial_seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (record.result.termination == Termination::kStopped) {
+        reply.status = mpi::TaskReply::kStopped;
+      } else {
+        reply.payload = ToJson(record).dump();
+      }
+    } catch (const InputError& e) {
+      reply = {mpi::TaskReply::kInputError, e.what(), 0.0};
+    } catch (const IoError& e) {
+      reply = {mpi::TaskReply::kIoError, e.what(), 0.0};
+    } catch (const std::exception& e) {
+      reply = {mpi::TaskReply::kFailed, e.what(), 0.0};
+    }
+    return reply;
+  });
+  RunOutcome outcome;
+  outcome.reporter = false;
+  return outcome;
+}
+
 }  // namespace
 
 std::unique_ptr<Algorithm> CreateAlgorithm(const Registries& registries, const AlgorithmSpec& spec,
@@ -299,64 +397,120 @@ std::unique_ptr<Algorithm> CreateAlgorithm(const Registries& registries, const A
 
 RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registries,
                                  const std::filesystem::path& dir, const RunControl& control) {
-  spec.Resolve(registries);
-  CheckTrialCounts(spec);
+  if (mpi::Active() && mpi::Rank() != 0) return ServeAsWorker(std::move(spec), registries, control);
+  const bool distributed = mpi::Active();
   const auto manifest_path = dir / "manifest.json";
   const auto trials_path = dir / "trials.jsonl";
-  // A first look without the lock, so a refused run leaves no lock file behind; the writer
-  // looks again once it holds the lock.
-  std::error_code ignored;
-  RefuseFolderState(dir, std::filesystem::exists(manifest_path, ignored),
-                    std::filesystem::exists(trials_path, ignored) &&
-                        std::filesystem::file_size(trials_path, ignored) > 0,
-                    control.resume);
-  const auto problems = BuildProblems(spec, registries);
-  ResolveBudgets(spec, problems, registries);
-  ValidateAgainstProblems(spec, problems, registries);
-
-  ResultWriter writer(dir);  // creates the folder and holds its lock until the run ends
-  const bool has_manifest = writer.has_manifest();
-  RefuseFolderState(dir, has_manifest, writer.has_trials(), control.resume);
-  std::set<TrialKey> done;
-  std::uintmax_t valid_bytes = 0;
-  RunOutcome outcome;
-  if (has_manifest) {
-    // Validated: a folder with duplicates, foreign labels or impossible counts is refused.
-    const ResultFolder folder = LoadResultFolder(dir);
-    const std::string hash = SpecHash(spec);
-    if (folder.info.spec_hash != hash) {
-      throw InputError(
-          fmt::format("{} was written by another spec (spec hash {} there, {} now); "
-                      "resume refused, nothing was changed",
-                      dir.string(), folder.info.spec_hash, hash));
-    }
-    for (const auto& record : folder.trials) {
-      done.insert({record.problem, record.algorithm, record.trial});
-    }
-    valid_bytes = folder.valid_bytes;
+  std::vector<std::unique_ptr<Problem>> problems;
+  // Phase 1, on every rank alike: the spec and its problems.
+  std::exception_ptr error;
+  try {
+    spec.Resolve(registries);
+    CheckTrialCounts(spec);
+    // A first look without the lock, so a refused run leaves no lock file behind; the writer
+    // looks again once it holds the lock.
+    std::error_code ignored;
+    RefuseFolderState(dir, std::filesystem::exists(manifest_path, ignored),
+                      std::filesystem::exists(trials_path, ignored) &&
+                          std::filesystem::file_size(trials_path, ignored) > 0,
+                      control.resume);
+    problems = BuildProblems(spec, registries);
+    ResolveBudgets(spec, problems, registries);
+    ValidateAgainstProblems(spec, problems, registries);
+  } catch (...) {
+    error = std::current_exception();
   }
+  if (distributed) mpi::Broadcast(error ? std::string() : SpecHash(spec));
+  mpi::Agree(error);
 
-  const std::vector<Task> chosen = ChosenTasks(spec, control.only_algorithms);
-  outcome.total = static_cast<int>(chosen.size());
+  // Phase 2, on rank 0 alone: the folder.
+  std::optional<ResultWriter> writer;
   std::vector<Task> tasks;
-  for (const Task& task : chosen) {
-    if (!done.count({spec.problems[task.problem].label, spec.algorithms[task.algorithm].label,
-                     task.trial})) {
-      tasks.push_back(task);
+  RunOutcome outcome;
+  try {
+    writer.emplace(dir);  // creates the folder and holds its lock until the run ends
+    const bool has_manifest = writer->has_manifest();
+    RefuseFolderState(dir, has_manifest, writer->has_trials(), control.resume);
+    std::set<TrialKey> done;
+    std::uintmax_t valid_bytes = 0;
+    if (has_manifest) {
+      // Validated: a folder with duplicates, foreign labels or impossible counts is refused.
+      const ResultFolder folder = LoadResultFolder(dir);
+      const std::string hash = SpecHash(spec);
+      if (folder.info.spec_hash != hash) {
+        throw InputError(
+            fmt::format("{} was written by another spec (spec hash {} there, {} now); "
+                        "resume refused, nothing was changed",
+                        dir.string(), folder.info.spec_hash, hash));
+      }
+      if (folder.info.shard != control.shard) {
+        throw InputError(fmt::format(
+            "{} was written {}, and this run is {}; resume with the same --shard, or merge the "
+            "shards first (nothing was changed)",
+            dir.string(), DescribeShard(folder.info.shard), DescribeShard(control.shard)));
+      }
+      for (const auto& record : folder.trials) {
+        done.insert({record.problem, record.algorithm, record.trial});
+      }
+      valid_bytes = folder.valid_bytes;
     }
+    const std::vector<Task> chosen =
+        OfShard(spec, problems, ChosenTasks(spec, control.only_algorithms), control.shard);
+    outcome.total = static_cast<int>(chosen.size());
+    for (const Task& task : chosen) {
+      if (!done.count({spec.problems[task.problem].label, spec.algorithms[task.algorithm].label,
+                       task.trial})) {
+        tasks.push_back(task);
+      }
+    }
+    outcome.already_done = outcome.total - static_cast<int>(tasks.size());
+    if (!has_manifest) {
+      nlohmann::json manifest = ManifestJson(spec, problems);
+      if (control.shard) {
+        manifest["shard"] = {{"index", control.shard->index}, {"count", control.shard->count}};
+      }
+      writer->WriteManifest(manifest);
+    }
+    writer->OpenTrials(valid_bytes);  // drops a line a killed run left cut short
+  } catch (...) {
+    error = std::current_exception();
   }
-  outcome.already_done = outcome.total - static_cast<int>(tasks.size());
-  if (!has_manifest) writer.WriteManifest(ManifestJson(spec, problems));
-  writer.OpenTrials(valid_bytes);  // drops a line a killed run left cut short
+  mpi::Agree(error);
 
   ProgressDisplay progress(outcome.total, outcome.already_done, control.progress, !control.quiet);
-  outcome.stopped =
-      RunTasks(spec, problems, registries, tasks, control.stop, [&](TrialRecord record) {
-        writer.Append(record);
-        ++outcome.finished;
-        if (record.result.termination == Termination::kFailed) ++outcome.failed;
-        progress.Advance();
-      });
+  const auto sink = [&](TrialRecord record) {
+    writer->Append(record);
+    ++outcome.finished;
+    if (record.result.termination == Termination::kFailed) ++outcome.failed;
+    progress.Advance();
+  };
+  if (!distributed) {
+    outcome.stopped = RunTasks(spec, problems, registries, tasks, control.stop, sink);
+  } else {
+    std::vector<mpi::WireTask> wire;
+    for (const std::size_t i : LongestFirst(spec, problems, tasks)) {
+      wire.push_back({static_cast<std::int64_t>(tasks[i].problem),
+                      static_cast<std::int64_t>(tasks[i].algorithm), tasks[i].trial});
+    }
+    mpi::ScheduleStats stats;
+    outcome.stopped = mpi::Schedule(
+        wire, control.stop,
+        [&](const mpi::WireTask&, const mpi::TaskReply& reply) {
+          sink(TrialRecordFromJson(ParseJson(reply.payload, "a worker's record")));
+        },
+        [&](int busy, int workers) {
+          progress.SetNote(fmt::format("{}/{} ranks busy", busy, workers));
+        },
+        &stats);
+    outcome.mpi_workers = stats.workers;
+    if (auto& o = stats.overhead_seconds; !o.empty()) {
+      std::sort(o.begin(), o.end());
+      outcome.mpi_overhead_median_ms = 1e3 * o[o.size() / 2];
+      double sum = 0;
+      for (const double x : o) sum += x;
+      outcome.mpi_overhead_mean_ms = 1e3 * sum / static_cast<double>(o.size());
+    }
+  }
   progress.Finish();
   return outcome;
 }

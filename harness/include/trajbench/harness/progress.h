@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <mutex>
+#include <string>
 
 namespace trajbench {
 
@@ -13,6 +14,8 @@ class ProgressDisplay {
   ProgressDisplay(int total, int already_done, std::FILE* out, bool enabled);
   void Advance();  // one more trial finished
   void Finish();   // the last line
+  // Shown after the counts from the next line on ("3/4 ranks busy" under mpirun).
+  void SetNote(std::string note);
 
  private:
   void Print(bool final_line);
@@ -20,6 +23,7 @@ class ProgressDisplay {
   std::mutex mutex_;
   int total_, done_, done_at_start_;
   int last_printed_ = -1;  // trials done at the last line printed
+  std::string note_;
   std::FILE* out_;
   bool enabled_, terminal_;
   std::chrono::steady_clock::time_point start_, last_print_;

@@ -4,11 +4,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "trajbench/core/algorithm.h"
 #include "trajbench/harness/registries.h"
+#include "trajbench/harness/shard.h"
 #include "trajbench/harness/spec.h"
 #include "trajbench/results/trial_record.h"
 
@@ -22,6 +24,9 @@ struct RunControl {
   // Run only the trials of these algorithm labels (empty: all). The folder still holds the
   // whole spec, so a later run without the filter, with `resume`, completes it.
   std::vector<std::string> only_algorithms;
+  // Run only this shard's trials (harness/shard.h) and record it in the manifest; a resumed
+  // folder must have been written for the same shard.
+  std::optional<Shard> shard;
 };
 
 struct RunOutcome {
@@ -30,6 +35,12 @@ struct RunOutcome {
   int finished = 0;      // run and written now
   int failed = 0;        // of those, ended with an error (recorded, the run went on)
   bool stopped = false;  // the stop flag ended the run early; the missing trials can resume
+  // Under mpirun with more than one rank: false on the workers (rank 0 alone reports), and on
+  // rank 0 the workers' count and the MPI overhead per trial (mpi::ScheduleStats), its median
+  // and mean in ms.
+  bool reporter = true;
+  int mpi_workers = 0;
+  double mpi_overhead_median_ms = 0.0, mpi_overhead_mean_ms = 0.0;
 };
 
 // Runs `spec` into the result folder `dir`: manifest.json first, then one line of trials.jsonl
@@ -37,6 +48,11 @@ struct RunOutcome {
 // already holds results is refused unless `control.resume`, which runs only the missing trials
 // and refuses a folder whose spec hash differs. Throws InputError before any trial for a bad
 // spec or folder.
+//
+// Under mpirun with more than one rank (an mpi::Session initialised MPI), every rank calls it
+// with the same spec: rank 0 checks the folder, hands trials out one at a time to the workers
+// as they ask, longest expected first, and alone writes; each worker builds the problems once
+// and runs its trials with spec.threads threads. Errors are agreed on by all ranks (mpi.h).
 RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registries,
                                  const std::filesystem::path& dir, const RunControl& control = {});
 
