@@ -23,3 +23,8 @@ trajbench_warnings(trajbench_external_client)
 add_executable(trajbench_reference3d reference3d.cc)
 target_link_libraries(trajbench_reference3d PRIVATE trajbench::reference)
 trajbench_warnings(trajbench_reference3d)
+# The scale-out schedules (dynamic MPI, static shards) simulated on a result folder's trial
+# times, run by hand: trajbench_schedule_sim DIR [--repeat R] [RANKS...] (README, Scale-out).
+add_executable(trajbench_schedule_sim schedule_sim.cc)
+target_link_libraries(trajbench_schedule_sim PRIVATE trajbench::harness)
+trajbench_warnings(trajbench_schedule_sim)

@@ -119,10 +119,12 @@ Command AddRunCommand(CLI::App& app, const Registries& registries) {
         const RunOutcome outcome = RunExperimentToFolder(spec, registries, *output, control);
         if (outcome.mpi_workers > 0 && !*quiet) {
           fmt::print(stderr,
-                     "mpi: {} ranks ({} workers); MPI overhead per trial (messages and "
-                     "serialising records): median {:.3f} ms, mean {:.3f} ms\n",
+                     "mpi: {} ranks ({} workers); MPI overhead per trial (round trip beyond the "
+                     "trial: messages and serialising): median {:.3f} ms, mean {:.3f} ms; "
+                     "serialising {:.3f} ms; rank 0 parses and writes a record in {:.3f} ms\n",
                      outcome.mpi_workers + 1, outcome.mpi_workers, outcome.mpi_overhead_median_ms,
-                     outcome.mpi_overhead_mean_ms);
+                     outcome.mpi_overhead_mean_ms, outcome.mpi_serialise_median_ms,
+                     outcome.mpi_handle_median_ms);
         }
         if (outcome.stopped) {
           fmt::print(stderr, "{}: {} of {} trials are in {}; run again with --resume to finish\n",

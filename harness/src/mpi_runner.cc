@@ -41,6 +41,7 @@ struct ReplyHeader {
   WireTask task;
   std::int32_t status = 0;
   double trial_seconds = 0.0;
+  double serialise_seconds = 0.0;
 };
 
 void Check(int code, const char* what) {
@@ -49,7 +50,8 @@ void Check(int code, const char* what) {
 }
 
 void SendReply(const WireTask& task, const TaskReply& reply) {
-  ReplyHeader header{task, static_cast<std::int32_t>(reply.status), reply.trial_seconds};
+  ReplyHeader header{task, static_cast<std::int32_t>(reply.status), reply.trial_seconds,
+                     reply.serialise_seconds};
   std::string buffer(sizeof header + reply.payload.size(), '\0');
   std::memcpy(buffer.data(), &header, sizeof header);
   std::memcpy(buffer.data() + sizeof header, reply.payload.data(), reply.payload.size());
@@ -198,12 +200,13 @@ bool Schedule(const std::vector<WireTask>& tasks, const std::atomic<bool>* stop,
       if (header.task.problem >= 0) {  // a reply, not the first request
         --busy;
         TaskReply reply{static_cast<TaskReply::Status>(header.status), buffer.substr(sizeof header),
-                        header.trial_seconds};
+                        header.trial_seconds, header.serialise_seconds};
         if (reply.status == TaskReply::kDone) {
           const double round_trip =
               std::chrono::duration<double>(received - sent_at[static_cast<std::size_t>(worker)])
                   .count();
           local.overhead_seconds.push_back(std::max(0.0, round_trip - reply.trial_seconds));
+          local.serialise_seconds.push_back(reply.serialise_seconds);
           if (!error) {
             try {
               on_reply(header.task, reply);
@@ -211,6 +214,8 @@ bool Schedule(const std::vector<WireTask>& tasks, const std::atomic<bool>* stop,
               error = std::current_exception();
             }
           }
+          local.handle_seconds.push_back(
+              std::chrono::duration<double>(Clock::now() - received).count());
         } else if (reply.status == TaskReply::kStopped) {
           stopped = true;
         } else if (!error) {

@@ -370,7 +370,10 @@ RunOutcome ServeAsWorker(ExperimentSpec spec, const Registries& registries,
       if (record.result.termination == Termination::kStopped) {
         reply.status = mpi::TaskReply::kStopped;
       } else {
+        const auto serialise = std::chrono::steady_clock::now();
         reply.payload = ToJson(record).dump();
+        reply.serialise_seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - serialise).count();
       }
     } catch (const InputError& e) {
       reply = {mpi::TaskReply::kInputError, e.what(), 0.0};
@@ -503,13 +506,20 @@ RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registri
         },
         &stats);
     outcome.mpi_workers = stats.workers;
-    if (auto& o = stats.overhead_seconds; !o.empty()) {
-      std::sort(o.begin(), o.end());
-      outcome.mpi_overhead_median_ms = 1e3 * o[o.size() / 2];
-      double sum = 0;
-      for (const double x : o) sum += x;
-      outcome.mpi_overhead_mean_ms = 1e3 * sum / static_cast<double>(o.size());
-    }
+    const auto median_ms = [](std::vector<double> x) {
+      if (x.empty()) return 0.0;
+      std::sort(x.begin(), x.end());
+      return 1e3 * x[x.size() / 2];
+    };
+    outcome.mpi_overhead_median_ms = median_ms(stats.overhead_seconds);
+    outcome.mpi_serialise_median_ms = median_ms(stats.serialise_seconds);
+    outcome.mpi_handle_median_ms = median_ms(stats.handle_seconds);
+    double sum = 0;
+    for (const double x : stats.overhead_seconds) sum += x;
+    outcome.mpi_overhead_mean_ms =
+        stats.overhead_seconds.empty()
+            ? 0.0
+            : 1e3 * sum / static_cast<double>(stats.overhead_seconds.size());
   }
   progress.Finish();
   return outcome;

@@ -68,8 +68,9 @@ struct TaskReply {
     kFailed = 70
   };
   Status status = kDone;
-  std::string payload;         // the record as one JSON line (kDone) or the error's message
-  double trial_seconds = 0.0;  // the trial's own time on the worker, outside the messages
+  std::string payload;             // the record as one JSON line (kDone) or the error's message
+  double trial_seconds = 0.0;      // the trial's own time on the worker, outside the messages
+  double serialise_seconds = 0.0;  // the worker's time to turn the record into its JSON line
 };
 
 // Per trial, overhead = the wall time from rank 0 sending the task to receiving the record,
@@ -77,7 +78,9 @@ struct TaskReply {
 // wait for rank 0 and the worker to be scheduled (which a loaded machine lengthens).
 struct ScheduleStats {
   int workers = 0;
-  std::vector<double> overhead_seconds;  // one per trial sent back, in arrival order
+  std::vector<double> overhead_seconds;   // one per trial sent back, in arrival order
+  std::vector<double> serialise_seconds;  // of those, the worker's serialising
+  std::vector<double> handle_seconds;     // rank 0's on_reply (parse and write the record)
 };
 
 // Rank 0: hands `tasks` out in order, one at a time, to whichever worker asks next (a worker

@@ -41,6 +41,8 @@ struct RunOutcome {
   bool reporter = true;
   int mpi_workers = 0;
   double mpi_overhead_median_ms = 0.0, mpi_overhead_mean_ms = 0.0;
+  double mpi_serialise_median_ms = 0.0;  // of the overhead, the worker's serialising
+  double mpi_handle_median_ms = 0.0;     // rank 0's parsing and writing of a record
 };
 
 // Runs `spec` into the result folder `dir`: manifest.json first, then one line of trials.jsonl
