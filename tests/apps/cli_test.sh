@@ -29,7 +29,7 @@ expect 0 "list the registered" -- list --help
 expect 0 "^random" -- list algorithms
 expect 0 "batch \(int, default 100\)" -- list algorithms
 expect 0 "^sphere" -- list problems
-expect 2 "unknown command 'fly'; valid commands: compare, eval, export, export-ioh, list, reference, report, reproduce, robot, run" -- fly
+expect 2 "unknown command 'fly'; valid commands: compare, eval, export, export-ioh, list, merge, reference, report, reproduce, robot, run" -- fly
 expect 2 "robots not in \{problems,algorithms\}" -- list robots
 out=$scratch/out
 # trajbench reference (issue #10): bad input is refused with exit 2.
