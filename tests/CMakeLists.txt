@@ -124,8 +124,9 @@ endif()
 add_test(NAME scale_out.shards
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harness/scale_out_test.sh $<TARGET_FILE:trajbench> shards)
 set_tests_properties(scale_out.shards PROPERTIES LABELS scale_out TIMEOUT 120)
-# Not under the sanitizers: OpenMPI's own allocations, never freed, are leaks to ASan's
-# detect_leaks=1 (make sanitize), which would fail every rank at exit.
+# Not under the sanitizers, as a precaution (not tried: this branch did not build them):
+# OpenMPI keeps allocations it never frees, which ASan's detect_leaks=1 (make sanitize) would
+# report at every rank's exit.
 if(TRAJBENCH_MPI AND NOT TRAJBENCH_SANITIZE AND NOT TRAJBENCH_TSAN)
   add_test(NAME scale_out.mpi
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harness/scale_out_test.sh $<TARGET_FILE:trajbench> mpi
