@@ -284,11 +284,17 @@ std::string FormatMarkdown(const Report& report) {
     for (std::size_t i : order) {
       out += fmt::format("| {} | {:.3f} |\n", a.algorithms[i], a.friedman.mean_ranks[i]);
     }
+    // F is undefined when every problem ranks the algorithms alike (chi2 = N (k - 1)).
+    const std::string iman_davenport =
+        std::isnan(a.friedman.iman_davenport_f)
+            ? std::string("Iman-Davenport F undefined (every problem ranks the algorithms alike)")
+            : fmt::format("Iman-Davenport F = {:.4f}, p = {}", a.friedman.iman_davenport_f,
+                          Probability(a.friedman.iman_davenport_p_value));
     out += fmt::format(
-        "\nFriedman chi2 = {:.4f}, p = {}; Iman-Davenport F = {:.4f}, p = {}; Nemenyi critical "
-        "difference (alpha {:g}) = {:.3f}.\n",
-        a.friedman.chi_square, Probability(a.friedman.p_value), a.friedman.iman_davenport_f,
-        Probability(a.friedman.iman_davenport_p_value), a.alpha, a.critical_difference);
+        "\nFriedman chi2 = {:.4f}, p = {}; {}; Nemenyi critical difference (alpha {:g}) = "
+        "{:.3f}.\n",
+        a.friedman.chi_square, Probability(a.friedman.p_value), iman_davenport, a.alpha,
+        a.critical_difference);
     std::vector<std::string> different;
     for (std::size_t i = 0; i < a.algorithms.size(); ++i) {
       for (std::size_t j = i + 1; j < a.algorithms.size(); ++j) {
@@ -396,7 +402,7 @@ nlohmann::json ToJson(const Report& report) {
               {"chi_square", a.friedman.chi_square},
               {"p_value", a.friedman.p_value},
               {"iman_davenport_f", JsonNumber(a.friedman.iman_davenport_f)},
-              {"iman_davenport_p_value", a.friedman.iman_davenport_p_value},
+              {"iman_davenport_p_value", JsonNumber(a.friedman.iman_davenport_p_value)},
               {"critical_difference", JsonNumber(a.critical_difference)},
               {"alpha", a.alpha}};
   }

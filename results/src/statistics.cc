@@ -335,11 +335,12 @@ FriedmanResult FriedmanTest(const Eigen::Ref<const Eigen::MatrixXd>& values) {
       boost::math::chi_squared_distribution<double>(k - 1), std::max(result.chi_square, 0.0)));
 
   // Iman and Davenport (1980); Demšar (2006) eq. (4). chi2 reaches N (k - 1) when every block
-  // ranks the treatments alike; allow for rounding there.
+  // ranks the treatments alike (always so with N = 2 blocks of k = 2): F's denominator is 0 and
+  // F is undefined there (NaN), not an infinitely strong result; allow for rounding.
   const double denominator = n * (k - 1) - result.chi_square;
   if (denominator <= 1e-12 * n * (k - 1)) {
-    result.iman_davenport_f = kInf;
-    result.iman_davenport_p_value = 0;
+    result.iman_davenport_f = std::numeric_limits<double>::quiet_NaN();
+    result.iman_davenport_p_value = std::numeric_limits<double>::quiet_NaN();
   } else {
     result.iman_davenport_f = std::max((n - 1) * result.chi_square / denominator, 0.0);
     result.iman_davenport_p_value = boost::math::cdf(boost::math::complement(

@@ -7,8 +7,8 @@
 namespace trajbench {
 namespace {
 
-TrialRecord Trial(const std::string& problem, const std::string& algorithm, int trial,
-                  double value, bool feasible = true) {
+TrialRecord Trial(const std::string& problem, const std::string& algorithm, int trial, double value,
+                  bool feasible = true) {
   TrialRecord record;
   record.problem = problem;
   record.algorithm = algorithm;
@@ -121,6 +121,22 @@ TEST(FormatMarkdown, HasATablePerProblemBoldBestAndALegend) {
   EXPECT_NE(md.find("| worse |"), std::string::npos);
   EXPECT_NE(md.find("### Legend"), std::string::npos);
   EXPECT_NE(md.find("Nemenyi critical difference"), std::string::npos);
+}
+
+TEST(FormatMarkdown, SaysIfImanDavenportIsUndefined) {
+  // "good" beats "bad" on both problems: chi2 = N (k - 1) = 2, F's denominator is 0.
+  const Report report = BuildReport(Folder());
+  ASSERT_TRUE(report.across.has_value());
+  EXPECT_DOUBLE_EQ(report.across->friedman.chi_square, 2.0);
+  const std::string md = FormatMarkdown(report);
+  EXPECT_NE(md.find("Friedman chi2 = 2.0000, p = 0.1573; Iman-Davenport F undefined (every "
+                    "problem ranks the algorithms alike); Nemenyi"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("F = inf"), std::string::npos) << md;
+  const auto json = ToJson(report);
+  EXPECT_TRUE(json["across"]["iman_davenport_f"].is_null());
+  EXPECT_TRUE(json["across"]["iman_davenport_p_value"].is_null());
 }
 
 TEST(FormatCsv, IsTidyLongForm) {

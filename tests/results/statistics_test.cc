@@ -382,14 +382,14 @@ TEST(FriedmanTest, TwoTreatments) {
 
 TEST(FriedmanTest, PerfectAgreementAndAllTied) {
   // Every block ranks alike: print(friedmanchisquare([1,2,3],[2,3,4],[3,4,5],[4,5,6]))
-  //   -> statistic 9.0 = N (k - 1), p 0.02929088653488826; Iman-Davenport F = 9*2/0 = inf
+  //   -> statistic 9.0 = N (k - 1), p 0.02929088653488826; Iman-Davenport F = 9*2/0: undefined
   Eigen::MatrixXd alike(3, 4);
   alike << 1, 2, 3, 4, 2, 3, 4, 5, 3, 4, 5, 6;
   const FriedmanResult r = FriedmanTest(alike);
   ExpectNear(r.chi_square, 9.0);
   ExpectNear(r.p_value, 0.02929088653488826);
-  EXPECT_EQ(r.iman_davenport_f, kInf);
-  EXPECT_EQ(r.iman_davenport_p_value, 0);
+  EXPECT_TRUE(std::isnan(r.iman_davenport_f));
+  EXPECT_TRUE(std::isnan(r.iman_davenport_p_value));
   EXPECT_EQ(r.mean_ranks, (std::vector<double>{1, 2, 3, 4}));
 
   // Every block wholly tied: scipy gives NaN (0/0); we say "no difference".

@@ -116,14 +116,15 @@ struct FriedmanResult {
   double chi_square = 0;           // tie-corrected Friedman statistic, k - 1 df
   double p_value = 1;
   double iman_davenport_f = 0;  // (N - 1) chi2 / (N (k - 1) - chi2), Iman and Davenport (1980)
-  double iman_davenport_p_value = 1;  // F distribution, (k - 1, (k - 1)(N - 1)) df
+  double iman_davenport_p_value = 1;  // F distribution, (k - 1, (k - 1)(N - 1)) df; NaN with F
 };
 
 // The Friedman test on a blocks x treatments matrix (problems x algorithms, lower is better),
 // as scipy.stats.friedmanchisquare(*columns) with its tie correction. Needs N >= 2 blocks and
 // k >= 2 treatments (scipy refuses k = 2; the statistic is the same formula). When every block
 // is wholly tied scipy returns NaN (0/0); this returns chi2 = F = 0 and p = 1 (no evidence of
-// any difference). When every block ranks the treatments the same way, F is +inf and its p 0.
+// any difference). When every block ranks the treatments the same way (chi2 = N (k - 1)),
+// Iman-Davenport's F divides by zero: F and its p are NaN, "undefined"; chi2 and p still hold.
 FriedmanResult FriedmanTest(const Eigen::Ref<const Eigen::MatrixXd>& values);
 
 // Nemenyi's critical difference of mean ranks, Demšar (2006) eq. (5):
