@@ -68,6 +68,7 @@ add_subdirectory(reference)
 add_subdirectory(algorithms)
 add_subdirectory(harness)
 add_subdirectory(results)
+add_subdirectory(cli)
 add_subdirectory(apps)
 set(TRAJBENCH_PYTHON_ENABLED OFF)
 if(TRAJBENCH_BUILD_PYTHON)
@@ -75,6 +76,8 @@ if(TRAJBENCH_BUILD_PYTHON)
 endif()
 
 if(TRAJBENCH_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  add_subdirectory(testing)
   enable_testing()
   add_subdirectory(tests)
 endif()
@@ -89,6 +92,10 @@ endif()
 include(CMakePackageConfigHelpers)
 install(EXPORT trajbenchTargets NAMESPACE trajbench::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trajbench)
+if(TRAJBENCH_BUILD_TESTS)  # the conformance kit, trajbench::testing
+  install(EXPORT trajbenchTestingTargets NAMESPACE trajbench::
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trajbench)
+endif()
 configure_package_config_file(cmake/trajbenchConfig.cmake.in
                               ${CMAKE_CURRENT_BINARY_DIR}/trajbenchConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trajbench)
@@ -96,4 +103,5 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/trajbenchConfigVers
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/trajbenchConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/trajbenchConfigVersion.cmake
+              cmake/TrajbenchPlugin.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trajbench)

@@ -1,8 +1,12 @@
-# trajbench_library(NAME SOURCES... [DEPENDS targets...])
+# trajbench_library(NAME SOURCES... [DEPENDS targets...] [EXPORT set])
 # One static library per top-level folder: trajbench_NAME, aliased trajbench::NAME, with its
-# public headers in NAME/include/trajbench/NAME/, installed and exported.
+# public headers in NAME/include/trajbench/NAME/, installed and exported (into trajbenchTargets
+# unless EXPORT names another set).
 function(trajbench_library name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  cmake_parse_arguments(ARG "" "EXPORT" "SOURCES;DEPENDS" ${ARGN})
+  if(NOT ARG_EXPORT)
+    set(ARG_EXPORT trajbenchTargets)
+  endif()
   set(target trajbench_${name})
   add_library(${target} STATIC ${ARG_SOURCES})
   add_library(trajbench::${name} ALIAS ${target})
@@ -13,7 +17,7 @@ function(trajbench_library name)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${target} PUBLIC ${ARG_DEPENDS})
   trajbench_warnings(${target})
-  install(TARGETS ${target} EXPORT trajbenchTargets
+  install(TARGETS ${target} EXPORT ${ARG_EXPORT}
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()

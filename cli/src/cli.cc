@@ -1,24 +1,51 @@
-// trajbench: benchmarking optimisation algorithms on delta-robot trajectory planning.
-// This file only parses the command line; every command calls library code.
+// The stock command line (trajbench/cli/cli.h): parses arguments, loads plugins, and hands each
+// command to library code.
+
+#include "trajbench/cli/cli.h"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <new>
 
 #include "commands.h"
+#include "plugin_loader.h"
 #include "trajbench/core/error.h"
 #include "trajbench/core/version.h"
 
-int main(int argc, char** argv) {
-  using namespace trajbench;
+namespace trajbench {
+
+int RunCli(int argc, char** argv, const Registries& given) {
+  // Plugins are loaded, and their errors reported, before any command is parsed or run.
+  std::vector<char*> arguments(argv, argv + argc);
+  Registries registries = given;
+  std::vector<PluginRecord> plugins;
+  try {
+    plugins = cli::LoadPlugins(
+        cli::TakePluginArguments(arguments, std::getenv("TRAJBENCH_PLUGINS")), registries);
+  } catch (const InputError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    fmt::print(stderr, "nothing was run\n");
+    return kExitInputError;
+  } catch (const IoError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kExitIoError;
+  }
+  argc = static_cast<int>(arguments.size());
+  argv = arguments.data();
+
   CLI::App app{"trajbench: benchmark optimisation algorithms on robot trajectory planning"};
   app.set_version_flag("--version", std::string(kVersion));
   app.require_subcommand(1);
-  const Registries& registries = Registries::Builtin();
+  // Taken out of argv above; declared here so that --help shows it.
+  std::vector<std::string> shown_plugins;
+  app.add_option("--plugin", shown_plugins,
+                 "load a plugin (a shared library built with trajbench_add_plugin) before the "
+                 "command; repeatable; TRAJBENCH_PLUGINS adds a :-separated list");
   std::vector<cli::Command> commands = {
       cli::AddCompareCommand(app),
       cli::AddEvalCommand(app, registries),
@@ -29,7 +56,7 @@ int main(int argc, char** argv) {
       cli::AddReportCommand(app, registries),
       cli::AddReproduceCommand(app, registries),
       cli::AddRobotCommand(app),
-      cli::AddRunCommand(app, registries),
+      cli::AddRunCommand(app, registries, plugins),
   };
   std::vector<std::string> names;
   for (const auto& command : commands) names.push_back(command.app->get_name());
@@ -79,3 +106,5 @@ int main(int argc, char** argv) {
   }
   return kExitInputError;
 }
+
+}  // namespace trajbench

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "trajbench/harness/registries.h"
+#include "trajbench/harness/runner.h"
 
 namespace trajbench::cli {
 
@@ -23,7 +24,8 @@ struct Command {
 };
 
 Command AddListCommand(CLI::App& app, const Registries& registries);
-Command AddRunCommand(CLI::App& app, const Registries& registries);
+Command AddRunCommand(CLI::App& app, const Registries& registries,
+                      const std::vector<PluginRecord>& plugins);
 Command AddReproduceCommand(CLI::App& app, const Registries& registries);
 Command AddCompareCommand(CLI::App& app);
 Command AddExportIohCommand(CLI::App& app);

@@ -55,7 +55,8 @@ struct SpecFlags {
 
 }  // namespace
 
-Command AddRunCommand(CLI::App& app, const Registries& registries) {
+Command AddRunCommand(CLI::App& app, const Registries& registries,
+                      const std::vector<PluginRecord>& plugins) {
   auto* command = app.add_subcommand(
       "run", "run problems x algorithms x trials into a result folder, then print a summary");
   auto flags = std::make_shared<SpecFlags>();
@@ -66,17 +67,22 @@ Command AddRunCommand(CLI::App& app, const Registries& registries) {
   command->add_option("-o,--output", *output, "result folder (created if missing)")->required();
   command->add_flag("--resume", *resume, "finish the trials missing from the result folder");
   command->add_flag("--quiet,-q", *quiet, "no progress display");
-  return {command, [=, &registries] {
+  return {command, [=, &registries, &plugins] {
             ExperimentSpec spec;
             try {
               spec = flags->Build();
+              // The registry's errors too ("algorithms[0] (es11): ..."), under the file's name.
+              ExperimentSpec(spec).Resolve(registries);
             } catch (const InputError& e) {
-              throw InputError(flags->spec_file.empty() || std::string(e.what()).starts_with(flags->spec_file)
+              throw InputError(flags->spec_file.empty() ||
+                                       std::string(e.what()).starts_with(flags->spec_file)
                                    ? e.what()
                                    : fmt::format("{}: {}", flags->spec_file, e.what()));
             }
-            RunControl control{.resume = *resume, .quiet = *quiet,
-                               .stop = InstallInterruptHandler()};
+            RunControl control{.resume = *resume,
+                               .quiet = *quiet,
+                               .stop = InstallInterruptHandler(),
+                               .plugins = plugins};
             const RunOutcome outcome = RunExperimentToFolder(spec, registries, *output, control);
             if (outcome.stopped) {
               fmt::print(stderr,

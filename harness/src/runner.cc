@@ -231,8 +231,17 @@ std::vector<Task> ChosenTasks(const ExperimentSpec& spec, const std::vector<std:
   return tasks;
 }
 
+nlohmann::json PluginsJson(const std::vector<PluginRecord>& plugins) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& plugin : plugins) {
+    list.push_back({{"name", plugin.name}, {"path", plugin.path}, {"sha256", plugin.sha256}});
+  }
+  return list;
+}
+
 nlohmann::json ManifestJson(const ExperimentSpec& spec,
-                            const std::vector<std::unique_ptr<Problem>>& problems) {
+                            const std::vector<std::unique_ptr<Problem>>& problems,
+                            const std::vector<PluginRecord>& plugins) {
   nlohmann::json problem_info = nlohmann::json::object();
   for (std::size_t i = 0; i < problems.size(); ++i) {
     const Problem& problem = *problems[i];
@@ -268,7 +277,7 @@ nlohmann::json ManifestJson(const ExperimentSpec& spec,
       };
     }
   }
-  return {
+  nlohmann::json manifest = {
       {"schema_version", kResultSchemaVersion},
       {"trajbench_version", std::string(kVersion)},
       {"git_commit", std::string(kGitCommit)},
@@ -286,6 +295,9 @@ nlohmann::json ManifestJson(const ExperimentSpec& spec,
       {"spec", ToJson(spec)},
       {"problem_info", problem_info},
   };
+  // Only when some ran, so that a folder of the built-ins reads as it always did.
+  if (!plugins.empty()) manifest["plugins"] = PluginsJson(plugins);
+  return manifest;
 }
 
 }  // namespace
@@ -330,6 +342,11 @@ RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registri
                       "resume refused, nothing was changed",
                       dir.string(), folder.info.spec_hash, hash));
     }
+    const nlohmann::json then = folder.manifest.value("plugins", nlohmann::json::array());
+    if (then != PluginsJson(control.plugins) && control.progress) {
+      fmt::print(control.progress, "note: {} was started with plugins {} and resumes with {}\n",
+                 dir.string(), then.dump(), PluginsJson(control.plugins).dump());
+    }
     for (const auto& record : folder.trials) {
       done.insert({record.problem, record.algorithm, record.trial});
     }
@@ -346,7 +363,7 @@ RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registri
     }
   }
   outcome.already_done = outcome.total - static_cast<int>(tasks.size());
-  if (!has_manifest) writer.WriteManifest(ManifestJson(spec, problems));
+  if (!has_manifest) writer.WriteManifest(ManifestJson(spec, problems, control.plugins));
   writer.OpenTrials(valid_bytes);  // drops a line a killed run left cut short
 
   ProgressDisplay progress(outcome.total, outcome.already_done, control.progress, !control.quiet);

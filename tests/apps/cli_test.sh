@@ -58,6 +58,11 @@ JSON
 expect 0 "sphere +random +3 " -- run -q "$scratch/spec.json" --trials 3 -o "$scratch/spec-out"
 echo '{"trials": 2, "problems": ["sphere"], "algorithms": [{"name": "random", "optoins": {}}]}' >"$scratch/typo.json"
 expect 2 "typo.json: algorithms\[0\].optoins: unknown field" -- run "$scratch/typo.json" -o "$scratch/typo-out"
+# The registry's errors carry the file's name too.
+echo '{"problems": ["sphere"], "algorithms": [{"name": "es11"}]}' >"$scratch/unknown.json"
+expect 2 "unknown.json: algorithms\[0\] \(es11\): unknown algorithm 'es11'" -- run "$scratch/unknown.json" -o "$scratch/unknown-out"
+echo '{"problems": ["sphere"], "algorithms": [{"name": "pso", "options": {"groups": 0}}]}' >"$scratch/option.json"
+expect 2 "option.json: .*pso.groups = 0: must be >= 1" -- run "$scratch/option.json" -o "$scratch/option-out"
 echo '{"trials": 2,' >"$scratch/broken.json"
 expect 2 "broken.json: not valid JSON" -- run "$scratch/broken.json" -o "$scratch/broken-out"
 

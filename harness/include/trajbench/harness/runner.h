@@ -14,6 +14,14 @@
 
 namespace trajbench {
 
+// A shared library that added entries to the registries (`trajbench --plugin`): the manifest
+// lists each one, so that a result folder says what ran it.
+struct PluginRecord {
+  std::string name;    // the name the plugin gives itself
+  std::string path;    // absolute, as loaded
+  std::string sha256;  // of the file, as `sha256sum` prints it
+};
+
 struct RunControl {
   bool resume = false;  // finish the trials missing from the folder
   bool quiet = false;   // no progress display
@@ -22,6 +30,9 @@ struct RunControl {
   // Run only the trials of these algorithm labels (empty: all). The folder still holds the
   // whole spec, so a later run without the filter, with `resume`, completes it.
   std::vector<std::string> only_algorithms;
+  // Written into a new folder's manifest as "plugins" (absent when empty); a resume with other
+  // plugins than the folder's is noted on `progress`.
+  std::vector<PluginRecord> plugins;
 };
 
 struct RunOutcome {
