@@ -44,8 +44,11 @@ add_executable(trajbench_tests
   results/report_test.cc
   results/result_folder_test.cc
   results/trial_record_test.cc
+  cli/plugin_loader_test.cc
+  cli/sha256_test.cc
 )
 target_link_libraries(trajbench_tests PRIVATE trajbench::harness trajbench::results
+                                              trajbench::cli trajbench::testing
                                               GTest::gtest GTest::gtest_main)
 
 # The reference optima (issue #10): the solver and the committed references, in a binary of
@@ -68,8 +71,24 @@ target_compile_definitions(trajbench_tests PRIVATE
   TRAJBENCH_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 gtest_discover_tests(trajbench_tests DISCOVERY_TIMEOUT 60)
 
+# Plugins for the loader's tests (tests/cli/plugins): one that works and one per refusal.
+include(${PROJECT_SOURCE_DIR}/cmake/TrajbenchPlugin.cmake)
+foreach(plugin good duplicate throws no_symbol other_version other_abi)
+  trajbench_add_plugin(test_plugin_${plugin} SOURCES cli/plugins/${plugin}.cc)
+  set_target_properties(test_plugin_${plugin} PROPERTIES LIBRARY_OUTPUT_DIRECTORY
+                                                         ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+  add_dependencies(trajbench_tests test_plugin_${plugin})
+endforeach()
+# The loader's internals (cli/src) are tested directly.
+target_include_directories(trajbench_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli/src)
+target_compile_definitions(trajbench_tests PRIVATE
+  TRAJBENCH_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins")
+
 # The command line: exit codes and messages (tests/apps/cli_test.sh).
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:trajbench>)
+# --plugin through the command line: refusals, the manifest, --resume, report, compare.
+add_test(NAME cli_plugins COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/plugin_test.sh
+                                  $<TARGET_FILE:trajbench> ${CMAKE_CURRENT_BINARY_DIR}/plugins)
 
 # report --figures (tests/apps/figures_test.sh); skipped (77) without a matplotlib interpreter.
 add_test(NAME figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/figures_test.sh
@@ -82,14 +101,22 @@ add_test(NAME anytime_numpy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results/any
                                     ${PROJECT_SOURCE_DIR})
 set_tests_properties(anytime_numpy PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
-# A user's project against the installed package: install, then configure and build
-# tests/consumer with find_package(trajbench). Slow (a second CMake run), so it can be skipped.
+# README shows examples/my-algorithm's files verbatim (tests/install/readme_sync.py).
+add_test(NAME readme_example COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/install/readme_sync.py
+                                     ${PROJECT_SOURCE_DIR}/README.md
+                                     ${PROJECT_SOURCE_DIR}/examples/my-algorithm)
+
+# README's walkthrough against the installed package: install into a scratch prefix, build
+# examples/my-algorithm with find_package(trajbench) (plugin, own main, conformance test), run
+# its spec both ways and compare them (tests/install/example_test.sh). Slow (a second CMake
+# project), so it can be skipped.
 option(TRAJBENCH_TEST_INSTALL "Test find_package(trajbench) from an install" ON)
 if(TRAJBENCH_TEST_INSTALL)
-  add_test(NAME install_consumer
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR}
-                   ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${CMAKE_COMMAND})
-  set_tests_properties(install_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL ON)
+  add_test(NAME install_example
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/example_test.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR}/examples/my-algorithm ${CMAKE_COMMAND}
+                   ${PROJECT_SOURCE_DIR}/scripts/find_python.sh)
+  set_tests_properties(install_example PROPERTIES TIMEOUT 900 RUN_SERIAL ON)
 endif()
 
 # scripts/compare_benchmarks.py on synthetic Google Benchmark JSON files.

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# README's "Adding an algorithm", as a user runs it: install trajbench into a scratch prefix,
+# build examples/my-algorithm against it (plugin, own main, conformance test), run its spec
+# through the installed CLI with the plugin and through the user's main, then check the two
+# folders (trials, report, report.html when matplotlib is there) and compare them exactly.
+# usage: example_test.sh BUILD_DIR EXAMPLE_SOURCE_DIR CMAKE FIND_PYTHON
+set -euo pipefail
+build=$1 source=$2 cmake=$3 find_python=$4
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+step() { echo "== $*"; }
+start=$SECONDS
+
+step install
+"$cmake" --install "$build" --prefix "$scratch/prefix" >/dev/null
+step "configure and build the example against the install"
+cp -r "$source" "$scratch/my-algorithm"
+cd "$scratch/my-algorithm"
+"$cmake" -S . -B build -DCMAKE_PREFIX_PATH="$scratch/prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
+"$cmake" --build build -j 2 >/dev/null
+step "conformance"
+build/es11_test --gtest_brief=1 | tail -3
+
+step "the installed trajbench with the plugin"
+trajbench=$scratch/prefix/bin/trajbench
+"$trajbench" --plugin build/es11_plugin.so list algorithms | grep '^es11$' >/dev/null
+"$trajbench" --plugin build/es11_plugin.so run spec.json -o out/plugin --quiet | tail -2
+step "the user's own main"
+build/my-trajbench run spec.json -o out/main --quiet | tail -1
+
+step "the folders"
+for dir in out/plugin out/main; do
+  trials=$(wc -l <"$dir/trials.jsonl")
+  [[ $trials -eq 30 ]] || { echo "FAIL: $dir holds $trials trials, want 2 x 3 x 5 = 30"; exit 1; }
+  [[ $(grep -c '"algorithm":"es11"' "$dir/trials.jsonl") -eq 10 ]] ||
+    { echo "FAIL: $dir: not 10 es11 trials"; exit 1; }
+done
+grep -q '"sha256"' out/plugin/manifest.json || { echo "FAIL: the manifest names no plugin"; exit 1; }
+sum=$(sha256sum build/es11_plugin.so | cut -d' ' -f1)
+grep -q "$sum" out/plugin/manifest.json || { echo "FAIL: the manifest's hash is not the file's"; exit 1; }
+"$trajbench" --plugin build/es11_plugin.so run spec.json -o out/plugin --resume --quiet |
+  grep "(0 run now, 30 already there)"
+if python=$(bash "$find_python" matplotlib numpy); then
+  TRAJBENCH_PYTHON=$python "$trajbench" --plugin build/es11_plugin.so report out/plugin --figures >/dev/null
+  [[ -s out/plugin/report.html ]] || { echo "FAIL: no report.html"; exit 1; }
+  grep -q es11 out/plugin/report.html || { echo "FAIL: report.html does not name es11"; exit 1; }
+else
+  echo "(no matplotlib: report.html not checked)"
+  "$trajbench" --plugin build/es11_plugin.so report out/plugin >/dev/null
+fi
+grep -q "es11" out/plugin/report.md || { echo "FAIL: report.md does not name es11"; exit 1; }
+step "compare the two ways"
+"$trajbench" compare out/plugin out/main --mode exact | grep "no behaviour change"
+echo "install_example: passed in $((SECONDS - start)) s"
