@@ -523,9 +523,19 @@ def plot_critical_difference(across, colours):
         ax.text(1 + cd + 0.12, y, f"CD = {cd:.3f} (Nemenyi, alpha = {across['alpha']:g})",
                 va="center")
     ax.set_title(f"Critical differences over {across['blocks']} problems: "
-                 f"Friedman p = {across['p_value']:.3g}, "
-                 f"Iman-Davenport p = {across['iman_davenport_p_value']:.3g}")
+                 f"Friedman p = {across['p_value']:.3g}, {iman_davenport(across, 'p')}")
     return fig
+
+
+def iman_davenport(across, what):
+    """Iman-Davenport's F and p, or "undefined" (null in report.json) when every problem ranks
+    the algorithms alike: chi2 = N (k - 1) makes F's denominator 0."""
+    if across["iman_davenport_f"] is None:
+        return "Iman-Davenport F undefined (every problem ranks the algorithms alike)"
+    p = f"p = {across['iman_davenport_p_value']:.3g}"
+    if what == "p":
+        return "Iman-Davenport " + p
+    return f"Iman-Davenport F = {number(across['iman_davenport_f'], 4)}, {p}"
 
 
 def number(value, digits=6):
@@ -598,8 +608,7 @@ def across_table(across, colours):
         rows.append(f'<tr><td><span class="swatch" style="background:{colours.get(a, "#000")}">'
                     f"</span>{html.escape(a)}</td><td>{across['mean_ranks'][i]:.3f}</td></tr>")
     stats = (f"Friedman chi&sup2; = {across['chi_square']:.4g}, p = {across['p_value']:.3g}; "
-             f"Iman-Davenport F = {number(across['iman_davenport_f'], 4)}, "
-             f"p = {across['iman_davenport_p_value']:.3g}; Nemenyi critical difference "
+             f"{iman_davenport(across, 'F')}; Nemenyi critical difference "
              f"{number(across['critical_difference'], 4)} at alpha = {across['alpha']:g}, "
              f"over {across['blocks']} problems.")
     return "<table>\n" + "\n".join(rows) + "\n</table>\n<p>" + stats + "</p>"

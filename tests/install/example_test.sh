@@ -5,7 +5,7 @@
 # folders (trials, report, report.html when matplotlib is there) and compare them exactly.
 # usage: example_test.sh BUILD_DIR EXAMPLE_SOURCE_DIR CMAKE FIND_PYTHON
 set -euo pipefail
-build=$1 source=$2 cmake=$3 find_python=$4
+build=$(realpath "$1") source=$(realpath "$2") cmake=$3 find_python=$(realpath "$4")
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 step() { echo "== $*"; }
