@@ -244,8 +244,17 @@ std::vector<Task> ChosenTasks(const ExperimentSpec& spec, const std::vector<std:
   return tasks;
 }
 
+nlohmann::json PluginsJson(const std::vector<PluginRecord>& plugins) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& plugin : plugins) {
+    list.push_back({{"name", plugin.name}, {"path", plugin.path}, {"sha256", plugin.sha256}});
+  }
+  return list;
+}
+
 nlohmann::json ManifestJson(const ExperimentSpec& spec,
-                            const std::vector<std::unique_ptr<Problem>>& problems) {
+                            const std::vector<std::unique_ptr<Problem>>& problems,
+                            const std::vector<PluginRecord>& plugins) {
   nlohmann::json problem_info = nlohmann::json::object();
   for (std::size_t i = 0; i < problems.size(); ++i) {
     const Problem& problem = *problems[i];
@@ -281,7 +290,7 @@ nlohmann::json ManifestJson(const ExperimentSpec& spec,
       };
     }
   }
-  return {
+  nlohmann::json manifest = {
       {"schema_version", kResultSchemaVersion},
       {"trajbench_version", std::string(kVersion)},
       {"git_commit", std::string(kGitCommit)},
@@ -299,6 +308,9 @@ nlohmann::json ManifestJson(const ExperimentSpec& spec,
       {"spec", ToJson(spec)},
       {"problem_info", problem_info},
   };
+  // Only when some ran, so that a folder of the built-ins reads as it always did.
+  if (!plugins.empty()) manifest["plugins"] = PluginsJson(plugins);
+  return manifest;
 }
 
 std::string DescribeShard(const std::optional<Shard>& shard) {
@@ -446,6 +458,11 @@ RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registri
                         "resume refused, nothing was changed",
                         dir.string(), folder.info.spec_hash, hash));
       }
+      const nlohmann::json then = folder.manifest.value("plugins", nlohmann::json::array());
+      if (then != PluginsJson(control.plugins) && control.progress) {
+        fmt::print(control.progress, "note: {} was started with plugins {} and resumes with {}\n",
+                   dir.string(), then.dump(), PluginsJson(control.plugins).dump());
+      }
       if (folder.info.shard != control.shard) {
         throw InputError(fmt::format(
             "{} was written {}, and this run is {}; resume with the same --shard, or merge the "
@@ -468,7 +485,7 @@ RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registri
     }
     outcome.already_done = outcome.total - static_cast<int>(tasks.size());
     if (!has_manifest) {
-      nlohmann::json manifest = ManifestJson(spec, problems);
+      nlohmann::json manifest = ManifestJson(spec, problems, control.plugins);
       if (control.shard) {
         manifest["shard"] = {{"index", control.shard->index}, {"count", control.shard->count}};
       }

@@ -16,6 +16,14 @@
 
 namespace trajbench {
 
+// A shared library that added entries to the registries (`trajbench --plugin`): the manifest
+// lists each one, so that a result folder says what ran it.
+struct PluginRecord {
+  std::string name;    // the name the plugin gives itself
+  std::string path;    // absolute, as loaded
+  std::string sha256;  // of the file, as `sha256sum` prints it
+};
+
 struct RunControl {
   bool resume = false;  // finish the trials missing from the folder
   bool quiet = false;   // no progress display
@@ -27,6 +35,9 @@ struct RunControl {
   // Run only this shard's trials (harness/shard.h) and record it in the manifest; a resumed
   // folder must have been written for the same shard.
   std::optional<Shard> shard;
+  // Written into a new folder's manifest as "plugins" (absent when empty); a resume with other
+  // plugins than the folder's is noted on `progress`.
+  std::vector<PluginRecord> plugins;
 };
 
 struct RunOutcome {

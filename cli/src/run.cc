@@ -68,7 +68,8 @@ Shard ParseShardFlag(const std::string& text) {
 
 }  // namespace
 
-Command AddRunCommand(CLI::App& app, const Registries& registries) {
+Command AddRunCommand(CLI::App& app, const Registries& registries,
+                      const std::vector<PluginRecord>& plugins) {
   auto* command = app.add_subcommand(
       "run", "run problems x algorithms x trials into a result folder, then print a summary");
   auto flags = std::make_shared<SpecFlags>();
@@ -84,16 +85,21 @@ Command AddRunCommand(CLI::App& app, const Registries& registries) {
                       "run only shard K of N (K/N, 0 <= K < N; 'auto': from Slurm's "
                       "SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT); merge the folders after");
   return {
-      command, [=, &registries] {
+      command, [=, &registries, &plugins] {
         // Under mpirun every rank runs this; rank 0 alone prints (the workers end quietly
         // with the code rank 0 reports).
         const mpi::Session session;
         ExperimentSpec spec;
-        RunControl control{.resume = *resume, .quiet = *quiet, .stop = InstallInterruptHandler()};
+        RunControl control{.resume = *resume,
+                           .quiet = *quiet,
+                           .stop = InstallInterruptHandler(),
+                           .plugins = plugins};
         std::exception_ptr error;
         try {
           try {
             spec = flags->Build();
+            // The registry's errors too ("algorithms[0] (es11): ..."), under the file's name.
+            ExperimentSpec(spec).Resolve(registries);
           } catch (const InputError& e) {
             throw InputError(flags->spec_file.empty() ||
                                      std::string(e.what()).starts_with(flags->spec_file)
