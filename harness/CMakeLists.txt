@@ -1,4 +1,15 @@
+# The paper's experiments (experiments/*.json) travel inside the library, so that an installed
+# `trajbench reproduce` needs no source tree.
+set(experiments ${PROJECT_SOURCE_DIR}/experiments)
+trajbench_embed_text(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/paper_specs.cc NAMESPACE trajbench::detail
+  ENTRIES kPaperSpecJson ${experiments}/paper.json
+          kPaperQuickSpecJson ${experiments}/paper-quick.json
+          kPagmoPeersSpecJson ${experiments}/pagmo-peers.json)
+
 trajbench_library(harness
   SOURCES src/paper.cc src/progress.cc src/registries.cc src/runner.cc src/spec.cc
-          src/task_export.cc
+          src/task_export.cc ${CMAKE_CURRENT_BINARY_DIR}/paper_specs.cc
   DEPENDS trajbench::core trajbench::problems trajbench::algorithms trajbench::results Threads::Threads)
+install(FILES ${experiments}/paper.json ${experiments}/paper-quick.json
+              ${experiments}/pagmo-peers.json
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/trajbench/experiments)

@@ -1,11 +1,12 @@
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <chrono>
 #include <ctime>
 
 #include "commands.h"
-#include "flags.h"
 #include "figures.h"
+#include "flags.h"
 #include "interrupt.h"
 #include "trajbench/harness/paper.h"
 #include "trajbench/harness/runner.h"
@@ -41,12 +42,12 @@ Command AddReproduceCommand(CLI::App& app, const Registries& registries) {
             spec.threads = flags->threads;
             const auto start = std::chrono::steady_clock::now();
             const std::clock_t cpu_start = std::clock();  // the process' CPU time, all threads
-            const RunOutcome outcome = RunExperimentToFolder(
-                spec, registries, flags->output,
-                {.resume = flags->resume,
-                 .quiet = flags->quiet,
-                 .stop = InstallInterruptHandler(),
-                 .only_algorithms = flags->algorithms});
+            const RunOutcome outcome =
+                RunExperimentToFolder(spec, registries, flags->output,
+                                      {.resume = flags->resume,
+                                       .quiet = flags->quiet,
+                                       .stop = InstallInterruptHandler(),
+                                       .only_algorithms = flags->algorithms});
             const double elapsed =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
@@ -60,25 +61,23 @@ Command AddReproduceCommand(CLI::App& app, const Registries& registries) {
             const Report report = BuildReport(folder);
             WriteReportFiles(report, folder, flags->output);
             fmt::print("{}\n{}\n", FormatPaperComparison(folder), FormatTerminalTable(report));
-            // Trial time summed per group: the in-house algorithms, the NLopt baselines, the
-            // pagmo peers.
-            double in_house = 0, baselines = 0, peers = 0;
-            for (const auto& record : folder.trials) {
-              const std::string& a = record.algorithm;
-              const bool ours = a == "GA" || a == "GWO" || a == "PSO";
-              const bool peer = a == "CMA-ES" || a == "DE" || a == "SaDE";
-              (ours ? in_house : peer ? peers : baselines) += record.result.wall_seconds;
+            // Trial time summed per algorithm, in the spec's order.
+            std::vector<std::string> times;
+            for (const auto& algorithm : spec.algorithms) {
+              double seconds = 0;
+              for (const auto& record : folder.trials) {
+                if (record.algorithm == algorithm.label) seconds += record.result.wall_seconds;
+              }
+              times.push_back(fmt::format("{} {:.1f} s", algorithm.label, seconds));
             }
             // CPU / (threads x wall): how busy the cores were; a long trial running alone at
             // the end, or other work on the machine, lowers it.
             const double busy = elapsed > 0 ? cpu / (spec.threads * elapsed) : 0.0;
-            fmt::print("{} trials ({} run now) in {:.1f} s on {} threads, {:.1f} s CPU ({:.0f}% "
-                       "of threads x wall); trial time: GA/GWO/PSO {:.1f} s, CRS2/ISRES/ESCH "
-                       "{:.1f} s{}\nreport: {}/report.md\n",
-                       outcome.total, outcome.finished, elapsed, spec.threads, cpu, 100.0 * busy,
-                       in_house, baselines,
-                       flags->peers ? fmt::format(", CMA-ES/DE/SaDE {:.1f} s", peers) : "",
-                       flags->output);
+            fmt::print(
+                "{} trials ({} run now) in {:.1f} s on {} threads, {:.1f} s CPU ({:.0f}% "
+                "of threads x wall); trial time: {}\nreport: {}/report.md\n",
+                outcome.total, outcome.finished, elapsed, spec.threads, cpu, 100.0 * busy,
+                fmt::join(times, ", "), flags->output);
             const int figures = flags->figures ? MakeFigures(folder, flags->output, registries) : 0;
             return outcome.failed ? 1 : figures;
           }};

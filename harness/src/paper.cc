@@ -6,37 +6,20 @@
 #include <cmath>
 #include <map>
 
+#include "trajbench/core/json.h"
+#include "trajbench/results/statistics.h"
+
 namespace trajbench {
+namespace detail {
+// Generated from experiments/*.json by harness/CMakeLists.txt.
+extern const char kPaperSpecJson[];
+extern const char kPaperQuickSpecJson[];
+extern const char kPagmoPeersSpecJson[];
+}  // namespace detail
 namespace {
 
-// The in-house algorithms' parameters in one experiment of section 4.
-struct Scale {
-  int population;     // H
-  int iterations;     // W
-  int ga_crossovers;  // S_GA
-  int gwo_offspring;  // S_GWO
-  double mutation;    // p_m
-  int stages;
-};
-
-// Section 4.1 (2D), 4.2 (3D: H 250, W 200, S_GA 125, S_GWO 250) and 4.3 (maze: H 2000,
-// W 1000, S_GA 1000, S_GWO 2000, p_m 0.9, two stages); the rest as in 4.1.
-constexpr Scale kPaper2d{1000, 250, 500, 1000, 0.7, 4};
-constexpr Scale kPaper3d{250, 200, 125, 250, 0.7, 4};
-constexpr Scale kPaperMaze{2000, 1000, 1000, 2000, 0.9, 2};
-// The quick scale keeps each experiment's proportions (S_GA = H / 2, S_GWO = H) at a few
-// percent of the evaluations.
-constexpr Scale kQuick2d{100, 40, 50, 100, 0.7, 4};
-constexpr Scale kQuick3d{60, 30, 30, 60, 0.7, 4};
-constexpr Scale kQuickMaze{150, 60, 75, 150, 0.9, 2};
-
-const char* const kInHouse[] = {"GA", "GWO", "PSO"};
-
-double Average(const std::vector<double>& values) {
-  double sum = 0;
-  for (double v : values) sum += v;
-  return values.empty() ? 0 : sum / values.size();
-}
+// The labels of the paper's tables' columns (the same three in both tables).
+constexpr const auto& kColumns = kPaperTable1.columns;
 
 // Values of one problem x algorithm by trial index.
 std::map<int, const TrialRecord*> ByTrial(const ResultFolder& folder, const std::string& problem,
@@ -51,10 +34,12 @@ std::map<int, const TrialRecord*> ByTrial(const ResultFolder& folder, const std:
 std::string PaperLayout(const ResultFolder& folder, const PaperTable& paper, int number) {
   std::string out =
       fmt::format("Table {}: {} (final criterion F' per trial)\n\n", number, paper.problem);
-  out += fmt::format("{:>6}  {:>10}  {:>10}  {:>10}\n", "trial", "GA", "GWO", "PSO");
+  out += fmt::format("{:>6}", "trial");
+  for (const auto& column : paper.columns) out += fmt::format("  {:>10}", column.label);
+  out += "\n";
   std::map<std::string, std::map<int, const TrialRecord*>> columns;
   int trials = 0;
-  for (const char* algorithm : kInHouse) {
+  for (const auto& [algorithm, paper_average] : paper.columns) {
     columns[algorithm] = ByTrial(folder, paper.problem, algorithm);
     if (!columns[algorithm].empty())
       trials = std::max(trials, columns[algorithm].rbegin()->first + 1);
@@ -63,7 +48,7 @@ std::string PaperLayout(const ResultFolder& folder, const PaperTable& paper, int
   std::map<std::string, std::vector<double>> values;
   for (int t = 0; t < trials; ++t) {
     out += fmt::format("{:>6}", t + 1);
-    for (const char* algorithm : kInHouse) {
+    for (const auto& [algorithm, paper_average] : paper.columns) {
       const auto it = columns[algorithm].find(t);
       if (it == columns[algorithm].end()) {
         out += fmt::format("  {:>10}", "-");
@@ -74,23 +59,28 @@ std::string PaperLayout(const ResultFolder& folder, const PaperTable& paper, int
     }
     out += "\n";
   }
-  out += fmt::format("{:>6}  {:>10.3f}  {:>10.3f}  {:>10.3f}\n", "avg", Average(values["GA"]),
-                     Average(values["GWO"]), Average(values["PSO"]));
-  out += fmt::format("{:>6}  {:>10.3f}  {:>10.3f}  {:>10.3f}\n\n", "paper", paper.ga, paper.gwo,
-                     paper.pso);
+  out += fmt::format("{:>6}", "avg");
+  for (const auto& column : paper.columns) {
+    const auto& column_values = values[column.label];
+    out += fmt::format("  {:>10.3f}", column_values.empty() ? 0.0 : Describe(column_values).mean);
+  }
+  out += fmt::format("\n{:>6}", "paper");
+  for (const auto& column : paper.columns) out += fmt::format("  {:>10.3f}", column.average);
+  out += "\n\n";
   return out;
 }
 
-// The in-house algorithm with the lowest average on `problem`, or "" when none ran.
+// The paper's algorithm (a column of its tables) with the lowest average on `problem`, or "" when
+// none ran.
 std::string BestAverage(const ResultFolder& folder, const std::string& problem) {
   std::string best;
   double best_average = INFINITY;
-  for (const char* algorithm : kInHouse) {
+  for (const auto& [algorithm, paper_average] : kColumns) {
     std::vector<double> values;
     for (const auto& [trial, record] : ByTrial(folder, problem, algorithm))
       values.push_back(record->result.best_value);
-    if (!values.empty() && Average(values) < best_average) {
-      best_average = Average(values);
+    if (!values.empty() && Describe(values).mean < best_average) {
+      best_average = Describe(values).mean;
       best = algorithm;
     }
   }
@@ -99,44 +89,23 @@ std::string BestAverage(const ResultFolder& folder, const std::string& problem) 
 
 }  // namespace
 
+std::string_view PaperSpecText(bool quick) {
+  return quick ? detail::kPaperQuickSpecJson : detail::kPaperSpecJson;
+}
+
+std::string_view PagmoPeersSpecText() { return detail::kPagmoPeersSpecJson; }
+
 ExperimentSpec PaperSpec(bool quick, bool peers) {
-  ExperimentSpec spec;
-  spec.name = std::string(quick ? "paper-quick" : "paper") + (peers ? "+peers" : "");
-  spec.seed = 2022;
-  spec.trials = 10;
-  spec.threads = 2;
-  spec.problems = {{"delta2d"}, {"delta3d"}, {"maze2d"}};
-  AlgorithmSpec ga{"ga", "GA"}, gwo{"gwo", "GWO"}, pso{"pso", "PSO"};
-  const std::pair<const char*, Scale> scales[] = {
-      {"delta2d", quick ? kQuick2d : kPaper2d},
-      {"delta3d", quick ? kQuick3d : kPaper3d},
-      {"maze2d", quick ? kQuickMaze : kPaperMaze},
-  };
-  for (const auto& [problem, s] : scales) {
-    const StagedOptions staged{.stages = s.stages, .shrink = 100.0};
-    ga.per_problem[problem] = {{{"population", s.population},
-                                {"generations", s.iterations},
-                                {"crossovers", s.ga_crossovers},
-                                {"mutation", s.mutation}},
-                               staged};
-    gwo.per_problem[problem] = {{{"population", s.population},
-                                 {"iterations", s.iterations},
-                                 {"offspring", s.gwo_offspring}},
-                                staged};
-    pso.per_problem[problem] = {{{"population", s.population}, {"iterations", s.iterations}},
-                                staged};
-  }
-  spec.algorithms = {ga, gwo, pso, {"crs2", "CRS2"}, {"isres", "ISRES"}, {"esch", "ESCH"}};
+  const std::string source = quick ? "experiments/paper-quick.json" : "experiments/paper.json";
+  ExperimentSpec spec = SpecFromJson(ParseJson(PaperSpecText(quick), source), source);
   if (peers) {
-    // The standard black-box baselines, with pagmo's defaults (population 20), run until the
-    // same budget is spent.
-    spec.algorithms.push_back({"pagmo-cmaes", "CMA-ES"});
-    spec.algorithms.push_back({"pagmo-de", "DE"});
-    spec.algorithms.push_back({"pagmo-sade", "SaDE"});
+    const std::string peers_source = "experiments/pagmo-peers.json";
+    const ExperimentSpec peer_spec =
+        SpecFromJson(ParseJson(PagmoPeersSpecText(), peers_source), peers_source);
+    spec.algorithms.insert(spec.algorithms.end(), peer_spec.algorithms.begin(),
+                           peer_spec.algorithms.end());
+    spec.name += "+peers";
   }
-  // Every algorithm of an experiment gets the evaluations of one staged GA run there (the
-  // paper's GA, GWO and PSO all use H + W H per stage with these parameters).
-  spec.budget_from = "GA";
   return spec;
 }
 
@@ -155,7 +124,7 @@ std::string FormatPaperComparison(const ResultFolder& folder) {
   }
   // Section 4.3: GA cleared every obstacle in all trials, GWO in 4, PSO in 1 (of 10).
   std::vector<std::string> cleared;
-  for (const char* algorithm : kInHouse) {
+  for (const auto& [algorithm, paper_average] : kColumns) {
     int feasible = 0, total = 0;
     for (const auto& [trial, record] : ByTrial(folder, "maze2d", algorithm)) {
       ++total;

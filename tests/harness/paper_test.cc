@@ -1,13 +1,17 @@
-// The paper's spec (harness/src/paper.cc): its peers, and the peers' trials whatever the
+// The paper's spec (experiments/*.json, read by harness/src/paper.cc): the same spec as the
+// committed baseline ran, the paper's parameters, its peers, and the peers' trials whatever the
 // thread count.
 #include "trajbench/harness/paper.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
+#include "trajbench/core/json.h"
 #include "trajbench/harness/registries.h"
 #include "trajbench/harness/runner.h"
 
@@ -18,6 +22,54 @@ std::vector<std::string> Labels(const ExperimentSpec& spec) {
   std::vector<std::string> labels;
   for (const auto& algorithm : spec.algorithms) labels.push_back(algorithm.label);
   return labels;
+}
+
+nlohmann::json BaselineManifest() {
+  const std::string path =
+      std::string(TRAJBENCH_TEST_SOURCE_DIR) + "/../results/baselines/paper-quick/manifest.json";
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return ParseJson(text, path);
+}
+
+TEST(PaperSpec, QuickFileResolvesToTheSpecOfTheCommittedBaseline) {
+  // The exact gate compares trial for trial only between folders of one spec hash: the
+  // spec file must resolve to the spec the baseline ran (its problems' budgets are filled by
+  // the runner from budget_from; taken here from the manifest).
+  const nlohmann::json manifest = BaselineManifest();
+  ExperimentSpec spec = PaperSpec(/*quick=*/true);
+  spec.Resolve(Registries::Builtin());
+  ASSERT_EQ(spec.problems.size(), manifest["spec"]["problems"].size());
+  for (std::size_t i = 0; i < spec.problems.size(); ++i) {
+    spec.problems[i].budget = manifest["spec"]["problems"][i]["budget"].get<std::int64_t>();
+  }
+  EXPECT_EQ(ToJson(spec), manifest["spec"]);
+  EXPECT_EQ(SpecHash(spec), manifest["spec_hash"].get<std::string>());
+}
+
+TEST(PaperSpec, FullScaleHasThePapersParametersPerExperiment) {
+  ExperimentSpec spec = PaperSpec(/*quick=*/false);
+  EXPECT_EQ(spec.name, "paper");
+  EXPECT_EQ(spec.seed, 2022u);
+  EXPECT_EQ(spec.trials, 10);
+  spec.Resolve(Registries::Builtin());
+  const AlgorithmSpec& ga = spec.algorithms[0];
+  ASSERT_EQ(ga.label, "GA");
+  // Section 4.1 (2D) is the GA's default; 4.2 (3D) H 250, W 200, S 125; 4.3 (maze) H 2000,
+  // W 1000, S 1000, p_m 0.9, two stages.
+  EXPECT_EQ(ga.OptionsFor("delta2d")["population"], 1000);
+  EXPECT_EQ(ga.OptionsFor("delta3d")["population"], 250);
+  EXPECT_EQ(ga.OptionsFor("delta3d")["generations"], 200);
+  EXPECT_EQ(ga.OptionsFor("delta3d")["crossovers"], 125);
+  EXPECT_EQ(ga.OptionsFor("maze2d")["population"], 2000);
+  EXPECT_EQ(ga.OptionsFor("maze2d")["mutation"], 0.9);
+  EXPECT_EQ(ga.StagedFor("delta2d")->stages, 4);
+  EXPECT_EQ(ga.StagedFor("maze2d")->stages, 2);
+  EXPECT_EQ(ga.StagedFor("maze2d")->shrink, 100.0);
+  const AlgorithmSpec& gwo = spec.algorithms[1];
+  ASSERT_EQ(gwo.label, "GWO");
+  EXPECT_EQ(gwo.OptionsFor("delta3d")["offspring"], 250);
+  EXPECT_EQ(gwo.OptionsFor("maze2d")["offspring"], 2000);
 }
 
 TEST(PaperSpec, PeersAddCmaesDeAndSadeAtTheSameBudget) {
