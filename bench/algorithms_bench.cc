@@ -27,13 +27,12 @@ namespace {
 std::unique_ptr<Algorithm> MakePaperSized(int which) {
   switch (which) {
     case 0:
-      return std::make_unique<GeneticAlgorithm>(
+      return MakeGeneticAlgorithm(
           GaOptions{.population = 1000, .generations = 20, .crossovers = 500});
     case 1:
-      return std::make_unique<ParticleSwarm>(PsoOptions{.population = 1000, .iterations = 20});
+      return MakeParticleSwarm(PsoOptions{.population = 1000, .iterations = 20});
     default:
-      return std::make_unique<GreyWolf>(
-          GwoOptions{.population = 1000, .iterations = 20, .offspring = 1000});
+      return MakeGreyWolf(GwoOptions{.population = 1000, .iterations = 20, .offspring = 1000});
   }
 }
 

@@ -128,15 +128,14 @@ void BM_AlgorithmOnTask(benchmark::State& state) {
   std::unique_ptr<Algorithm> algorithm;
   switch (state.range(1)) {
     case 0:
-      algorithm = std::make_unique<GeneticAlgorithm>(
+      algorithm = MakeGeneticAlgorithm(
           GaOptions{.population = 2000, .generations = 10, .crossovers = 1000});
       break;
     case 1:
-      algorithm = std::make_unique<ParticleSwarm>(PsoOptions{.population = 2000, .iterations = 10});
+      algorithm = MakeParticleSwarm(PsoOptions{.population = 2000, .iterations = 10});
       break;
     default:
-      algorithm = std::make_unique<GreyWolf>(
-          GwoOptions{.population = 2000, .iterations = 10, .offspring = 2000});
+      algorithm = MakeGreyWolf(GwoOptions{.population = 2000, .iterations = 10, .offspring = 2000});
   }
   std::int64_t evaluations = 0;
   std::uint64_t seed = 1;

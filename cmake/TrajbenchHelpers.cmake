@@ -15,7 +15,8 @@ function(trajbench_library name)
   trajbench_warnings(${target})
   install(TARGETS ${target} EXPORT trajbenchTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  # detail/ folders are shared between the libraries of this tree, never installed.
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN detail EXCLUDE)
 endfunction()
 
 function(trajbench_warnings target)

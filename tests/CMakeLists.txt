@@ -47,11 +47,14 @@ add_executable(trajbench_tests
 )
 target_link_libraries(trajbench_tests PRIVATE trajbench::harness trajbench::results
                                               GTest::gtest GTest::gtest_main)
+# Tests of a library's private classes include them by path: "algorithms/src/grey_wolf.h".
+target_include_directories(trajbench_tests PRIVATE ${PROJECT_SOURCE_DIR})
 
 # The reference optima (issue #10): the solver and the committed references, in a binary of
 # their own so that `ctest -R reference` runs them alone (they build the tasks' workspaces).
 add_executable(trajbench_reference_tests
   problems/committed_reference_test.cc
+  reference/bracket_test.cc
   reference/solve2d_test.cc
   reference/solve3d_test.cc
 )

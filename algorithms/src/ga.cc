@@ -1,7 +1,7 @@
-#include "trajbench/algorithms/ga.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "genetic_algorithm.h"
 
 namespace trajbench {
 
@@ -128,6 +128,11 @@ bool GeneticAlgorithm::Step(SearchContext& context, std::int64_t /*iteration*/) 
     values_[replaced] = offspring_values_[c];
   }
   return true;
+}
+
+std::unique_ptr<Algorithm> MakeGeneticAlgorithm(const GaOptions& options) {
+  ValidateOptions("ga", options);
+  return std::make_unique<GeneticAlgorithm>(options);
 }
 
 }  // namespace trajbench

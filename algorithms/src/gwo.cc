@@ -1,7 +1,7 @@
-#include "trajbench/algorithms/gwo.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "grey_wolf.h"
 
 namespace trajbench {
 
@@ -58,6 +58,11 @@ bool GreyWolf::Step(SearchContext& context, std::int64_t iteration) {
     values_[replaced] = candidate_values_[s];
   }
   return true;
+}
+
+std::unique_ptr<Algorithm> MakeGreyWolf(const GwoOptions& options) {
+  ValidateOptions("gwo", options);
+  return std::make_unique<GreyWolf>(options);
 }
 
 }  // namespace trajbench

@@ -12,6 +12,12 @@
 namespace trajbench::detail {
 namespace {
 
+// The stopping tolerances every member of the family has, with pagmo's meaning.
+void AddStopTolerances(OptionList& list, double* ftol, double* xtol) {
+  list.Add("ftol", ftol, "stop when the fitness spread is below this (0: never)", Rule::AtLeast(0));
+  list.Add("xtol", xtol, "stop when the spread in x is below this (0: never)", Rule::AtLeast(0));
+}
+
 // pagmo::de. Variants 1..10 (1 best/1/exp ... 10 rand-to-best/1/bin). pagmo has no default
 // population (20 in its tutorials) and needs >= 5.
 struct DeOptions {
@@ -28,9 +34,7 @@ struct DeOptions {
     list.Add("CR", &CR, "crossover probability", Rule::Between(0, 1));
     list.Add("variant", &variant, "mutation variant (pagmo's numbering, 2: rand/1/exp)",
              Rule::Between(1, 10));
-    list.Add("ftol", &ftol, "stop when the fitness spread is below this (0: never)",
-             Rule::AtLeast(0));
-    list.Add("xtol", &xtol, "stop when the spread in x is below this (0: never)", Rule::AtLeast(0));
+    AddStopTolerances(list, &ftol, &xtol);
   }
 };
 
@@ -48,9 +52,7 @@ struct SadeOptions {
              Rule::Between(1, 18));
     list.Add("variant_adptv", &variant_adptv, "F and CR adaptation: 1 jDE, 2 iDE",
              Rule::Between(1, 2));
-    list.Add("ftol", &ftol, "stop when the fitness spread is below this (0: never)",
-             Rule::AtLeast(0));
-    list.Add("xtol", &xtol, "stop when the spread in x is below this (0: never)", Rule::AtLeast(0));
+    AddStopTolerances(list, &ftol, &xtol);
   }
 };
 
@@ -68,9 +70,7 @@ struct De1220Options {
              "mutation variants (1..18) the run adapts among");
     list.Add("variant_adptv", &variant_adptv, "F and CR adaptation: 1 jDE, 2 iDE",
              Rule::Between(1, 2));
-    list.Add("ftol", &ftol, "stop when the fitness spread is below this (0: never)",
-             Rule::AtLeast(0));
-    list.Add("xtol", &xtol, "stop when the spread in x is below this (0: never)", Rule::AtLeast(0));
+    AddStopTolerances(list, &ftol, &xtol);
     list.AddCheck([this]() -> std::optional<std::string> {
       if (allowed_variants.empty()) return "allowed_variants = []: must hold at least one variant";
       for (const double v : allowed_variants) {

@@ -1,4 +1,4 @@
-#include "trajbench/algorithms/detail/population.h"
+#include "population.h"
 
 #include <algorithm>
 #include <limits>

@@ -1,9 +1,8 @@
-#include "trajbench/algorithms/pso.h"
-
 #include <algorithm>
 #include <limits>
 
-#include "trajbench/algorithms/detail/population.h"
+#include "particle_swarm.h"
+#include "population.h"
 
 namespace trajbench {
 
@@ -77,6 +76,11 @@ bool ParticleSwarm::Step(SearchContext& context, std::int64_t /*iteration*/) {
   context.evaluator.EvaluateBatch(positions_, values_);
   UpdateBests();
   return true;
+}
+
+std::unique_ptr<Algorithm> MakeParticleSwarm(const PsoOptions& options) {
+  ValidateOptions("pso", options);
+  return std::make_unique<ParticleSwarm>(options);
 }
 
 }  // namespace trajbench

@@ -1,6 +1,6 @@
-#include "trajbench/algorithms/random_search.h"
-
 #include <limits>
+
+#include "random_search_algorithm.h"
 
 namespace trajbench {
 
@@ -23,6 +23,11 @@ bool RandomSearch::Step(SearchContext& context, std::int64_t /*iteration*/) {
   }
   context.evaluator.EvaluateBatch(points_, values_);
   return true;
+}
+
+std::unique_ptr<Algorithm> MakeRandomSearch(const RandomSearchOptions& options) {
+  ValidateOptions("random", options);
+  return std::make_unique<RandomSearch>(options);
 }
 
 }  // namespace trajbench

@@ -12,16 +12,16 @@ namespace trajbench {
 void RegisterBuiltinAlgorithms(AlgorithmRegistry& registry) {
   registry.Add(MakeEntry<Algorithm, RandomSearchOptions>(
       "random", "uniform random sampling of the box (the baseline to beat)",
-      [](const RandomSearchOptions& options) { return std::make_unique<RandomSearch>(options); }));
+      [](const RandomSearchOptions& options) { return MakeRandomSearch(options); }));
   registry.Add(MakeEntry<Algorithm, GaOptions>(
       "ga", "genetic algorithm, Gray-coded, steady-state replacement (paper 3.1)",
-      [](const GaOptions& options) { return std::make_unique<GeneticAlgorithm>(options); }));
+      [](const GaOptions& options) { return MakeGeneticAlgorithm(options); }));
   registry.Add(MakeEntry<Algorithm, PsoOptions>(
       "pso", "particle swarm in G groups, eqs. (8)-(9) (paper 3.2)",
-      [](const PsoOptions& options) { return std::make_unique<ParticleSwarm>(options); }));
+      [](const PsoOptions& options) { return MakeParticleSwarm(options); }));
   registry.Add(MakeEntry<Algorithm, GwoOptions>(
       "gwo", "grey wolf optimiser, Diveev & Konstantinov's steady-state form (paper 3.3)",
-      [](const GwoOptions& options) { return std::make_unique<GreyWolf>(options); }));
+      [](const GwoOptions& options) { return MakeGreyWolf(options); }));
   RegisterNloptBaselines(registry);
   RegisterPagmoPeers(registry);
 }

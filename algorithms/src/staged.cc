@@ -90,11 +90,19 @@ class StagedRefinement final : public Algorithm {
 
 }  // namespace
 
-void StagedOptions::Validate() const {
-  StagedOptions copy = *this;
+void StagedOptions::Validate() const { ValidateOptions("staged", *this); }
+
+StagedOptions StagedOptionsFromJson(const nlohmann::json& options) {
+  StagedOptions staged;
   OptionList list("staged");
-  copy.Bind(list);
+  staged.Bind(list);
+  list.SetAll(options);
   list.Validate();
+  return staged;
+}
+
+nlohmann::json ToJson(const StagedOptions& options) {
+  return {{"stages", options.stages}, {"shrink", options.shrink}};
 }
 
 std::unique_ptr<Algorithm> MakeStaged(std::unique_ptr<Algorithm> inner,

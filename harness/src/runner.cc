@@ -131,9 +131,8 @@ TrialRecord RunTrial(const ExperimentSpec& spec, const Problem& problem,
   record.algorithm = a.label;
   record.algorithm_name = a.name;
   record.options = a.OptionsFor(p.label);
-  if (const auto staged = a.StagedFor(p.label)) {
-    record.options["staged"] = {{"stages", staged->stages}, {"shrink", staged->shrink}};
-  }
+  if (const auto staged = a.StagedFor(p.label); !staged.is_null())
+    record.options["staged"] = staged;
   record.trial = task.trial;
   record.seed = DeriveSeed(spec.seed, p.label, a.label, static_cast<std::uint64_t>(task.trial));
   Rng rng(record.seed);
@@ -293,7 +292,9 @@ nlohmann::json ManifestJson(const ExperimentSpec& spec,
 std::unique_ptr<Algorithm> CreateAlgorithm(const Registries& registries, const AlgorithmSpec& spec,
                                            const std::string& problem) {
   auto algorithm = registries.algorithms.Create(spec.name, spec.OptionsFor(problem));
-  if (const auto staged = spec.StagedFor(problem)) return MakeStaged(std::move(algorithm), *staged);
+  if (const auto staged = spec.StagedFor(problem); !staged.is_null()) {
+    return MakeStaged(std::move(algorithm), StagedOptionsFromJson(staged));
+  }
   return algorithm;
 }
 

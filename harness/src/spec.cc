@@ -1,14 +1,15 @@
 #include "trajbench/harness/spec.h"
 
+#include <fmt/format.h>
+#include <fmt/std.h>
+
 #include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <limits>
 #include <set>
 
-#include <fmt/format.h>
-#include <fmt/std.h>
-
+#include "trajbench/algorithms/staged.h"
 #include "trajbench/core/error.h"
 #include "trajbench/core/json.h"
 #include "trajbench/core/options.h"
@@ -72,22 +73,14 @@ class Reader {
   std::string where_;
 };
 
-// Staged refinement's options, checked by their own rules ("staged.stages = 0: ...").
-StagedOptions ReadStaged(const nlohmann::json& json, const std::string& where) {
-  StagedOptions staged;
-  OptionList list("staged");
-  staged.Bind(list);
+// Staged refinement's options, checked by their own rules ("staged.stages = 0: ..."), with
+// every option given.
+nlohmann::json ReadStaged(const nlohmann::json& json, const std::string& where) {
   try {
-    list.SetAll(json);
-    list.Validate();
+    return ToJson(StagedOptionsFromJson(json));
   } catch (const InputError& e) {
     throw InputError(fmt::format("{}: {}", where, e.what()));
   }
-  return staged;
-}
-
-nlohmann::json StagedJson(const StagedOptions& staged) {
-  return {{"stages", staged.stages}, {"shrink", staged.shrink}};
 }
 
 template <typename Spec>
@@ -135,8 +128,9 @@ nlohmann::json AlgorithmSpec::OptionsFor(const std::string& problem) const {
   return merged;
 }
 
-std::optional<StagedOptions> AlgorithmSpec::StagedFor(const std::string& problem) const {
-  if (const auto it = per_problem.find(problem); it != per_problem.end() && it->second.staged) {
+nlohmann::json AlgorithmSpec::StagedFor(const std::string& problem) const {
+  if (const auto it = per_problem.find(problem);
+      it != per_problem.end() && !it->second.staged.is_null()) {
     return it->second.staged;
   }
   return staged;
@@ -180,11 +174,17 @@ void ExperimentSpec::Resolve(const Registries& registries) {
     auto& algorithm = algorithms[i];
     for (const auto& entry : algorithm.per_problem) {
       if (!problem_labels.count(entry.first)) {
-        throw InputError(fmt::format("algorithms[{}].per_problem: no problem is labelled '{}'", i,
-                                     entry.first));
+        throw InputError(
+            fmt::format("algorithms[{}].per_problem: no problem is labelled '{}'", i, entry.first));
       }
     }
     in_entry("algorithms", i, algorithm.label, [&] {
+      if (!algorithm.staged.is_null()) algorithm.staged = ReadStaged(algorithm.staged, "staged");
+      for (auto& [label, override_] : algorithm.per_problem) {
+        if (!override_.staged.is_null()) {
+          override_.staged = ReadStaged(override_.staged, "per_problem." + label + ".staged");
+        }
+      }
       const auto& entry = registries.algorithms.Get(algorithm.name);
       const nlohmann::json resolved = entry.resolve_options(algorithm.options);
       // Keep in each override only what differs from the entry's own options.
@@ -263,25 +263,27 @@ ExperimentSpec LoadSpec(const std::filesystem::path& path) {
 nlohmann::json ToJson(const ExperimentSpec& spec) {
   nlohmann::json problems = nlohmann::json::array();
   for (const auto& p : spec.problems) {
-    problems.push_back({{"name", p.name}, {"label", p.label}, {"options", p.options},
+    problems.push_back({{"name", p.name},
+                        {"label", p.label},
+                        {"options", p.options},
                         {"budget", spec.BudgetFor(p)}});
   }
   nlohmann::json algorithms = nlohmann::json::array();
   for (const auto& a : spec.algorithms) {
     nlohmann::json entry = {{"name", a.name}, {"label", a.label}, {"options", a.options}};
-    if (a.staged) entry["staged"] = StagedJson(*a.staged);
+    if (!a.staged.is_null()) entry["staged"] = a.staged;
     if (!a.per_problem.empty()) {
       nlohmann::json per_problem = nlohmann::json::object();
       for (const auto& [label, o] : a.per_problem) {
         per_problem[label] = {{"options", o.options}};
-        if (o.staged) per_problem[label]["staged"] = StagedJson(*o.staged);
+        if (!o.staged.is_null()) per_problem[label]["staged"] = o.staged;
       }
       entry["per_problem"] = per_problem;
     }
     algorithms.push_back(entry);
   }
-  nlohmann::json json = {{"name", spec.name},     {"seed", spec.seed},
-                         {"trials", spec.trials}, {"budget", spec.budget},
+  nlohmann::json json = {{"name", spec.name},       {"seed", spec.seed},
+                         {"trials", spec.trials},   {"budget", spec.budget},
                          {"threads", spec.threads}, {"problems", problems},
                          {"algorithms", algorithms}};
   if (!spec.budget_from.empty()) json["budget_from"] = spec.budget_from;
@@ -295,7 +297,9 @@ std::string SpecHash(const ExperimentSpec& spec) {
   return fmt::format("{:016x}", StableHash(json.dump()));
 }
 
-ProblemSpec ParseProblemArgument(const std::string& text) { return ParseArgument<ProblemSpec>(text); }
+ProblemSpec ParseProblemArgument(const std::string& text) {
+  return ParseArgument<ProblemSpec>(text);
+}
 AlgorithmSpec ParseAlgorithmArgument(const std::string& text) {
   return ParseArgument<AlgorithmSpec>(text);
 }

@@ -9,7 +9,7 @@
 #include "trajbench/core/rng.h"
 #include "trajbench/problems/committed_reference.h"
 #include "trajbench/problems/delta_tasks.h"
-#include "trajbench/problems/segment_cells.h"
+#include "trajbench/problems/detail/segment_cells.h"
 
 namespace trajbench {
 namespace {

@@ -9,7 +9,7 @@
 #include <limits>
 
 #include "trajbench/core/error.h"
-#include "trajbench/problems/segment_cells.h"
+#include "trajbench/problems/detail/segment_cells.h"
 
 namespace trajbench {
 namespace {

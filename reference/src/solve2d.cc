@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "trajbench/core/rng.h"
-#include "trajbench/problems/segment_cells.h"
+#include "trajbench/problems/detail/segment_cells.h"
 
 namespace trajbench {
 namespace {

@@ -15,7 +15,7 @@
 #include "trajbench/core/error.h"
 #include "trajbench/core/rng.h"
 #include "trajbench/problems/clearance.h"
-#include "trajbench/problems/segment_cells.h"
+#include "trajbench/problems/detail/segment_cells.h"
 
 namespace trajbench {
 namespace {

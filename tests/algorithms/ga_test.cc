@@ -1,11 +1,10 @@
-#include "trajbench/algorithms/ga.h"
-
 #include <gtest/gtest.h>
 
 #include <bit>
 #include <mutex>
 #include <set>
 
+#include "algorithms/src/genetic_algorithm.h"
 #include "trajbench/algorithms/register.h"
 #include "trajbench/core/error.h"
 #include "trajbench/problems/test_functions.h"

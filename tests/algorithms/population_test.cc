@@ -1,4 +1,4 @@
-#include "trajbench/algorithms/detail/population.h"
+#include "algorithms/src/population.h"
 
 #include <gtest/gtest.h>
 

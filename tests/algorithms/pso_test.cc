@@ -1,7 +1,6 @@
-#include "trajbench/algorithms/pso.h"
-
 #include <gtest/gtest.h>
 
+#include "algorithms/src/particle_swarm.h"
 #include "trajbench/algorithms/register.h"
 #include "trajbench/core/error.h"
 #include "trajbench/problems/test_functions.h"

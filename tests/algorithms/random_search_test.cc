@@ -1,7 +1,6 @@
-#include "trajbench/algorithms/random_search.h"
-
 #include <gtest/gtest.h>
 
+#include "algorithms/src/random_search_algorithm.h"
 #include "trajbench/algorithms/register.h"
 #include "trajbench/problems/test_functions.h"
 

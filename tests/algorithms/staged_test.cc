@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include "trajbench/algorithms/budget.h"
 #include "trajbench/algorithms/ga.h"
 #include "trajbench/algorithms/nlopt_baselines.h"
 #include "trajbench/core/error.h"
@@ -152,9 +151,9 @@ TEST(Staged, NestsWithoutLosingTheOuterLimit) {
 TEST(Staged, RunsKTimesTheInnerCountForTheGa) {
   const TestFunctionProblem sphere(TestFunction::kSphere, 6);
   const GaOptions options{.population = 20, .generations = 10, .crossovers = 10};
-  auto staged = MakeStaged(std::make_unique<GeneticAlgorithm>(options), {});
+  auto staged = MakeStaged(MakeGeneticAlgorithm(options), {});
   const std::int64_t per_run = 20 + 2 * 10 * 10;
-  EXPECT_EQ(NaturalEvaluations(*staged, 6), 4 * per_run);
+  EXPECT_EQ(staged->EvaluationsPerRun(6), 4 * per_run);
   Rng rng(1);
   const RunResult result = staged->Run(sphere, {.budget = 4 * per_run}, rng);
   EXPECT_EQ(result.evaluations, 4 * per_run);
@@ -177,22 +176,16 @@ TEST(StagedOptions, AreValidatedByName) {
   EXPECT_EQ(StagedOptions{}.shrink, 100.0);
 }
 
-TEST(Budget, UsesTheRequestOrElseTheNaturalCount) {
-  const GeneticAlgorithm ga({.population = 10, .generations = 5, .crossovers = 3});
-  EXPECT_EQ(NaturalEvaluations(ga, 6), 10 + 2 * 3 * 5);
-  EXPECT_EQ(DecideBudget(ga, 6, std::nullopt, "ga"), 40);
-  EXPECT_EQ(DecideBudget(ga, 6, 1234, "ga"), 1234);
-  const auto crs2 = MakeNloptBaseline(NloptMethod::kCrs2, {});
-  EXPECT_FALSE(NaturalEvaluations(*crs2, 6).has_value());
-  EXPECT_EQ(DecideBudget(*crs2, 6, 500, "crs2"), 500);
-  try {
-    DecideBudget(*crs2, 6, std::nullopt, "algorithms[2]");
-    ADD_FAILURE() << "accepted";
-  } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find("algorithms[2]: 'crs2'"), std::string::npos)
-        << error.what();
-  }
-  EXPECT_THROW(DecideBudget(ga, 6, 0, "ga"), InputError);
+TEST(EvaluationsPerRun, IsTheNaturalCountOrNothing) {
+  // What budget_from reads (harness/src/runner.cc): one run's own count, or none for an
+  // algorithm that runs until its budget is spent.
+  const auto ga = MakeGeneticAlgorithm({.population = 10, .generations = 5, .crossovers = 3});
+  EXPECT_EQ(ga->EvaluationsPerRun(6), 10 + 2 * 3 * 5);
+  EXPECT_EQ(MakeStaged(MakeGeneticAlgorithm({.population = 10, .generations = 5, .crossovers = 3}),
+                       {.stages = 3})
+                ->EvaluationsPerRun(6),
+            3 * (10 + 2 * 3 * 5));
+  EXPECT_FALSE(MakeNloptBaseline(NloptMethod::kCrs2, {})->EvaluationsPerRun(6).has_value());
 }
 
 }  // namespace

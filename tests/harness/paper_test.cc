@@ -63,9 +63,9 @@ TEST(PaperSpec, FullScaleHasThePapersParametersPerExperiment) {
   EXPECT_EQ(ga.OptionsFor("delta3d")["crossovers"], 125);
   EXPECT_EQ(ga.OptionsFor("maze2d")["population"], 2000);
   EXPECT_EQ(ga.OptionsFor("maze2d")["mutation"], 0.9);
-  EXPECT_EQ(ga.StagedFor("delta2d")->stages, 4);
-  EXPECT_EQ(ga.StagedFor("maze2d")->stages, 2);
-  EXPECT_EQ(ga.StagedFor("maze2d")->shrink, 100.0);
+  EXPECT_EQ(ga.StagedFor("delta2d")["stages"], 4);
+  EXPECT_EQ(ga.StagedFor("maze2d")["stages"], 2);
+  EXPECT_EQ(ga.StagedFor("maze2d")["shrink"], 100.0);
   const AlgorithmSpec& gwo = spec.algorithms[1];
   ASSERT_EQ(gwo.label, "GWO");
   EXPECT_EQ(gwo.OptionsFor("delta3d")["offspring"], 250);

@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "tests/support/test_support.h"
 #include "trajbench/core/error.h"
 
 namespace trajbench {
@@ -18,19 +19,7 @@ ExperimentSpec SmallSpec() {
   return spec;
 }
 
-// A scratch folder removed at the end of the test.
-struct ScratchDir {
-  std::filesystem::path path;
-  ScratchDir() {
-    static int count = 0;
-    path = std::filesystem::temp_directory_path() /
-           ("trajbench_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
-            std::to_string(count++));
-    std::filesystem::remove_all(path);
-  }
-  ~ScratchDir() { std::filesystem::remove_all(path); }
-};
+using ::trajbench::test_support::ScratchDir;
 
 std::vector<std::string> Lines(const std::filesystem::path& path) {
   std::ifstream in(path);
@@ -99,6 +88,27 @@ TEST(RunExperiment, RefusesBadSpecsBeforeAnyWork) {
   EXPECT_THROW(RunExperiment(spec, Registries::Builtin()), InputError);
 }
 
+TEST(RunExperiment, BudgetFromGivesEveryAlgorithmOneRunOfTheSource) {
+  ExperimentSpec spec;
+  spec.problems = {{"sphere"}};
+  spec.algorithms = {{"ga", "GA", {{"population", 10}, {"generations", 5}, {"crossovers", 3}}},
+                     {"random"}};
+  spec.budget_from = "GA";
+  const auto records = RunExperiment(spec, Registries::Builtin());
+  ASSERT_EQ(records.size(), 2u);
+  for (const auto& record : records) EXPECT_EQ(record.result.evaluations, 10 + 2 * 3 * 5);
+  // An algorithm without a count of its own cannot be the source.
+  spec.budget_from = "random";
+  try {
+    RunExperiment(spec, Registries::Builtin());
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "budget_from: 'random' runs until its budget is spent and has no evaluation count "
+              "of its own");
+  }
+}
+
 TEST(RunExperiment, ChecksOptionsAgainstEachProblemBeforeAnyTrial) {
   // crs2:population=1 passed the option's own rule and failed in every trial at run time.
   auto spec = SmallSpec();
@@ -117,7 +127,7 @@ TEST(RunExperiment, ChecksOptionsAgainstEachProblemBeforeAnyTrial) {
   EXPECT_FALSE(std::filesystem::exists(dir.path));  // refused before the folder is made
   // Staged refinement checks the algorithm it wraps; a population that fits is accepted.
   spec.algorithms = {{"crs2", "CRS2", {{"population", 3}}}};
-  spec.algorithms[0].staged = StagedOptions{};
+  spec.algorithms[0].staged = nlohmann::json::object();
   EXPECT_THROW(RunExperiment(spec, Registries::Builtin()), InputError);
   spec.algorithms = {{"crs2", "CRS2", {{"population", 7}}}};
   spec.trials = 1;
@@ -339,7 +349,7 @@ TEST(RunExperiment, StagedEntriesRunStagedAndRecordTheirStaging) {
   spec.budget = 4000;
   spec.problems = {{"sphere"}};
   AlgorithmSpec pso{"pso", "PSO staged", {{"population", 20}, {"iterations", 24}}};
-  pso.staged = StagedOptions{.stages = 2, .shrink = 10};
+  pso.staged = {{"stages", 2}, {"shrink", 10}};
   spec.algorithms = {pso};
   const auto records = RunExperiment(spec, Registries::Builtin());
   ASSERT_EQ(records.size(), 1u);

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "trajbench/core/rng.h"
-#include "trajbench/problems/segment_cells.h"
+#include "trajbench/problems/detail/segment_cells.h"
 
 namespace trajbench::detail {
 namespace {

@@ -1,4 +1,4 @@
-#include "trajbench/problems/segment_cells.h"
+#include "trajbench/problems/detail/segment_cells.h"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,8 @@
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 
-#include "trajbench/algorithms/detail/population.h"
 #include "trajbench/core/algorithm.h"
 #include "trajbench/core/options.h"
 
@@ -48,35 +47,8 @@ struct GaOptions {
   }
 };
 
-class GeneticAlgorithm final : public IterativeAlgorithm {
- public:
-  explicit GeneticAlgorithm(const GaOptions& options);
-  std::string_view name() const override { return "ga"; }
-  std::optional<std::int64_t> EvaluationsPerRun(int dimension) const override;
-
- protected:
-  void Initialize(SearchContext& context) override;
-  bool Step(SearchContext& context, std::int64_t iteration) override;
-
- private:
-  using GeneMatrix = Eigen::Matrix<std::uint64_t, Eigen::Dynamic, Eigen::Dynamic>;
-
-  Eigen::Index Select(Rng& rng) const;
-  void Decode(const Bounds& box, const GeneMatrix& genes, Eigen::Index column,
-              Eigen::Ref<Eigen::MatrixXd> points) const;
-
-  GaOptions options_;
-  GeneMatrix genes_;            // dimension x H, Gray code
-  Eigen::MatrixXd population_;  // dimension x H, decoded
-  Eigen::VectorXd values_;      // H
-  GeneMatrix offspring_genes_;  // dimension x 2S
-  Eigen::MatrixXd offspring_;   // dimension x 2S
-  Eigen::VectorXd offspring_values_;
-  detail::WorstTracker worst_;
-};
-
-// Gray code of the integer `level`, and back (exposed for tests).
-std::uint64_t ToGray(std::uint64_t level);
-std::uint64_t FromGray(std::uint64_t gray);
+// The algorithm above with `options`, checked first by their rules (throws InputError naming
+// the option: "ga.population = 0: ..."). The registry's "ga" entry builds the same.
+std::unique_ptr<Algorithm> MakeGeneticAlgorithm(const GaOptions& options);
 
 }  // namespace trajbench

@@ -1,10 +1,9 @@
 #pragma once
 
-#include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <memory>
 
-#include "trajbench/algorithms/detail/population.h"
 #include "trajbench/core/algorithm.h"
 #include "trajbench/core/options.h"
 
@@ -35,24 +34,8 @@ struct GwoOptions {
   }
 };
 
-class GreyWolf final : public IterativeAlgorithm {
- public:
-  explicit GreyWolf(const GwoOptions& options);
-  std::string_view name() const override { return "gwo"; }
-  std::optional<std::int64_t> EvaluationsPerRun(int dimension) const override;
-
- protected:
-  void Initialize(SearchContext& context) override;
-  bool Step(SearchContext& context, std::int64_t iteration) override;
-
- private:
-  GwoOptions options_;
-  Eigen::MatrixXd pack_;        // dimension x H
-  Eigen::VectorXd values_;      // H
-  Eigen::MatrixXd candidates_;  // dimension x S
-  Eigen::VectorXd candidate_values_;
-  std::array<Eigen::Index, 3> leaders_{};  // alpha, beta, delta
-  detail::WorstTracker worst_;
-};
+// The algorithm above with `options`, checked first by their rules (throws InputError naming
+// the option: "gwo.population = 0: ..."). The registry's "gwo" entry builds the same.
+std::unique_ptr<Algorithm> MakeGreyWolf(const GwoOptions& options);
 
 }  // namespace trajbench

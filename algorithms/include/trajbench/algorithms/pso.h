@@ -1,7 +1,7 @@
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 
 #include "trajbench/core/algorithm.h"
 #include "trajbench/core/options.h"
@@ -48,28 +48,8 @@ struct PsoOptions {
   }
 };
 
-class ParticleSwarm final : public IterativeAlgorithm {
- public:
-  explicit ParticleSwarm(const PsoOptions& options);
-  std::string_view name() const override { return "pso"; }
-  std::optional<std::int64_t> EvaluationsPerRun(int dimension) const override;
-
- protected:
-  void Initialize(SearchContext& context) override;
-  bool Step(SearchContext& context, std::int64_t iteration) override;
-
- private:
-  Eigen::Index GroupOf(Eigen::Index particle) const;
-  void UpdateBests();
-
-  PsoOptions options_;
-  Eigen::MatrixXd positions_;   // dimension x H
-  Eigen::MatrixXd velocities_;  // dimension x H
-  Eigen::VectorXd values_;      // H
-  Eigen::MatrixXd group_best_;  // dimension x G
-  Eigen::VectorXd group_best_values_;
-  Eigen::VectorXd swarm_best_;  // dimension
-  double swarm_best_value_ = 0;
-};
+// The algorithm above with `options`, checked first by their rules (throws InputError naming
+// the option: "pso.population = 0: ..."). The registry's "pso" entry builds the same.
+std::unique_ptr<Algorithm> MakeParticleSwarm(const PsoOptions& options);
 
 }  // namespace trajbench

@@ -1,12 +1,14 @@
 #pragma once
 
-#include <Eigen/Core>
+#include <memory>
 
 #include "trajbench/core/algorithm.h"
 #include "trajbench/core/options.h"
 
 namespace trajbench {
 
+// Uniform random sampling of the box until the budget is spent: the floor every algorithm
+// has to beat.
 struct RandomSearchOptions {
   int batch = 100;  // points drawn and evaluated together (one parallel batch)
 
@@ -15,21 +17,8 @@ struct RandomSearchOptions {
   }
 };
 
-// Uniform random sampling of the box until the budget is spent: the floor every algorithm
-// has to beat.
-class RandomSearch final : public IterativeAlgorithm {
- public:
-  explicit RandomSearch(const RandomSearchOptions& options);
-  std::string_view name() const override { return "random"; }
-
- protected:
-  void Initialize(SearchContext& context) override;
-  bool Step(SearchContext& context, std::int64_t iteration) override;
-
- private:
-  RandomSearchOptions options_;
-  Eigen::MatrixXd points_;
-  Eigen::VectorXd values_;
-};
+// The algorithm above with `options`, checked first by their rules (throws InputError naming
+// the option: "random.batch = 0: ..."). The registry's "random" entry builds the same.
+std::unique_ptr<Algorithm> MakeRandomSearch(const RandomSearchOptions& options);
 
 }  // namespace trajbench

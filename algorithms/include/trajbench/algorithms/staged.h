@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "trajbench/core/algorithm.h"
@@ -27,6 +28,12 @@ struct StagedOptions {
   // Throws InputError naming the option ("staged.stages = 0: must be in [1, 100]").
   void Validate() const;
 };
+
+// Staging options from JSON ({"stages": 2}, the others at their defaults), checked by their
+// rules (throws InputError naming the option); and back, every option given. A spec stores
+// staging as this JSON, so that it needs nothing of this header.
+StagedOptions StagedOptionsFromJson(const nlohmann::json& options);
+nlohmann::json ToJson(const StagedOptions& options);
 
 // Wraps `inner` in staged refinement. Each stage runs `inner` from its own Initialize. A
 // stage's budget is the inner algorithm's EvaluationsPerRun() when it has one (so the whole

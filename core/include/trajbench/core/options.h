@@ -2,12 +2,11 @@
 
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <variant>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 namespace trajbench {
 
@@ -54,7 +53,7 @@ struct Rule {
 // What `trajbench list` prints for one option.
 struct OptionInfo {
   std::string name;
-  std::string type;  // int, real, bool, string, list
+  std::string type;   // int, real, bool, string, list
   std::string value;  // the current (default, before any Set) value
   std::string description;
   std::string rule;
@@ -73,8 +72,8 @@ struct OptionInfo {
 // Errors name the owner, the option, the value and the rule: "pso.groups = 0: must be >= 1".
 class OptionList {
  public:
-  using Field = std::variant<int*, std::int64_t*, double*, bool*, std::string*,
-                             std::vector<double>*>;
+  using Field =
+      std::variant<int*, std::int64_t*, double*, bool*, std::string*, std::vector<double>*>;
 
   explicit OptionList(std::string owner) : owner_(std::move(owner)) {}
   OptionList(const OptionList&) = delete;
@@ -114,6 +113,15 @@ class OptionList {
   std::vector<Entry> entries_;
   std::vector<std::function<std::optional<std::string>()>> checks_;
 };
+
+// Checks an options struct's values by its own Bind rules, with errors named after `owner`
+// ("ga.population = 1: must be >= 2"): what a factory does before building. Throws InputError.
+template <typename Options>
+void ValidateOptions(std::string owner, Options options) {
+  OptionList list(std::move(owner));
+  options.Bind(list);
+  list.Validate();
+}
 
 // Parses "k=v,k=v" (as given on the command line) into a JSON object of strings.
 nlohmann::json ParseOptionText(const std::string& text);

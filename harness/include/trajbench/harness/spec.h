@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "trajbench/algorithms/staged.h"
 #include "trajbench/harness/registries.h"
 
 namespace trajbench {
@@ -24,19 +23,21 @@ struct ProblemSpec {
 // stages per experiment).
 struct AlgorithmOverride {
   nlohmann::json options = nlohmann::json::object();  // merged over the entry's options
-  std::optional<StagedOptions> staged;
+  nlohmann::json staged;                              // replaces the entry's staging when not null
 };
 
 struct AlgorithmSpec {
   std::string name;
   std::string label;
   nlohmann::json options = nlohmann::json::object();
-  std::optional<StagedOptions> staged;
+  // Staged refinement's options (trajbench/algorithms/staged.h: {"stages": K, "shrink": r},
+  // every one given once resolved), or null: not staged.
+  nlohmann::json staged;
   std::map<std::string, AlgorithmOverride> per_problem;  // by problem label
 
-  // The options and staging that apply on the problem labelled `problem`.
+  // The options and staging (null: none) that apply on the problem labelled `problem`.
   nlohmann::json OptionsFor(const std::string& problem) const;
-  std::optional<StagedOptions> StagedFor(const std::string& problem) const;
+  nlohmann::json StagedFor(const std::string& problem) const;
 };
 
 // The most threads a run may ask for: beyond that thread creation fails (libgomp gives up near

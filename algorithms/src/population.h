@@ -1,6 +1,7 @@
 #pragma once
 
-// Building blocks shared by the population algorithms. Not part of the public interface:
+// Building blocks shared by the population algorithms. Private to trajbench_algorithms (not
+// installed, included from src/ and the tests):
 // names and behaviour may change without notice.
 
 #include <Eigen/Core>

@@ -1,0 +1,47 @@
+#pragma once
+
+// Private to trajbench_algorithms (not installed): the class behind MakeGeneticAlgorithm in
+// trajbench/algorithms/ga.h, for its source and its tests. Users build it through the
+// factory or the registry.
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+
+#include "population.h"
+#include "trajbench/algorithms/ga.h"
+
+namespace trajbench {
+
+class GeneticAlgorithm final : public IterativeAlgorithm {
+ public:
+  explicit GeneticAlgorithm(const GaOptions& options);
+  std::string_view name() const override { return "ga"; }
+  std::optional<std::int64_t> EvaluationsPerRun(int dimension) const override;
+
+ protected:
+  void Initialize(SearchContext& context) override;
+  bool Step(SearchContext& context, std::int64_t iteration) override;
+
+ private:
+  using GeneMatrix = Eigen::Matrix<std::uint64_t, Eigen::Dynamic, Eigen::Dynamic>;
+
+  Eigen::Index Select(Rng& rng) const;
+  void Decode(const Bounds& box, const GeneMatrix& genes, Eigen::Index column,
+              Eigen::Ref<Eigen::MatrixXd> points) const;
+
+  GaOptions options_;
+  GeneMatrix genes_;            // dimension x H, Gray code
+  Eigen::MatrixXd population_;  // dimension x H, decoded
+  Eigen::VectorXd values_;      // H
+  GeneMatrix offspring_genes_;  // dimension x 2S
+  Eigen::MatrixXd offspring_;   // dimension x 2S
+  Eigen::VectorXd offspring_values_;
+  detail::WorstTracker worst_;
+};
+
+// Gray code of the integer `level`, and back (exposed for tests).
+std::uint64_t ToGray(std::uint64_t level);
+std::uint64_t FromGray(std::uint64_t gray);
+
+}  // namespace trajbench
