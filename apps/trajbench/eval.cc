@@ -8,6 +8,7 @@
 #include "trajbench/core/error.h"
 #include "trajbench/core/options.h"
 #include "trajbench/core/parse.h"
+#include "trajbench/harness/spec.h"
 #include "trajbench/problems/export.h"
 #include "trajbench/problems/trajectory_problem.h"
 
@@ -15,29 +16,21 @@ namespace trajbench::cli {
 
 std::unique_ptr<Problem> CreateProblem(const Registries& registries, const std::string& spec,
                                        const std::string& set) {
-  const auto colon = spec.find(':');
-  nlohmann::json options = colon == std::string::npos ? nlohmann::json::object()
-                                                      : ParseOptionText(spec.substr(colon + 1));
-  const nlohmann::json overrides = ParseOptionText(set);
-  for (const auto& [name, value] : overrides.items()) options[name] = value;
-  return registries.problems.Create(spec.substr(0, colon), options);
+  ProblemSpec problem = ParseProblemArgument(spec);
+  problem.options.update(ParseOptionText(set));
+  return registries.problems.Create(problem.name, problem.options);
 }
 
 std::vector<double> ParseNumbers(const std::string& text, const std::string& what) {
+  const std::vector<std::string> items = SplitListText(text);
+  if (items.empty()) throw InputError(fmt::format("{} = \"{}\": expected numbers", what, text));
   std::vector<double> values;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t end = std::min(text.find(',', start), text.size());
-    std::string item = text.substr(start, end - start);
-    item.erase(0, item.find_first_not_of(' '));
-    item.erase(item.find_last_not_of(' ') + 1);
+  for (const std::string& item : items) {
     const auto value = ParseFiniteReal(item);
     if (!value) {
-      throw InputError(
-          fmt::format("{} = \"{}\": '{}' is not a finite number", what, text, item));
+      throw InputError(fmt::format("{} = \"{}\": '{}' is not a finite number", what, text, item));
     }
     values.push_back(*value);
-    start = end + 1;
   }
   return values;
 }

@@ -152,19 +152,11 @@ void OptionList::SetFromText(const std::string& name, const std::string& text) {
         } else if constexpr (std::is_same_v<T, std::string>) {
           *field = text;
         } else {
-          // A list: "1,2,3", "1;2;3" or "[1, 2, 3]".
-          std::string body = Trim(text);
-          if (body.size() >= 2 && body.front() == '[' && body.back() == ']')
-            body = body.substr(1, body.size() - 2);
           std::vector<double> items;
-          std::size_t start = 0;
-          while (start <= body.size() && !Trim(body).empty()) {
-            const std::size_t end = body.find_first_of(",;", start);
-            const auto parsed = ParseFiniteReal(body.substr(start, end - start));
+          for (const std::string& item : SplitListText(text)) {
+            const auto parsed = ParseFiniteReal(item);
             if (!parsed) fail("a list of finite numbers");
             items.push_back(*parsed);
-            if (end == std::string::npos) break;
-            start = end + 1;
           }
           *field = std::move(items);
         }

@@ -116,4 +116,21 @@ double ParseFiniteRealOrThrow(std::string_view text, std::string_view what) {
   throw InputError(fmt::format("{} = \"{}\": must be a finite number", what, text));
 }
 
+std::vector<std::string> SplitListText(std::string_view text) {
+  std::string body = TrimSpaces(text);
+  if (body.size() >= 2 && body.front() == '[' && body.back() == ']') {
+    body = TrimSpaces(std::string_view(body).substr(1, body.size() - 2));
+  }
+  std::vector<std::string> items;
+  if (body.empty()) return items;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = body.find_first_of(",;", start);
+    items.push_back(TrimSpaces(std::string_view(body).substr(
+        start, end == std::string::npos ? std::string::npos : end - start)));
+    if (end == std::string::npos) return items;
+    start = end + 1;
+  }
+}
+
 }  // namespace trajbench

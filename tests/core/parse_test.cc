@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 namespace trajbench {
 namespace {
@@ -74,6 +76,18 @@ TEST(ParseIntegerOrThrow, QuotesTheValueAsGivenWithAShortRule) {
   }
   EXPECT_THROW(ParseFiniteRealOrThrow("nan", "--x"), InputError);
   EXPECT_EQ(IntegerRangeText<int>(), "an integer in [-2147483648, 2147483647]");
+}
+
+TEST(SplitListText, TakesCommasSemicolonsAndBracketsAndTrimsEachItem) {
+  using Items = std::vector<std::string>;
+  EXPECT_EQ(SplitListText("1,2.5, -3"), (Items{"1", "2.5", "-3"}));
+  EXPECT_EQ(SplitListText("1;2"), (Items{"1", "2"}));
+  EXPECT_EQ(SplitListText(" [1, 2] "), (Items{"1", "2"}));
+  EXPECT_EQ(SplitListText(""), Items{});
+  EXPECT_EQ(SplitListText("[ ]"), Items{});
+  // Empty items are kept, so that the caller can refuse them by name.
+  EXPECT_EQ(SplitListText("1,,2"), (Items{"1", "", "2"}));
+  EXPECT_EQ(SplitListText("1,"), (Items{"1", ""}));
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <vector>
 
 #include "trajbench/core/error.h"
 
@@ -34,6 +35,11 @@ std::string TrimSpaces(std::string_view text);
 
 // A finite decimal real ("0.5", "-1e-3"); nothing for "nan", "inf", "1e400", "0x1p3", "".
 std::optional<double> ParseFiniteReal(std::string_view text);
+
+// The items of a list of numbers as given in text, "1,2,3", "1;2;3" or "[1, 2, 3]", each
+// trimmed (not yet parsed, so that an error can quote the item); none for "" or "[]". One
+// form for list options (`k=1,2,3`) and list flags (`--x 1,2,3`).
+std::vector<std::string> SplitListText(std::string_view text);
 
 // A decimal integer that fits in Int ("-12", "1e3"); nothing for "0x10", "2.5", "4294967297"
 // as an int, "-1" as unsigned, "".
