@@ -8,7 +8,7 @@
 
 #include "trajbench/core/error.h"
 #include "trajbench/problems/committed_reference.h"
-#include "trajbench/problems/segment_cells.h"
+#include "trajbench/problems/detail/segment_cells.h"
 
 namespace trajbench {
 namespace {
@@ -195,6 +195,17 @@ std::vector<NamedGrid> Delta2dProblem::Grids() const {
           {"A_P_free", "mm", "A'_P = A_P minus the obstacle C", &output_->free()}};
 }
 
+// C_theta's description in task.json.
+constexpr const char* kObstacleImageDescription =
+    "the obstacle's image: drive angles that put the platform in a cell of A_P touching C (not in "
+    "the cost's workspace)";
+
+std::vector<ExportGrid> Delta2dProblem::ExportOnlyGrids(int threads) const {
+  return {{"C_theta", "deg", kObstacleImageDescription,
+           output_->JointSlice(theta1_, workspace().resolution()[0], threads,
+                               JointSet::kObstacleImage)}};
+}
+
 std::vector<ProblemParameter> Delta2dProblem::Describe() const {
   auto parameters = GridTrajectoryProblem<2>::Describe();
   parameters.push_back({"theta1", fmt::format("{}", theta1_), "deg", "the slice"});
@@ -249,6 +260,12 @@ std::vector<NamedGrid> Delta3dProblem::Grids() const {
   return {{"A_theta", "deg", "joint workspace (theta1, theta2, theta3)", &workspace()},
           {"A_P", "mm", "output workspace without the obstacle", &output_->reachable()},
           {"A_P_free", "mm", "A'_P = A_P minus the obstacle C", &output_->free()}};
+}
+
+std::vector<ExportGrid> Delta3dProblem::ExportOnlyGrids(int threads) const {
+  return {
+      {"C_theta", "deg", kObstacleImageDescription,
+       output_->JointWorkspace(workspace().resolution()[0], threads, JointSet::kObstacleImage)}};
 }
 
 std::vector<ProblemParameter> Delta3dProblem::Describe() const {

@@ -8,9 +8,9 @@
 #include <fstream>
 #include <stdexcept>
 #include <variant>
+#include <vector>
 
 #include "trajbench/core/error.h"
-#include "trajbench/problems/delta_tasks.h"
 
 namespace trajbench {
 namespace {
@@ -28,75 +28,107 @@ void WriteText(const std::string& path, const std::string& text) {
   if (!out) throw IoError("cannot write " + path);
 }
 
-// Calls face(cell, axis, sign) for every member cell's face whose neighbour is not a member.
-template <typename Face>
-void ForEachBoundaryFace(const CellGrid<3>& grid, Face&& face) {
-  grid.ForEachMember([&](const Cell<3>& cell) {
-    for (int axis = 0; axis < 3; ++axis) {
-      for (int sign : {-1, 1}) {
-        Cell<3> neighbour = cell;
-        neighbour[axis] += sign;
-        if (!grid.Contains(neighbour)) face(cell, axis, sign);
+// A rectangle of the boundary in grid units: on the plane u[axis] = layer, covering
+// [b0, b0 + width] x [c0, c0 + height] on the axes (b, c) = (axis + 1, axis + 2) cyclic, facing
+// `sign` along `axis` (out of the cells).
+struct BoundaryRectangle {
+  int axis, sign, layer, b0, c0, width, height;
+};
+
+// The boundary of the cell set as rectangles: greedy meshing. For each axis, direction and
+// layer, the faces between a member cell and a non-member (or out-of-grid) neighbour form a 2D
+// mask; each rectangle starts at the first face left in scan order (c, then b), grows along b
+// while the faces continue, then along c while whole rows of that width continue, and its
+// faces are taken out. Coplanar faces merge, so a solid block costs 6 rectangles; the union of
+// the rectangles is exactly the set of boundary faces (tests/problems/export_test.cc checks the
+// enclosed volume and every cell's inside/outside by ray casting).
+std::vector<BoundaryRectangle> BoundaryRectangles(const CellGrid<3>& grid) {
+  std::vector<BoundaryRectangle> rectangles;
+  const auto size = grid.size();
+  for (int axis = 0; axis < 3; ++axis) {
+    const int b = (axis + 1) % 3, c = (axis + 2) % 3;
+    const int nb = size[b], nc = size[c];
+    std::vector<char> mask(static_cast<std::size_t>(nb) * nc);
+    for (int sign : {-1, 1}) {
+      for (int i = 0; i < size[axis]; ++i) {
+        bool any = false;
+        for (int jc = 0; jc < nc; ++jc) {
+          for (int jb = 0; jb < nb; ++jb) {
+            Cell<3> cell{};
+            cell[axis] = i;
+            cell[b] = jb;
+            cell[c] = jc;
+            Cell<3> neighbour = cell;
+            neighbour[axis] += sign;
+            const bool face = grid.Contains(cell) && !grid.Contains(neighbour);
+            mask[static_cast<std::size_t>(jc) * nb + jb] = face;
+            any = any || face;
+          }
+        }
+        if (!any) continue;
+        const auto at = [&](int jb, int jc) -> char& {
+          return mask[static_cast<std::size_t>(jc) * nb + jb];
+        };
+        for (int jc = 0; jc < nc; ++jc) {
+          for (int jb = 0; jb < nb; ++jb) {
+            if (!at(jb, jc)) continue;
+            int width = 1;
+            while (jb + width < nb && at(jb + width, jc)) ++width;
+            int height = 1;
+            for (; jc + height < nc; ++height) {
+              bool row = true;
+              for (int k = 0; k < width && row; ++k) row = at(jb + k, jc + height);
+              if (!row) break;
+            }
+            for (int h = 0; h < height; ++h) {
+              for (int k = 0; k < width; ++k) at(jb + k, jc + h) = 0;
+            }
+            rectangles.push_back({axis, sign, i + (sign > 0 ? 1 : 0), jb, jc, width, height});
+          }
+        }
       }
     }
-  });
-}
-
-// The obstacle's image in joint space, at the resolution of the task's A_theta: not part of the
-// cost, so only exports build it (it takes as long as A_theta). Empty for other tasks.
-using AnyGrid = std::variant<std::monostate, CellGrid<2>, CellGrid<3>>;
-AnyGrid ObstacleImage(const TrajectoryProblem& problem, int threads) {
-  if (const auto* d2 = dynamic_cast<const Delta2dProblem*>(&problem)) {
-    return d2->output_workspace().JointSlice(d2->theta1(), d2->workspace().resolution()[0], threads,
-                                             JointSet::kObstacleImage);
   }
-  if (const auto* d3 = dynamic_cast<const Delta3dProblem*>(&problem)) {
-    return d3->output_workspace().JointWorkspace(d3->workspace().resolution()[0], threads,
-                                                 JointSet::kObstacleImage);
-  }
-  return std::monostate{};
+  return rectangles;
 }
 
 }  // namespace
 
 std::int64_t WriteBoundaryStl(const CellGrid<3>& grid, const std::string& path) {
-  std::int64_t faces = 0;
-  ForEachBoundaryFace(grid, [&](const Cell<3>&, int, int) { ++faces; });
+  const std::vector<BoundaryRectangle> rectangles = BoundaryRectangles(grid);
   std::ofstream out(path, std::ios::binary);
   if (!out) throw IoError("cannot write " + path);
   char header[80] = {};
-  std::snprintf(header, sizeof header, "trajbench cell boundary, %lld faces",
-                static_cast<long long>(faces));
+  std::snprintf(header, sizeof header, "trajbench cell boundary, %zu rectangles",
+                rectangles.size());
   out.write(header, 80);
-  const std::uint32_t triangles = static_cast<std::uint32_t>(2 * faces);
+  const std::uint32_t triangles = static_cast<std::uint32_t>(2 * rectangles.size());
   char count[4];
   std::memcpy(count, &triangles, 4);
   out.write(count, 4);
-  ForEachBoundaryFace(grid, [&](const Cell<3>& cell, int axis, int sign) {
-    // The face's four corners in grid units, counter-clockwise seen from outside: axes
-    // (b, c) = (axis + 1, axis + 2) cyclic, so e_b x e_c = e_axis.
-    const int b = (axis + 1) % 3, c = (axis + 2) % 3;
-    static constexpr int kSquare[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  for (const BoundaryRectangle& r : rectangles) {
+    // The four corners in grid units, counter-clockwise seen from outside: e_b x e_c = e_axis.
+    const int b = (r.axis + 1) % 3, c = (r.axis + 2) % 3;
+    const int kSquare[4][2] = {{0, 0}, {r.width, 0}, {r.width, r.height}, {0, r.height}};
     std::array<std::array<double, 3>, 4> corners{};
     for (int k = 0; k < 4; ++k) {
-      const int corner = sign > 0 ? k : 3 - k;  // reversed for the -axis face
-      std::array<double, 3> u{static_cast<double>(cell[0]), static_cast<double>(cell[1]),
-                              static_cast<double>(cell[2])};
-      u[axis] += sign > 0 ? 1.0 : 0.0;
-      u[b] += kSquare[corner][0];
-      u[c] += kSquare[corner][1];
+      const int corner = r.sign > 0 ? k : 3 - k;  // reversed for the -axis face
+      std::array<double, 3> u{};
+      u[r.axis] = r.layer;
+      u[b] = r.b0 + kSquare[corner][0];
+      u[c] = r.c0 + kSquare[corner][1];
       for (int j = 0; j < 3; ++j) corners[k][j] = grid.FromGrid(j, u[j]);
     }
     for (const auto& triangle : {std::array<int, 3>{0, 1, 2}, std::array<int, 3>{0, 2, 3}}) {
-      for (int j = 0; j < 3; ++j) WriteFloat(out, j == axis ? sign : 0.0);
+      for (int j = 0; j < 3; ++j) WriteFloat(out, j == r.axis ? r.sign : 0.0);
       for (int k : triangle) {
         for (int j = 0; j < 3; ++j) WriteFloat(out, corners[k][j]);
       }
       out.write("\0\0", 2);  // attribute byte count
     }
-  });
+  }
   if (!out) throw IoError("cannot write " + path);
-  return 2 * faces;
+  return static_cast<std::int64_t>(triangles);
 }
 
 template <int Dim>
@@ -214,22 +246,18 @@ std::vector<ExportedFile> ExportTask(const TrajectoryProblem& problem, const std
   const auto path = [&](const std::string& name) { return (fs::path(directory) / name).string(); };
   std::vector<NamedGrid> grids = problem.Grids();
   nlohmann::json task = TaskToJson(problem);
-  const AnyGrid image = ObstacleImage(problem, threads);
-  std::visit(
-      [&](const auto& grid) {
-        if constexpr (!std::is_same_v<std::decay_t<decltype(grid)>, std::monostate>) {
-          const NamedGrid named{"C_theta", "deg",
-                                "the obstacle's image: drive angles that put the platform in a "
-                                "cell of A_P touching C (not in the cost's workspace)",
-                                &grid};
-          grids.push_back(named);
-          task["grids"].push_back({{"name", named.name},
-                                   {"unit", named.unit},
-                                   {"description", named.description},
-                                   {"file", named.name + ".json"}});
-        }
-      },
-      image);
+  // Owned here for as long as `grids` points into them.
+  const std::vector<ExportGrid> export_only = problem.ExportOnlyGrids(threads);
+  for (const ExportGrid& extra : export_only) {
+    const NamedGrid named{
+        extra.name, extra.unit, extra.description,
+        std::visit([](const auto& grid) -> GridRef { return &grid; }, extra.grid)};
+    grids.push_back(named);
+    task["grids"].push_back({{"name", named.name},
+                             {"unit", named.unit},
+                             {"description", named.description},
+                             {"file", named.name + ".json"}});
+  }
   WriteText(path("task.json"), task.dump(1));
   files.push_back({path("task.json"), "start, end, bounds, weights, parameters"});
   for (const auto& named : grids) {

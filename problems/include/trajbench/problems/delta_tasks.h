@@ -64,6 +64,8 @@ class Delta2dProblem final : public GridTrajectoryProblem<2> {
   const DeltaWorkspace& output_workspace() const { return *output_; }
   double theta1() const { return theta1_; }
   std::vector<NamedGrid> Grids() const override;
+  // C_theta: the obstacle's image in joint space, at the resolution of A_theta.
+  std::vector<ExportGrid> ExportOnlyGrids(int threads) const override;
   std::vector<ProblemParameter> Describe() const override;
 
  private:
@@ -83,6 +85,8 @@ class Delta3dProblem final : public GridTrajectoryProblem<3> {
   const Eigen::Vector3d& start_position() const { return start_position_; }
   const Eigen::Vector3d& end_position() const { return end_position_; }
   std::vector<NamedGrid> Grids() const override;
+  // C_theta: the obstacle's image in joint space, at the resolution of A_theta.
+  std::vector<ExportGrid> ExportOnlyGrids(int threads) const override;
   std::vector<ProblemParameter> Describe() const override;
 
  private:

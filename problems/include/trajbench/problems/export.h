@@ -11,10 +11,12 @@
 
 namespace trajbench {
 
-// Writes the boundary of a 3D cell set as binary STL, in the grid's real coordinates: one
-// square (two triangles, normal outward) per face between a member cell and a non-member or
-// out-of-grid neighbour, so a solid block of cells costs its surface, not 12 triangles a cell.
-// Returns the number of triangles. Throws std::runtime_error if the file cannot be written.
+// Writes the boundary of a 3D cell set as binary STL, in the grid's real coordinates: the faces
+// between a member cell and a non-member or out-of-grid neighbour, coplanar ones merged into
+// rectangles (greedy meshing; two triangles each, normal outward), so a solid block of cells
+// costs 12 triangles whatever its size. The surface is closed (it encloses exactly the member
+// cells) but may have T-junctions where rectangles of different sizes meet along an edge.
+// Returns the number of triangles. Throws IoError if the file cannot be written.
 std::int64_t WriteBoundaryStl(const CellGrid<3>& grid, const std::string& path);
 
 // A cell set as JSON: size, offset k_j and resolution Delta_j (eq. (4): cell i of axis j covers

@@ -50,6 +50,14 @@ struct NamedGrid {
   GridRef grid;
 };
 
+// A cell set that only exports build (the cost does not use it), owned by the caller.
+struct ExportGrid {
+  std::string name;
+  std::string unit;
+  std::string description;
+  std::variant<CellGrid<2>, CellGrid<3>> grid;
+};
+
 // A polyline from a fixed start to a fixed end through n free vertices (the decision
 // vector, n * m coordinates), costed by eq. (6) against a workspace of cells (eq. (5)).
 // The decision vector's box is the overall size of the workspace (Section 2).
@@ -66,6 +74,9 @@ class TrajectoryProblem : public Problem {
   virtual const std::string& unit() const = 0;  // of the coordinates: "deg" or "mm"
   // The workspace cell sets; the first is the one the cost tests against.
   virtual std::vector<NamedGrid> Grids() const = 0;
+  // The cell sets an export writes beside Grids() that are not part of the cost, built on
+  // `threads` threads when asked (they may take as long as the workspace): none by default.
+  virtual std::vector<ExportGrid> ExportOnlyGrids(int /*threads*/) const { return {}; }
 
   virtual TrajectoryReport EvaluateDetailed(std::span<const double> x) const = 0;
 };
