@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/test_support.h"
 #include "trajbench/algorithms/register.h"
 #include "trajbench/algorithms/staged.h"
 #include "trajbench/core/error.h"
@@ -21,13 +22,6 @@
 // in the test program catches both operator new and Eigen's aligned_malloc. Not under
 // AddressSanitizer or ThreadSanitizer, which own malloc (clang 14 names TSan by __has_feature
 // only; replacing malloc under it crashes the runtime's start).
-#if defined(__SANITIZE_THREAD__)
-#define TRAJBENCH_TSAN_BUILD 1
-#elif defined(__has_feature)
-#if __has_feature(thread_sanitizer)
-#define TRAJBENCH_TSAN_BUILD 1
-#endif
-#endif
 #if !defined(__SANITIZE_ADDRESS__) && !defined(TRAJBENCH_TSAN_BUILD)
 #define TRAJBENCH_COUNT_ALLOCATIONS 1
 namespace {

@@ -2,19 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/test_support.h"
 #include "trajbench/core/error.h"
 
 namespace trajbench {
 namespace {
 
-std::string ErrorOf(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using ::trajbench::test_support::ErrorOf;
 
 std::string Nested(int depth, const std::string& inner = "1") {
   return std::string(depth, '[') + inner + std::string(depth, ']');

@@ -6,6 +6,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/test_support.h"
 #include "trajbench/core/error.h"
 
 namespace trajbench {
@@ -33,14 +34,7 @@ struct ExampleOptions {
   }
 };
 
-std::string ErrorOf(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using ::trajbench::test_support::ErrorOf;
 
 TEST(OptionList, DescribesDefaults) {
   ExampleOptions options;

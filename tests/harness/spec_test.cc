@@ -6,20 +6,14 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tests/support/test_support.h"
 #include "trajbench/core/error.h"
 #include "trajbench/core/json.h"
 
 namespace trajbench {
 namespace {
 
-std::string ErrorOf(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using ::trajbench::test_support::ErrorOf;
 
 const char* kSpec = R"({
   "name": "small",
@@ -190,11 +184,13 @@ TEST(Spec, ResolveRefusesLabelsThatBreakCsvOrMarkdown) {
         resolve(R"({"problems": ["sphere"], "algorithms": [{"name": "random", "label": "x\ny"}]})");
       }).find("algorithms[0]: label \"x\\ny\""),
       std::string::npos);
-  EXPECT_EQ(ErrorOf([&] {
-              resolve(R"({"problems": [{"name": "sphere", "label": "maze-7 x.y"}], "algorithms": ["random"]
+  EXPECT_EQ(
+      ErrorOf([&] {
+        resolve(
+            R"({"problems": [{"name": "sphere", "label": "maze-7 x.y"}], "algorithms": ["random"]
 })");
-}),
-            "");
+      }),
+      "");
 }
 
 TEST(Spec, ANumberBeyondDoubleIsBadInput) {

@@ -5,21 +5,13 @@
 
 #include <fstream>
 
+#include "tests/support/test_support.h"
 #include "trajbench/harness/runner.h"
 
 namespace trajbench {
 namespace {
 
-struct ScratchDir {
-  std::filesystem::path path;
-  ScratchDir() {
-    path = std::filesystem::temp_directory_path() /
-           ("trajbench_task_export_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::remove_all(path);
-  }
-  ~ScratchDir() { std::filesystem::remove_all(path); }
-};
+using ::trajbench::test_support::ScratchDir;
 
 nlohmann::json ReadJson(const std::filesystem::path& path) {
   std::ifstream in(path);

@@ -20,18 +20,25 @@ std::filesystem::path TempDirectory(const std::string& name) {
   return path;
 }
 
-TEST(Export, StlHasOneSquarePerBoundaryFace) {
+TEST(Export, StlMergesCoplanarFacesIntoRectangles) {
   const auto dir = TempDirectory("stl");
   std::filesystem::create_directories(dir);
   CellGrid<3> grid({4, 4, 4}, {0, 0, 0}, {10, 10, 10});
   grid.Set({1, 1, 1});
   EXPECT_EQ(WriteBoundaryStl(grid, (dir / "one.stl").string()), 12);  // 6 faces
   grid.Set({2, 1, 1});
-  EXPECT_EQ(WriteBoundaryStl(grid, (dir / "two.stl").string()), 20);  // the shared face dropped
-  // A full 4 x 4 x 4 block: only its 6 * 16 outer faces.
+  // The shared face dropped and the side faces of the two cells merged: still 6 rectangles.
+  EXPECT_EQ(WriteBoundaryStl(grid, (dir / "two.stl").string()), 12);
+  // A full 4 x 4 x 4 block: its 6 * 16 outer faces are 6 rectangles.
   grid.Fill([](const Cell<3>&) { return true; }, 1);
-  EXPECT_EQ(WriteBoundaryStl(grid, (dir / "block.stl").string()), 2 * 6 * 16);
-  EXPECT_EQ(std::filesystem::file_size(dir / "block.stl"), 84u + 50u * 192u);
+  EXPECT_EQ(WriteBoundaryStl(grid, (dir / "block.stl").string()), 12);
+  EXPECT_EQ(std::filesystem::file_size(dir / "block.stl"), 84u + 50u * 12u);
+  // An L of three cells: the -z and +z faces are L-shaped, two rectangles each.
+  CellGrid<3> ell({2, 2, 1}, {0, 0, 0}, {1, 1, 1});
+  ell.Set({0, 0, 0});
+  ell.Set({1, 0, 0});
+  ell.Set({0, 1, 0});
+  EXPECT_EQ(WriteBoundaryStl(ell, (dir / "ell.stl").string()), 2 * (2 + 2 + 2 + 2 + 2));
   // Coordinates are real (the 10-unit cells), normals outward: check the first triangle.
   CellGrid<3> single({1, 1, 1}, {0, 0, 0}, {10, 10, 10});
   single.Set({0, 0, 0});
@@ -46,6 +53,100 @@ TEST(Export, StlHasOneSquarePerBoundaryFace) {
   EXPECT_NEAR(((b - a).cross(c - a)).normalized().dot(normal), 1.0f, 1e-6f);  // counter-clockwise
   EXPECT_NEAR(std::abs(normal.sum()), 1.0f, 1e-6f);
   for (float v : {a.x(), a.y(), a.z(), b.x(), c.z()}) EXPECT_TRUE(v == 0.0f || v == 10.0f);
+  std::filesystem::remove_all(dir);
+}
+
+struct StlTriangle {
+  Eigen::Vector3d normal;
+  std::array<Eigen::Vector3d, 3> corners;
+};
+
+std::vector<StlTriangle> ReadStl(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(80);
+  std::uint32_t count = 0;
+  in.read(reinterpret_cast<char*>(&count), 4);
+  std::vector<StlTriangle> triangles(count);
+  for (auto& t : triangles) {
+    float values[12];
+    in.read(reinterpret_cast<char*>(values), sizeof values);
+    t.normal = Eigen::Vector3d(values[0], values[1], values[2]);
+    for (int k = 0; k < 3; ++k)
+      t.corners[k] = Eigen::Vector3d(values[3 + 3 * k], values[4 + 3 * k], values[5 + 3 * k]);
+    in.ignore(2);
+  }
+  EXPECT_TRUE(in) << path;
+  return triangles;
+}
+
+// Whether `centre` is inside the closed surface: the parity of the triangles a ray along +x
+// crosses. A cell centre can lie on the diagonal shared by a rectangle's two triangles, so the
+// ray starts a little off it (far less than a cell) and meets no edge.
+bool InsideByRayCasting(const std::vector<StlTriangle>& triangles, const Eigen::Vector3d& centre) {
+  const Eigen::Vector3d point = centre + Eigen::Vector3d(0, 1.3e-4, 0.7e-4);
+  int crossings = 0;
+  for (const auto& t : triangles) {
+    if (std::abs(t.normal.x()) != 1.0) continue;  // only faces across x cut a ray along x
+    if (t.corners[0].x() <= point.x()) continue;
+    // The triangle's (y, z) projection: inside when on one side of all three edges.
+    int positive = 0, negative = 0;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d& a = t.corners[k];
+      const Eigen::Vector3d& b = t.corners[(k + 1) % 3];
+      const double cross =
+          (b.y() - a.y()) * (point.z() - a.z()) - (b.z() - a.z()) * (point.y() - a.y());
+      (cross > 0 ? positive : negative) += 1;
+    }
+    if (positive == 3 || negative == 3) ++crossings;
+  }
+  return crossings % 2 == 1;
+}
+
+TEST(Export, StlEnclosesExactlyTheMemberCells) {
+  // A set with holes, overhangs and cells touching the grid's walls.
+  CellGrid<3> grid({7, 6, 5}, {3, -2, 1}, {2, 1, 0.5});
+  grid.Fill([](const Cell<3>& c) { return (c[0] * 7 + c[1] * 3 + c[2] * 5) % 4 != 0; }, 1);
+  grid.Set({3, 3, 2}, false);  // an enclosed void
+  const auto dir = TempDirectory("closed");
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "set.stl";
+  const std::int64_t written = WriteBoundaryStl(grid, path.string());
+  const auto triangles = ReadStl(path);
+  ASSERT_EQ(static_cast<std::int64_t>(triangles.size()), written);
+  // Divergence theorem: the enclosed volume is sum over triangles of (a . (b x c)) / 6; it
+  // equals the member count times the cell volume only if the surface is closed and oriented
+  // outward. The net area vector of a closed surface is zero.
+  double volume = 0;
+  Eigen::Vector3d area = Eigen::Vector3d::Zero();
+  for (const auto& t : triangles) {
+    const auto& [a, b, c] = t.corners;
+    volume += a.dot(b.cross(c)) / 6;
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    area += n / 2;
+    EXPECT_GT(n.dot(t.normal), 0);  // the stated normal matches the winding
+  }
+  const double cell_volume = 2 * 1 * 0.5;
+  EXPECT_NEAR(volume, static_cast<double>(grid.Count()) * cell_volume, 1e-9);
+  EXPECT_NEAR(area.norm(), 0, 1e-9);
+  // Every cell, member or not, is where the surface says.
+  for (std::int64_t i = 0; i < grid.cell_count(); ++i) {
+    const Cell<3> cell = grid.CellAt(i);
+    const Eigen::Vector3d centre(grid.CellCentre(0, cell[0]), grid.CellCentre(1, cell[1]),
+                                 grid.CellCentre(2, cell[2]));
+    EXPECT_EQ(InsideByRayCasting(triangles, centre), grid.Contains(cell)) << i;
+  }
+  // Fewer rectangles than unmerged faces.
+  std::int64_t faces = 0;
+  grid.ForEachMember([&](const Cell<3>& cell) {
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int sign : {-1, 1}) {
+        Cell<3> neighbour = cell;
+        neighbour[axis] += sign;
+        faces += grid.Contains(neighbour) ? 0 : 1;
+      }
+    }
+  });
+  EXPECT_LT(written, 2 * faces);
   std::filesystem::remove_all(dir);
 }
 

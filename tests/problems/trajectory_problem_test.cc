@@ -9,23 +9,17 @@
 #include <memory>
 #include <new>
 
+#include "tests/support/test_support.h"
 #include "trajbench/core/error.h"
 #include "trajbench/core/rng.h"
 #include "trajbench/problems/detail/reference_cost.h"
+#include "trajbench/problems/detail/segment_cells.h"
 #include "trajbench/problems/register.h"
-#include "trajbench/problems/segment_cells.h"
 
 // Counts heap allocations, to check that Evaluate makes none. (GCC cannot see that the
 // replaced operator new returns malloc's memory, hence the silenced mismatch warning.)
 // Not under ThreadSanitizer: clang's static TSan runtime defines operator new itself (a
 // duplicate definition at link time), so there the count stays 0 and only the rest is checked.
-#if defined(__SANITIZE_THREAD__)
-#define TRAJBENCH_TSAN_BUILD 1
-#elif defined(__has_feature)
-#if __has_feature(thread_sanitizer)
-#define TRAJBENCH_TSAN_BUILD 1
-#endif
-#endif
 namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace

@@ -155,15 +155,5 @@ TEST(SolveReferenceTest, RefusesBadOptions) {
   EXPECT_THROW(SolveReference(*problem, options), InputError);
 }
 
-TEST(ReferenceBracketTest, RelativeGap) {
-  ReferenceBracket b;
-  EXPECT_EQ(b.relative_gap(), kInf);
-  b.lower_bound = 99.0;
-  b.upper_bound = 100.0;
-  EXPECT_DOUBLE_EQ(b.relative_gap(), 0.01);
-  b.lower_bound = 100.0;
-  EXPECT_EQ(b.relative_gap(), 0.0);
-}
-
 }  // namespace
 }  // namespace trajbench

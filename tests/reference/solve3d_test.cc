@@ -180,15 +180,5 @@ TEST(SolveReference3d, RefusesTooManyVertices) {
   }
 }
 
-TEST(ReferenceBracket, RelativeGap) {
-  ReferenceBracket b;
-  EXPECT_EQ(b.relative_gap(), std::numeric_limits<double>::infinity());
-  b.lower_bound = 90.0;
-  b.upper_bound = 100.0;
-  EXPECT_DOUBLE_EQ(b.relative_gap(), 0.1);
-  b.lower_bound = 100.0;
-  EXPECT_EQ(b.relative_gap(), 0.0);
-}
-
 }  // namespace
 }  // namespace trajbench

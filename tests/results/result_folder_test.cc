@@ -6,23 +6,16 @@
 
 #include <fstream>
 
+#include "tests/support/test_support.h"
 #include "trajbench/core/error.h"
 #include "trajbench/core/rng.h"
 
 namespace trajbench {
 namespace {
 
-// A scratch folder removed at the end of the test.
-struct ScratchDir {
-  std::filesystem::path path;
-  ScratchDir() {
-    path = std::filesystem::temp_directory_path() /
-           ("trajbench_folder_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::remove_all(path);
-    std::filesystem::create_directories(path);
-  }
-  ~ScratchDir() { std::filesystem::remove_all(path); }
+// A scratch folder, made at once, removed at the end of the test.
+struct ScratchDir : ::trajbench::test_support::ScratchDir {
+  ScratchDir() : ::trajbench::test_support::ScratchDir(/*create=*/true) {}
 };
 
 // A manifest of one problem "p" (sphere, budget 100) and algorithms "A" (random) and "B" (pso),
