@@ -17,7 +17,7 @@
 #include "trajbench/algorithms/gwo.h"
 #include "trajbench/algorithms/pso.h"
 #include "trajbench/core/rng.h"
-#include "trajbench/problems/test_functions.h"
+#include "trajbench/problems/benchmark_functions.h"
 
 namespace trajbench {
 namespace {

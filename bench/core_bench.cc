@@ -4,7 +4,7 @@
 
 #include "trajbench/core/evaluator.h"
 #include "trajbench/core/rng.h"
-#include "trajbench/problems/test_functions.h"
+#include "trajbench/problems/benchmark_functions.h"
 
 namespace trajbench {
 namespace {

@@ -2,7 +2,7 @@
 
 Usage: make_anytime_folder.py BASE_FOLDER OUT_FOLDER [SCALE] [POINTS]
 
-Copies BASE_FOLDER's manifest (results/baselines/paper-quick: 180 trials, 2.5e6 evaluations)
+Copies BASE_FOLDER's manifest (experiments/baselines/paper-quick: 180 trials, 2.5e6 evaluations)
 and rewrites each trial with its evaluation count and trace times SCALE (default 64: 1.6e8
 evaluations, the full reproduction's), and its trace densified to about POINTS improvements
 (default 1000: more than the full runs record) by geometric steps between the recorded ones.

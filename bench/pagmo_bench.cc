@@ -16,7 +16,7 @@
 
 #include "trajbench/algorithms/register.h"
 #include "trajbench/core/rng.h"
-#include "trajbench/problems/test_functions.h"
+#include "trajbench/problems/benchmark_functions.h"
 
 namespace trajbench {
 namespace {

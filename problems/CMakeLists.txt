@@ -1,7 +1,7 @@
 trajbench_library(problems
   SOURCES src/cell_grid.cc src/clearance.cc src/committed_reference.cc src/delta_robot.cc
           src/delta_tasks.cc src/delta_workspace.cc src/export.cc src/maze.cc
-          src/reference_cost.cc src/register.cc src/test_functions.cc src/trajectory_problem.cc
+          src/reference_cost.cc src/register.cc src/benchmark_functions.cc src/trajectory_problem.cc
   DEPENDS trajbench::core)
 
 # The committed references (issue #10) travel inside the library, so that a task knows its

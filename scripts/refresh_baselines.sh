@@ -3,7 +3,7 @@
 # baselines in the same commit as the change that moved them (CI compares against them).
 #
 # usage: scripts/refresh_baselines.sh [results] [instructions]   (default: both)
-#   results       results/baselines/paper-quick/: the result folder of
+#   results       experiments/baselines/paper-quick/: the result folder of
 #                 `trajbench reproduce --quick` (manifest.json and trials.jsonl only)
 #   instructions  bench/baselines/instructions.json: scripts/instruction_gate.sh --refresh
 set -euo pipefail
@@ -23,11 +23,11 @@ for item in "${what[@]}"; do
       "$build/apps/trajbench" reproduce --quick -o "$scratch/paper-quick" --quiet >"$scratch/log" ||
         { cat "$scratch/log"; exit 1; }
       # Only the results; reports and figures are derived from them.
-      rm -rf results/baselines/paper-quick
-      mkdir -p results/baselines/paper-quick
+      rm -rf experiments/baselines/paper-quick
+      mkdir -p experiments/baselines/paper-quick
       cp "$scratch/paper-quick/manifest.json" "$scratch/paper-quick/trials.jsonl" \
-        results/baselines/paper-quick/
-      echo "refresh: results/baselines/paper-quick ($(wc -l <results/baselines/paper-quick/trials.jsonl) trials)"
+        experiments/baselines/paper-quick/
+      echo "refresh: experiments/baselines/paper-quick ($(wc -l <experiments/baselines/paper-quick/trials.jsonl) trials)"
       ;;
     instructions)
       scripts/instruction_gate.sh --refresh --workload "$build/bench/trajbench_workload"

@@ -20,7 +20,7 @@ add_executable(trajbench_tests
   problems/maze_test.cc
   problems/reference_cost_test.cc
   problems/segment_cells_test.cc
-  problems/test_functions_test.cc
+  problems/benchmark_functions_test.cc
   problems/trajectory_problem_test.cc
   algorithms/conformance_test.cc
   algorithms/external_test.cc

@@ -2,7 +2,7 @@
 
 #include "trajbench/problems/delta_tasks.h"
 #include "trajbench/problems/maze.h"
-#include "trajbench/problems/test_functions.h"
+#include "trajbench/problems/benchmark_functions.h"
 
 namespace trajbench {
 

@@ -16,7 +16,7 @@
 #include "trajbench/algorithms/register.h"
 #include "trajbench/algorithms/staged.h"
 #include "trajbench/core/error.h"
-#include "trajbench/problems/test_functions.h"
+#include "trajbench/problems/benchmark_functions.h"
 
 // Counts heap allocations, to show that the steady state allocates nothing. Replacing malloc
 // in the test program catches both operator new and Eigen's aligned_malloc. Not under

@@ -11,7 +11,7 @@
 #include "trajbench/algorithms/staged.h"
 #include "trajbench/core/error.h"
 #include "trajbench/harness/runner.h"
-#include "trajbench/problems/test_functions.h"
+#include "trajbench/problems/benchmark_functions.h"
 
 namespace trajbench {
 namespace {

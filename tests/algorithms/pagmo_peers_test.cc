@@ -15,7 +15,7 @@
 
 #include "trajbench/algorithms/register.h"
 #include "trajbench/core/error.h"
-#include "trajbench/problems/test_functions.h"
+#include "trajbench/problems/benchmark_functions.h"
 
 namespace trajbench {
 namespace {

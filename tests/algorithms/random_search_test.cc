@@ -2,7 +2,7 @@
 
 #include "algorithms/src/random_search_algorithm.h"
 #include "trajbench/algorithms/register.h"
-#include "trajbench/problems/test_functions.h"
+#include "trajbench/problems/benchmark_functions.h"
 
 namespace trajbench {
 namespace {

@@ -5,7 +5,7 @@
 #include "trajbench/algorithms/ga.h"
 #include "trajbench/algorithms/nlopt_baselines.h"
 #include "trajbench/core/error.h"
-#include "trajbench/problems/test_functions.h"
+#include "trajbench/problems/benchmark_functions.h"
 
 namespace trajbench {
 namespace {

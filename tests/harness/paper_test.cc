@@ -26,7 +26,7 @@ std::vector<std::string> Labels(const ExperimentSpec& spec) {
 
 nlohmann::json BaselineManifest() {
   const std::string path =
-      std::string(TRAJBENCH_TEST_SOURCE_DIR) + "/../results/baselines/paper-quick/manifest.json";
+      std::string(TRAJBENCH_TEST_SOURCE_DIR) + "/../experiments/baselines/paper-quick/manifest.json";
   std::ifstream in(path, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   return ParseJson(text, path);

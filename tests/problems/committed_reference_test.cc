@@ -86,7 +86,7 @@ TEST_P(CommittedReferenceTest, RandomFeasibleTrajectoriesAreNotBelowTheLowerBoun
 // Every trial's best point of the committed quick baseline is not below the LB.
 TEST_P(CommittedReferenceTest, BaselineBestPointsAreNotBelowTheLowerBound) {
   std::ifstream in(std::string(TRAJBENCH_SOURCE_DIR) +
-                   "/results/baselines/paper-quick/trials.jsonl");
+                   "/experiments/baselines/paper-quick/trials.jsonl");
   ASSERT_TRUE(in);
   int checked = 0;
   for (std::string line; std::getline(in, line);) {

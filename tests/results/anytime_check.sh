@@ -12,7 +12,7 @@ scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 failures=0
 
-for folder in "$source_dir/tests/results/anytime_data/crafted" "$source_dir/results/baselines/paper-quick"; do
+for folder in "$source_dir/tests/results/anytime_data/crafted" "$source_dir/experiments/baselines/paper-quick"; do
   out=$scratch/$(basename "$folder")
   if ! "$bin" report "$folder" --out "$out" >"$scratch/log" 2>&1; then
     echo "FAIL: report $folder:"; cat "$scratch/log"; failures=$((failures + 1)); continue

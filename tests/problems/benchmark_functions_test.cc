@@ -1,4 +1,4 @@
-#include "trajbench/problems/test_functions.h"
+#include "trajbench/problems/benchmark_functions.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "trajbench/problems/test_functions.h"
+#include "trajbench/problems/benchmark_functions.h"
 
 #include <cmath>
 #include <numbers>
@@ -17,12 +17,14 @@ struct FunctionInfo {
 constexpr FunctionInfo kFunctions[] = {
     {TestFunction::kSphere, "sphere", "sum of squares; unimodal, optimum 0 at the origin", -5.12,
      5.12, 0.0},
-    {TestFunction::kRastrigin, "rastrigin",
-     "Rastrigin: highly multimodal, optimum 0 at the origin", -5.12, 5.12, 0.0},
+    {TestFunction::kRastrigin, "rastrigin", "Rastrigin: highly multimodal, optimum 0 at the origin",
+     -5.12, 5.12, 0.0},
     {TestFunction::kRosenbrock, "rosenbrock",
      "Rosenbrock's curved valley, optimum 0 at (1, ..., 1)", -5.0, 10.0, 1.0},
-    {TestFunction::kAckley, "ackley", "Ackley: multimodal with a flat outer region, optimum 0 "
-     "at the origin", -32.768, 32.768, 0.0},
+    {TestFunction::kAckley, "ackley",
+     "Ackley: multimodal with a flat outer region, optimum 0 "
+     "at the origin",
+     -32.768, 32.768, 0.0},
 };
 
 const FunctionInfo& Info(TestFunction function) {
