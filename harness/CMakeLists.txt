@@ -1,3 +1,11 @@
+# The paper's experiments (experiments/*.json) travel inside the library, so that an installed
+# `trajbench reproduce` needs no source tree.
+set(experiments ${PROJECT_SOURCE_DIR}/experiments)
+trajbench_embed_text(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/paper_specs.cc NAMESPACE trajbench::detail
+  ENTRIES kPaperSpecJson ${experiments}/paper.json
+          kPaperQuickSpecJson ${experiments}/paper-quick.json
+          kPagmoPeersSpecJson ${experiments}/pagmo-peers.json)
+
 if(TRAJBENCH_MPI)
   set(mpi_source src/mpi_runner.cc)  # the one file with <mpi.h>
 else()
@@ -5,8 +13,11 @@ else()
 endif()
 trajbench_library(harness
   SOURCES src/merge.cc ${mpi_source} src/paper.cc src/progress.cc src/registries.cc src/runner.cc
-          src/shard.cc src/spec.cc src/task_export.cc
+          src/shard.cc src/spec.cc src/task_export.cc ${CMAKE_CURRENT_BINARY_DIR}/paper_specs.cc
   DEPENDS trajbench::core trajbench::problems trajbench::algorithms trajbench::results Threads::Threads)
 if(TRAJBENCH_MPI)
   target_link_libraries(trajbench_harness PRIVATE MPI::MPI_CXX)
 endif()
+install(FILES ${experiments}/paper.json ${experiments}/paper-quick.json
+              ${experiments}/pagmo-peers.json
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/trajbench/experiments)

@@ -20,7 +20,7 @@ add_executable(trajbench_tests
   problems/maze_test.cc
   problems/reference_cost_test.cc
   problems/segment_cells_test.cc
-  problems/test_functions_test.cc
+  problems/benchmark_functions_test.cc
   problems/trajectory_problem_test.cc
   algorithms/conformance_test.cc
   algorithms/external_test.cc
@@ -57,11 +57,14 @@ target_link_libraries(trajbench_tests PRIVATE trajbench::harness trajbench::resu
                                               GTest::gtest GTest::gtest_main)
 # The private headers of results/ (format.h, reference_gap.h) have tests of their own.
 target_include_directories(trajbench_tests PRIVATE ${PROJECT_SOURCE_DIR}/results/src)
+# Tests of a library's private classes include them by path: "algorithms/src/grey_wolf.h".
+target_include_directories(trajbench_tests PRIVATE ${PROJECT_SOURCE_DIR})
 
 # The reference optima (issue #10): the solver and the committed references, in a binary of
 # their own so that `ctest -R reference` runs them alone (they build the tasks' workspaces).
 add_executable(trajbench_reference_tests
   problems/committed_reference_test.cc
+  reference/bracket_test.cc
   reference/solve2d_test.cc
   reference/solve3d_test.cc
 )

@@ -1,9 +1,8 @@
-#include "trajbench/algorithms/random_search.h"
-
 #include <gtest/gtest.h>
 
+#include "algorithms/src/random_search_algorithm.h"
 #include "trajbench/algorithms/register.h"
-#include "trajbench/problems/test_functions.h"
+#include "trajbench/problems/benchmark_functions.h"
 
 namespace trajbench {
 namespace {

@@ -13,6 +13,15 @@ start=$SECONDS
 
 step install
 "$cmake" --install "$build" --prefix "$scratch/prefix" >/dev/null
+step "the installed headers: no internal ones (detail/), and together they compile"
+if find "$scratch/prefix/include" -path '*/detail*' | grep .; then
+  echo "FAIL: internal headers installed (above)"; exit 1
+fi
+(cd "$scratch/prefix/include" && find trajbench -name '*.h' | sort | sed 's/.*/#include "&"/') \
+  >"$scratch/all_headers.cc"
+[[ -s $scratch/all_headers.cc ]] || { echo "FAIL: no headers installed"; exit 1; }
+"${CXX:-c++}" -std=c++20 -fsyntax-only -fopenmp -I"$scratch/prefix/include" -I/usr/include/eigen3 \
+  "$scratch/all_headers.cc"
 step "configure and build the example against the install"
 cp -r "$source" "$scratch/my-algorithm"
 cd "$scratch/my-algorithm"
