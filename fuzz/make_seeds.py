@@ -10,7 +10,7 @@ import re
 import sys
 
 source, corpus = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
-baseline = source / "results" / "baselines" / "paper-quick"
+baseline = source / "experiments" / "baselines" / "paper-quick"
 manifest_text = (baseline / "manifest.json").read_text()
 manifest = json.loads(manifest_text)
 lines = (baseline / "trials.jsonl").read_text().splitlines()
