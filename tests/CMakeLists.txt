@@ -65,6 +65,7 @@ target_include_directories(trajbench_tests PRIVATE ${PROJECT_SOURCE_DIR})
 add_executable(trajbench_reference_tests
   problems/committed_reference_test.cc
   reference/bracket_test.cc
+  reference/geodesic3d_test.cc
   reference/solve2d_test.cc
   reference/solve3d_test.cc
 )

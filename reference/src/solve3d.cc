@@ -18,6 +18,7 @@
 #include "trajbench/core/rng.h"
 #include "trajbench/problems/clearance.h"
 #include "trajbench/problems/detail/segment_cells.h"
+#include "trajbench/reference/geodesic3d.h"
 
 namespace trajbench {
 namespace {
@@ -695,6 +696,61 @@ class BoxBranchAndBound {
   bool done_ = false;
 };
 
+// The geodesic bound of geodesic3d.h: LB = Chebyshev bound + epsilon * the best Euclidean
+// bound over a sweep of hop lengths (each hop gives a valid bound), times 1 - 1e-9 for the
+// rounding of the sums (a lower value is still a bound). Raises bracket.lower_bound when it
+// is higher, with a progress report after each step.
+template <typename Report>
+void GeodesicBound(const Geometry& geometry, const Reference3dSettings& settings,
+                   Clock::time_point deadline, int threads, ReferenceBracket& bracket,
+                   const Report& report) {
+  const auto& problem = geometry.problem();
+  const Point start{problem.start()[0], problem.start()[1], problem.start()[2]};
+  const Point end{problem.end()[0], problem.end()[1], problem.end()[2]};
+  const double epsilon = geometry.epsilon();
+  const double chebyshev = ChebyshevPathBound(geometry.grid(), start, end,
+                                              settings.geodesic_subdivision, deadline, threads);
+  double straight = 0.0;
+  for (int axis = 0; axis < 3; ++axis)
+    straight += (end[axis] - start[axis]) * (end[axis] - start[axis]);
+  straight = std::sqrt(straight);
+  // Sub-cells for the Euclidean layers: as fine as keeps them near 8 million (delta3d's 180^3
+  // grid: none; the tests' small grids: 4 per side).
+  const double cells = static_cast<double>(geometry.grid().size()[0]) * geometry.grid().size()[1] *
+                       geometry.grid().size()[2];
+  const int euclidean_subdivision = std::clamp(static_cast<int>(std::cbrt(8e6 / cells)), 1, 4);
+  double euclidean = straight, best_hop = 0.0;
+  const auto offer = [&] {
+    const double value = (chebyshev + epsilon * euclidean) * (1.0 - 1e-9);
+    if (!(value > bracket.lower_bound)) return;
+    bracket.lower_bound = value;
+    bracket.lower_method = fmt::format(
+        "any-path geodesic bound: L_inf king walk over 1/{} cells ({:.6f}) + {} x L_2 {} "
+        "({:.6f})",
+        settings.geodesic_subdivision, chebyshev, epsilon,
+        best_hop > 0.0
+            ? fmt::format("hop layers over 1/{} cells, hop {:.4g}", euclidean_subdivision, best_hop)
+            : "straight line",
+        euclidean);
+  };
+  offer();
+  report();
+  if (std::isinf(chebyshev)) return;
+  // Hops from a third to a sixth of the straight distance, in geometric steps (longer hops
+  // leap over too much, shorter ones lose a cell's reach per hop and take more layers).
+  const int hops = std::max(1, settings.euclidean_hops);
+  for (int k = 0; k < hops && Clock::now() < deadline; ++k) {
+    const double hop =
+        straight / 3.0 * std::pow(0.5, hops == 1 ? 0.0 : static_cast<double>(k) / (hops - 1));
+    const double value = EuclideanPathBound(geometry.grid(), start, end, hop, euclidean_subdivision,
+                                            deadline, threads);
+    if (value > euclidean) euclidean = value, best_hop = hop;
+    offer();
+    report();
+    if (std::isinf(euclidean)) return;
+  }
+}
+
 }  // namespace
 
 ReferenceBracket SolveReference3d(const GridTrajectoryProblem<3>& problem,
@@ -780,13 +836,22 @@ ReferenceBracket SolveReference3d(const GridTrajectoryProblem<3>& problem,
   }
   report();
 
-  // Lower bound: the box branch and bound against T = UB (1 - aim gap), until the deadline.
+  // Lower bound, first: the geodesic bound of geodesic3d.h (any number of segments).
+  if (settings.geodesic_subdivision > 0)
+    GeodesicBound(geometry, settings, deadline, threads, bracket, report);
+  const auto met = [&] {
+    return (std::isinf(bracket.lower_bound) && bracket.lower_bound > 0) ||
+           bracket.relative_gap() <= settings.target_gap;
+  };
+
+  // Then, while the gap is open: the box branch and bound against T = UB (1 - aim gap), until
+  // the deadline.
   const double target =
       std::isfinite(bracket.upper_bound) ? bracket.upper_bound * (1.0 - settings.aim_gap) : kInf;
   BoxBranchAndBound search(geometry, n, threads, static_cast<std::size_t>(settings.box_budget));
   int rounds = 0;
-  bool finished = false;
-  while (Clock::now() < deadline && (settings.max_rounds == 0 || rounds < settings.max_rounds)) {
+  while (!met() && bracket.lower_bound < target && Clock::now() < deadline &&
+         (settings.max_rounds == 0 || rounds < settings.max_rounds)) {
     const std::optional<double> value = search.Round(target, deadline);
     if (!value) break;  // cut by the deadline: the last complete round's LB stands
     ++rounds;
@@ -798,14 +863,11 @@ ReferenceBracket SolveReference3d(const GridTrajectoryProblem<3>& problem,
           n + 1, rounds, search.box_count());
     }
     report();
-    if (search.done()) {
-      finished = true;
-      break;
-    }
+    if (search.done()) break;
   }
-  // Certified: the gap target is met (or no trajectory exists, proven by LB = +inf).
-  bracket.certified = (std::isinf(bracket.lower_bound) && bracket.lower_bound > 0) ||
-                      (finished && bracket.relative_gap() <= settings.target_gap);
+  // Certified: the gap target is met (every LB above is proven, whichever step gave it), or no
+  // trajectory exists, proven by LB = +inf.
+  bracket.certified = met();
   bracket.seconds = elapsed();
   return bracket;
 }

@@ -9,6 +9,7 @@
 
 #include "trajbench/core/error.h"
 #include "trajbench/core/rng.h"
+#include "trajbench/reference/geodesic3d.h"
 
 namespace trajbench {
 namespace {
@@ -212,6 +213,24 @@ TEST(SolveReference3d, CertifiedWhenTheGapTargetIsMet) {
   EXPECT_TRUE(b.certified) << "LB " << b.lower_bound << " UB " << b.upper_bound;
   EXPECT_LE(b.relative_gap(), Reference3dSettings{}.target_gap);
   EXPECT_GE(LatticeOptimum(*task, 0.25), b.lower_bound);
+}
+
+// The geodesic bound (geodesic3d.h) comes first and lifts the LB above what one round of the
+// box branch and bound proves alone, and it stays below the lattice's optimum. A wide plate:
+// going round it costs L_inf length (5 sideways against 3.5 forwards), unlike a cube.
+TEST(SolveReference3d, TheGeodesicBoundLiftsTheLowerBound) {
+  const auto task = MakeTask(14, {{5, 8, 2, 12, 2, 12}}, {1.5, 7.0, 7.0}, {12.5, 7.0, 7.0}, 2);
+  Reference3dSettings boxes_only = QuickSettings(1);
+  boxes_only.geodesic_subdivision = 0;
+  const ReferenceBracket without = SolveReference3d(*task, QuickOptions(), boxes_only);
+  const ReferenceBracket with = SolveReference3d(*task, QuickOptions(), QuickSettings(1));
+  ExpectBracketHolds(*task, with);
+  EXPECT_GT(with.lower_bound, without.lower_bound);
+  EXPECT_NE(with.lower_method.find("geodesic"), std::string::npos) << with.lower_method;
+  const double chebyshev = ChebyshevPathBound(task->workspace(), {1.5, 7.0, 7.0}, {12.5, 7.0, 7.0},
+                                              2, GeodesicClock::now() + std::chrono::hours(1));
+  EXPECT_GE(with.lower_bound, (chebyshev + 0.1 * 11.0) * (1 - 1e-9));
+  EXPECT_GE(LatticeOptimum(*task, 1.0), with.lower_bound);
 }
 
 TEST(SolveReference3d, RefusesTooManyVertices) {

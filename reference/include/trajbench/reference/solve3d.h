@@ -14,6 +14,10 @@ struct Reference3dSettings {
   double upper_share = 0.35;  // the UB phase stops at this share of the time limit
   int box_budget = 5000;      // boxes per vertex's set the branch and bound aims to stay near
   int max_rounds = 0;         // branch-and-bound rounds at most (0: until the time limit)
+  // The geodesic bound (geodesic3d.h): sub-cells per cell side of its Chebyshev walk (0: no
+  // geodesic bound), and the number of hop lengths its Euclidean part tries.
+  int geodesic_subdivision = 2;
+  int euclidean_hops = 16;
   // A feasible trajectory to start from (n * 3 coordinates), e.g. a trial's best point; the
   // UB is at most its value and it is polished too. Empty: none.
   std::vector<double> initial_x;
@@ -36,7 +40,15 @@ struct Reference3dSettings {
 // the task's own Evaluate finds it feasible and lower. x is the best polished vector; UB is
 // Evaluate(x), and x is feasible by IsFeasible.
 //
-// Lower bound (a proof). Let X be the open set of points all of whose closed cells are
+// Lower bound (a proof), in two steps; each gives a valid bound and the larger stands.
+// First, the geodesic bound (geodesic3d.h, where its argument is written): a feasible
+// trajectory is a path through X (below) from start to end, and F is its L_inf-length plus
+// epsilon times its L_2-length, so F >= ChebyshevPathBound + epsilon * EuclideanPathBound,
+// the second the best over settings.euclidean_hops hop lengths from a third to a sixth of
+// ||end - start||_2. It ignores the limit of n + 1 segments, so it is below the n-vertex
+// optimum by what that limit costs; on delta3d it meets the 2e-2 target alone.
+// Second, while the gap is still above settings.target_gap, the box branch and bound:
+// Let X be the open set of points all of whose closed cells are
 // workspace cells: a feasible segment lies in X, and so do its ends. Partition (a superset of)
 // X into boxes (in grid coordinates), each box shrunk to the hull of the workspace cells it
 // overlaps. Every vertex v_i of a feasible trajectory lies in some box B_i; the start and end
@@ -80,10 +92,12 @@ struct Reference3dSettings {
 //
 // Time. Everything runs against options.time_limit_seconds: the UB phase (visibility tests,
 // DP, polish) stops at settings.upper_share of it and keeps what it has (a pair not tested by
-// then counts as invisible, which only removes DP edges), the branch and bound takes the rest
-// (a round the deadline cuts is dropped). Progress is reported at each UB and LB step. The result
-// is certified when the gap is at most settings.target_gap (or LB = +inf proves the task
-// infeasible); otherwise it holds the valid bounds reached so far, marked not certified.
+// then counts as invisible, which only removes DP edges), the geodesic bound and then the
+// branch and bound take the rest (a geodesic walk cut by the deadline returns the weaker bound
+// its completed layers prove; a branch-and-bound round the deadline cuts is dropped). Progress
+// is reported at each UB and LB step. The result is certified when the gap is at most
+// settings.target_gap (or LB = +inf proves the task infeasible); otherwise it holds the valid
+// bounds reached so far, marked not certified.
 //
 // Throws InputError when the problem's free vertex count is above 8 (the DP's state is per
 // vertex) or its grid is empty.

@@ -1,0 +1,416 @@
+#include "trajbench/reference/geodesic3d.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace trajbench {
+namespace {
+
+using Point = std::array<double, 3>;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The cells of a box of n[0] x n[1] x n[2] that hold the point u (index coordinates): per axis
+// floor(u), and floor(u) - 1 as well when u is an integer. Empty when u is not finite.
+std::vector<std::array<int, 3>> CellsHolding(const Point& u, const std::array<int, 3>& n) {
+  int lo[3], hi[3];
+  for (int axis = 0; axis < 3; ++axis) {
+    if (!std::isfinite(u[axis]) || u[axis] < -1.0 || u[axis] > n[axis] + 1.0) return {};
+    hi[axis] = static_cast<int>(std::floor(u[axis]));
+    lo[axis] = u[axis] == std::floor(u[axis]) ? hi[axis] - 1 : hi[axis];
+  }
+  std::vector<std::array<int, 3>> cells;
+  for (int k = lo[2]; k <= hi[2]; ++k)
+    for (int j = lo[1]; j <= hi[1]; ++j)
+      for (int i = lo[0]; i <= hi[0]; ++i)
+        if (i >= 0 && j >= 0 && k >= 0 && i < n[0] && j < n[1] && k < n[2])
+          cells.push_back({i, j, k});
+  return cells;
+}
+
+// Per axis, how far (index units) u lies outside the cell interval [c, c + 1].
+double Outside(double u, int c) { return std::max({0.0, c - u, u - (c + 1.0)}); }
+
+// ---------------------------------------------------------------------------------------------
+// Chebyshev: breadth-first king moves over bit sets.
+
+class SubCellBits {
+ public:
+  SubCellBits(const CellGrid<3>& grid, int subdivision) : subdivision_(subdivision) {
+    for (int axis = 0; axis < 3; ++axis) n_[axis] = grid.size()[axis] * subdivision;
+    words_ = (static_cast<std::size_t>(n_[0]) + 63) / 64;
+    rows_ = static_cast<std::size_t>(n_[1]) * static_cast<std::size_t>(n_[2]);
+    present_.assign(words_ * rows_, 0);
+    std::vector<std::uint64_t> row(words_);
+    for (int k = 0; k < grid.size()[2]; ++k)
+      for (int j = 0; j < grid.size()[1]; ++j) {
+        std::fill(row.begin(), row.end(), 0);
+        for (int i = 0; i < grid.size()[0]; ++i) {
+          if (!grid.Contains(Cell<3>{i, j, k})) continue;
+          for (int s = 0; s < subdivision; ++s) {
+            const int x = i * subdivision + s;
+            row[static_cast<std::size_t>(x) / 64] |= std::uint64_t{1} << (x % 64);
+          }
+        }
+        for (int sk = 0; sk < subdivision; ++sk)
+          for (int sj = 0; sj < subdivision; ++sj)
+            std::copy(row.begin(), row.end(),
+                      present_.begin() + static_cast<std::ptrdiff_t>(
+                                             Row(j * subdivision + sj, k * subdivision + sk)));
+      }
+  }
+
+  const std::array<int, 3>& n() const { return n_; }
+  std::size_t words() const { return words_; }
+  std::size_t size() const { return present_.size(); }
+  std::size_t Row(int j, int k) const {
+    return (static_cast<std::size_t>(k) * static_cast<std::size_t>(n_[1]) +
+            static_cast<std::size_t>(j)) *
+           words_;
+  }
+  std::size_t Word(const std::array<int, 3>& c) const {
+    return Row(c[1], c[2]) + static_cast<std::size_t>(c[0]) / 64;
+  }
+  static std::uint64_t Bit(const std::array<int, 3>& c) { return std::uint64_t{1} << (c[0] % 64); }
+  bool Present(const std::array<int, 3>& c) const { return present_[Word(c)] & Bit(c); }
+  const std::vector<std::uint64_t>& present() const { return present_; }
+
+ private:
+  int subdivision_;
+  std::array<int, 3> n_{};
+  std::size_t words_ = 0, rows_ = 0;
+  std::vector<std::uint64_t> present_;
+};
+
+// next = the king dilation of `frontier`, restricted to present cells not yet visited; true
+// when it is not empty. `scratch` is a buffer of the same size.
+bool KingStep(const SubCellBits& cells, const std::vector<std::uint64_t>& frontier,
+              const std::vector<std::uint64_t>& visited, std::vector<std::uint64_t>& scratch,
+              std::vector<std::uint64_t>& next, int threads) {
+  const std::array<int, 3>& n = cells.n();
+  const std::size_t words = cells.words();
+  // Along x, within each row (bits carried across words).
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j) {
+      const std::size_t row = cells.Row(j, k);
+      for (std::size_t w = 0; w < words; ++w) {
+        const std::uint64_t f = frontier[row + w];
+        std::uint64_t d = f | (f << 1) | (f >> 1);
+        if (w > 0) d |= frontier[row + w - 1] >> 63;
+        if (w + 1 < words) d |= frontier[row + w + 1] << 63;
+        scratch[row + w] = d;
+      }
+    }
+    // Along y, then z (next holds the y-dilation for a moment).
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j) {
+      const std::size_t row = cells.Row(j, k);
+      const std::size_t below = j > 0 ? cells.Row(j - 1, k) : row;
+      const std::size_t above = j + 1 < n[1] ? cells.Row(j + 1, k) : row;
+      for (std::size_t w = 0; w < words; ++w)
+        next[row + w] = scratch[below + w] | scratch[row + w] | scratch[above + w];
+    }
+  bool any = false;
+  const std::vector<std::uint64_t>& present = cells.present();
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(|| : any)
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j) {
+      const std::size_t row = cells.Row(j, k);
+      const std::size_t below = k > 0 ? cells.Row(j, k - 1) : row;
+      const std::size_t above = k + 1 < n[2] ? cells.Row(j, k + 1) : row;
+      for (std::size_t w = 0; w < words; ++w) {
+        const std::uint64_t d = next[below + w] | next[row + w] | next[above + w];
+        scratch[row + w] = d & present[row + w] & ~visited[row + w];
+        any = any || scratch[row + w] != 0;
+      }
+    }
+  next.swap(scratch);
+  return any;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Euclidean: exact squared distance transforms in integers.
+
+constexpr std::int64_t kFar = std::numeric_limits<std::int64_t>::max() / 4;
+
+// d[q] = min_v f[v] + (q - v)^2 over the v with f[v] < kFar (kFar when there is none): the
+// lower envelope of parabolas (Felzenszwalb and Huttenlocher 2012), its breakpoints kept as
+// exact fractions num / den (den > 0), so no rounding decides which parabola is lowest.
+void Envelope(const std::int64_t* f, std::int64_t* d, int n, std::vector<int>& v,
+              std::vector<std::int64_t>& num, std::vector<std::int64_t>& den) {
+  int k = -1;
+  for (int q = 0; q < n; ++q) {
+    if (f[q] >= kFar) continue;
+    while (k >= 0) {
+      // Breakpoint of parabolas v[k] and q: s = (f_q + q^2 - f_v - v^2) / (2 (q - v)).
+      const std::int64_t vq = v[static_cast<std::size_t>(k)];
+      const std::int64_t sn = (f[q] + std::int64_t{q} * q) - (f[vq] + vq * vq);
+      const std::int64_t sd = 2 * (q - vq);
+      // Drop v[k] when s <= its own left breakpoint (it is never the lowest).
+      if (k > 0 && sn * den[static_cast<std::size_t>(k)] <= num[static_cast<std::size_t>(k)] * sd) {
+        --k;
+        continue;
+      }
+      ++k;
+      v[static_cast<std::size_t>(k)] = q;
+      num[static_cast<std::size_t>(k)] = sn;
+      den[static_cast<std::size_t>(k)] = sd;
+      break;
+    }
+    if (k < 0) {
+      k = 0;
+      v[0] = q;
+    }
+  }
+  if (k < 0) {
+    std::fill(d, d + n, kFar);
+    return;
+  }
+  int at = 0;
+  for (int q = 0; q < n; ++q) {
+    // Move right while the next parabola's breakpoint is below q: num / den < q.
+    while (at < k && num[static_cast<std::size_t>(at + 1)] <
+                         std::int64_t{q} * den[static_cast<std::size_t>(at + 1)])
+      ++at;
+    const std::int64_t vq = v[static_cast<std::size_t>(at)];
+    d[q] = f[vq] + (q - vq) * (q - vq);
+  }
+}
+
+class EuclideanLayers {
+ public:
+  EuclideanLayers(const CellGrid<3>& grid, int subdivision, int threads) : threads_(threads) {
+    for (int axis = 0; axis < 3; ++axis) n_[axis] = grid.size()[axis] * subdivision;
+    cells_ = static_cast<std::size_t>(n_[0]) * static_cast<std::size_t>(n_[1]) *
+             static_cast<std::size_t>(n_[2]);
+    present_.assign(cells_, 0);
+    for (int k = 0; k < n_[2]; ++k)
+      for (int j = 0; j < n_[1]; ++j)
+        for (int i = 0; i < n_[0]; ++i)
+          present_[Index(i, j, k)] =
+              grid.Contains(Cell<3>{i / subdivision, j / subdivision, k / subdivision});
+    field_.assign(cells_, kFar);
+  }
+
+  std::size_t Index(int i, int j, int k) const {
+    return (static_cast<std::size_t>(k) * static_cast<std::size_t>(n_[1]) +
+            static_cast<std::size_t>(j)) *
+               static_cast<std::size_t>(n_[0]) +
+           static_cast<std::size_t>(i);
+  }
+  bool Present(const std::array<int, 3>& c) const { return present_[Index(c[0], c[1], c[2])]; }
+  const std::array<int, 3>& n() const { return n_; }
+
+  // Marks as layer `layer` the present cells with no layer yet whose box distance from a cell
+  // of layer - 1 is at most `reach` cells (squared: reach2); true when there is one.
+  bool Step(std::vector<int>& layer_of, int layer, double reach2) {
+    // Seeds: the king dilation of layer - 1 (the box distance of cells with index offset delta
+    // is the distance from delta to {-1, 0, 1}^3).
+#pragma omp parallel for schedule(static) num_threads(threads_)
+    for (int k = 0; k < n_[2]; ++k)
+      for (int j = 0; j < n_[1]; ++j)
+        for (int i = 0; i < n_[0]; ++i) {
+          bool near = false;
+          for (int dk = -1; dk <= 1 && !near; ++dk)
+            for (int dj = -1; dj <= 1 && !near; ++dj)
+              for (int di = -1; di <= 1 && !near; ++di) {
+                const int a = i + di, b = j + dj, c = k + dk;
+                if (a < 0 || b < 0 || c < 0 || a >= n_[0] || b >= n_[1] || c >= n_[2]) continue;
+                near = layer_of[Index(a, b, c)] == layer - 1;
+              }
+          field_[Index(i, j, k)] = near ? 0 : kFar;
+        }
+    // The squared distance transform, axis by axis.
+    for (int axis = 0; axis < 3; ++axis) {
+      const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+      const int length = n_[axis];
+#pragma omp parallel num_threads(threads_)
+      {
+        std::vector<std::int64_t> in(static_cast<std::size_t>(length)),
+            out(static_cast<std::size_t>(length)), num(static_cast<std::size_t>(length) + 1),
+            den(static_cast<std::size_t>(length) + 1);
+        std::vector<int> v(static_cast<std::size_t>(length));
+#pragma omp for schedule(static)
+        for (int p2 = 0; p2 < n_[a2]; ++p2)
+          for (int p1 = 0; p1 < n_[a1]; ++p1) {
+            std::array<int, 3> c{};
+            c[a1] = p1;
+            c[a2] = p2;
+            for (int q = 0; q < length; ++q) {
+              c[axis] = q;
+              in[static_cast<std::size_t>(q)] = field_[Index(c[0], c[1], c[2])];
+            }
+            Envelope(in.data(), out.data(), length, v, num, den);
+            for (int q = 0; q < length; ++q) {
+              c[axis] = q;
+              field_[Index(c[0], c[1], c[2])] = out[static_cast<std::size_t>(q)];
+            }
+          }
+      }
+    }
+    bool any = false;
+#pragma omp parallel for schedule(static) num_threads(threads_) reduction(|| : any)
+    for (std::size_t at = 0; at < cells_; ++at) {
+      if (!present_[at] || layer_of[at] >= 0) continue;
+      if (static_cast<double>(field_[at]) <= reach2) {
+        layer_of[at] = layer;
+        any = true;
+      }
+    }
+    return any;
+  }
+
+ private:
+  int threads_;
+  std::array<int, 3> n_{};
+  std::size_t cells_ = 0;
+  std::vector<std::uint8_t> present_;
+  std::vector<std::int64_t> field_;
+};
+
+}  // namespace
+
+double ChebyshevPathBound(const CellGrid<3>& grid, const std::array<double, 3>& start,
+                          const std::array<double, 3>& end, int subdivision,
+                          GeodesicClock::time_point deadline, int threads) {
+  subdivision = std::max(1, subdivision);
+  const SubCellBits cells(grid, subdivision);
+  Point u_start, u_end, side;
+  double h = kInf;
+  for (int axis = 0; axis < 3; ++axis) {
+    u_start[axis] = grid.ToGrid(axis, start[axis]) * subdivision;
+    u_end[axis] = grid.ToGrid(axis, end[axis]) * subdivision;
+    side[axis] = grid.resolution()[axis] / subdivision;
+    h = std::min(h, side[axis]);
+  }
+  // Targets: the present sub-cells within L_inf distance h of the end (index offsets of at
+  // most one from the end's own, since every side is >= h), with that distance.
+  struct Target {
+    std::array<int, 3> cell;
+    double distance;
+  };
+  std::vector<Target> targets;
+  {
+    int lo[3], hi[3];
+    for (int axis = 0; axis < 3; ++axis) {
+      if (!std::isfinite(u_end[axis])) return kInf;
+      const double f = std::floor(u_end[axis]);
+      if (f < -2.0 || f > cells.n()[axis] + 2.0) return kInf;  // the end is outside the grid
+      lo[axis] = static_cast<int>(f) - 1;
+      hi[axis] = static_cast<int>(f) + 1;
+    }
+    for (int k = lo[2]; k <= hi[2]; ++k)
+      for (int j = lo[1]; j <= hi[1]; ++j)
+        for (int i = lo[0]; i <= hi[0]; ++i) {
+          const std::array<int, 3> c{i, j, k};
+          bool inside = true;
+          for (int axis = 0; axis < 3; ++axis)
+            inside = inside && c[axis] >= 0 && c[axis] < cells.n()[axis];
+          if (!inside || !cells.Present(c)) continue;
+          double distance = 0.0;
+          for (int axis = 0; axis < 3; ++axis)
+            distance = std::max(distance, Outside(u_end[axis], c[axis]) * side[axis]);
+          if (distance <= h) targets.push_back({c, distance});
+        }
+  }
+  std::vector<std::uint64_t> visited(cells.size(), 0), frontier(cells.size(), 0),
+      next(cells.size(), 0), scratch(cells.size(), 0);
+  for (const auto& c : CellsHolding(u_start, cells.n())) {
+    if (!cells.Present(c)) continue;
+    frontier[cells.Word(c)] |= SubCellBits::Bit(c);
+    visited[cells.Word(c)] |= SubCellBits::Bit(c);
+  }
+  double best = kInf;
+  const auto check = [&](const std::vector<std::uint64_t>& layer, int d) {
+    for (const Target& t : targets)
+      if (layer[cells.Word(t.cell)] & SubCellBits::Bit(t.cell))
+        best = std::min(best, h * d + t.distance);
+  };
+  check(frontier, 0);
+  for (int d = 1;; ++d) {
+    if (h * d >= best) break;  // every later candidate is at least h d
+    if (GeodesicClock::now() > deadline) return std::min(best, h * d);
+    if (!KingStep(cells, frontier, visited, scratch, next, threads)) break;
+    frontier.swap(next);
+    for (std::size_t w = 0; w < visited.size(); ++w) visited[w] |= frontier[w];
+    check(frontier, d);
+  }
+  return best;
+}
+
+double EuclideanPathBound(const CellGrid<3>& grid, const std::array<double, 3>& start,
+                          const std::array<double, 3>& end, double hop, int subdivision,
+                          GeodesicClock::time_point deadline, int threads) {
+  subdivision = std::max(1, subdivision);
+  double straight = 0.0;
+  for (int axis = 0; axis < 3; ++axis)
+    straight += (end[axis] - start[axis]) * (end[axis] - start[axis]);
+  straight = std::sqrt(straight);
+  if (grid.resolution()[1] != grid.resolution()[0] ||
+      grid.resolution()[2] != grid.resolution()[0] || !(hop > 0.0))
+    return straight;
+  const double r = grid.resolution()[0] / subdivision;  // the side of a sub-cell
+  EuclideanLayers layers(grid, subdivision, threads);
+  Point u_start, u_end;
+  for (int axis = 0; axis < 3; ++axis) {
+    u_start[axis] = grid.ToGrid(axis, start[axis]) * subdivision;
+    u_end[axis] = grid.ToGrid(axis, end[axis]) * subdivision;
+    if (!std::isfinite(u_start[axis]) || !std::isfinite(u_end[axis])) return kInf;
+  }
+  const double reach = hop / r;  // in cells
+  // Widened by a hair: a larger reach only adds hops, which only lowers the bound.
+  const double reach2 = reach * reach * (1 + 1e-12) + 1e-9;
+  // Targets: the present cells within hop of the end, with that distance.
+  struct Target {
+    std::size_t index;
+    double distance;
+  };
+  std::vector<Target> targets;
+  {
+    int lo[3], hi[3];
+    for (int axis = 0; axis < 3; ++axis) {
+      lo[axis] = std::max(0, static_cast<int>(std::floor(u_end[axis] - reach)) - 1);
+      hi[axis] =
+          std::min(layers.n()[axis] - 1, static_cast<int>(std::ceil(u_end[axis] + reach)) + 1);
+    }
+    for (int k = lo[2]; k <= hi[2]; ++k)
+      for (int j = lo[1]; j <= hi[1]; ++j)
+        for (int i = lo[0]; i <= hi[0]; ++i) {
+          if (!layers.Present({i, j, k})) continue;
+          const double di = Outside(u_end[0], i), dj = Outside(u_end[1], j),
+                       dk = Outside(u_end[2], k);
+          const double distance = r * std::sqrt(di * di + dj * dj + dk * dk);
+          if (distance <= hop) targets.push_back({layers.Index(i, j, k), distance});
+        }
+  }
+  std::vector<int> layer_of(static_cast<std::size_t>(layers.n()[0]) * layers.n()[1] * layers.n()[2],
+                            -1);
+  bool any = false;
+  for (const auto& c : CellsHolding(u_start, layers.n())) {
+    if (!layers.Present(c)) continue;
+    layer_of[layers.Index(c[0], c[1], c[2])] = 0;
+    any = true;
+  }
+  if (!any) return kInf;
+  double best = kInf;
+  const auto check = [&](int d) {
+    for (const Target& t : targets)
+      if (layer_of[t.index] == d) best = std::min(best, hop * d + t.distance);
+  };
+  check(0);
+  for (int d = 1;; ++d) {
+    if (hop * d >= best) break;
+    if (GeodesicClock::now() > deadline) return std::max(straight, std::min(best, hop * d));
+    if (!layers.Step(layer_of, d, reach2)) break;
+    check(d);
+  }
+  return std::isinf(best) ? best : std::max(best, straight);
+}
+
+}  // namespace trajbench

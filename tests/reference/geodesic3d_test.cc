@@ -1,0 +1,346 @@
+#include "trajbench/reference/geodesic3d.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <vector>
+
+#include "trajbench/core/rng.h"
+#include "trajbench/problems/trajectory_problem.h"
+
+namespace trajbench {
+namespace {
+
+using Point = std::array<double, 3>;
+using Box3 = std::array<int, 6>;  // blocked cells [x0, x1) x [y0, y1) x [z0, z1)
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+GeodesicClock::time_point Never() { return GeodesicClock::now() + std::chrono::hours(1); }
+
+CellGrid<3> MakeGrid(int size, const std::vector<Box3>& blocked, double resolution = 1.0,
+                     double random_blocked = 0.0, std::uint64_t seed = 1) {
+  CellGrid<3> grid({size, size, size}, {0.0, 0.0, 0.0}, {resolution, resolution, resolution});
+  Rng rng(seed);
+  std::vector<char> noise(static_cast<std::size_t>(size * size * size));
+  for (char& c : noise) c = rng.Uniform() < random_blocked;
+  grid.Fill(
+      [&](const Cell<3>& c) {
+        if (noise[static_cast<std::size_t>((c[2] * size + c[1]) * size + c[0])]) return false;
+        for (const Box3& b : blocked)
+          if (c[0] >= b[0] && c[0] < b[1] && c[1] >= b[2] && c[1] < b[3] && c[2] >= b[4] &&
+              c[2] < b[5])
+            return false;
+        return true;
+      },
+      1);
+  return grid;
+}
+
+// The cells (index units, of side 1 / sub of a grid cell) that hold the grid point u.
+std::vector<std::array<int, 3>> Holding(const Point& u, int n) {
+  std::vector<int> per_axis[3];
+  for (int axis = 0; axis < 3; ++axis) {
+    const int f = static_cast<int>(std::floor(u[axis]));
+    for (int c : {f - 1, f})
+      if (c >= 0 && c < n && u[axis] >= c && u[axis] <= c + 1) per_axis[axis].push_back(c);
+  }
+  std::vector<std::array<int, 3>> cells;
+  for (int i : per_axis[0])
+    for (int j : per_axis[1])
+      for (int k : per_axis[2]) cells.push_back({i, j, k});
+  return cells;
+}
+
+// The bounds of geodesic3d.h by plain breadth-first search over explicit neighbour lists:
+// king moves (chebyshev = true) or every pair within box distance `hop` (false), over
+// sub-cells of side 1 / sub of a grid cell. Grid cubic, the same resolution on every axis.
+double BruteForceBound(const CellGrid<3>& grid, const Point& start, const Point& end,
+                       bool chebyshev, int sub, double hop) {
+  const int size = grid.size()[0];
+  const double r = grid.resolution()[0];
+  const int n = size * sub;
+  const double side = r / sub;
+  const auto present = [&](const std::array<int, 3>& c) {
+    return grid.Contains(Cell<3>{c[0] / sub, c[1] / sub, c[2] / sub});
+  };
+  const auto index = [&](const std::array<int, 3>& c) {
+    return (static_cast<std::size_t>(c[2]) * n + c[1]) * n + c[0];
+  };
+  Point us, ue;
+  for (int axis = 0; axis < 3; ++axis) {
+    us[axis] = grid.ToGrid(axis, start[axis]) * sub;
+    ue[axis] = grid.ToGrid(axis, end[axis]) * sub;
+  }
+  std::vector<std::array<int, 3>> all;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        if (present({i, j, k})) all.push_back({i, j, k});
+  std::vector<int> depth(static_cast<std::size_t>(n) * n * n, -1);
+  std::queue<std::array<int, 3>> queue;
+  for (const auto& c : Holding(us, n))
+    if (present(c)) depth[index(c)] = 0, queue.push(c);
+  const auto gap = [&](const std::array<int, 3>& a, const std::array<int, 3>& b, int axis) {
+    return std::max(0, std::abs(a[axis] - b[axis]) - 1) * side;
+  };
+  while (!queue.empty()) {
+    const auto c = queue.front();
+    queue.pop();
+    for (const auto& d : all) {
+      if (depth[index(d)] >= 0) continue;
+      bool edge;
+      if (chebyshev) {
+        edge =
+            std::abs(d[0] - c[0]) <= 1 && std::abs(d[1] - c[1]) <= 1 && std::abs(d[2] - c[2]) <= 1;
+      } else {
+        const double g0 = gap(c, d, 0), g1 = gap(c, d, 1), g2 = gap(c, d, 2);
+        edge = std::sqrt(g0 * g0 + g1 * g1 + g2 * g2) <= hop;
+      }
+      if (edge) depth[index(d)] = depth[index(c)] + 1, queue.push(d);
+    }
+  }
+  const double step = chebyshev ? side : hop;
+  double best = kInf;
+  for (const auto& c : all) {
+    if (depth[index(c)] < 0) continue;
+    double distance = 0.0, squares = 0.0;
+    for (int axis = 0; axis < 3; ++axis) {
+      const double out = std::max({0.0, c[axis] - ue[axis], ue[axis] - (c[axis] + 1.0)}) * side;
+      distance = std::max(distance, out);
+      squares += out * out;
+    }
+    if (!chebyshev) distance = std::sqrt(squares);
+    if (distance <= step) best = std::min(best, step * depth[index(c)] + distance);
+  }
+  if (!chebyshev && std::isfinite(best)) {
+    double straight = 0.0;
+    for (int axis = 0; axis < 3; ++axis)
+      straight += (end[axis] - start[axis]) * (end[axis] - start[axis]);
+    best = std::max(best, std::sqrt(straight));
+  }
+  return best;
+}
+
+TEST(GeodesicBound, TheKingWalkMatchesABruteForceSearch) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const CellGrid<3> grid = MakeGrid(7, {{3, 4, 0, 6, 0, 7}}, 1.0, 0.15, seed);
+    const Point start{0.5, 0.5, 3.25}, end{6.5, 1.75, 3.0};
+    for (int sub : {1, 2}) {
+      const double bound = ChebyshevPathBound(grid, start, end, sub, Never());
+      EXPECT_DOUBLE_EQ(bound, BruteForceBound(grid, start, end, true, sub, 0.0))
+          << "seed " << seed << " sub " << sub;
+    }
+  }
+}
+
+TEST(GeodesicBound, TheHopLayersMatchABruteForceSearch) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const CellGrid<3> grid = MakeGrid(8, {{3, 5, 0, 7, 0, 8}}, 2.0, 0.1, seed);
+    const Point start{1.0, 1.0, 8.5}, end{15.0, 3.5, 8.0};
+    for (int sub : {1, 2})
+      for (double hop : {2.0, 3.3, 5.0, 7.9}) {
+        EXPECT_DOUBLE_EQ(EuclideanPathBound(grid, start, end, hop, sub, Never()),
+                         BruteForceBound(grid, start, end, false, sub, hop))
+            << "seed " << seed << " sub " << sub << " hop " << hop;
+      }
+  }
+}
+
+// The least L_inf- or L_2-length over polylines whose vertices lie on the lattice
+// {(i + 1/2) step} (plus the ends), each segment accepted by the task's own SegmentInside,
+// over 124 directions up to 2 steps: a real feasible path, which no bound may beat.
+double LatticePathLength(const GridTrajectoryProblem<3>& task, double step, bool chebyshev) {
+  const int size = task.workspace().size()[0];
+  const int count = static_cast<int>(std::floor(size / step));
+  const auto at = [&](int i, int j, int k) {
+    return Point{(i + 0.5) * step, (j + 0.5) * step, (k + 0.5) * step};
+  };
+  const auto length = [&](const Point& a, const Point& b) {
+    double m = 0.0, q = 0.0;
+    for (int axis = 0; axis < 3; ++axis) {
+      m = std::max(m, std::abs(b[axis] - a[axis]));
+      q += (b[axis] - a[axis]) * (b[axis] - a[axis]);
+    }
+    return chebyshev ? m : std::sqrt(q);
+  };
+  const Point start{task.start()[0], task.start()[1], task.start()[2]};
+  const Point end{task.end()[0], task.end()[1], task.end()[2]};
+  const std::size_t m = static_cast<std::size_t>(count) * count * count;
+  std::vector<double> best(m, kInf);
+  using Entry = std::pair<double, std::size_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+  for (std::size_t v = 0; v < m; ++v) {
+    const Point p = at(static_cast<int>(v % count), static_cast<int>(v / count % count),
+                       static_cast<int>(v / count / count));
+    if (task.SegmentInside(start, p)) best[v] = length(start, p), queue.push({best[v], v});
+  }
+  double shortest = task.SegmentInside(start, end) ? length(start, end) : kInf;
+  while (!queue.empty()) {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (d > best[v] || d >= shortest) continue;
+    const int i = static_cast<int>(v % count), j = static_cast<int>(v / count % count),
+              k = static_cast<int>(v / count / count);
+    const Point p = at(i, j, k);
+    if (task.SegmentInside(p, end)) shortest = std::min(shortest, d + length(p, end));
+    for (int dk = -2; dk <= 2; ++dk)
+      for (int dj = -2; dj <= 2; ++dj)
+        for (int di = -2; di <= 2; ++di) {
+          const int a = i + di, b = j + dj, c = k + dk;
+          if ((!di && !dj && !dk) || a < 0 || b < 0 || c < 0 || a >= count || b >= count ||
+              c >= count)
+            continue;
+          const std::size_t u = (static_cast<std::size_t>(c) * count + b) * count + a;
+          const Point q = at(a, b, c);
+          const double value = d + length(p, q);
+          if (value < best[u] && task.SegmentInside(p, q)) best[u] = value, queue.push({value, u});
+        }
+  }
+  return shortest;
+}
+
+std::unique_ptr<GridTrajectoryProblem<3>> MakeTask(CellGrid<3> grid, const Point& start,
+                                                   const Point& end) {
+  const double size = grid.size()[0] * grid.resolution()[0];
+  Bounds bounds{std::vector<double>(3, 0.0), std::vector<double>(3, size)};
+  return std::make_unique<GridTrajectoryProblem<3>>("box3d", std::move(grid), start, end, 1,
+                                                    CostWeights{}, bounds, "u");
+}
+
+// Sound (no feasible path is shorter) and tight around obstacles: a cube in the way, and two
+// staggered walls one cell thick. The L_inf geodesics, by hand: around the cube's edge,
+// (1.5, 6) -> (4, 3) -> (8, 3) -> (10.5, 6) in (x, y), 3 + 4 + 3 = 10; between the walls,
+// (1.5, 1.5) -> (3, 6) -> (4, 6) -> (6, 4) -> (7, 4) -> (8.5, 8.5), 4.5 + 1 + 2 + 1 + 4.5 = 13
+// (infima: a path in X may not touch the blocked cells).
+TEST(GeodesicBound, NoFeasiblePathIsShorterAndTheBoundsAreClose) {
+  struct Case {
+    int size;
+    std::vector<Box3> blocked;
+    Point start, end;
+    double chebyshev_geodesic;
+    bool thin;  // walls thinner than the hops, which leap over them
+  };
+  const std::vector<Case> cases = {
+      {12, {{4, 8, 3, 9, 3, 9}}, {1.5, 6.0, 6.0}, {10.5, 6.0, 6.0}, 10.0, false},
+      {10,
+       {{3, 4, 0, 6, 0, 10}, {6, 7, 4, 10, 0, 10}},
+       {1.5, 1.5, 5.0},
+       {8.5, 8.5, 5.0},
+       13.0,
+       true},
+  };
+  for (const Case& c : cases) {
+    const auto task = MakeTask(MakeGrid(c.size, c.blocked), c.start, c.end);
+    ASSERT_FALSE(task->SegmentInside(c.start, c.end));
+    const double chebyshev = ChebyshevPathBound(task->workspace(), c.start, c.end, 2, Never());
+    double euclidean = 0.0;
+    for (double hop : {1.5, 2.0, 2.5, 3.0, 4.0}) {
+      euclidean = std::max(euclidean,
+                           EuclideanPathBound(task->workspace(), c.start, c.end, hop, 4, Never()));
+    }
+    const double path_chebyshev = LatticePathLength(*task, 0.5, true);
+    const double path_euclidean = LatticePathLength(*task, 0.5, false);
+    EXPECT_LE(chebyshev, path_chebyshev);
+    EXPECT_LE(euclidean, path_euclidean);
+    double straight_chebyshev = 0.0, straight_euclidean = 0.0;
+    for (int axis = 0; axis < 3; ++axis) {
+      const double d = c.end[axis] - c.start[axis];
+      straight_chebyshev = std::max(straight_chebyshev, std::abs(d));
+      straight_euclidean += d * d;
+    }
+    straight_euclidean = std::sqrt(straight_euclidean);
+    // Within a sub-cell (h = 1/2) of the geodesic, and (thick obstacles) well above the
+    // straight line.
+    EXPECT_LE(chebyshev, c.chebyshev_geodesic);
+    EXPECT_GE(chebyshev, c.chebyshev_geodesic - 0.5);
+    EXPECT_GT(chebyshev, straight_chebyshev);
+    EXPECT_GE(euclidean, straight_euclidean);
+    if (!c.thin) {
+      EXPECT_GT(euclidean, 0.8 * path_euclidean);
+    }
+  }
+}
+
+TEST(GeodesicBound, RandomFeasiblePolylinesAreNotShorter) {
+  const auto task = MakeTask(MakeGrid(10, {{3, 7, 2, 8, 0, 7}}), {1.5, 5.0, 3.0}, {8.5, 5.0, 3.0});
+  const Point start{1.5, 5.0, 3.0}, end{8.5, 5.0, 3.0};
+  const double chebyshev = ChebyshevPathBound(task->workspace(), start, end, 2, Never());
+  const double euclidean = EuclideanPathBound(task->workspace(), start, end, 2.5, 4, Never());
+  Rng rng(3);
+  int feasible = 0;
+  for (int trial = 0; trial < 200000 && feasible < 2000; ++trial) {
+    // Two or three random vertices, the middle one often high above the block.
+    std::vector<Point> path = {start};
+    const int vertices = 2 + static_cast<int>(rng.UniformInt(2));
+    for (int v = 0; v < vertices; ++v)
+      path.push_back({rng.Uniform(0.0, 10.0), rng.Uniform(0.0, 10.0), rng.Uniform(0.0, 10.0)});
+    path.push_back(end);
+    bool inside = true;
+    double m = 0.0, q = 0.0;
+    for (std::size_t i = 0; i + 1 < path.size() && inside; ++i) {
+      inside = task->SegmentInside(path[i], path[i + 1]);
+      double seg_m = 0.0, seg_q = 0.0;
+      for (int axis = 0; axis < 3; ++axis) {
+        const double d = path[i + 1][axis] - path[i][axis];
+        seg_m = std::max(seg_m, std::abs(d));
+        seg_q += d * d;
+      }
+      m += seg_m;
+      q += std::sqrt(seg_q);
+    }
+    if (!inside) continue;
+    ++feasible;
+    ASSERT_GE(m, chebyshev) << "trial " << trial;
+    ASSERT_GE(q, euclidean) << "trial " << trial;
+  }
+  EXPECT_GE(feasible, 2000);
+}
+
+TEST(GeodesicBound, FreeSpaceGivesTheStraightLineWithinASubCell) {
+  const CellGrid<3> grid = MakeGrid(9, {});
+  const Point start{0.7, 1.2, 4.0}, end{8.1, 5.5, 2.25};
+  for (int sub : {1, 2, 3}) {
+    const double bound = ChebyshevPathBound(grid, start, end, sub, Never());
+    EXPECT_LE(bound, 7.4 + 1e-12);
+    EXPECT_GE(bound, 7.4 - 1.0 / sub - 1e-12);
+  }
+  const double straight = std::sqrt(7.4 * 7.4 + 4.3 * 4.3 + 1.75 * 1.75);
+  EXPECT_DOUBLE_EQ(EuclideanPathBound(grid, start, end, 2.0, 1, Never()), straight);
+}
+
+TEST(GeodesicBound, AWallWithoutAGapIsInfinite) {
+  const CellGrid<3> grid = MakeGrid(8, {{3, 5, 0, 8, 0, 8}});
+  const Point start{1.5, 4.0, 4.0}, end{6.5, 4.0, 4.0};
+  EXPECT_EQ(ChebyshevPathBound(grid, start, end, 2, Never()), kInf);
+  EXPECT_EQ(EuclideanPathBound(grid, start, end, 1.5, 1, Never()), kInf);
+  // A hop as long as the wall is thick leaps over it (a weaker bound, still a bound).
+  EXPECT_LT(EuclideanPathBound(grid, start, end, 2.0, 1, Never()), kInf);
+}
+
+// Past the deadline the walks stop after their first layer, with the weaker bound that the
+// completed layers prove: at most the full bound, and no less than what layer 0 proves.
+TEST(GeodesicBound, APassedDeadlineGivesAWeakerBound) {
+  const CellGrid<3> grid = MakeGrid(12, {{4, 8, 3, 9, 3, 9}});
+  const Point start{1.5, 6.0, 6.0}, end{10.5, 6.0, 6.0};
+  const auto past = GeodesicClock::now() - std::chrono::seconds(1);
+  EXPECT_DOUBLE_EQ(ChebyshevPathBound(grid, start, end, 2, past), 0.5);  // h * 1
+  EXPECT_LT(ChebyshevPathBound(grid, start, end, 2, past),
+            ChebyshevPathBound(grid, start, end, 2, Never()));
+  EXPECT_DOUBLE_EQ(EuclideanPathBound(grid, start, end, 2.0, 1, past), 9.0);  // the straight line
+}
+
+TEST(GeodesicBound, UnequalResolutionsFallBackToTheStraightLineForL2) {
+  CellGrid<3> grid({6, 6, 6}, {0.0, 0.0, 0.0}, {1.0, 2.0, 1.0});
+  grid.Fill([](const Cell<3>& c) { return c[0] != 3 || c[1] > 3; }, 1);
+  const Point start{0.5, 1.0, 3.0}, end{5.5, 1.0, 3.0};
+  EXPECT_DOUBLE_EQ(EuclideanPathBound(grid, start, end, 2.0, 1, Never()), 5.0);
+  // The Chebyshev walk works on any resolution (h = the least sub-cell side): the wall at
+  // x = 3 sends the path up past y = 8.
+  EXPECT_GT(ChebyshevPathBound(grid, start, end, 1, Never()), 5.0);
+}
+
+}  // namespace
+}  // namespace trajbench
