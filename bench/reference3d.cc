@@ -3,7 +3,10 @@
 // gap, the time and the UB trajectory.
 //   build/release/bench/trajbench_reference3d [TIME_LIMIT_S] [--threads T] [--x v1,...,v9]
 //                                             [--options PROBLEM_OPTIONS_JSON]
-// --x starts the UB from a known feasible trajectory (e.g. an earlier run's), to study the LB.
+//                                             [--geodesic-subdivision S] [--euclidean-hops K]
+// --x starts the UB from a known feasible trajectory (e.g. an earlier run's), to study the LB;
+// the last two set Reference3dSettings' geodesic_subdivision (0: no geodesic bound) and
+// euclidean_hops.
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -34,6 +37,10 @@ int main(int argc, char** argv) {
         std::stringstream items(value());
         for (std::string item; std::getline(items, item, ',');)
           settings.initial_x.push_back(std::stod(item));
+      } else if (arg == "--geodesic-subdivision") {
+        settings.geodesic_subdivision = std::stoi(value());
+      } else if (arg == "--euclidean-hops") {
+        settings.euclidean_hops = std::stoi(value());
       } else if (arg == "--options") {
         problem_options = nlohmann::json::parse(value());
       } else {

@@ -736,12 +736,12 @@ void GeodesicBound(const Geometry& geometry, const Reference3dSettings& settings
   offer();
   report();
   if (std::isinf(chebyshev)) return;
-  // Hops from a third to a sixth of the straight distance, in geometric steps (longer hops
+  // Hops from a third to a fifth of the straight distance, in geometric steps (longer hops
   // leap over too much, shorter ones lose a cell's reach per hop and take more layers).
   const int hops = std::max(1, settings.euclidean_hops);
   for (int k = 0; k < hops && Clock::now() < deadline; ++k) {
     const double hop =
-        straight / 3.0 * std::pow(0.5, hops == 1 ? 0.0 : static_cast<double>(k) / (hops - 1));
+        straight / 3.0 * std::pow(0.6, hops == 1 ? 0.0 : static_cast<double>(k) / (hops - 1));
     const double value = EuclideanPathBound(geometry.grid(), start, end, hop, euclidean_subdivision,
                                             deadline, threads);
     if (value > euclidean) euclidean = value, best_hop = hop;

@@ -101,8 +101,8 @@ TEST_P(CommittedReferenceTest, BaselineBestPointsAreNotBelowTheLowerBound) {
   EXPECT_GT(checked, 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(TwoDimensionalTasks, CommittedReferenceTest,
-                         ::testing::Values("delta2d", "maze2d"));
+INSTANTIATE_TEST_SUITE_P(TrajectoryTasks, CommittedReferenceTest,
+                         ::testing::Values("delta2d", "maze2d", "delta3d"));
 
 TEST(CommittedReferenceLookupTest, ChangedInstanceHasNone) {
   const auto registry = Builtin();

@@ -17,7 +17,7 @@ struct Reference3dSettings {
   // The geodesic bound (geodesic3d.h): sub-cells per cell side of its Chebyshev walk (0: no
   // geodesic bound), and the number of hop lengths its Euclidean part tries.
   int geodesic_subdivision = 2;
-  int euclidean_hops = 16;
+  int euclidean_hops = 24;
   // A feasible trajectory to start from (n * 3 coordinates), e.g. a trial's best point; the
   // UB is at most its value and it is polished too. Empty: none.
   std::vector<double> initial_x;
@@ -44,7 +44,7 @@ struct Reference3dSettings {
 // First, the geodesic bound (geodesic3d.h, where its argument is written): a feasible
 // trajectory is a path through X (below) from start to end, and F is its L_inf-length plus
 // epsilon times its L_2-length, so F >= ChebyshevPathBound + epsilon * EuclideanPathBound,
-// the second the best over settings.euclidean_hops hop lengths from a third to a sixth of
+// the second the best over settings.euclidean_hops hop lengths from a third to a fifth of
 // ||end - start||_2. It ignores the limit of n + 1 segments, so it is below the n-vertex
 // optimum by what that limit costs; on delta3d it meets the 2e-2 target alone.
 // Second, while the gap is still above settings.target_gap, the box branch and bound:
