@@ -4,9 +4,10 @@
 //   build/release/bench/trajbench_reference3d [TIME_LIMIT_S] [--threads T] [--x v1,...,v9]
 //                                             [--options PROBLEM_OPTIONS_JSON]
 //                                             [--geodesic-subdivision S] [--euclidean-hops K]
+//                                             [--debug-lb-path]
 // --x starts the UB from a known feasible trajectory (e.g. an earlier run's), to study the LB;
 // the last two set Reference3dSettings' geodesic_subdivision (0: no geodesic bound) and
-// euclidean_hops.
+// euclidean_hops; --debug-lb-path prints the branch and bound's last box path (solve3d.h).
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -41,6 +42,8 @@ int main(int argc, char** argv) {
         settings.geodesic_subdivision = std::stoi(value());
       } else if (arg == "--euclidean-hops") {
         settings.euclidean_hops = std::stoi(value());
+      } else if (arg == "--debug-lb-path") {
+        settings.debug = [](const std::string& text) { fmt::print(stderr, "{}", text); };
       } else if (arg == "--options") {
         problem_options = nlohmann::json::parse(value());
       } else {

@@ -543,9 +543,11 @@ class BoxBranchAndBound {
 #pragma omp parallel for schedule(dynamic, 64) num_threads(threads_)
     for (std::size_t b = 0; b < last.size(); ++b)
       backward[static_cast<std::size_t>(n_)][b] = std::min(target, Weight(last[b], end_));
+    std::vector<std::vector<std::size_t>> argmin(static_cast<std::size_t>(n_ + 1));
     for (int i = 2; i <= n_; ++i) {
       if (!Layer(Set(i - 1), forward[static_cast<std::size_t>(i - 1)], Set(i),
-                 forward[static_cast<std::size_t>(i)], target, deadline))
+                 forward[static_cast<std::size_t>(i)], target, deadline,
+                 &argmin[static_cast<std::size_t>(i)]))
         return std::nullopt;
     }
     for (int i = n_ - 1; i >= 1; --i) {
@@ -555,9 +557,25 @@ class BoxBranchAndBound {
         return std::nullopt;
     }
     double value = target;
-    for (std::size_t b = 0; b < last.size(); ++b)
-      value = std::min(value, forward[static_cast<std::size_t>(n_)][b] +
-                                  backward[static_cast<std::size_t>(n_)][b]);
+    std::size_t best_last = last.size();
+    for (std::size_t b = 0; b < last.size(); ++b) {
+      const double through =
+          forward[static_cast<std::size_t>(n_)][b] + backward[static_cast<std::size_t>(n_)][b];
+      if (through < value) value = through, best_last = b;
+    }
+    // The DP's own box path (start, one box per vertex, end), kept for Describe.
+    path_.clear();
+    if (best_last < last.size()) {
+      std::vector<Box> reversed = {end_};
+      std::size_t b = best_last;
+      for (int i = n_; i >= 1 && b < Set(i).size(); --i) {
+        reversed.push_back(Set(i)[b]);
+        b = i > 1 ? argmin[static_cast<std::size_t>(i)][b] : 0;
+      }
+      reversed.push_back(start_);
+      if (static_cast<int>(reversed.size()) == n_ + 2)
+        path_.assign(reversed.rbegin(), reversed.rend());
+    }
     done_ = value >= target;
     if (done_) return target;
     bool split_any = false;
@@ -574,6 +592,32 @@ class BoxBranchAndBound {
   }
 
   bool done() const { return done_; }
+
+  // The last complete round's box path below the target, hop by hop: the boxes (grid
+  // coordinates, largest side), the weight w(A, B) and N between the boxes' centres (their
+  // difference is the most the boxes' size can hide of that hop). Empty when none.
+  std::string DescribePath() const {
+    std::string text;
+    double total = 0.0, centres = 0.0;
+    for (std::size_t k = 0; k + 1 < path_.size(); ++k) {
+      const Box& a = path_[k];
+      const Box& b = path_[k + 1];
+      const double w = Weight(a, b);
+      const Point ca = a.Centre(), cb = b.Centre();
+      const double c = geometry_.GridNorm({cb[0] - ca[0], cb[1] - ca[1], cb[2] - ca[2]});
+      total += w;
+      centres += c;
+      text += fmt::format(
+          "  hop {}: [{:.3f}, {:.3f}, {:.3f}]..[{:.3f}, {:.3f}, {:.3f}] (side {:.4f}) -> "
+          "[{:.3f}, {:.3f}, {:.3f}]..[{:.3f}, {:.3f}, {:.3f}] (side {:.4f}): w {:.4f}, N of the "
+          "centres {:.4f}\n",
+          k + 1, a.lo[0], a.lo[1], a.lo[2], a.hi[0], a.hi[1], a.hi[2], 2 * a.Radius(), b.lo[0],
+          b.lo[1], b.lo[2], b.hi[0], b.hi[1], b.hi[2], 2 * b.Radius(), w, c);
+    }
+    if (!path_.empty())
+      text += fmt::format("  sum of w {:.4f}, of N of the centres {:.4f}\n", total, centres);
+    return text;
+  }
 
  private:
   const std::vector<Box>& Set(int i) const { return sets_[static_cast<std::size_t>(i - 1)]; }
@@ -652,7 +696,8 @@ class BoxBranchAndBound {
   // before the layer was complete.
   bool Layer(const std::vector<Box>& from, const std::vector<double>& before,
              const std::vector<Box>& to, std::vector<double>& after, double target,
-             Clock::time_point deadline) const {
+             Clock::time_point deadline, std::vector<std::size_t>* argmin = nullptr) const {
+    if (argmin) argmin->assign(to.size(), from.size());
     std::atomic<bool> late{false};
     std::vector<std::size_t> live;
     for (std::size_t a = 0; a < from.size(); ++a)
@@ -678,6 +723,7 @@ class BoxBranchAndBound {
           keys.pop_back();
           if (!Blocked(from[a], to[b])) {
             best = key;
+            if (argmin) (*argmin)[b] = a;
             break;
           }
         }
@@ -694,6 +740,7 @@ class BoxBranchAndBound {
   Box start_, end_;
   std::vector<std::vector<Box>> sets_;  // sets_[i - 1]: the boxes of free vertex i
   bool done_ = false;
+  std::vector<Box> path_;  // the last complete round's DP path, start to end
 };
 
 // The geodesic bound of geodesic3d.h: LB = Chebyshev bound + epsilon * the best Euclidean
@@ -865,6 +912,9 @@ ReferenceBracket SolveReference3d(const GridTrajectoryProblem<3>& problem,
     report();
     if (search.done()) break;
   }
+  if (settings.debug && rounds > 0)
+    settings.debug(fmt::format("branch and bound, round {}: {} boxes; the DP's box path:\n{}",
+                               rounds, search.box_count(), search.DescribePath()));
   // Certified: the gap target is met (every LB above is proven, whichever step gave it), or no
   // trajectory exists, proven by LB = +inf.
   bracket.certified = met();

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "trajbench/problems/trajectory_problem.h"
@@ -18,6 +20,10 @@ struct Reference3dSettings {
   // geodesic bound), and the number of hop lengths its Euclidean part tries.
   int geodesic_subdivision = 2;
   int euclidean_hops = 24;
+  // Called once after the branch and bound, when it ran, with its last DP path (the boxes per
+  // vertex, each hop's weight and the norm between the boxes' centres): what the LB is made
+  // of. Empty: not called.
+  std::function<void(const std::string&)> debug;
   // A feasible trajectory to start from (n * 3 coordinates), e.g. a trial's best point; the
   // UB is at most its value and it is polished too. Empty: none.
   std::vector<double> initial_x;
