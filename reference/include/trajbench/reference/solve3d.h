@@ -51,10 +51,11 @@ struct Reference3dSettings {
 // trajectory is a path through X (below) from start to end, and F is its L_inf-length plus
 // epsilon times its L_2-length, so F >= ChebyshevPathBound + epsilon * EuclideanPathBound,
 // the second the best over settings.euclidean_hops hop lengths from a third to a fifth of
-// ||end - start||_2. It ignores the limit of n + 1 segments, so it is below the n-vertex
-// optimum by what that limit costs; on delta3d it meets the 2e-2 target alone.
-// Second, while the gap is still above settings.target_gap, the box branch and bound:
-// Let X be the open set of points all of whose closed cells are
+// ||end - start||_2, times 1 - 1e-9 (a margin for the rounding of the sums; a lower value is
+// still a bound). It ignores the limit of n + 1 segments, so it is below the n-vertex optimum
+// by what that limit costs; on delta3d it meets the 2e-2 target alone.
+// Second, while the gap is still above settings.target_gap, the box branch and bound. Let X
+// be the open set of points all of whose closed cells are
 // workspace cells: a feasible segment lies in X, and so do its ends. Partition (a superset of)
 // X into boxes (in grid coordinates), each box shrunk to the hull of the workspace cells it
 // overlaps. Every vertex v_i of a feasible trajectory lies in some box B_i; the start and end
