@@ -1,13 +1,13 @@
 trajbench_library(problems
   SOURCES src/cell_grid.cc src/clearance.cc src/committed_reference.cc src/delta_robot.cc
-          src/delta_tasks.cc src/delta_workspace.cc src/export.cc src/maze.cc
+          src/delta_tasks.cc src/delta_workspace.cc src/export.cc src/maze.cc src/maze3d.cc
           src/reference_cost.cc src/register.cc src/benchmark_functions.cc src/trajectory_problem.cc
   DEPENDS trajbench::core)
 
 # The committed references (issue #10) travel inside the library, so that a task knows its
 # best_known_value without a source tree and without depending on reference/. Adding or
 # editing a file in problems/references/ re-runs CMake.
-file(GLOB reference_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/references/*.json)
+file(GLOB_RECURSE reference_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/references/*.json)
 list(SORT reference_files)
 set(ENTRIES "")
 foreach(path ${reference_files})

@@ -18,6 +18,7 @@ add_executable(trajbench_tests
   problems/delta_workspace_test.cc
   problems/export_test.cc
   problems/maze_test.cc
+  problems/maze3d_test.cc
   problems/reference_cost_test.cc
   problems/segment_cells_test.cc
   problems/benchmark_functions_test.cc

@@ -34,6 +34,37 @@ std::string FormatPoint(const std::array<double, Dim>& p) {
   return fmt::format("({})", fmt::join(p, ", "));
 }
 
+// Issue #18: an instance must be solvable and need a detour, or it is no benchmark. Refuses
+// (InputError naming `field`, before any trial) a task whose free cells (axis neighbours, as a
+// segment may not pass a blocked corner) do not connect the start's cell to the end's, and one
+// whose straight line from start to end touches no blocked cell (its optimum would be that
+// line: nothing to plan).
+template <int Dim>
+void RequireDetourTask(const CellGrid<Dim>& grid, const std::array<double, Dim>& start,
+                       const std::array<double, Dim>& end, const std::string& owner,
+                       const std::string& field, const std::string& value) {
+  const auto show = [](const std::array<double, Dim>& p) {
+    return fmt::format("({:.2f})", fmt::join(p, ", "));
+  };
+  if (!Connected<Dim>(grid, grid.CellOf(start), grid.CellOf(end))) {
+    throw InputError(fmt::format(
+        "{}.{} = {}: no free path: the free cells do not connect the start {} to the end {} "
+        "(deg); move an endpoint or the obstacle",
+        owner, field, value, show(start), show(end)));
+  }
+  std::array<double, Dim> from{}, to{};
+  for (int axis = 0; axis < Dim; ++axis) {
+    from[axis] = grid.ToGrid(axis, start[axis]);
+    to[axis] = grid.ToGrid(axis, end[axis]);
+  }
+  if (TraverseSegment<Dim>(from, to, [&](const Cell<Dim>& cell) { return grid.Contains(cell); })) {
+    throw InputError(fmt::format(
+        "{}.{} = {}: the straight line from the start {} to the end {} (deg) is free, so the "
+        "task needs no detour; move the obstacle onto it or change an endpoint",
+        owner, field, value, show(start), show(end)));
+  }
+}
+
 }  // namespace
 
 void DeltaCommonOptions::Bind(OptionList& list) {
@@ -172,6 +203,9 @@ std::unique_ptr<Delta2dProblem> Delta2dProblem::Create(const Delta2dOptions& opt
   };
   RequireInside<2>(joint, start, "delta2d", "start", "deg", explain);
   RequireInside<2>(joint, end, "delta2d", "end", "deg", explain);
+  RequireDetourTask<2>(joint, start, end, "delta2d", "obstacle",
+                       fmt::format("[{}] (in the slice theta1 = {} deg)",
+                                   fmt::join(options.obstacle, ", "), options.theta1));
   Bounds bounds = MemberBounds(joint, options.n);
   auto problem = std::unique_ptr<Delta2dProblem>(
       new Delta2dProblem(std::move(output), std::move(joint), start, end, options, bounds));
@@ -239,6 +273,8 @@ std::unique_ptr<Delta3dProblem> Delta3dProblem::Create(const Delta3dOptions& opt
   };
   RequireInside<3>(joint, start, "delta3d", "start (as drive angles)", "deg", explain);
   RequireInside<3>(joint, end, "delta3d", "end (as drive angles)", "deg", explain);
+  RequireDetourTask<3>(joint, start, end, "delta3d", "obstacle",
+                       fmt::format("[{}]", fmt::join(options.obstacle, ", ")));
   Bounds bounds = MemberBounds(joint, options.n);
   auto problem = std::unique_ptr<Delta3dProblem>(
       new Delta3dProblem(std::move(output), std::move(joint), start, end, options, bounds));

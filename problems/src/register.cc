@@ -1,8 +1,9 @@
 #include "trajbench/problems/register.h"
 
+#include "trajbench/problems/benchmark_functions.h"
 #include "trajbench/problems/delta_tasks.h"
 #include "trajbench/problems/maze.h"
-#include "trajbench/problems/benchmark_functions.h"
+#include "trajbench/problems/maze3d.h"
 
 namespace trajbench {
 
@@ -10,6 +11,7 @@ void RegisterBuiltinProblems(ProblemRegistry& registry) {
   RegisterTestFunctions(registry);
   RegisterDeltaTasks(registry);
   RegisterMaze(registry);
+  RegisterMaze3d(registry);
 }
 
 }  // namespace trajbench

@@ -146,11 +146,28 @@ TEST(DeltaTasks, OptionsReachTheProblem) {
   EXPECT_EQ(task.workspace().size(), (Cell<2>{90, 90}));
   EXPECT_DOUBLE_EQ(task.weights().epsilon, 0.5);
   EXPECT_DOUBLE_EQ(task.weights().p2, 100);
-  // Without an obstacle (moved out of the way), the straight line is free.
-  const auto open =
-      Create("delta2d", {{"resolution", 2}, {"obstacle", "600,600,-1000,700,700,-900"}});
-  const auto& open_task = dynamic_cast<const Delta2dProblem&>(*open);
-  EXPECT_TRUE(open_task.SegmentInside({-70, 20}, {50, 0}));
+}
+
+// Issue #18: an instance must need a detour and have one; both are refused before any trial,
+// naming the option.
+TEST(DeltaTasks, RefuseInstancesWithoutADetourOrWithoutAPath) {
+  // The obstacle moved out of the way: the straight line is free.
+  EXPECT_EQ(ErrorOf("delta2d", {{"obstacle", "600,600,-1000,700,700,-900"}}),
+            "delta2d.obstacle = [600, 600, -1000, 700, 700, -900] (in the slice theta1 = 0 deg): "
+            "the straight line from the start (-70.00, 20.00) to the end (50.00, 0.00) (deg) is "
+            "free, so the task needs no detour; move the obstacle onto it or change an endpoint");
+  const std::string low = ErrorOf("delta3d", {{"obstacle", "-700,-700,-1000,700,700,-650"}});
+  EXPECT_NE(low.find("delta3d.obstacle = [-700, -700, -1000, 700, 700, -650]: the straight line "
+                     "from the start (32.78, -39.78, 14.59)"),
+            std::string::npos)
+      << low;
+  // A wall across the whole modelled box between the endpoints: no free path.
+  EXPECT_EQ(ErrorOf("delta2d", {{"obstacle", "-20,-700,-1000,20,700,-100"}}),
+            "delta2d.obstacle = [-20, -700, -1000, 20, 700, -100] (in the slice theta1 = 0 deg): "
+            "no free path: the free cells do not connect the start (-70.00, 20.00) to the end "
+            "(50.00, 0.00) (deg); move an endpoint or the obstacle");
+  EXPECT_NE(ErrorOf("delta3d", {{"obstacle", "-20,-700,-1000,20,700,-100"}}).find("no free path"),
+            std::string::npos);
 }
 
 }  // namespace
