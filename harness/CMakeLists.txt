@@ -5,6 +5,9 @@ trajbench_embed_text(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/paper_specs.cc NAMESPACE
   ENTRIES kPaperSpecJson ${experiments}/paper.json
           kPaperQuickSpecJson ${experiments}/paper-quick.json
           kPagmoPeersSpecJson ${experiments}/pagmo-peers.json)
+# The benchmark suites (issue #18), for `trajbench run --suite NAME`.
+trajbench_embed_text(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/suite_specs.cc NAMESPACE trajbench::detail
+  ENTRIES kSuiteTrajbenchV1Json ${experiments}/suites/trajbench-v1.json)
 
 if(TRAJBENCH_MPI)
   set(mpi_source src/mpi_runner.cc)  # the one file with <mpi.h>
@@ -13,7 +16,8 @@ else()
 endif()
 trajbench_library(harness
   SOURCES src/merge.cc ${mpi_source} src/paper.cc src/progress.cc src/registries.cc src/runner.cc
-          src/shard.cc src/spec.cc src/task_export.cc ${CMAKE_CURRENT_BINARY_DIR}/paper_specs.cc
+          src/shard.cc src/spec.cc src/suite.cc src/task_export.cc ${CMAKE_CURRENT_BINARY_DIR}/paper_specs.cc
+          ${CMAKE_CURRENT_BINARY_DIR}/suite_specs.cc
   DEPENDS trajbench::core trajbench::problems trajbench::algorithms trajbench::results Threads::Threads)
 if(TRAJBENCH_MPI)
   target_link_libraries(trajbench_harness PRIVATE MPI::MPI_CXX)
@@ -21,3 +25,5 @@ endif()
 install(FILES ${experiments}/paper.json ${experiments}/paper-quick.json
               ${experiments}/pagmo-peers.json
         DESTINATION ${CMAKE_INSTALL_DATADIR}/trajbench/experiments)
+install(FILES ${experiments}/suites/trajbench-v1.json
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/trajbench/experiments/suites)

@@ -40,6 +40,7 @@ add_executable(trajbench_tests
   harness/task_export_test.cc
   harness/spec_test.cc
   harness/paper_test.cc
+  harness/suite_test.cc
   results/anytime_test.cc
   results/compare_test.cc
   results/format_test.cc

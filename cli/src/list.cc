@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "trajbench/harness/suite.h"
 
 namespace trajbench::cli {
 namespace {
@@ -16,16 +17,42 @@ void PrintEntries(const Registry<Product>& registry) {
   }
 }
 
+// Each embedded suite: its name, version, scales and instances with the reason for each.
+void PrintSuites() {
+  for (const auto& name : SuiteNames()) {
+    const Suite suite = LoadSuite(name);
+    std::string scales;
+    for (const auto& [scale, patch] : suite.scales) {
+      const ExperimentSpec spec = suite.Spec(scale);
+      scales += fmt::format("{}{} ({} trials, budget {})", scales.empty() ? "" : ", ", scale,
+                            spec.trials, spec.budget);
+    }
+    fmt::print("{} (version {}, {} instances, hash {})\n    {}\n    scales: {}\n", suite.name,
+               suite.version, suite.instances.size(), suite.instances_hash, suite.description,
+               scales);
+    for (const auto& instance : suite.instances) {
+      fmt::print("    --  {} = {}{}{}{}\n        {}\n", instance.label, instance.name,
+                 instance.options.empty() ? "" : ":",
+                 instance.options.empty() ? "" : instance.options.dump(),
+                 instance.awaiting_reference ? " (awaiting a certified reference)" : "",
+                 instance.why);
+    }
+  }
+}
+
 }  // namespace
 
 Command AddListCommand(CLI::App& app, const Registries& registries) {
-  auto* command = app.add_subcommand("list", "list the registered problems or algorithms");
+  auto* command =
+      app.add_subcommand("list", "list the registered problems or algorithms, or the suites");
   auto what = std::make_shared<std::string>();
-  command->add_option("what", *what, "problems or algorithms")
+  command->add_option("what", *what, "problems, algorithms or suites")
       ->required()
-      ->check(CLI::IsMember({"problems", "algorithms"}));
+      ->check(CLI::IsMember({"problems", "algorithms", "suites"}));
   return {command, [what, &registries] {
-            if (*what == "problems") {
+            if (*what == "suites") {
+              PrintSuites();
+            } else if (*what == "problems") {
               PrintEntries(registries.problems);
             } else {
               PrintEntries(registries.algorithms);

@@ -10,6 +10,7 @@
 #include "trajbench/harness/mpi.h"
 #include "trajbench/harness/runner.h"
 #include "trajbench/harness/shard.h"
+#include "trajbench/harness/suite.h"
 #include "trajbench/results/report.h"
 
 namespace trajbench::cli {
@@ -18,6 +19,7 @@ namespace {
 // The flags that build or override a spec.
 struct SpecFlags {
   std::string spec_file;
+  std::string suite, scale = "quick";
   std::vector<std::string> problems, algorithms;
   std::optional<int> trials, threads;
   std::optional<std::uint64_t> seed;
@@ -26,8 +28,14 @@ struct SpecFlags {
   void AddTo(CLI::App* command) {
     command->add_option("spec", spec_file, "experiment spec (JSON); optional with -p and -a")
         ->check(CLI::ExistingFile);
+    command->add_option("--suite", suite,
+                        "a benchmark suite, by name (trajbench list suites) or file; -a then "
+                        "picks its algorithms by label");
+    command->add_option("--scale", scale, "the suite's scale: quick or full")
+        ->capture_default_str();
     command->add_option("--problems,-p", problems, "problems, as name or name:key=value,...");
-    command->add_option("--algorithms,-a", algorithms, "algorithms, as name or name:key=value,...");
+    command->add_option("--algorithms,-a", algorithms,
+                        "algorithms, as name or name:key=value,... (with --suite: labels)");
     AddIntegerFlag<int>(command, "--trials", trials, "trials per problem and algorithm", 1);
     AddIntegerFlag<std::uint64_t>(command, "--seed", seed, "master seed", 0);
     AddIntegerFlag<std::int64_t>(command, "--budget", budget, "evaluations per trial", 1);
@@ -37,6 +45,7 @@ struct SpecFlags {
 
   ExperimentSpec Build() const {
     ExperimentSpec spec;
+    if (!suite.empty()) return BuildSuite();
     if (!spec_file.empty()) spec = LoadSpec(spec_file);
     if (!problems.empty()) {
       spec.problems.clear();
@@ -53,6 +62,20 @@ struct SpecFlags {
     if (spec.problems.empty() || spec.algorithms.empty()) {
       throw InputError("give a spec file, or both --problems and --algorithms");
     }
+    return spec;
+  }
+
+  // --suite: the suite's spec at --scale; its instances are fixed, -a picks algorithms by label.
+  ExperimentSpec BuildSuite() const {
+    if (!spec_file.empty()) throw InputError("--suite: give a suite or a spec file, not both");
+    if (!problems.empty())
+      throw InputError("--suite: a suite's instances are fixed; -p is not taken with it");
+    ExperimentSpec spec = LoadSuite(suite).Spec(scale);
+    if (!algorithms.empty()) SelectAlgorithms(spec, algorithms);
+    if (trials) spec.trials = *trials;
+    if (seed) spec.seed = *seed;
+    if (budget) spec.budget = *budget;
+    if (threads) spec.threads = *threads;
     return spec;
   }
 };

@@ -1,0 +1,210 @@
+#include "trajbench/harness/suite.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "trajbench/core/error.h"
+#include "trajbench/core/json.h"
+#include "trajbench/core/rng.h"
+
+namespace trajbench {
+namespace detail {
+// Generated from experiments/suites/*.json by harness/CMakeLists.txt.
+extern const char kSuiteTrajbenchV1Json[];
+}  // namespace detail
+namespace {
+
+struct EmbeddedSuite {
+  const char* name;
+  const char* text;
+};
+const EmbeddedSuite kEmbeddedSuites[] = {{"trajbench-v1", detail::kSuiteTrajbenchV1Json}};
+
+// The fields a suite adds to a spec's.
+constexpr const char* kSuiteFields[] = {"suite", "version", "instances_hash", "description",
+                                        "scales"};
+constexpr const char* kSpecFields[] = {"name",        "seed",    "trials",   "budget",
+                                       "budget_from", "threads", "problems", "algorithms"};
+constexpr const char* kInstanceFields[] = {"label", "name", "options", "why", "awaiting_reference"};
+
+[[noreturn]] void Fail(const std::string& source, const std::string& field,
+                       const std::string& why) {
+  throw InputError(fmt::format("{}: {}: {}", source, field, why));
+}
+
+std::string RequireString(const nlohmann::json& object, const char* field,
+                          const std::string& source, const std::string& where) {
+  if (!object.contains(field) || !object[field].is_string() ||
+      object[field].get<std::string>().empty())
+    Fail(source, where + field, "must be a non-empty string");
+  return object[field].get<std::string>();
+}
+
+}  // namespace
+
+std::string InstancesHash(const std::vector<SuiteInstance>& instances) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& instance : instances)
+    list.push_back(
+        {{"label", instance.label}, {"name", instance.name}, {"options", instance.options}});
+  return fmt::format("{:016x}", StableHash(list.dump()));
+}
+
+Suite SuiteFromJson(const nlohmann::json& json, const std::string& source) {
+  if (!json.is_object()) throw InputError(fmt::format("{}: a suite must be a JSON object", source));
+  Suite suite;
+  suite.source = source;
+  for (const auto& [key, value] : json.items()) {
+    const bool known =
+        std::find(std::begin(kSuiteFields), std::end(kSuiteFields), key) !=
+            std::end(kSuiteFields) ||
+        std::find(std::begin(kSpecFields), std::end(kSpecFields), key) != std::end(kSpecFields);
+    if (!known) {
+      std::vector<std::string> valid(std::begin(kSuiteFields), std::end(kSuiteFields));
+      valid.insert(valid.end(), std::begin(kSpecFields), std::end(kSpecFields));
+      std::sort(valid.begin(), valid.end());
+      Fail(source, key, fmt::format("unknown field; valid fields: {}", fmt::join(valid, ", ")));
+    }
+  }
+  suite.name = RequireString(json, "suite", source, "");
+  if (!json.contains("version") || !json["version"].is_number_integer() ||
+      json["version"].get<std::int64_t>() < 1 || json["version"].get<std::int64_t>() > 1000000)
+    Fail(source, "version", "must be an integer >= 1");
+  suite.version = json["version"].get<int>();
+  suite.instances_hash = RequireString(json, "instances_hash", source, "");
+  if (json.contains("description")) {
+    if (!json["description"].is_string()) Fail(source, "description", "must be a string");
+    suite.description = json["description"].get<std::string>();
+  }
+  if (json.contains("name")) Fail(source, "name", "a suite's specs are named <suite>@<scale>");
+  if (!json.contains("problems") || !json["problems"].is_array() || json["problems"].empty())
+    Fail(source, "problems", "must be a non-empty list");
+  suite.spec = nlohmann::json::object();
+  for (const char* field : kSpecFields) {
+    if (json.contains(field)) suite.spec[field] = json[field];
+  }
+  suite.spec["problems"] = nlohmann::json::array();
+  for (std::size_t i = 0; i < json["problems"].size(); ++i) {
+    const auto& entry = json["problems"][i];
+    const std::string where = fmt::format("problems[{}].", i);
+    if (!entry.is_object()) Fail(source, fmt::format("problems[{}]", i), "must be an object");
+    for (const auto& [key, value] : entry.items()) {
+      if (std::find(std::begin(kInstanceFields), std::end(kInstanceFields), key) ==
+          std::end(kInstanceFields))
+        Fail(source, where + key,
+             fmt::format("unknown field; valid fields: {}", fmt::join(kInstanceFields, ", ")));
+    }
+    SuiteInstance instance;
+    instance.label = RequireString(entry, "label", source, where);
+    instance.name = RequireString(entry, "name", source, where);
+    instance.why = RequireString(entry, "why", source, where);
+    if (entry.contains("options")) {
+      if (!entry["options"].is_object()) Fail(source, where + "options", "must be an object");
+      instance.options = entry["options"];
+    }
+    if (entry.contains("awaiting_reference")) {
+      if (!entry["awaiting_reference"].is_boolean())
+        Fail(source, where + "awaiting_reference", "must be true or false");
+      instance.awaiting_reference = entry["awaiting_reference"].get<bool>();
+    }
+    suite.spec["problems"].push_back(
+        {{"name", instance.name}, {"label", instance.label}, {"options", instance.options}});
+    suite.instances.push_back(std::move(instance));
+  }
+  const std::string hash = InstancesHash(suite.instances);
+  if (hash != suite.instances_hash) {
+    Fail(source, "instances_hash",
+         fmt::format("is {} but the instances hash to {}: an instance changed; a changed "
+                     "instance is a new suite version (bump `version`, set the new hash)",
+                     suite.instances_hash, hash));
+  }
+  if (!json.contains("scales") || !json["scales"].is_object() || json["scales"].empty())
+    Fail(source, "scales", "must be an object of named merge patches, e.g. {\"quick\": {}}");
+  for (const auto& [scale, patch] : json["scales"].items()) {
+    if (!patch.is_object()) Fail(source, "scales." + scale, "must be an object");
+    for (const char* fixed : {"problems", "name"}) {
+      if (patch.contains(fixed))
+        Fail(source, fmt::format("scales.{}.{}", scale, fixed),
+             "a scale may not change the suite's instances or name");
+    }
+    suite.scales[scale] = patch;
+  }
+  // Every scale must give a valid spec (its fields as `trajbench run` reads them).
+  for (const auto& [scale, patch] : suite.scales) suite.Spec(scale);
+  return suite;
+}
+
+ExperimentSpec Suite::Spec(const std::string& scale) const {
+  const auto it = scales.find(scale);
+  if (it == scales.end()) {
+    std::vector<std::string> valid;
+    for (const auto& [name_, patch] : scales) valid.push_back(name_);
+    throw InputError(
+        fmt::format("{}: no scale '{}'; valid scales: {}", source, scale, fmt::join(valid, ", ")));
+  }
+  nlohmann::json json = spec;
+  json.merge_patch(it->second);
+  json["name"] = fmt::format("{}@{}", name, scale);
+  return SpecFromJson(json, fmt::format("{} (scale {})", source, scale));
+}
+
+std::vector<std::string> SuiteNames() {
+  std::vector<std::string> names;
+  for (const auto& suite : kEmbeddedSuites) names.emplace_back(suite.name);
+  return names;
+}
+
+std::string_view SuiteText(const std::string& name) {
+  for (const auto& suite : kEmbeddedSuites) {
+    if (name == suite.name) return suite.text;
+  }
+  throw InputError(
+      fmt::format("--suite = \"{}\": no such suite; valid suites: {} (or a suite "
+                  "file's path)",
+                  name, fmt::join(SuiteNames(), ", ")));
+}
+
+Suite LoadSuite(const std::string& name_or_path) {
+  const bool is_path =
+      name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".json");
+  if (!is_path) {
+    const std::string source = fmt::format("experiments/suites/{}.json", name_or_path);
+    return SuiteFromJson(ParseJson(SuiteText(name_or_path), source), source);
+  }
+  std::ifstream in(name_or_path);
+  if (!in) throw IoError(fmt::format("{}: cannot read the suite file", name_or_path));
+  std::stringstream text;
+  text << in.rdbuf();
+  return SuiteFromJson(ParseJson(text.str(), name_or_path), name_or_path);
+}
+
+std::string SuiteOfSpecName(const std::string& spec_name) {
+  const auto at = spec_name.find('@');
+  if (at == std::string::npos) return "";
+  const std::string name = spec_name.substr(0, at);
+  for (const auto& suite : kEmbeddedSuites) {
+    if (name == suite.name) return name;
+  }
+  return "";
+}
+
+void SelectAlgorithms(ExperimentSpec& spec, const std::vector<std::string>& labels) {
+  std::vector<AlgorithmSpec> kept;
+  for (const auto& label : labels) {
+    const auto it = std::find_if(spec.algorithms.begin(), spec.algorithms.end(),
+                                 [&](const AlgorithmSpec& a) { return a.label == label; });
+    if (it == spec.algorithms.end()) {
+      std::vector<std::string> valid;
+      for (const auto& a : spec.algorithms) valid.push_back(a.label);
+      throw InputError(fmt::format("-a {}: not an algorithm of {}; valid labels: {}", label,
+                                   spec.name, fmt::join(valid, ", ")));
+    }
+    kept.push_back(*it);
+  }
+  spec.algorithms = std::move(kept);
+}
+
+}  // namespace trajbench

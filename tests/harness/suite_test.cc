@@ -1,0 +1,224 @@
+#include "trajbench/harness/suite.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "trajbench/core/error.h"
+#include "trajbench/core/json.h"
+#include "trajbench/problems/committed_reference.h"
+#include "trajbench/problems/trajectory_problem.h"
+
+namespace trajbench {
+namespace {
+
+// Each frozen version's instances hash. A suite's instances change only with a new version:
+// when an instance changes, bump "version" in the suite file, set its new "instances_hash",
+// and add a row here; never edit a row.
+struct Frozen {
+  const char* suite;
+  int version;
+  const char* instances_hash;
+};
+constexpr Frozen kFrozen[] = {{"trajbench-v1", 1, "073e8dfb24fd04a9"}};
+
+nlohmann::json SuiteJson() {
+  return ParseJson(SuiteText("trajbench-v1"), "experiments/suites/trajbench-v1.json");
+}
+
+std::string ErrorOf(const nlohmann::json& json) {
+  try {
+    SuiteFromJson(json, "s.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Suite, TheEmbeddedSuiteIsTrajbenchV1) {
+  EXPECT_EQ(SuiteNames(), std::vector<std::string>{"trajbench-v1"});
+  const Suite suite = LoadSuite("trajbench-v1");
+  EXPECT_EQ(suite.name, "trajbench-v1");
+  EXPECT_EQ(suite.version, 1);
+  ASSERT_EQ(suite.instances.size(), 24u);
+  int two_d = 0, awaiting = 0;
+  for (const auto& instance : suite.instances) {
+    EXPECT_FALSE(instance.why.empty()) << instance.label;
+    two_d += instance.name == "delta2d" || instance.name == "maze2d";
+    awaiting += instance.awaiting_reference;
+  }
+  EXPECT_EQ(two_d, 18);
+  EXPECT_EQ(awaiting, 6);  // the 3D instances
+  EXPECT_EQ(suite.instances[0].label, "d2-paper");
+  EXPECT_EQ(suite.instances[1].options, (nlohmann::json{{"n", 2}}));
+}
+
+TEST(Suite, InstancesChangeOnlyWithANewVersion) {
+  for (const auto& name : SuiteNames()) {
+    const Suite suite = LoadSuite(name);
+    bool pinned = false;
+    for (const auto& frozen : kFrozen) {
+      if (frozen.suite != name || frozen.version != suite.version) continue;
+      pinned = true;
+      EXPECT_EQ(suite.instances_hash, frozen.instances_hash)
+          << name << " version " << suite.version
+          << ": its instances changed; a changed instance is a new version (bump \"version\" in "
+             "the suite file and add a row to kFrozen)";
+    }
+    EXPECT_TRUE(pinned) << name << " version " << suite.version << " has no row in kFrozen";
+  }
+}
+
+TEST(Suite, RefusesAnInstanceThatDiffersFromItsHash) {
+  nlohmann::json json = SuiteJson();
+  json["problems"][0]["options"]["theta1"] = 5;
+  const std::string error = ErrorOf(json);
+  EXPECT_NE(error.find("s.json: instances_hash: is 073e8dfb24fd04a9 but the instances hash to "),
+            std::string::npos)
+      << error;
+  EXPECT_NE(error.find("bump `version`"), std::string::npos);
+  // A reason, the mark or the scales may change without a new version.
+  json = SuiteJson();
+  json["problems"][0]["why"] = "another reason";
+  json["scales"]["quick"]["trials"] = 2;
+  EXPECT_EQ(ErrorOf(json), "(no error)");
+}
+
+TEST(Suite, RefusesMalformedSuites) {
+  nlohmann::json json = SuiteJson();
+  json["trails"] = 3;
+  EXPECT_NE(ErrorOf(json).find("s.json: trails: unknown field; valid fields: "), std::string::npos);
+  json = SuiteJson();
+  json["problems"][2].erase("why");
+  EXPECT_EQ(ErrorOf(json), "s.json: problems[2].why: must be a non-empty string");
+  json = SuiteJson();
+  json["problems"][2]["family"] = "x";
+  EXPECT_NE(ErrorOf(json).find("s.json: problems[2].family: unknown field"), std::string::npos);
+  json = SuiteJson();
+  json["version"] = 0;
+  EXPECT_EQ(ErrorOf(json), "s.json: version: must be an integer >= 1");
+  json = SuiteJson();
+  json["scales"]["quick"]["problems"] = nlohmann::json::array();
+  EXPECT_EQ(ErrorOf(json),
+            "s.json: scales.quick.problems: a scale may not change the suite's instances or name");
+  json = SuiteJson();
+  json["scales"]["quick"]["trials"] = 0;
+  EXPECT_NE(ErrorOf(json).find("s.json (scale quick).trials"), std::string::npos) << ErrorOf(json);
+  EXPECT_NE(ErrorOf(nlohmann::json::array()).find("must be a JSON object"), std::string::npos);
+}
+
+TEST(Suite, ScalesGiveSpecsOfTheSameInstances) {
+  const Suite suite = LoadSuite("trajbench-v1");
+  const ExperimentSpec quick = suite.Spec("quick");
+  const ExperimentSpec full = suite.Spec("full");
+  EXPECT_EQ(quick.name, "trajbench-v1@quick");
+  EXPECT_EQ(full.name, "trajbench-v1@full");
+  ASSERT_EQ(quick.problems.size(), 24u);
+  for (std::size_t i = 0; i < quick.problems.size(); ++i) {
+    EXPECT_EQ(quick.problems[i].label, suite.instances[i].label);
+    EXPECT_EQ(quick.problems[i].options, full.problems[i].options);
+  }
+  EXPECT_LT(quick.budget, full.budget);
+  EXPECT_EQ(quick.algorithms.size(), 9u);
+  EXPECT_EQ(quick.algorithms[0].label, "GA");
+  EXPECT_EQ(quick.algorithms[0].options["population"], 100);
+  EXPECT_EQ(full.algorithms[0].options["population"], 1000);
+  try {
+    suite.Spec("huge");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "experiments/suites/trajbench-v1.json: no scale 'huge'; valid scales: full, quick");
+  }
+  EXPECT_EQ(SuiteOfSpecName("trajbench-v1@quick"), "trajbench-v1");
+  EXPECT_EQ(SuiteOfSpecName("trajbench-v1"), "");
+  EXPECT_EQ(SuiteOfSpecName("paper-quick"), "");
+}
+
+TEST(Suite, SelectsAlgorithmsByLabel) {
+  ExperimentSpec spec = LoadSuite("trajbench-v1").Spec("quick");
+  SelectAlgorithms(spec, {"PSO", "GA"});
+  ASSERT_EQ(spec.algorithms.size(), 2u);
+  EXPECT_EQ(spec.algorithms[0].label, "PSO");
+  EXPECT_EQ(spec.algorithms[1].name, "ga");
+  try {
+    SelectAlgorithms(spec, {"ga"});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "-a ga: not an algorithm of trajbench-v1@quick; valid labels: PSO, GA");
+  }
+}
+
+TEST(Suite, LoadsAFileOrRefusesAnUnknownName) {
+  const auto path = std::filesystem::temp_directory_path() / "trajbench-suite-test.json";
+  nlohmann::json json = SuiteJson();
+  json["suite"] = "my-suite";
+  std::ofstream(path) << json.dump();
+  EXPECT_EQ(LoadSuite(path.string()).name, "my-suite");
+  std::filesystem::remove(path);
+  EXPECT_THROW(LoadSuite(path.string()), IoError);
+  try {
+    LoadSuite("trajbench-v9");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "--suite = \"trajbench-v9\": no such suite; valid suites: trajbench-v1 (or a suite "
+              "file's path)");
+  }
+}
+
+// The suite and its references, checked in CI: every instance builds; every 2D instance has a
+// committed reference (gap <= 1e-3) whose UB trajectory evaluates to the UB on it, so an
+// unintended change of any generator fails here; each instance's straight line is blocked.
+class SuiteInstanceTest : public ::testing::TestWithParam<int> {};
+
+template <int Dim>
+bool StraightLineFree(const Problem& problem) {
+  const auto* grid = dynamic_cast<const GridTrajectoryProblem<Dim>*>(&problem);
+  if (grid == nullptr) return false;
+  std::array<double, Dim> start{}, end{};
+  std::copy_n(grid->start().begin(), Dim, start.begin());
+  std::copy_n(grid->end().begin(), Dim, end.begin());
+  return grid->SegmentInside(start, end);
+}
+
+TEST_P(SuiteInstanceTest, HasItsCommittedReference) {
+  const Suite suite = LoadSuite("trajbench-v1");
+  const SuiteInstance& instance = suite.instances[static_cast<std::size_t>(GetParam())];
+  nlohmann::json resolved;
+  const auto problem =
+      Registries::Builtin().problems.Create(instance.name, instance.options, &resolved);
+  EXPECT_NE(dynamic_cast<const TrajectoryProblem*>(problem.get()), nullptr);
+  EXPECT_FALSE(StraightLineFree<2>(*problem) || StraightLineFree<3>(*problem)) << instance.label;
+  const auto reference = FindCommittedReference(instance.name, resolved);
+  if (instance.awaiting_reference) {
+    EXPECT_FALSE(reference.has_value())
+        << instance.label << " has a committed reference now: drop its awaiting_reference mark";
+    return;
+  }
+  ASSERT_TRUE(reference.has_value())
+      << instance.label << ": no committed reference; run `trajbench reference " << instance.name
+      << " --set ... -o problems/references/trajbench-v1/" << instance.label << ".json`";
+  EXPECT_LE(reference->gap, 1e-3) << instance.label;
+  EXPECT_LE(reference->lb, reference->ub);
+  ASSERT_EQ(static_cast<int>(reference->x.size()), problem->dimension());
+  EXPECT_TRUE(problem->IsFeasible(reference->x)) << instance.label << " (regenerate the reference)";
+  EXPECT_EQ(problem->Evaluate(reference->x), reference->ub)
+      << instance.label << " (the generator or the cost changed: regenerate the reference)";
+  ASSERT_TRUE(problem->best_known_value().has_value());
+  EXPECT_EQ(*problem->best_known_value(), reference->ub);
+}
+
+INSTANTIATE_TEST_SUITE_P(TrajbenchV1, SuiteInstanceTest, ::testing::Range(0, 24),
+                         [](const ::testing::TestParamInfo<int>& param) {
+                           std::string label =
+                               LoadSuite("trajbench-v1").instances[param.param].label;
+                           for (char& c : label)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return label;
+                         });
+
+}  // namespace
+}  // namespace trajbench
