@@ -49,6 +49,7 @@ add_executable(trajbench_tests
   results/success_test.cc
   results/reference_gap_test.cc
   results/report_test.cc
+  results/suite_report_test.cc
   results/result_folder_test.cc
   results/trial_record_test.cc
   cli/plugin_loader_test.cc

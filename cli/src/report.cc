@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "flags.h"
 #include "figures.h"
+#include "flags.h"
+#include "trajbench/harness/suite.h"
+#include "trajbench/results/suite_report.h"
 
 namespace trajbench::cli {
 
@@ -46,7 +48,13 @@ Command AddReportCommand(CLI::App& app, const Registries& registries) {
             const Report report = BuildReport(folder, *options);
             fmt::print("{}", FormatMarkdown(report));
             const std::string target = out->empty() ? *dir : *out;
-            const auto written = WriteReportFiles(report, folder, target);
+            auto written = WriteReportFiles(report, folder, target);
+            // A suite's run (trajbench run --suite) also gets the view across its instances.
+            if (!SuiteOfSpecName(folder.info.spec_name).empty()) {
+              const SuiteReport suite = BuildSuiteReport(report, folder);
+              fmt::print("\n{}", FormatSuiteMarkdown(suite));
+              for (auto& path : WriteSuiteReportFiles(suite, target)) written.push_back(path);
+            }
             fmt::print("\nwrote");
             for (const auto& path : written) fmt::print(" {}", path.string());
             fmt::print("\n");
