@@ -58,6 +58,7 @@ tsan: setup
 references: build
 	$(BUILD)/apps/trajbench reference delta2d --time-limit 120 -o problems/references/delta2d.json
 	$(BUILD)/apps/trajbench reference maze2d --time-limit 120 -o problems/references/maze2d.json
+	scripts/suite_references.sh $(BUILD)
 	cmake --build $(BUILD) -j $(JOBS)
 
 bench: build

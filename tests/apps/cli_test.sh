@@ -30,7 +30,7 @@ expect 0 "^random" -- list algorithms
 expect 0 "batch \(int, default 100\)" -- list algorithms
 expect 0 "^sphere" -- list problems
 expect 2 "unknown command 'fly'; valid commands: compare, eval, export, export-ioh, list, merge, reference, report, reproduce, robot, run" -- fly
-expect 2 "robots not in \{problems,algorithms\}" -- list robots
+expect 2 "robots not in \{problems,algorithms,suites\}" -- list robots
 out=$scratch/out
 # trajbench reference (issue #10): bad input is refused with exit 2.
 expect 2 "'sphere' is not a trajectory task" -- reference sphere --quiet
@@ -288,6 +288,18 @@ if [[ $keys -ne 200 || $lines -ne 200 ]]; then
 else
   echo "ok: a second concurrent resume is refused; no duplicates"
 fi
+
+# Benchmark suites (issue #18): listed, refused with a reason, run and reported across instances.
+expect 0 "^trajbench-v1 \(version 1, 24 instances, hash [0-9a-f]{16}\)" -- list suites
+expect 0 "m2-narrow = maze2d" -- list suites
+expect 2 "no such suite; valid suites: trajbench-v1" -- run --suite trajbench-v9 -o "$scratch/s"
+expect 2 "no scale 'huge'; valid scales: full, quick" -- run --suite trajbench-v1 --scale huge -o "$scratch/s"
+expect 2 "-a ga: not an algorithm of trajbench-v1@quick; valid labels: GA, PSO" -- run --suite trajbench-v1 -a ga -o "$scratch/s"
+expect 2 "a suite's instances are fixed" -- run --suite trajbench-v1 -p sphere -o "$scratch/s"
+expect 0 "48 trials in" -- run --suite trajbench-v1 -a CRS2 DE --trials 1 --budget 100 --quiet -o "$scratch/suite"
+expect 0 "# Suite trajbench-v1@quick" -- report "$scratch/suite" --no-anytime
+expect 0 "### maze3d \(2 instances: m3-s1, m3-dense\)" -- report "$scratch/suite" --no-anytime
+[[ -s "$scratch/suite/suite.json" ]] || { echo "FAIL: no suite.json"; failures=$((failures + 1)); }
 
 if [[ $failures -ne 0 ]]; then
   echo "$failures CLI check(s) failed"
