@@ -107,7 +107,8 @@ INSTANTIATE_TEST_SUITE_P(TwoDimensionalTasks, CommittedReferenceTest,
 TEST(CommittedReferenceLookupTest, ChangedInstanceHasNone) {
   const auto registry = Builtin();
   nlohmann::json resolved;
-  const auto maze = registry.Create("maze2d", {{"seed", 2}}, &resolved);
+  const auto maze =
+      registry.Create("maze2d", {{"seed", 7}}, &resolved);  // seed 2 is in trajbench-v1
   EXPECT_FALSE(FindCommittedReference("maze2d", resolved).has_value());
   EXPECT_FALSE(maze->best_known_value().has_value());
   EXPECT_FALSE(FindCommittedReference("no-such-task", nlohmann::json::object()).has_value());
