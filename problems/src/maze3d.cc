@@ -155,7 +155,8 @@ Maze3dProblem::Maze3dProblem(Maze3d maze, const Maze3dOptions& options)
       attempts_(maze.attempts) {}
 
 std::vector<NamedGrid> Maze3dProblem::Grids() const {
-  return {{"free", "deg", "free cells of the joint-space domain", &workspace()}};
+  // A_theta, as delta3d's: the maze is a workspace of drive angles (the figures draw it so).
+  return {{"A_theta", "deg", "joint workspace: the free cells of the maze", &workspace()}};
 }
 
 std::vector<ProblemParameter> Maze3dProblem::Describe() const {
