@@ -46,6 +46,12 @@ struct SpecFlags {
   ExperimentSpec Build() const {
     ExperimentSpec spec;
     if (!suite.empty()) return BuildSuite();
+    if (!spec_file.empty() && IsSuiteFile(spec_file)) {  // a suite file given as the spec
+      SpecFlags as_suite = *this;
+      as_suite.suite = spec_file;
+      as_suite.spec_file.clear();
+      return as_suite.BuildSuite();
+    }
     if (!spec_file.empty()) spec = LoadSpec(spec_file);
     if (!problems.empty()) {
       spec.problems.clear();

@@ -181,6 +181,19 @@ Suite LoadSuite(const std::string& name_or_path) {
   return SuiteFromJson(ParseJson(text.str(), name_or_path), name_or_path);
 }
 
+bool IsSuiteFile(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) return false;
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    const nlohmann::json json = ParseJson(text.str(), path.string());
+    return json.is_object() && json.contains("suite");
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
 std::string SuiteOfSpecName(const std::string& spec_name) {
   const auto at = spec_name.find('@');
   if (at == std::string::npos) return "";

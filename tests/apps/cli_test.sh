@@ -296,6 +296,8 @@ expect 2 "no such suite; valid suites: trajbench-v1" -- run --suite trajbench-v9
 expect 2 "no scale 'huge'; valid scales: full, quick" -- run --suite trajbench-v1 --scale huge -o "$scratch/s"
 expect 2 "-a ga: not an algorithm of trajbench-v1@quick; valid labels: GA, PSO" -- run --suite trajbench-v1 -a ga -o "$scratch/s"
 expect 2 "a suite's instances are fixed" -- run --suite trajbench-v1 -p sphere -o "$scratch/s"
+source_dir=$(cd "$(dirname "$0")/../.." && pwd)
+expect 2 "trajbench-v1.json \(scale huge\)|no scale 'huge'" -- run "$source_dir/experiments/suites/trajbench-v1.json" --scale huge -o "$scratch/s"
 expect 0 "48 trials in" -- run --suite trajbench-v1 -a CRS2 DE --trials 1 --budget 100 --quiet -o "$scratch/suite"
 expect 0 "# Suite trajbench-v1@quick" -- report "$scratch/suite" --no-anytime
 expect 0 "### maze3d \(2 instances: m3-s1, m3-dense\)" -- report "$scratch/suite" --no-anytime

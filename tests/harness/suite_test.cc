@@ -157,6 +157,11 @@ TEST(Suite, LoadsAFileOrRefusesAnUnknownName) {
   json["suite"] = "my-suite";
   std::ofstream(path) << json.dump();
   EXPECT_EQ(LoadSuite(path.string()).name, "my-suite");
+  EXPECT_TRUE(IsSuiteFile(path));
+  std::ofstream(path) << R"({"name": "a spec", "problems": []})";
+  EXPECT_FALSE(IsSuiteFile(path));
+  std::ofstream(path) << "not json";
+  EXPECT_FALSE(IsSuiteFile(path));
   std::filesystem::remove(path);
   EXPECT_THROW(LoadSuite(path.string()), IoError);
   try {

@@ -62,6 +62,10 @@ std::string_view SuiteText(const std::string& name);  // InputError naming the v
 // An embedded suite by name, or a suite file by path (anything with a '/' or ending in .json).
 Suite LoadSuite(const std::string& name_or_path);
 
+// Whether the file is a suite (a JSON object with a "suite" field), so that `trajbench run
+// SUITE.json` takes it as `--suite SUITE.json`; false for anything else, which LoadSpec reports.
+bool IsSuiteFile(const std::filesystem::path& path);
+
 // "trajbench-v1@quick" -> the suite's name, or "" when `spec_name` is no suite's spec.
 std::string SuiteOfSpecName(const std::string& spec_name);
 
