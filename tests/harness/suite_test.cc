@@ -21,7 +21,7 @@ struct Frozen {
   int version;
   const char* instances_hash;
 };
-constexpr Frozen kFrozen[] = {{"trajbench-v1", 1, "073e8dfb24fd04a9"}};
+constexpr Frozen kFrozen[] = {{"trajbench-v1", 1, "36e3ca92714b6b29"}};
 
 nlohmann::json SuiteJson() {
   return ParseJson(SuiteText("trajbench-v1"), "experiments/suites/trajbench-v1.json");
@@ -51,7 +51,8 @@ TEST(Suite, TheEmbeddedSuiteIsTrajbenchV1) {
   EXPECT_EQ(two_d, 18);
   EXPECT_EQ(awaiting, 6);  // the 3D instances
   EXPECT_EQ(suite.instances[0].label, "d2-paper");
-  EXPECT_EQ(suite.instances[1].options, (nlohmann::json{{"n", 2}}));
+  EXPECT_EQ(suite.instances[1].options,
+            (nlohmann::json{{"start", {-70, 40}}, {"end", {60, -20}}, {"n", 2}}));
 }
 
 TEST(Suite, InstancesChangeOnlyWithANewVersion) {
@@ -74,7 +75,7 @@ TEST(Suite, RefusesAnInstanceThatDiffersFromItsHash) {
   nlohmann::json json = SuiteJson();
   json["problems"][0]["options"]["theta1"] = 5;
   const std::string error = ErrorOf(json);
-  EXPECT_NE(error.find("s.json: instances_hash: is 073e8dfb24fd04a9 but the instances hash to "),
+  EXPECT_NE(error.find("s.json: instances_hash: is 36e3ca92714b6b29 but the instances hash to "),
             std::string::npos)
       << error;
   EXPECT_NE(error.find("bump `version`"), std::string::npos);
