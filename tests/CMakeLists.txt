@@ -18,6 +18,7 @@ add_executable(trajbench_tests
   problems/delta_workspace_test.cc
   problems/export_test.cc
   problems/maze_test.cc
+  problems/maze3d_test.cc
   problems/reference_cost_test.cc
   problems/segment_cells_test.cc
   problems/benchmark_functions_test.cc
@@ -39,6 +40,7 @@ add_executable(trajbench_tests
   harness/task_export_test.cc
   harness/spec_test.cc
   harness/paper_test.cc
+  harness/suite_test.cc
   results/anytime_test.cc
   results/compare_test.cc
   results/format_test.cc
@@ -47,6 +49,7 @@ add_executable(trajbench_tests
   results/success_test.cc
   results/reference_gap_test.cc
   results/report_test.cc
+  results/suite_report_test.cc
   results/result_folder_test.cc
   results/trial_record_test.cc
   cli/plugin_loader_test.cc
