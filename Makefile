@@ -59,6 +59,7 @@ references: build
 	$(BUILD)/apps/trajbench reference delta2d --time-limit 120 -o problems/references/delta2d.json
 	$(BUILD)/apps/trajbench reference maze2d --time-limit 120 -o problems/references/maze2d.json
 	$(BUILD)/apps/trajbench reference delta3d --time-limit 600 --threads 1 -o problems/references/delta3d.json
+	$(BUILD)/apps/trajbench reference maze3d --time-limit 600 --threads 1 -o problems/references/maze3d.json
 	scripts/suite_references.sh $(BUILD)
 	cmake --build $(BUILD) -j $(JOBS)
 

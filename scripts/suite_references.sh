@@ -3,6 +3,7 @@
 # suite file without "awaiting_reference" and with options of its own (the default instances'
 # references are problems/references/TASK.json) gets
 #   trajbench reference NAME --set OPTIONS -o problems/references/SUITE/LABEL.json
+# (time limit 60 s in 2D, 600 s in 3D)
 # and a line with its bracket and time. Rebuild afterwards: the references are built into the
 # problems library.
 # usage: scripts/suite_references.sh [BUILD_DIR] [SUITE_FILE]
@@ -24,14 +25,16 @@ for p in suite["problems"]:
         continue
     sets = [f"{k}=" + (",".join(str(x) for x in v) if isinstance(v, list) else str(v))
             for k, v in p["options"].items()]
-    print(p["label"], p["name"], ",".join(sets))
+    # the 3D solver's time limit is 10 minutes (issue #10), the 2D one's 60 s
+    limit = 600 if p["name"] in ("delta3d", "maze3d") else 60
+    print(p["label"], p["name"], limit, ",".join(sets))
 PY
 exec 3<"${TMPDIR:-/tmp}/suite_references.$$"
 rm -f "${TMPDIR:-/tmp}/suite_references.$$"
 read -r suite <&3
 mkdir -p "$root/problems/references/$suite"
-while read -r label name set <&3; do
-  out=$("$bin" reference "$name" --set "$set" --threads 1 --time-limit 60 --quiet \
+while read -r label name limit set <&3; do
+  out=$("$bin" reference "$name" --set "$set" --threads 1 --time-limit "$limit" --quiet \
         -o "$root/problems/references/$suite/$label.json")
   echo "$label: $(grep -E '^[a-z0-9]+: LB' <<<"$out") ($(grep '^time' <<<"$out"))"
 done

@@ -49,7 +49,7 @@ TEST(Suite, TheEmbeddedSuiteIsTrajbenchV1) {
     awaiting += instance.awaiting_reference;
   }
   EXPECT_EQ(two_d, 18);
-  EXPECT_EQ(awaiting, 6);  // the 3D instances
+  EXPECT_EQ(awaiting, 0);  // every instance has its certified reference: v1 is frozen
   EXPECT_EQ(suite.instances[0].label, "d2-paper");
   EXPECT_EQ(suite.instances[1].options,
             (nlohmann::json{{"start", {-70, 40}}, {"end", {60, -20}}, {"n", 2}}));
@@ -207,7 +207,10 @@ TEST_P(SuiteInstanceTest, HasItsCommittedReference) {
   ASSERT_TRUE(reference.has_value())
       << instance.label << ": no committed reference; run `trajbench reference " << instance.name
       << " --set ... -o problems/references/trajbench-v1/" << instance.label << ".json`";
-  EXPECT_LE(reference->gap, 1e-3) << instance.label;
+  // Issue #18's bar: a certified gap of at most 1e-3 in 2D and 2e-2 in 3D.
+  const bool three_d = instance.name == "delta3d" || instance.name == "maze3d";
+  EXPECT_TRUE(reference->certified) << instance.label;
+  EXPECT_LE(reference->gap, three_d ? 2e-2 : 1e-3) << instance.label;
   EXPECT_LE(reference->lb, reference->ub);
   ASSERT_EQ(static_cast<int>(reference->x.size()), problem->dimension());
   EXPECT_TRUE(problem->IsFeasible(reference->x)) << instance.label << " (regenerate the reference)";
