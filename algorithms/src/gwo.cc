@@ -29,24 +29,34 @@ void GreyWolf::Initialize(SearchContext& context) {
 
 bool GreyWolf::Step(SearchContext& context, std::int64_t iteration) {
   const Bounds& box = context.bounds;
-  Rng& rng = context.rng;
+  // A copy of the engine for the loop, written back after it: the same draws in the same
+  // order, but a local object's state can stay in registers, whereas the stores into
+  // candidates_ might alias context.rng's and force it through memory at every draw.
+  Rng rng = context.rng;
   const double a = 2.0 * (1.0 - static_cast<double>(iteration) / options_.iterations);
+  const double two_a = 2.0 * a;  // 2 a r1 - a below is (2 a) r1 - a, the same product
   detail::BestIndices(values_, leaders_);
+  const Eigen::Index dimension = pack_.rows();
+  const double* alpha = pack_.col(leaders_[0]).data();
+  const double* beta = pack_.col(leaders_[1]).data();
+  const double* delta = pack_.col(leaders_[2]).data();
 
   for (Eigen::Index s = 0; s < candidates_.cols(); ++s) {
     const auto wolf = static_cast<Eigen::Index>(rng.UniformInt(std::uint64_t(pack_.cols())));
-    for (Eigen::Index i = 0; i < pack_.rows(); ++i) {
-      const double x = pack_(i, wolf);
+    const double* position = pack_.col(wolf).data();
+    double* candidate = candidates_.col(s).data();
+    for (Eigen::Index i = 0; i < dimension; ++i) {
+      const double x = position[i];
       double sum = 0;
-      for (const Eigen::Index leader : leaders_) {
-        const double l = pack_(i, leader);
-        const double big_a = 2.0 * a * rng.Uniform() - a;
+      for (const double l : {alpha[i], beta[i], delta[i]}) {
+        const double big_a = two_a * rng.Uniform() - a;
         const double big_c = 2.0 * rng.Uniform();
         sum += l - big_a * std::abs(big_c * l - x);
       }
-      candidates_(i, s) = std::clamp(sum / 3.0, box.lower[i], box.upper[i]);
+      candidate[i] = std::clamp(sum / 3.0, box.lower[i], box.upper[i]);
     }
   }
+  context.rng = rng;
 
   context.evaluator.EvaluateBatch(candidates_, candidate_values_);
 

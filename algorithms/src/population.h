@@ -20,9 +20,9 @@ namespace trajbench::detail {
 void SampleUniform(const Bounds& box, Rng& rng, Eigen::Ref<Eigen::MatrixXd> points);
 
 // The steady-state rule of the paper's GA and GWO: "a candidate replaces the worst individual
-// when it is better". A max-heap over (value, index) finds the worst in O(log H), so offering
-// 2S candidates to H individuals costs O(H + S log H) rather than O(S H). Ties are broken by
-// index, so the result does not depend on the standard library's heap.
+// when it is better". A 4-ary max-heap over (value, index) finds the worst in O(log H), so
+// offering 2S candidates to H individuals costs O(H + S log H) rather than O(S H). Ties are
+// broken by index, so the worst is one definite individual whatever the heap's layout.
 class WorstTracker {
  public:
   // Reserves room for `size` individuals (call once, before the steady state).
@@ -40,6 +40,10 @@ class WorstTracker {
   Eigen::Index Offer(double value);
 
  private:
+  // Puts `entry` at `hole` and moves it down to where the heap order holds. By value: it may
+  // be a copy of an element that the sift overwrites.
+  void SiftDown(std::size_t hole, std::pair<double, Eigen::Index> entry);
+
   std::vector<std::pair<double, Eigen::Index>> heap_;
 };
 

@@ -58,21 +58,28 @@ void ParticleSwarm::UpdateBests() {
 
 bool ParticleSwarm::Step(SearchContext& context, std::int64_t /*iteration*/) {
   const Bounds& box = context.bounds;
-  Rng& rng = context.rng;
+  // A copy of the engine for the loop, written back after it: the same draws in the same
+  // order, but a local object's state can stay in registers rather than go through memory
+  // at every draw (the stores into the swarm's matrices might alias context.rng's).
+  Rng rng = context.rng;
+  const double alpha = options_.alpha, beta = options_.beta, gamma = options_.gamma;
+  const Eigen::Index dimension = positions_.rows();
   for (Eigen::Index p = 0; p < positions_.cols(); ++p) {
-    const Eigen::Index group = GroupOf(p);
-    for (Eigen::Index i = 0; i < positions_.rows(); ++i) {
+    const double* group_best = group_best_.col(GroupOf(p)).data();
+    double* position = positions_.col(p).data();
+    double* velocity = velocities_.col(p).data();
+    for (Eigen::Index i = 0; i < dimension; ++i) {
       const double width = box.upper[i] - box.lower[i];
-      const double q = positions_(i, p);
+      const double q = position[i];
       // Eq. (9), then (8).
-      double v = options_.alpha * velocities_(i, p) +
-                 rng.Uniform(0, options_.beta) * (group_best_(i, group) - q) +
-                 rng.Uniform(0, options_.gamma) * (swarm_best_[i] - q);
+      double v = alpha * velocity[i] + rng.Uniform(0, beta) * (group_best[i] - q) +
+                 rng.Uniform(0, gamma) * (swarm_best_[i] - q);
       v = std::clamp(v, -width, width);
-      velocities_(i, p) = v;
-      positions_(i, p) = std::clamp(q + v, box.lower[i], box.upper[i]);
+      velocity[i] = v;
+      position[i] = std::clamp(q + v, box.lower[i], box.upper[i]);
     }
   }
+  context.rng = rng;
   context.evaluator.EvaluateBatch(positions_, values_);
   UpdateBests();
   return true;
