@@ -14,6 +14,7 @@
 // algorithm) is built before the measured function, so only the work itself is counted.
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <memory>
@@ -31,6 +32,7 @@
 
 #include "trajbench/core/rng.h"
 #include "trajbench/harness/registries.h"
+#include "trajbench/problems/committed_reference.h"
 #include "trajbench/problems/trajectory_problem.h"
 
 namespace {
@@ -50,6 +52,10 @@ struct Section {
   nlohmann::json algorithm_options;
   int count = 0;
   int candidates = 64;
+  // Evaluation sections: candidates around the task's committed reference trajectory (its
+  // UB point plus N(0, 1 % of the range) noise, as good candidates late in a run) instead of
+  // uniform in the box.
+  bool near_reference = false;
 };
 
 // Sizes aim at 15 to 120 million instructions a section: a few seconds under callgrind,
@@ -68,6 +74,10 @@ std::vector<Section> Sections() {
       {"eval:delta2d", "delta2d", coarse, "", {}, 20000},
       {"eval:delta3d", "delta3d", coarse, "", {}, 10000},
       {"eval:maze2d", "maze2d", defaults, "", {}, 10000},
+      // The maze's good candidates, where most segments are inside: their bounding box of
+      // cells holds no obstacle for about two in three, which ClearanceGrid::BoxInside accepts
+      // without a walk.
+      {"eval:maze2d-near", "maze2d", defaults, "", {}, 10000, 64, true},
       {"eval:sphere", "sphere", rastrigin6, "", {}, 500000},
       {"eval:rastrigin", "rastrigin", rastrigin6, "", {}, 100000},
       {"run:ga",
@@ -102,7 +112,8 @@ std::function<double()> Prepare(const Section& section, const Registries& regist
                                 std::shared_ptr<Problem>& problem,
                                 std::shared_ptr<Algorithm>& algorithm,
                                 std::vector<std::vector<double>>& points) {
-  problem = registries.problems.Create(section.problem, section.problem_options);
+  nlohmann::json resolved;
+  problem = registries.problems.Create(section.problem, section.problem_options, &resolved);
   if (!section.algorithm.empty()) {
     algorithm = registries.algorithms.Create(section.algorithm, section.algorithm_options);
     return [&problem, &algorithm] {
@@ -114,10 +125,22 @@ std::function<double()> Prepare(const Section& section, const Registries& regist
   }
   Rng rng(7);
   const auto& bounds = problem->bounds();
+  std::vector<double> centre;
+  if (section.near_reference) {
+    const auto reference = trajbench::FindCommittedReference(section.problem, resolved);
+    if (!reference) {
+      std::fprintf(stderr, "error: %s: no committed reference for %s\n", section.name.c_str(),
+                   section.problem.c_str());
+      std::exit(2);
+    }
+    centre = reference->x;
+  }
   for (int i = 0; i < section.candidates; ++i) {
     std::vector<double> x(problem->dimension());
     for (int d = 0; d < problem->dimension(); ++d) {
-      x[d] = rng.Uniform(bounds.lower[d], bounds.upper[d]);
+      const double span = bounds.upper[d] - bounds.lower[d];
+      x[d] = centre.empty() ? rng.Uniform(bounds.lower[d], bounds.upper[d])
+                            : centre[d] + rng.Normal(0.0, 0.01 * span);
     }
     points.push_back(std::move(x));
   }

@@ -78,6 +78,38 @@ ClearanceGrid<Dim>::ClearanceGrid(const CellGrid<Dim>& grid) : size_(grid.size()
       changed |= relax(i, cell, after);
     }
   }
+
+  // The prefix counts: the number of outside cells below each corner point, summed one axis
+  // at a time (after the pass over axis a, entry p holds the count over c_a < p_a with the
+  // other axes exact), modulo 2^16 (unsigned sums wrap). Points with a zero coordinate stay 0.
+  Cell<Dim> points;
+  std::int64_t point_count = 1;
+  for (int axis = 0; axis < Dim; ++axis) {
+    points[axis] = size_[axis] + 1;
+    point_count *= points[axis];
+  }
+  prefix_outside_.assign(static_cast<std::size_t>(point_count), 0);
+  for (std::int64_t i = 0; i < count; ++i) {
+    if (distance_[i] != 0) continue;
+    const Cell<Dim> cell = grid.CellAt(i);
+    std::size_t index = 0;
+    for (int axis = Dim - 1; axis >= 0; --axis)
+      index =
+          index * static_cast<std::size_t>(points[axis]) + static_cast<std::size_t>(cell[axis] + 1);
+    prefix_outside_[index] = 1;
+  }
+  std::int64_t stride = 1;  // of axis `axis` in the points' linear order
+  for (int axis = 0; axis < Dim; ++axis) {
+    const std::int64_t layer = stride * points[axis];
+    for (std::int64_t outer = 0; outer < point_count; outer += layer) {
+      for (std::int64_t p = outer + stride; p < outer + layer; ++p) {
+        const auto at = static_cast<std::size_t>(p);
+        prefix_outside_[at] = static_cast<std::uint16_t>(
+            prefix_outside_[at] + prefix_outside_[at - static_cast<std::size_t>(stride)]);
+      }
+    }
+    stride = layer;
+  }
 }
 
 template class ClearanceGrid<2>;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <atomic>
 #include <bit>
 #include <cmath>
@@ -153,6 +154,18 @@ bool GridTrajectoryProblem<Dim>::GridSegmentInside(const Point& u_from, const Po
 
 template <int Dim>
 bool GridTrajectoryProblem<Dim>::WalkInside(const Point& u_from, const Point& u_to) const {
+  // Every cell of B lies in the box of cells c with ceil(min) - 1 <= c <= floor(max) per axis
+  // (a closed cell [c, c + 1] meets the segment only where their spans on each axis meet):
+  // when that box holds no cell outside the workspace, B is inside, which is what the walk
+  // would find. Most segments of good trajectories pass so, with no walk at all.
+  Cell<Dim> lower, upper;
+  for (int axis = 0; axis < Dim; ++axis) {
+    const double low = std::min(u_from[axis], u_to[axis]);
+    const double high = std::max(u_from[axis], u_to[axis]);
+    lower[axis] = -FloorToInt(-low) - 1;  // ceil(low) - 1
+    upper[axis] = FloorToInt(high);
+  }
+  if (clearance_.BoxInside(lower, upper)) return true;
   // The walk steps over cells that the clearance grid shows to be inside (segment_cells.h):
   // the answer is that of testing every cell of B, with fewer tests.
   return WalkSegment<Dim>(u_from, u_to,

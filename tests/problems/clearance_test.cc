@@ -79,5 +79,61 @@ TEST(ClearanceGrid, RadiusIsCappedAt254) {
   EXPECT_EQ(clearance.Radius({3, 300}), 3);
 }
 
+// BoxInside against testing every cell of the box, on random boxes (in, around and beyond the
+// grid, empty ones included) of random grids. The 400 x 400 grid has over 2^16 cells outside,
+// so its prefix counts wrap modulo 2^16: a box's count must come out exact anyway.
+template <int Dim>
+void ExpectBoxesMatchBruteForce(const Cell<Dim>& size, double blocked_share, int max_side,
+                                std::uint64_t seed) {
+  Rng rng(seed);
+  CellGrid<Dim> grid(size, {}, [] {
+    typename CellGrid<Dim>::Point ones;
+    ones.fill(1.0);
+    return ones;
+  }());
+  for (std::int64_t i = 0; i < grid.cell_count(); ++i)
+    grid.Set(grid.CellAt(i), !rng.Bernoulli(blocked_share));
+  const ClearanceGrid<Dim> clearance(grid);
+  int inside = 0, outside = 0;
+  for (int i = 0; i < 20000; ++i) {
+    Cell<Dim> lower, upper;
+    for (int axis = 0; axis < Dim; ++axis) {
+      lower[axis] = static_cast<int>(rng.UniformInt(-2, size[axis] + 1));
+      upper[axis] = lower[axis] + static_cast<int>(rng.UniformInt(-1, max_side));
+    }
+    bool expected = true;
+    Cell<Dim> cell = lower;
+    for (int axis = 0; axis < Dim; ++axis) expected = expected && lower[axis] <= upper[axis];
+    while (expected) {
+      expected = grid.Contains(cell);
+      int axis = 0;
+      while (axis < Dim && ++cell[axis] > upper[axis]) cell[axis] = lower[axis], ++axis;
+      if (axis == Dim) break;
+    }
+    ASSERT_EQ(clearance.BoxInside(lower, upper), expected)
+        << ::testing::PrintToString(lower) << " .. " << ::testing::PrintToString(upper);
+    (expected ? inside : outside) += 1;
+  }
+  // Both answers are well represented.
+  EXPECT_GT(inside, 1000);
+  EXPECT_GT(outside, 1000);
+}
+
+TEST(ClearanceGrid, BoxInsideMatchesBruteForce) {
+  ExpectBoxesMatchBruteForce<2>({31, 23}, 0.01, 8, 6);
+  ExpectBoxesMatchBruteForce<2>({400, 400}, 0.45, 1, 7);
+  ExpectBoxesMatchBruteForce<3>({13, 11, 9}, 0.005, 5, 8);
+}
+
+TEST(ClearanceGrid, BoxInsideLeavesBoxesOf65536CellsOrMoreUncounted) {
+  CellGrid<2> grid({300, 300}, {0, 0}, {1, 1});
+  for (std::int64_t i = 0; i < grid.cell_count(); ++i) grid.Set(grid.CellAt(i));
+  const ClearanceGrid<2> clearance(grid);
+  EXPECT_TRUE(clearance.BoxInside({0, 0}, {255, 254}));   // 65280 cells
+  EXPECT_FALSE(clearance.BoxInside({0, 0}, {255, 255}));  // 65536: not counted
+  EXPECT_FALSE(clearance.BoxInside({0, 0}, {299, 300}));  // beyond the grid
+  EXPECT_FALSE(clearance.BoxInside({5, 5}, {4, 9}));      // empty
+}
+
 }  // namespace
 }  // namespace trajbench

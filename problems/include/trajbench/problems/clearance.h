@@ -1,5 +1,6 @@
 #pragma once
 
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -13,6 +14,12 @@ namespace trajbench {
 // within Chebyshev distance r of `cell` (the (2r + 1)^Dim block around it) is in the set, cells
 // outside the box counting as outside. The segment walk uses it to step over cells it need not
 // test (segment_cells.h). One byte per cell.
+//
+// It also counts the cells outside the set in a box of cells in O(1) (BoxInside): a table of
+// prefix counts (a summed-area table), so that a segment whose bounding box of cells lies
+// wholly in the set is accepted without a walk. The counts are kept modulo 2^16 (2 bytes per
+// corner point): the count of a box of fewer than 2^16 cells is below 2^16, so it is zero
+// exactly when its residue is, and larger boxes are not counted.
 template <int Dim>
 class ClearanceGrid {
  public:
@@ -30,11 +37,44 @@ class ClearanceGrid {
     return int{distance_[index]} - 1;
   }
 
+  // True when every cell c with lower <= c <= upper (per axis) is in the set. False when one
+  // is not, and also when the box is empty, reaches outside the grid's box or has 2^16 cells
+  // or more (too large to count; callers then test its cells another way). 2^Dim loads of the
+  // prefix-count table (inclusion-exclusion).
+  bool BoxInside(const Cell<Dim>& lower, const Cell<Dim>& upper) const {
+    std::int64_t cells = 1;
+    for (int axis = 0; axis < Dim; ++axis) {
+      if (lower[axis] < 0 || upper[axis] >= size_[axis] || lower[axis] > upper[axis]) return false;
+      cells *= upper[axis] - lower[axis] + 1;
+    }
+    if (cells >= kLargestCountedBox) return false;
+    // Corner k takes upper + 1 on the axes of k's bits and lower on the others; the count in
+    // the box is the sum of the corners' prefix counts with sign (-1)^(Dim - bits of k).
+    // Unsigned arithmetic wraps modulo 2^16, the residue of the true count, which is below
+    // 2^16: the sum is zero exactly when no cell of the box is outside.
+    std::uint16_t outside = 0;
+    for (unsigned corner = 0; corner < (1u << Dim); ++corner) {
+      std::size_t index = 0;
+      for (int axis = Dim - 1; axis >= 0; --axis) {
+        const int at = (corner >> axis) & 1u ? upper[axis] + 1 : lower[axis];
+        index = index * static_cast<std::size_t>(size_[axis] + 1) + static_cast<std::size_t>(at);
+      }
+      const bool add = ((Dim - std::popcount(corner)) & 1) == 0;
+      outside = static_cast<std::uint16_t>(add ? outside + prefix_outside_[index]
+                                               : outside - prefix_outside_[index]);
+    }
+    return outside == 0;
+  }
+
  private:
   Cell<Dim> size_{};
   // Per cell in CellGrid's linear order: 0 outside the set, else the Chebyshev distance to the
   // nearest cell outside it, clamped to 255.
   std::vector<std::uint8_t> distance_;
+  static constexpr std::int64_t kLargestCountedBox = std::int64_t{1} << 16;
+  // Per corner point p of the grid, (size[0] + 1) x ... points in the same linear order: the
+  // number of cells c < p (on every axis) outside the set, modulo 2^16.
+  std::vector<std::uint16_t> prefix_outside_;
 };
 
 extern template class ClearanceGrid<2>;
