@@ -1,11 +1,12 @@
 #include "trajbench/core/algorithm.h"
 
+#include <fmt/format.h>
+
 #include <array>
 #include <chrono>
 #include <exception>
 
-#include <fmt/format.h>
-
+#include "trajbench/core/detail/enum_names.h"
 #include "trajbench/core/error.h"
 
 namespace trajbench {
@@ -22,19 +23,13 @@ constexpr std::array<std::pair<Termination, std::string_view>, 5> kTerminationNa
 }  // namespace
 
 std::string_view ToString(Termination termination) {
-  for (const auto& [value, name] : kTerminationNames) {
-    if (value == termination) return name;
-  }
-  return "unknown";
+  return detail::NameOf(kTerminationNames, termination);
 }
 
 Termination TerminationFromString(std::string_view text) {
-  std::string valid;
-  for (const auto& [value, name] : kTerminationNames) {
-    if (name == text) return value;
-    valid += (valid.empty() ? "" : ", ") + std::string(name);
-  }
-  throw InputError(fmt::format("unknown termination '{}'; valid: {}", text, valid));
+  if (const auto termination = detail::ValueOf(kTerminationNames, text)) return *termination;
+  throw InputError(fmt::format("unknown termination '{}'; valid: {}", text,
+                               detail::NameList(kTerminationNames)));
 }
 
 RunResult Algorithm::Run(const Problem& problem, const RunSettings& settings, Rng& rng) {
@@ -44,8 +39,7 @@ RunResult Algorithm::Run(const Problem& problem, const RunSettings& settings, Rn
   if (settings.threads < 1) {
     throw InputError(fmt::format("threads = {}: must be >= 1", settings.threads));
   }
-  Evaluator evaluator(problem, settings.budget, settings.threads, settings.observer,
-                      settings.stop);
+  Evaluator evaluator(problem, settings.budget, settings.threads, settings.observer, settings.stop);
   SearchContext context{evaluator, problem.bounds(), rng};
   RunResult result;
   const auto start = std::chrono::steady_clock::now();

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "trajbench/core/detail/enum_names.h"
 #include "trajbench/core/error.h"
 
 namespace trajbench {
@@ -50,32 +51,16 @@ std::string Box3::ToString() const {
                      upper.y(), lower.z(), upper.z());
 }
 
-std::string_view ToString(PoseStatus status) {
-  for (const auto& [value, name] : kPoseNames) {
-    if (value == status) return name;
-  }
-  return "unknown";
-}
+std::string_view ToString(PoseStatus status) { return detail::NameOf(kPoseNames, status); }
 
 std::optional<PoseStatus> PoseStatusFromString(std::string_view text) {
-  for (const auto& [value, name] : kPoseNames) {
-    if (name == text) return value;
-  }
-  return std::nullopt;
+  return detail::ValueOf(kPoseNames, text);
 }
 
-std::string_view ToString(JointStatus status) {
-  for (const auto& [value, name] : kJointNames) {
-    if (value == status) return name;
-  }
-  return "unknown";
-}
+std::string_view ToString(JointStatus status) { return detail::NameOf(kJointNames, status); }
 
 std::optional<JointStatus> JointStatusFromString(std::string_view text) {
-  for (const auto& [value, name] : kJointNames) {
-    if (name == text) return value;
-  }
-  return std::nullopt;
+  return detail::ValueOf(kJointNames, text);
 }
 
 DeltaWorkspace::DeltaWorkspace(const DeltaWorkspaceSpec& spec, int threads)

@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "format.h"
+#include "trajbench/core/detail/enum_names.h"
 #include "trajbench/core/error.h"
 #include "trajbench/results/anytime.h"
 #include "trajbench/results/success.h"
@@ -503,47 +504,34 @@ std::string FormatStatistical(const Comparison& c) {
 
 }  // namespace
 
-std::string_view ToString(CompareMode mode) {
-  switch (mode) {
-    case CompareMode::kAuto:
-      return "auto";
-    case CompareMode::kExact:
-      return "exact";
-    case CompareMode::kStatistical:
-      return "statistical";
-  }
-  return "?";
-}
+constexpr std::pair<CompareMode, std::string_view> kModeNames[] = {
+    {CompareMode::kAuto, "auto"},
+    {CompareMode::kExact, "exact"},
+    {CompareMode::kStatistical, "statistical"},
+};
+constexpr std::pair<TrialChangeKind, std::string_view> kChangeNames[] = {
+    {TrialChangeKind::kChanged, "changed"},
+    {TrialChangeKind::kOnlyInBase, "only in base"},
+    {TrialChangeKind::kOnlyInNew, "only in new"},
+};
+constexpr std::pair<CellVerdict, std::string_view> kVerdictNames[] = {
+    {CellVerdict::kUnchanged, "unchanged"},
+    {CellVerdict::kImprovement, "improvement"},
+    {CellVerdict::kRegression, "regression"},
+};
+
+std::string_view ToString(CompareMode mode) { return detail::NameOf(kModeNames, mode, "?"); }
 
 CompareMode CompareModeFromString(std::string_view text) {
-  for (auto mode : {CompareMode::kAuto, CompareMode::kExact, CompareMode::kStatistical}) {
-    if (text == ToString(mode)) return mode;
-  }
-  throw InputError(fmt::format("unknown compare mode '{}'; valid: auto, exact, statistical", text));
+  if (const auto mode = detail::ValueOf(kModeNames, text)) return *mode;
+  throw InputError(
+      fmt::format("unknown compare mode '{}'; valid: {}", text, detail::NameList(kModeNames)));
 }
 
-std::string_view ToString(TrialChangeKind kind) {
-  switch (kind) {
-    case TrialChangeKind::kChanged:
-      return "changed";
-    case TrialChangeKind::kOnlyInBase:
-      return "only in base";
-    case TrialChangeKind::kOnlyInNew:
-      return "only in new";
-  }
-  return "?";
-}
+std::string_view ToString(TrialChangeKind kind) { return detail::NameOf(kChangeNames, kind, "?"); }
 
 std::string_view ToString(CellVerdict verdict) {
-  switch (verdict) {
-    case CellVerdict::kUnchanged:
-      return "unchanged";
-    case CellVerdict::kImprovement:
-      return "improvement";
-    case CellVerdict::kRegression:
-      return "regression";
-  }
-  return "?";
+  return detail::NameOf(kVerdictNames, verdict, "?");
 }
 
 void CompareOptions::Validate() const {

@@ -9,6 +9,7 @@
 
 #include "format.h"
 #include "reference_gap.h"
+#include "trajbench/core/detail/enum_names.h"
 #include "trajbench/core/error.h"
 
 namespace trajbench {
@@ -166,17 +167,13 @@ void BuildAcross(Report& report) {
 
 }  // namespace
 
-std::string_view ToString(VersusBest versus) {
-  switch (versus) {
-    case VersusBest::kBest:
-      return "best";
-    case VersusBest::kNotSignificant:
-      return "not_significant";
-    case VersusBest::kWorse:
-      return "worse";
-  }
-  return "unknown";
-}
+constexpr std::pair<VersusBest, std::string_view> kVersusNames[] = {
+    {VersusBest::kBest, "best"},
+    {VersusBest::kNotSignificant, "not_significant"},
+    {VersusBest::kWorse, "worse"},
+};
+
+std::string_view ToString(VersusBest versus) { return detail::NameOf(kVersusNames, versus); }
 
 Report BuildReport(const ResultFolder& folder, const ReportOptions& options) {
   if (folder.trials.empty()) {

@@ -13,6 +13,7 @@
 #include <numeric>
 #include <string>
 
+#include "trajbench/core/detail/enum_names.h"
 #include "trajbench/core/error.h"
 
 namespace trajbench {
@@ -143,42 +144,51 @@ std::vector<double> AverageRanks(std::span<const double> values) {
 
 // ---------------------------------------------------------------------------------------------
 
+constexpr std::pair<Alternative, std::string_view> kAlternativeNames[] = {
+    {Alternative::kTwoSided, "two-sided"},
+    {Alternative::kLess, "less"},
+    {Alternative::kGreater, "greater"},
+};
+constexpr std::pair<MannWhitneyMethod, std::string_view> kMethodNames[] = {
+    {MannWhitneyMethod::kAuto, "auto"},
+    {MannWhitneyMethod::kExact, "exact"},
+    {MannWhitneyMethod::kAsymptotic, "asymptotic"},
+};
+constexpr std::pair<EffectMagnitude, std::string_view> kMagnitudeNames[] = {
+    {EffectMagnitude::kNegligible, "negligible"},
+    {EffectMagnitude::kSmall, "small"},
+    {EffectMagnitude::kMedium, "medium"},
+    {EffectMagnitude::kLarge, "large"},
+};
+
 std::string_view ToString(Alternative alternative) {
-  switch (alternative) {
-    case Alternative::kTwoSided:
-      return "two-sided";
-    case Alternative::kLess:
-      return "less";
-    case Alternative::kGreater:
-      return "greater";
-  }
-  return "?";
+  return detail::NameOf(kAlternativeNames, alternative, "?");
 }
 
 Alternative AlternativeFromString(std::string_view text) {
-  for (Alternative a : {Alternative::kTwoSided, Alternative::kLess, Alternative::kGreater})
-    if (ToString(a) == text) return a;
-  throw InputError(
-      fmt::format("alternative = '{}': must be one of two-sided, less, greater", text));
+  if (const auto alternative = detail::ValueOf(kAlternativeNames, text)) return *alternative;
+  throw InputError(fmt::format("alternative = '{}': must be one of {}", text,
+                               detail::NameList(kAlternativeNames)));
 }
 
 std::string_view ToString(MannWhitneyMethod method) {
-  switch (method) {
-    case MannWhitneyMethod::kAuto:
-      return "auto";
-    case MannWhitneyMethod::kExact:
-      return "exact";
-    case MannWhitneyMethod::kAsymptotic:
-      return "asymptotic";
-  }
-  return "?";
+  return detail::NameOf(kMethodNames, method, "?");
 }
 
 MannWhitneyMethod MannWhitneyMethodFromString(std::string_view text) {
-  for (MannWhitneyMethod m :
-       {MannWhitneyMethod::kAuto, MannWhitneyMethod::kExact, MannWhitneyMethod::kAsymptotic})
-    if (ToString(m) == text) return m;
-  throw InputError(fmt::format("method = '{}': must be one of auto, exact, asymptotic", text));
+  if (const auto method = detail::ValueOf(kMethodNames, text)) return *method;
+  throw InputError(
+      fmt::format("method = '{}': must be one of {}", text, detail::NameList(kMethodNames)));
+}
+
+std::string_view ToString(EffectMagnitude magnitude) {
+  return detail::NameOf(kMagnitudeNames, magnitude, "?");
+}
+
+EffectMagnitude EffectMagnitudeFromString(std::string_view text) {
+  if (const auto magnitude = detail::ValueOf(kMagnitudeNames, text)) return *magnitude;
+  throw InputError(fmt::format("effect magnitude = '{}': must be one of {}", text,
+                               detail::NameList(kMagnitudeNames)));
 }
 
 MannWhitneyResult MannWhitneyU(std::span<const double> x, std::span<const double> y,
@@ -220,28 +230,6 @@ MannWhitneyResult MannWhitneyU(std::span<const double> x, std::span<const double
     if (variance > 0) p = NormalSf((u - mn / 2 - 0.5) / std::sqrt(variance));
   }
   return {u1, std::clamp(p * factor, 0.0, 1.0), method};
-}
-
-std::string_view ToString(EffectMagnitude magnitude) {
-  switch (magnitude) {
-    case EffectMagnitude::kNegligible:
-      return "negligible";
-    case EffectMagnitude::kSmall:
-      return "small";
-    case EffectMagnitude::kMedium:
-      return "medium";
-    case EffectMagnitude::kLarge:
-      return "large";
-  }
-  return "?";
-}
-
-EffectMagnitude EffectMagnitudeFromString(std::string_view text) {
-  for (EffectMagnitude m : {EffectMagnitude::kNegligible, EffectMagnitude::kSmall,
-                            EffectMagnitude::kMedium, EffectMagnitude::kLarge})
-    if (ToString(m) == text) return m;
-  throw InputError(fmt::format(
-      "effect magnitude = '{}': must be one of negligible, small, medium, large", text));
 }
 
 EffectMagnitude ClassifyA12(double a12) {
