@@ -11,6 +11,8 @@
 
 #include "trajbench/harness/registries.h"
 #include "trajbench/harness/runner.h"
+#include "trajbench/harness/spec.h"
+#include "trajbench/problems/trajectory_problem.h"
 
 namespace trajbench::cli {
 
@@ -36,10 +38,20 @@ Command AddRobotCommand(CLI::App& app);
 Command AddExportCommand(CLI::App& app, const Registries& registries);
 Command AddReferenceCommand(CLI::App& app, const Registries& registries);
 
-// Shared by the commands that take one problem: `name` or `name:k=v,...`, plus the options of
-// --set "k=v,..." (which win).
-std::unique_ptr<Problem> CreateProblem(const Registries& registries, const std::string& spec,
-                                       const std::string& set);
+// The one problem that eval, export and reference take: the positional `name` or
+// `name:k=v,...`, plus the options of --set "k=v,..." (which win).
+struct ProblemArgument {
+  std::string text;
+  std::string set;
+};
+void AddProblemArgument(CLI::App* command, ProblemArgument& argument, const std::string& what);
+// Name and merged options; InputError for a malformed text or option.
+ProblemSpec ResolveProblemArgument(const ProblemArgument& argument);
+std::unique_ptr<Problem> CreateProblem(const Registries& registries,
+                                       const ProblemArgument& argument,
+                                       nlohmann::json* resolved = nullptr);
+// `problem` as a trajectory task; InputError with `refusal` when it is another kind.
+const TrajectoryProblem& RequireTrajectory(const Problem& problem, const std::string& refusal);
 // "v1,v2,..." as numbers; InputError naming `what` for anything else.
 std::vector<double> ParseNumbers(const std::string& text, const std::string& what);
 

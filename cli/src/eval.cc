@@ -14,11 +14,28 @@
 
 namespace trajbench::cli {
 
-std::unique_ptr<Problem> CreateProblem(const Registries& registries, const std::string& spec,
-                                       const std::string& set) {
-  ProblemSpec problem = ParseProblemArgument(spec);
-  problem.options.update(ParseOptionText(set));
-  return registries.problems.Create(problem.name, problem.options);
+void AddProblemArgument(CLI::App* command, ProblemArgument& argument, const std::string& what) {
+  command->add_option("problem", argument.text, what + ", as name or name:key=value,...")
+      ->required();
+  command->add_option("--set", argument.set, "problem options, key=value,...");
+}
+
+ProblemSpec ResolveProblemArgument(const ProblemArgument& argument) {
+  ProblemSpec problem = ParseProblemArgument(argument.text);
+  problem.options.update(ParseOptionText(argument.set));
+  return problem;
+}
+
+std::unique_ptr<Problem> CreateProblem(const Registries& registries,
+                                       const ProblemArgument& argument, nlohmann::json* resolved) {
+  const ProblemSpec problem = ResolveProblemArgument(argument);
+  return registries.problems.Create(problem.name, problem.options, resolved);
+}
+
+const TrajectoryProblem& RequireTrajectory(const Problem& problem, const std::string& refusal) {
+  const auto* trajectory = dynamic_cast<const TrajectoryProblem*>(&problem);
+  if (!trajectory) throw InputError(refusal);
+  return *trajectory;
 }
 
 std::vector<double> ParseNumbers(const std::string& text, const std::string& what) {
@@ -38,9 +55,8 @@ std::vector<double> ParseNumbers(const std::string& text, const std::string& wha
 namespace {
 
 struct EvalArguments {
-  std::string problem;
+  ProblemArgument problem;
   std::string x;
-  std::string set;
   bool json = false;
   double omega_max = 100.0;  // units per second, for eq. (2)
 };
@@ -52,7 +68,7 @@ std::string FormatVertex(const std::vector<double>& v) {
 }
 
 int Evaluate(const EvalArguments& args, const Registries& registries) {
-  const auto problem = CreateProblem(registries, args.problem, args.set);
+  const auto problem = CreateProblem(registries, args.problem);
   const std::vector<double> x = ParseNumbers(args.x, "--x");
   if (static_cast<int>(x.size()) != problem->dimension()) {
     throw InputError(fmt::format("--x has {} values; {} needs {}", x.size(), problem->name(),
@@ -106,12 +122,10 @@ Command AddEvalCommand(CLI::App& app, const Registries& registries) {
   auto* command = app.add_subcommand(
       "eval", "evaluate one decision vector: F', F, feasibility and the per-segment table");
   auto args = std::make_shared<EvalArguments>();
-  command->add_option("problem", args->problem, "problem, as name or name:key=value,...")
-      ->required();
+  AddProblemArgument(command, args->problem, "problem");
   command->add_option("--x", args->x, "the decision vector, v1,v2,... (the n free vertices)")
       ->required()
       ->allow_extra_args(false);
-  command->add_option("--set", args->set, "problem options, key=value,...");
   command->add_flag("--json", args->json, "machine-readable output");
   AddRealFlag(command, "--omega-max", args->omega_max,
               "maximum drive speed for the duration of eq. (2), units per second", 0.0, true);

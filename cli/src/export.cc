@@ -14,9 +14,8 @@ namespace trajbench::cli {
 namespace {
 
 struct ExportArguments {
-  std::string problem;
+  ProblemArgument problem;
   std::string directory;
-  std::string set;
   std::vector<std::string> trajectories;  // each "v1,v2,..."
   bool force = false;                     // write over another task's export
 };
@@ -47,18 +46,15 @@ void RefuseOtherExport(const TrajectoryProblem& problem, const std::string& dire
 }
 
 int Export(const ExportArguments& args, const Registries& registries) {
-  const auto problem = CreateProblem(registries, args.problem, args.set);
-  const auto* trajectory = dynamic_cast<const TrajectoryProblem*>(problem.get());
-  if (!trajectory) {
-    throw InputError(
-        fmt::format("export: '{}' is not a trajectory problem; try delta2d, "
-                    "delta3d or maze2d",
-                    problem->name()));
-  }
+  const auto problem = CreateProblem(registries, args.problem);
+  const TrajectoryProblem& trajectory = RequireTrajectory(
+      *problem, fmt::format("export: '{}' is not a trajectory problem; try delta2d, "
+                            "delta3d or maze2d",
+                            problem->name()));
   std::vector<std::vector<double>> vectors;
   for (const auto& text : args.trajectories) vectors.push_back(ParseNumbers(text, "--x"));
-  if (!args.force) RefuseOtherExport(*trajectory, args.directory);
-  for (const auto& file : ExportTask(*trajectory, args.directory, vectors))
+  if (!args.force) RefuseOtherExport(trajectory, args.directory);
+  for (const auto& file : ExportTask(trajectory, args.directory, vectors))
     fmt::print("{}  {}\n", file.path, file.description);
   return 0;
 }
@@ -69,10 +65,8 @@ Command AddExportCommand(CLI::App& app, const Registries& registries) {
   auto* command = app.add_subcommand(
       "export", "write a task's cell sets (JSON; STL boundaries for 3D sets) and trajectories");
   auto args = std::make_shared<ExportArguments>();
-  command->add_option("problem", args->problem, "problem, as name or name:key=value,...")
-      ->required();
+  AddProblemArgument(command, args->problem, "problem");
   command->add_option("-o,--output", args->directory, "directory to write into")->required();
-  command->add_option("--set", args->set, "problem options, key=value,...");
   command->add_option("--x", args->trajectories, "a decision vector v1,v2,... (repeatable)")
       ->take_all()
       ->delimiter(' ');

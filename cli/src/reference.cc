@@ -16,8 +16,7 @@ namespace trajbench::cli {
 namespace {
 
 struct ReferenceArguments {
-  std::string problem;
-  std::string set;
+  ProblemArgument problem;
   double time_limit = 600.0;
   int threads = 2;
   std::string output;
@@ -30,22 +29,13 @@ std::string Bound(double value) {
 }
 
 int SolveCommand(const ReferenceArguments& args, const Registries& registries) {
-  const auto colon = args.problem.find(':');
-  const std::string name = args.problem.substr(0, colon);
-  nlohmann::json options = colon == std::string::npos
-                               ? nlohmann::json::object()
-                               : ParseOptionText(args.problem.substr(colon + 1));
-  const nlohmann::json overrides = ParseOptionText(args.set);
-  for (const auto& [key, value] : overrides.items()) options[key] = value;
+  const std::string name = ResolveProblemArgument(args.problem).name;
   nlohmann::json resolved;
-  const auto problem = registries.problems.Create(name, options, &resolved);
-  const auto* trajectory = dynamic_cast<const TrajectoryProblem*>(problem.get());
-  if (!trajectory) {
-    throw InputError(
-        fmt::format("'{}' is not a trajectory task; a reference brackets the "
-                    "optimum of a trajectory task (delta2d, maze2d, ...)",
-                    name));
-  }
+  const auto problem = CreateProblem(registries, args.problem, &resolved);
+  const TrajectoryProblem& trajectory = RequireTrajectory(
+      *problem, fmt::format("'{}' is not a trajectory task; a reference brackets the "
+                            "optimum of a trajectory task (delta2d, maze2d, ...)",
+                            name));
   ReferenceOptions reference_options;
   reference_options.time_limit_seconds = args.time_limit;
   reference_options.threads = args.threads;
@@ -55,7 +45,7 @@ int SolveCommand(const ReferenceArguments& args, const Registries& registries) {
                  Bound(b.upper_bound), b.relative_gap(), b.seconds);
     };
   }
-  const ReferenceBracket bracket = SolveReference(*trajectory, reference_options);
+  const ReferenceBracket bracket = SolveReference(trajectory, reference_options);
   if (!args.quiet) fmt::print(stderr, "\n");
 
   const bool infeasible = std::isinf(bracket.lower_bound) && bracket.lower_bound > 0;
@@ -69,7 +59,7 @@ int SolveCommand(const ReferenceArguments& args, const Registries& registries) {
     fmt::print("upper bound: {}\n", bracket.upper_method);
     std::vector<std::string> items;
     for (double v : bracket.x) items.push_back(fmt::format("{:.9g}", v));
-    fmt::print("UB trajectory x = {} ({})\n", fmt::join(items, ","), trajectory->unit());
+    fmt::print("UB trajectory x = {} ({})\n", fmt::join(items, ","), trajectory.unit());
   } else {
     fmt::print("upper bound: no feasible trajectory found\n");
   }
@@ -77,7 +67,7 @@ int SolveCommand(const ReferenceArguments& args, const Registries& registries) {
   if (!args.output.empty()) {
     std::ofstream out(args.output);
     if (!out) throw InputError(fmt::format("-o {}: cannot write the file", args.output));
-    out << ReferenceToJson(bracket, *trajectory, name, resolved).dump(2) << "\n";
+    out << ReferenceToJson(bracket, trajectory, name, resolved).dump(2) << "\n";
   }
   return 0;
 }
@@ -88,9 +78,7 @@ Command AddReferenceCommand(CLI::App& app, const Registries& registries) {
   auto* command = app.add_subcommand(
       "reference", "bracket a trajectory task's optimum: certified LB <= F'* <= UB (a trajectory)");
   auto args = std::make_shared<ReferenceArguments>();
-  command->add_option("problem", args->problem, "trajectory task, as name or name:key=value,...")
-      ->required();
-  command->add_option("--set", args->set, "problem options, key=value,...");
+  AddProblemArgument(command, args->problem, "trajectory task");
   command->add_option("--time-limit", args->time_limit, "wall-clock limit, s")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
