@@ -158,6 +158,48 @@ template void RequireInside<3>(const CellGrid<3>&, const std::array<double, 3>&,
                                const std::string&, const std::string&,
                                const std::function<std::string(const std::array<double, 3>&)>&);
 
+// What delta2d and delta3d share
+
+template <int Dim>
+DeltaTask<Dim>::DeltaTask(std::string name, std::string joint_description,
+                          std::unique_ptr<DeltaWorkspace> output, CellGrid<Dim> joint,
+                          const Point& start, const Point& end, int free_vertices,
+                          const CostWeights& weights, Bounds bounds)
+    : GridTrajectoryProblem<Dim>(std::move(name), std::move(joint), start, end, free_vertices,
+                                 weights, std::move(bounds), "deg"),
+      output_(std::move(output)),
+      joint_description_(std::move(joint_description)) {}
+
+template <int Dim>
+std::vector<NamedGrid> DeltaTask<Dim>::Grids() const {
+  return {{"A_theta", "deg", joint_description_, &this->workspace()},
+          {"A_P", "mm", "output workspace without the obstacle", &output_->reachable()},
+          {"A_P_free", "mm", "A'_P = A_P minus the obstacle C", &output_->free()}};
+}
+
+template <int Dim>
+std::vector<ProblemParameter> DeltaTask<Dim>::DescribeWith(
+    std::vector<ProblemParameter> own) const {
+  auto parameters = GridTrajectoryProblem<Dim>::Describe();
+  parameters.insert(parameters.end(), own.begin(), own.end());
+  parameters.push_back({"obstacle", output_->spec().obstacle.ToString(), "mm", "the obstacle C"});
+  return parameters;
+}
+
+template <int Dim>
+void DeltaTask<Dim>::UseCommittedReference(const nlohmann::json& options) {
+  if (const auto reference = FindCommittedReference(this->name(), options))
+    this->set_best_known_value(reference->ub);
+}
+
+template class DeltaTask<2>;
+template class DeltaTask<3>;
+
+// C_theta's description in task.json.
+constexpr const char* kObstacleImageDescription =
+    "the obstacle's image: drive angles that put the platform in a cell of A_P touching C (not in "
+    "the cost's workspace)";
+
 // delta2d
 
 std::unique_ptr<Delta2dProblem> Delta2dProblem::Create(const Delta2dOptions& options) {
@@ -173,32 +215,14 @@ std::unique_ptr<Delta2dProblem> Delta2dProblem::Create(const Delta2dOptions& opt
   RequireInside<2>(joint, start, "delta2d", "start", "deg", explain);
   RequireInside<2>(joint, end, "delta2d", "end", "deg", explain);
   Bounds bounds = MemberBounds(joint, options.n);
-  auto problem = std::unique_ptr<Delta2dProblem>(
-      new Delta2dProblem(std::move(output), std::move(joint), start, end, options, bounds));
-  if (const auto reference = FindCommittedReference("delta2d", OptionsToJson("delta2d", options)))
-    problem->set_best_known_value(reference->ub);
+  auto problem = std::unique_ptr<Delta2dProblem>(new Delta2dProblem(
+      "delta2d", fmt::format("joint workspace, slice theta1 = {} deg", options.theta1),
+      std::move(output), std::move(joint), start, end, options.n, options.Weights(),
+      std::move(bounds)));
+  problem->theta1_ = options.theta1;
+  problem->UseCommittedReference(OptionsToJson("delta2d", options));
   return problem;
 }
-
-Delta2dProblem::Delta2dProblem(std::unique_ptr<DeltaWorkspace> output, CellGrid<2> joint,
-                               const Point& start, const Point& end, const Delta2dOptions& options,
-                               Bounds bounds)
-    : GridTrajectoryProblem<2>("delta2d", std::move(joint), start, end, options.n,
-                               options.Weights(), std::move(bounds), "deg"),
-      output_(std::move(output)),
-      theta1_(options.theta1) {}
-
-std::vector<NamedGrid> Delta2dProblem::Grids() const {
-  return {{"A_theta", "deg", fmt::format("joint workspace, slice theta1 = {} deg", theta1_),
-           &workspace()},
-          {"A_P", "mm", "output workspace without the obstacle", &output_->reachable()},
-          {"A_P_free", "mm", "A'_P = A_P minus the obstacle C", &output_->free()}};
-}
-
-// C_theta's description in task.json.
-constexpr const char* kObstacleImageDescription =
-    "the obstacle's image: drive angles that put the platform in a cell of A_P touching C (not in "
-    "the cost's workspace)";
 
 std::vector<ExportGrid> Delta2dProblem::ExportOnlyGrids(int threads) const {
   return {{"C_theta", "deg", kObstacleImageDescription,
@@ -207,10 +231,7 @@ std::vector<ExportGrid> Delta2dProblem::ExportOnlyGrids(int threads) const {
 }
 
 std::vector<ProblemParameter> Delta2dProblem::Describe() const {
-  auto parameters = GridTrajectoryProblem<2>::Describe();
-  parameters.push_back({"theta1", fmt::format("{}", theta1_), "deg", "the slice"});
-  parameters.push_back({"obstacle", output_->spec().obstacle.ToString(), "mm", "the obstacle C"});
-  return parameters;
+  return DescribeWith({{"theta1", fmt::format("{}", theta1_), "deg", "the slice"}});
 }
 
 // delta3d
@@ -240,26 +261,13 @@ std::unique_ptr<Delta3dProblem> Delta3dProblem::Create(const Delta3dOptions& opt
   RequireInside<3>(joint, start, "delta3d", "start (as drive angles)", "deg", explain);
   RequireInside<3>(joint, end, "delta3d", "end (as drive angles)", "deg", explain);
   Bounds bounds = MemberBounds(joint, options.n);
-  auto problem = std::unique_ptr<Delta3dProblem>(
-      new Delta3dProblem(std::move(output), std::move(joint), start, end, options, bounds));
+  auto problem = std::unique_ptr<Delta3dProblem>(new Delta3dProblem(
+      "delta3d", "joint workspace (theta1, theta2, theta3)", std::move(output), std::move(joint),
+      start, end, options.n, options.Weights(), std::move(bounds)));
   problem->start_position_ = {options.start[0], options.start[1], options.start[2]};
   problem->end_position_ = {options.end[0], options.end[1], options.end[2]};
-  if (const auto reference = FindCommittedReference("delta3d", OptionsToJson("delta3d", options)))
-    problem->set_best_known_value(reference->ub);
+  problem->UseCommittedReference(OptionsToJson("delta3d", options));
   return problem;
-}
-
-Delta3dProblem::Delta3dProblem(std::unique_ptr<DeltaWorkspace> output, CellGrid<3> joint,
-                               const Point& start, const Point& end, const Delta3dOptions& options,
-                               Bounds bounds)
-    : GridTrajectoryProblem<3>("delta3d", std::move(joint), start, end, options.n,
-                               options.Weights(), std::move(bounds), "deg"),
-      output_(std::move(output)) {}
-
-std::vector<NamedGrid> Delta3dProblem::Grids() const {
-  return {{"A_theta", "deg", "joint workspace (theta1, theta2, theta3)", &workspace()},
-          {"A_P", "mm", "output workspace without the obstacle", &output_->reachable()},
-          {"A_P_free", "mm", "A'_P = A_P minus the obstacle C", &output_->free()}};
 }
 
 std::vector<ExportGrid> Delta3dProblem::ExportOnlyGrids(int threads) const {
@@ -269,16 +277,12 @@ std::vector<ExportGrid> Delta3dProblem::ExportOnlyGrids(int threads) const {
 }
 
 std::vector<ProblemParameter> Delta3dProblem::Describe() const {
-  auto parameters = GridTrajectoryProblem<3>::Describe();
-  parameters.push_back(
-      {"start_position",
-       FormatPoint<3>({start_position_.x(), start_position_.y(), start_position_.z()}), "mm",
-       "platform position at the start"});
-  parameters.push_back({"end_position",
-                        FormatPoint<3>({end_position_.x(), end_position_.y(), end_position_.z()}),
-                        "mm", "platform position at the end"});
-  parameters.push_back({"obstacle", output_->spec().obstacle.ToString(), "mm", "the obstacle C"});
-  return parameters;
+  const auto position = [](const Eigen::Vector3d& p) {
+    return FormatPoint<3>({p.x(), p.y(), p.z()});
+  };
+  return DescribeWith(
+      {{"start_position", position(start_position_), "mm", "platform position at the start"},
+       {"end_position", position(end_position_), "mm", "platform position at the end"}});
 }
 
 void RegisterDeltaTasks(ProblemRegistry& registry) {

@@ -55,44 +55,59 @@ struct Delta3dOptions : DeltaCommonOptions {
   void Bind(OptionList& list);
 };
 
+// What delta2d and delta3d share: a task in joint space built from the output workspace
+// A_P, A'_P, which it keeps for the export (A_P and A_P_free beside A_theta) and Describe.
+template <int Dim>
+class DeltaTask : public GridTrajectoryProblem<Dim> {
+ public:
+  using typename GridTrajectoryProblem<Dim>::Point;
+
+  const DeltaWorkspace& output_workspace() const { return *output_; }
+  std::vector<NamedGrid> Grids() const override;
+
+ protected:
+  DeltaTask(std::string name, std::string joint_description, std::unique_ptr<DeltaWorkspace> output,
+            CellGrid<Dim> joint, const Point& start, const Point& end, int free_vertices,
+            const CostWeights& weights, Bounds bounds);
+  // The grid task's parameters, then `own`, then the obstacle C.
+  std::vector<ProblemParameter> DescribeWith(std::vector<ProblemParameter> own) const;
+  // The committed reference of this task at these options, if there is one, as best known.
+  void UseCommittedReference(const nlohmann::json& options);
+
+  std::unique_ptr<DeltaWorkspace> output_;
+  std::string joint_description_;  // of A_theta in the export
+};
+
 // Section 4.1: the slice theta_1 = const of A_theta, coordinates (theta_2, theta_3) in deg.
-class Delta2dProblem final : public GridTrajectoryProblem<2> {
+class Delta2dProblem final : public DeltaTask<2> {
  public:
   // Builds the workspace; throws InputError for a bad option or a start or end outside it.
   static std::unique_ptr<Delta2dProblem> Create(const Delta2dOptions& options);
 
-  const DeltaWorkspace& output_workspace() const { return *output_; }
   double theta1() const { return theta1_; }
-  std::vector<NamedGrid> Grids() const override;
   // C_theta: the obstacle's image in joint space, at the resolution of A_theta.
   std::vector<ExportGrid> ExportOnlyGrids(int threads) const override;
   std::vector<ProblemParameter> Describe() const override;
 
  private:
-  Delta2dProblem(std::unique_ptr<DeltaWorkspace> output, CellGrid<2> joint, const Point& start,
-                 const Point& end, const Delta2dOptions& options, Bounds bounds);
-  std::unique_ptr<DeltaWorkspace> output_;
-  double theta1_;
+  using DeltaTask<2>::DeltaTask;
+  double theta1_ = 0.0;
 };
 
 // Section 4.2: A_theta in 3D, coordinates (theta_1, theta_2, theta_3) in deg; the endpoints
 // are given as platform positions and converted by the IK.
-class Delta3dProblem final : public GridTrajectoryProblem<3> {
+class Delta3dProblem final : public DeltaTask<3> {
  public:
   static std::unique_ptr<Delta3dProblem> Create(const Delta3dOptions& options);
 
-  const DeltaWorkspace& output_workspace() const { return *output_; }
   const Eigen::Vector3d& start_position() const { return start_position_; }
   const Eigen::Vector3d& end_position() const { return end_position_; }
-  std::vector<NamedGrid> Grids() const override;
   // C_theta: the obstacle's image in joint space, at the resolution of A_theta.
   std::vector<ExportGrid> ExportOnlyGrids(int threads) const override;
   std::vector<ProblemParameter> Describe() const override;
 
  private:
-  Delta3dProblem(std::unique_ptr<DeltaWorkspace> output, CellGrid<3> joint, const Point& start,
-                 const Point& end, const Delta3dOptions& options, Bounds bounds);
-  std::unique_ptr<DeltaWorkspace> output_;
+  using DeltaTask<3>::DeltaTask;
   Eigen::Vector3d start_position_, end_position_;
 };
 
