@@ -13,6 +13,7 @@
 #include <cmath>
 #include <memory>
 
+#include "bench_support.h"
 #include "trajbench/algorithms/ga.h"
 #include "trajbench/algorithms/gwo.h"
 #include "trajbench/algorithms/pso.h"
@@ -40,18 +41,7 @@ void BM_AlgorithmOnSphere(benchmark::State& state) {
   const TestFunctionProblem sphere(TestFunction::kSphere, 6);
   const auto algorithm = MakePaperSized(static_cast<int>(state.range(0)));
   state.SetLabel(std::string(algorithm->name()));
-  std::int64_t evaluations = 0;
-  std::uint64_t seed = 1;
-  for (auto _ : state) {
-    Rng rng(seed++);
-    const RunResult result = algorithm->Run(sphere, {.budget = 1000000000}, rng);
-    evaluations += result.evaluations;
-    benchmark::DoNotOptimize(result.best_value);
-  }
-  state.SetItemsProcessed(evaluations);
-  // Seconds per evaluation (shown with an SI prefix: "25n" is 25 ns).
-  state.counters["per_evaluation"] = benchmark::Counter(
-      static_cast<double>(evaluations), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  RunPerIteration(state, *algorithm, sphere, {.budget = 1000000000});
 }
 BENCHMARK(BM_AlgorithmOnSphere)
     ->ArgName("ga0_pso1_gwo2")

@@ -14,6 +14,7 @@
 #include <pagmo/problem.hpp>
 #include <pagmo/types.hpp>
 
+#include "bench_support.h"
 #include "trajbench/algorithms/register.h"
 #include "trajbench/core/rng.h"
 #include "trajbench/problems/benchmark_functions.h"
@@ -63,9 +64,7 @@ void BM_PagmoAlone(benchmark::State& state) {
     evaluations += static_cast<std::int64_t>(population.get_problem().get_fevals());
     benchmark::DoNotOptimize(population.champion_f());
   }
-  state.SetItemsProcessed(evaluations);
-  state.counters["per_evaluation"] = benchmark::Counter(
-      static_cast<double>(evaluations), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  ReportPerEvaluation(state, evaluations);
 }
 BENCHMARK(BM_PagmoAlone)
     ->ArgName("sga0_pso1_gwo2")
@@ -80,17 +79,7 @@ void BM_PagmoThroughTrajbench(benchmark::State& state) {
       registry.Create(std::string("pagmo-") + kNames[which], {{"population", kPopulation}});
   state.SetLabel(std::string(algorithm->name()));
   const TestFunctionProblem sphere(TestFunction::kSphere, 6);
-  std::int64_t evaluations = 0;
-  std::uint64_t seed = 1;
-  for (auto _ : state) {
-    Rng rng(seed++);
-    const RunResult result = algorithm->Run(sphere, {.budget = kEvaluations}, rng);
-    evaluations += result.evaluations;
-    benchmark::DoNotOptimize(result.best_value);
-  }
-  state.SetItemsProcessed(evaluations);
-  state.counters["per_evaluation"] = benchmark::Counter(
-      static_cast<double>(evaluations), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  RunPerIteration(state, *algorithm, sphere, {.budget = kEvaluations});
 }
 BENCHMARK(BM_PagmoThroughTrajbench)
     ->ArgName("sga0_pso1_gwo2")
