@@ -96,16 +96,7 @@ Command AddRunCommand(CLI::App& app, const Registries& registries,
                            .plugins = plugins};
         std::exception_ptr error;
         try {
-          try {
-            spec = flags->Build();
-            // The registry's errors too ("algorithms[0] (es11): ..."), under the file's name.
-            ExperimentSpec(spec).Resolve(registries);
-          } catch (const InputError& e) {
-            throw InputError(flags->spec_file.empty() ||
-                                     std::string(e.what()).starts_with(flags->spec_file)
-                                 ? e.what()
-                                 : fmt::format("{}: {}", flags->spec_file, e.what()));
-          }
+          spec = flags->Build();
           if (!shard->empty()) control.shard = ParseShardFlag(*shard);
         } catch (...) {
           error = std::current_exception();

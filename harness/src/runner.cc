@@ -122,6 +122,26 @@ void ResolveBudgets(ExperimentSpec& spec, const std::vector<std::unique_ptr<Prob
   }
 }
 
+// Phase 1 of every run, on every rank alike: the spec resolved and its counts checked, then
+// `before_build` (a refusal that must not wait for the build), then the problems built, the
+// budgets resolved and the algorithms' options checked against the problems.
+std::vector<std::unique_ptr<Problem>> PrepareRun(ExperimentSpec& spec, const Registries& registries,
+                                                 const std::function<void()>& before_build = {}) {
+  try {
+    spec.Resolve(registries);
+  } catch (const InputError& e) {
+    // The registry's errors too ("algorithms[0] (es11): ..."), under the spec file's name.
+    if (spec.source.empty() || std::string_view(e.what()).starts_with(spec.source)) throw;
+    throw InputError(fmt::format("{}: {}", spec.source, e.what()));
+  }
+  CheckTrialCounts(spec);
+  if (before_build) before_build();
+  auto problems = BuildProblems(spec, registries);
+  ResolveBudgets(spec, problems, registries);
+  ValidateAgainstProblems(spec, problems, registries);
+  return problems;
+}
+
 TrialRecord RunTrial(const ExperimentSpec& spec, const Problem& problem,
                      const Registries& registries, const Task& task, int threads,
                      const std::atomic<bool>* stop) {
@@ -343,11 +363,7 @@ RunOutcome ServeAsWorker(ExperimentSpec spec, const Registries& registries,
   std::vector<std::unique_ptr<Problem>> problems;
   std::exception_ptr error;
   try {
-    spec.Resolve(registries);
-    CheckTrialCounts(spec);
-    problems = BuildProblems(spec, registries);
-    ResolveBudgets(spec, problems, registries);
-    ValidateAgainstProblems(spec, problems, registries);
+    problems = PrepareRun(spec, registries);
   } catch (...) {
     error = std::current_exception();
   }
@@ -421,18 +437,15 @@ RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registri
   // Phase 1, on every rank alike: the spec and its problems.
   std::exception_ptr error;
   try {
-    spec.Resolve(registries);
-    CheckTrialCounts(spec);
-    // A first look without the lock, so a refused run leaves no lock file behind; the writer
-    // looks again once it holds the lock.
-    std::error_code ignored;
-    RefuseFolderState(dir, std::filesystem::exists(manifest_path, ignored),
-                      std::filesystem::exists(trials_path, ignored) &&
-                          std::filesystem::file_size(trials_path, ignored) > 0,
-                      control.resume);
-    problems = BuildProblems(spec, registries);
-    ResolveBudgets(spec, problems, registries);
-    ValidateAgainstProblems(spec, problems, registries);
+    problems = PrepareRun(spec, registries, [&] {
+      // A first look without the lock, so a refused run leaves no lock file behind; the
+      // writer looks again once it holds the lock.
+      std::error_code ignored;
+      RefuseFolderState(dir, std::filesystem::exists(manifest_path, ignored),
+                        std::filesystem::exists(trials_path, ignored) &&
+                            std::filesystem::file_size(trials_path, ignored) > 0,
+                        control.resume);
+    });
   } catch (...) {
     error = std::current_exception();
   }
@@ -544,11 +557,7 @@ RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registri
 }
 
 std::vector<TrialRecord> RunExperiment(ExperimentSpec spec, const Registries& registries) {
-  spec.Resolve(registries);
-  CheckTrialCounts(spec);
-  const auto problems = BuildProblems(spec, registries);
-  ResolveBudgets(spec, problems, registries);
-  ValidateAgainstProblems(spec, problems, registries);
+  const auto problems = PrepareRun(spec, registries);
   std::vector<TrialRecord> records;
   RunTasks(spec, problems, registries, AllTasks(spec), nullptr,
            [&](TrialRecord record) { records.push_back(std::move(record)); });

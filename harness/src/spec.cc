@@ -83,6 +83,27 @@ nlohmann::json ReadStaged(const nlohmann::json& json, const std::string& where) 
   }
 }
 
+// The list `list` of a spec: a string entry is a name alone; an object entry, with no field
+// but `fields` and with a name, is read by `read` from a Reader that says where
+// ("spec.json: problems[2]").
+template <typename Entry, typename Read>
+std::vector<Entry> ReadEntries(const Reader& root, const char* list, const std::string& source,
+                               const std::set<std::string>& fields, const Read& read) {
+  std::vector<Entry> entries;
+  const auto& json = root[list];
+  for (std::size_t i = 0; i < json.size(); ++i) {
+    if (json[i].is_string()) {
+      entries.push_back({json[i].get<std::string>()});
+      continue;
+    }
+    Reader r(json[i], fmt::format("{}: {}[{}]", source, list, i));
+    r.RequireObject(fields);
+    if (!r.Has("name")) r.Fail("name", "is required");
+    entries.push_back(read(r));
+  }
+  return entries;
+}
+
 template <typename Spec>
 void ResolveLabels(std::vector<Spec>& specs, const char* field) {
   if (specs.empty()) throw InputError(fmt::format("{}: the experiment needs at least one", field));
@@ -215,41 +236,26 @@ ExperimentSpec SpecFromJson(const nlohmann::json& json, const std::string& sourc
   for (const char* list : {"problems", "algorithms"}) {
     if (!root.Has(list) || !root[list].is_array()) root.Fail(list, "must be a list");
   }
-  const auto& problems = root["problems"];
-  for (std::size_t i = 0; i < problems.size(); ++i) {
-    const std::string where = fmt::format("{}: problems[{}]", source, i);
-    if (problems[i].is_string()) {
-      spec.problems.push_back({problems[i].get<std::string>()});
-      continue;
-    }
-    Reader r(problems[i], where);
-    r.RequireObject({"name", "label", "options", "budget"});
-    if (!r.Has("name")) r.Fail("name", "is required");
-    spec.problems.push_back({r.String("name", ""), r.String("label", ""), r.Object("options"),
-                             r.Integer<std::int64_t>("budget", 0, 1)});
-  }
-  const auto& algorithms = root["algorithms"];
-  for (std::size_t i = 0; i < algorithms.size(); ++i) {
-    const std::string where = fmt::format("{}: algorithms[{}]", source, i);
-    if (algorithms[i].is_string()) {
-      spec.algorithms.push_back({algorithms[i].get<std::string>()});
-      continue;
-    }
-    Reader r(algorithms[i], where);
-    r.RequireObject({"name", "label", "options", "staged", "per_problem"});
-    if (!r.Has("name")) r.Fail("name", "is required");
-    AlgorithmSpec algorithm{r.String("name", ""), r.String("label", ""), r.Object("options")};
-    if (r.Has("staged")) algorithm.staged = ReadStaged(r["staged"], r.Sub("staged"));
-    const nlohmann::json per_problem = r.Object("per_problem");
-    for (const auto& [label, value] : per_problem.items()) {
-      Reader o(value, r.Sub("per_problem." + label));
-      o.RequireObject({"options", "staged"});
-      AlgorithmOverride override_{o.Object("options")};
-      if (o.Has("staged")) override_.staged = ReadStaged(o["staged"], o.Sub("staged"));
-      algorithm.per_problem[label] = override_;
-    }
-    spec.algorithms.push_back(std::move(algorithm));
-  }
+  spec.problems = ReadEntries<ProblemSpec>(
+      root, "problems", source, {"name", "label", "options", "budget"}, [](const Reader& r) {
+        return ProblemSpec{r.String("name", ""), r.String("label", ""), r.Object("options"),
+                           r.Integer<std::int64_t>("budget", 0, 1)};
+      });
+  spec.algorithms = ReadEntries<AlgorithmSpec>(
+      root, "algorithms", source, {"name", "label", "options", "staged", "per_problem"},
+      [](const Reader& r) {
+        AlgorithmSpec algorithm{r.String("name", ""), r.String("label", ""), r.Object("options")};
+        if (r.Has("staged")) algorithm.staged = ReadStaged(r["staged"], r.Sub("staged"));
+        const nlohmann::json per_problem = r.Object("per_problem");
+        for (const auto& [label, value] : per_problem.items()) {
+          Reader o(value, r.Sub("per_problem." + label));
+          o.RequireObject({"options", "staged"});
+          AlgorithmOverride override_{o.Object("options")};
+          if (o.Has("staged")) override_.staged = ReadStaged(o["staged"], o.Sub("staged"));
+          algorithm.per_problem[label] = override_;
+        }
+        return algorithm;
+      });
   return spec;
 }
 
@@ -257,7 +263,9 @@ ExperimentSpec LoadSpec(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("cannot read spec file {}", path));
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return SpecFromJson(ParseJson(text, path.string()), path.string());
+  ExperimentSpec spec = SpecFromJson(ParseJson(text, path.string()), path.string());
+  spec.source = path.string();
+  return spec;
 }
 
 nlohmann::json ToJson(const ExperimentSpec& spec) {

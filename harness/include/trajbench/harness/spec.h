@@ -60,6 +60,9 @@ struct ExperimentSpec {
   int threads = 1;  // at most this many cores busy, 1 to kMaxThreads
   std::vector<ProblemSpec> problems;
   std::vector<AlgorithmSpec> algorithms;
+  // The file LoadSpec read it from, or empty; the runner names it in Resolve's errors
+  // ("spec.json: algorithms[0] (es11): ..."). Not part of the spec's hash or its JSON.
+  std::string source;
 
   // Fills empty labels, resolves every option to its final value (defaults included) and
   // checks everything against `registries`, so a bad spec fails before any trial runs.
