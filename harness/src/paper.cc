@@ -30,6 +30,18 @@ std::map<int, const TrialRecord*> ByTrial(const ResultFolder& folder, const std:
   return trials;
 }
 
+// The mean final value of each column of `paper` that ran, by label.
+std::map<std::string, double> Averages(const ResultFolder& folder, const PaperTable& paper) {
+  std::map<std::string, double> averages;
+  for (const auto& [algorithm, paper_average] : paper.columns) {
+    std::vector<double> values;
+    for (const auto& [trial, record] : ByTrial(folder, paper.problem, algorithm))
+      values.push_back(record->result.best_value);
+    if (!values.empty()) averages[algorithm] = Describe(values).mean;
+  }
+  return averages;
+}
+
 std::string PaperLayout(const ResultFolder& folder, const PaperTable& paper, int number) {
   std::string out =
       fmt::format("Table {}: {} (final criterion F' per trial)\n\n", number, paper.problem);
@@ -44,7 +56,6 @@ std::string PaperLayout(const ResultFolder& folder, const PaperTable& paper, int
       trials = std::max(trials, columns[algorithm].rbegin()->first + 1);
   }
   if (trials == 0) return out + "  (no trials of this experiment in the folder)\n";
-  std::map<std::string, std::vector<double>> values;
   for (int t = 0; t < trials; ++t) {
     out += fmt::format("{:>6}", t + 1);
     for (const auto& [algorithm, paper_average] : paper.columns) {
@@ -52,16 +63,16 @@ std::string PaperLayout(const ResultFolder& folder, const PaperTable& paper, int
       if (it == columns[algorithm].end()) {
         out += fmt::format("  {:>10}", "-");
       } else {
-        values[algorithm].push_back(it->second->result.best_value);
         out += fmt::format("  {:>10.3f}", it->second->result.best_value);
       }
     }
     out += "\n";
   }
+  const std::map<std::string, double> averages = Averages(folder, paper);
   out += fmt::format("{:>6}", "avg");
   for (const auto& column : paper.columns) {
-    const auto& column_values = values[column.label];
-    out += fmt::format("  {:>10.3f}", column_values.empty() ? 0.0 : Describe(column_values).mean);
+    const auto it = averages.find(column.label);
+    out += fmt::format("  {:>10.3f}", it == averages.end() ? 0.0 : it->second);
   }
   out += fmt::format("\n{:>6}", "paper");
   for (const auto& column : paper.columns) out += fmt::format("  {:>10.3f}", column.average);
@@ -71,11 +82,10 @@ std::string PaperLayout(const ResultFolder& folder, const PaperTable& paper, int
   if (reference.bracket) {
     out += fmt::format("{:>6}", "gap");
     for (const auto& column : paper.columns) {
-      const auto& column_values = values[column.label];
-      out += fmt::format("  {:>10}", column_values.empty()
+      const auto it = averages.find(column.label);
+      out += fmt::format("  {:>10}", it == averages.end()
                                          ? "-"
-                                         : fmt::format("{:.2e}", reference.GapOf(
-                                                                     Describe(column_values).mean)));
+                                         : fmt::format("{:.2e}", reference.GapOf(it->second)));
     }
     out += fmt::format(
         "\n  (gap: (avg - UB) / UB, UB = {:.7g} of the certified reference, LB = {:.7g})\n",
@@ -87,17 +97,15 @@ std::string PaperLayout(const ResultFolder& folder, const PaperTable& paper, int
   return out + "\n";
 }
 
-// The paper's algorithm (a column of its tables) with the lowest average on `problem`, or "" when
-// none ran.
-std::string BestAverage(const ResultFolder& folder, const std::string& problem) {
+// The paper's algorithm (a column of `paper`) with the lowest average, or "" when none ran.
+std::string BestAverage(const ResultFolder& folder, const PaperTable& paper) {
   std::string best;
   double best_average = INFINITY;
-  for (const auto& [algorithm, paper_average] : kColumns) {
-    std::vector<double> values;
-    for (const auto& [trial, record] : ByTrial(folder, problem, algorithm))
-      values.push_back(record->result.best_value);
-    if (!values.empty() && Describe(values).mean < best_average) {
-      best_average = Describe(values).mean;
+  const std::map<std::string, double> averages = Averages(folder, paper);
+  for (const auto& [algorithm, paper_average] : paper.columns) {
+    const auto it = averages.find(algorithm);
+    if (it != averages.end() && it->second < best_average) {
+      best_average = it->second;
       best = algorithm;
     }
   }
@@ -135,7 +143,7 @@ std::string FormatPaperComparison(const ResultFolder& folder) {
   out += PaperLayout(folder, kPaperTable2, 2);
   out += fmt::format("{:<8}  {:<30}  {}\n", "task", "paper", "trajbench");
   for (const PaperTable* paper : {&kPaperTable1, &kPaperTable2}) {
-    const std::string best = BestAverage(folder, paper->problem);
+    const std::string best = BestAverage(folder, *paper);
     out += fmt::format("{:<8}  {:<30}  {}\n", paper->problem, paper->finding,
                        best.empty() ? "not run" : best + " gives the best average");
   }
