@@ -16,11 +16,11 @@
 #include "trajbench/core/error.h"
 #include "trajbench/problems/benchmark_functions.h"
 
-// Counts heap allocations, to show that the steady state allocates nothing. Replacing malloc
-// in the test program catches both operator new and Eigen's aligned_malloc; this object file
-// is in every program that instantiates the suite (Subjects() lives here). Not under
-// AddressSanitizer or ThreadSanitizer, which own malloc (clang 14 names TSan by __has_feature
-// only; replacing malloc under it crashes the runtime's start).
+// Counts heap allocations (CountAllocations). Replacing malloc in the test program catches both
+// operator new and Eigen's aligned_malloc; this object file is in every program that
+// instantiates the suite (Subjects() lives here). Not under AddressSanitizer or
+// ThreadSanitizer, which own malloc (GCC names TSan by a macro, clang 14 by __has_feature only;
+// replacing malloc under it crashes the runtime's start).
 #if defined(__SANITIZE_THREAD__)
 #define TRAJBENCH_TSAN_BUILD 1
 #elif defined(__has_feature)
@@ -44,6 +44,24 @@ extern "C" void* malloc(std::size_t size) {
 #endif
 
 namespace trajbench::conformance {
+
+std::optional<long> CountAllocations(const std::function<void()>& action) {
+#if defined(TRAJBENCH_COUNT_ALLOCATIONS)
+  allocations = 0;
+  counting_allocations = true;
+  try {
+    action();
+  } catch (...) {
+    counting_allocations = false;
+    throw;
+  }
+  counting_allocations = false;
+  return allocations.load();
+#else
+  action();
+  return std::nullopt;
+#endif
+}
 
 const std::vector<std::string>& CheckNames() {
   static const std::vector<std::string> names = {
@@ -352,28 +370,25 @@ TEST_P(Conformance, RefusesOptionsOutOfRangeNamingThem) {
 
 TEST_P(Conformance, AllocatesNothingInTheSteadyState) {
   TRAJBENCH_SKIP_IF_ASKED();
-#if defined(TRAJBENCH_COUNT_ALLOCATIONS)
   const ConstantProblem constant;
   const auto count = [&](std::int64_t budget) {
     auto algorithm = subject().Create();
     Rng rng(5);
-    allocations = 0;
-    counting_allocations = true;
-    const RunResult result = algorithm->Run(constant, {.budget = budget}, rng);
-    counting_allocations = false;
+    RunResult result;
+    const auto counted =
+        CountAllocations([&] { result = algorithm->Run(constant, {.budget = budget}, rng); });
     EXPECT_EQ(result.evaluations, budget);
-    return allocations.load();
+    return counted;
   };
   // Twice the evaluations, many more generations; the same allocations (those of the setup and
   // of the result). A first run pays the one-time ones (OpenMP's first parallel region).
-  count(500);
-  const long shorter = count(1500);
-  const long longer = count(3000);
+  if (!count(500)) {
+    GTEST_SKIP() << "allocation counting is off under AddressSanitizer and ThreadSanitizer";
+  }
+  const long shorter = *count(1500);
+  const long longer = *count(3000);
   EXPECT_GT(shorter, 0) << "the counter counts nothing";
   EXPECT_EQ(shorter, longer);
-#else
-  GTEST_SKIP() << "allocation counting is off under AddressSanitizer and ThreadSanitizer";
-#endif
 }
 
 }  // namespace trajbench::conformance

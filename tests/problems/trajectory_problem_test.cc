@@ -2,12 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 #include <memory>
-#include <new>
 
 #include "tests/support/test_support.h"
 #include "trajbench/core/error.h"
@@ -15,38 +12,7 @@
 #include "trajbench/problems/detail/reference_cost.h"
 #include "trajbench/problems/detail/segment_cells.h"
 #include "trajbench/problems/register.h"
-
-// Counts heap allocations, to check that Evaluate makes none. (GCC cannot see that the
-// replaced operator new returns malloc's memory, hence the silenced mismatch warning.)
-// Not under ThreadSanitizer: clang's static TSan runtime defines operator new itself (a
-// duplicate definition at link time), so there the count stays 0 and only the rest is checked.
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-#ifndef TRAJBENCH_TSAN_BUILD
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-// The nothrow forms too (std::stable_sort's buffer uses them): otherwise they stay ASan's,
-// and the replaced delete frees their memory with free(), an alloc-dealloc mismatch.
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept {
-  return operator new(size, tag);
-}
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-#endif  // TRAJBENCH_TSAN_BUILD
+#include "trajbench/testing/conformance.h"
 
 namespace trajbench {
 namespace {
@@ -126,10 +92,14 @@ TEST(GridTrajectoryProblem, EvaluateAllocatesNothingAndIsThreadSafe) {
   for (Eigen::Index j = 0; j < population.cols(); ++j)
     for (Eigen::Index i = 0; i < population.rows(); ++i) population(i, j) = rng.Uniform(0, 10);
   double sum = 0;
-  const long before = g_allocations.load();
-  for (Eigen::Index j = 0; j < population.cols(); ++j)
-    sum += problem.Evaluate(std::span<const double>(population.col(j).data(), 6));
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  // Not counted under the sanitizers (conformance::CountAllocations): only the rest is checked.
+  const auto allocations = conformance::CountAllocations([&] {
+    for (Eigen::Index j = 0; j < population.cols(); ++j)
+      sum += problem.Evaluate(std::span<const double>(population.col(j).data(), 6));
+  });
+  if (allocations) {
+    EXPECT_EQ(*allocations, 0);
+  }
   EXPECT_GT(sum, 0);
   Eigen::VectorXd one(population.cols()), two(population.cols());
   problem.EvaluateBatch(population, one, 1);

@@ -12,17 +12,6 @@
 
 #include "trajbench/core/error.h"
 
-// TRAJBENCH_TSAN_BUILD under ThreadSanitizer: GCC says so by a macro, clang 14 by __has_feature
-// only. The allocation counters of the tests stay off there (TSan's runtime owns malloc and
-// defines operator new itself).
-#if defined(__SANITIZE_THREAD__)
-#define TRAJBENCH_TSAN_BUILD 1
-#elif defined(__has_feature)
-#if __has_feature(thread_sanitizer)
-#define TRAJBENCH_TSAN_BUILD 1
-#endif
-#endif
-
 namespace trajbench::test_support {
 
 // The message of the InputError that `action` throws; "" when it throws none.

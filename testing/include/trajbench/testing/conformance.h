@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -69,6 +70,11 @@ std::vector<Subject> Subjects(const AlgorithmRegistry& registry,
                               const std::map<std::string, Settings>& settings = {});
 // One algorithm, from its registry entry (MakeEntry<Algorithm, Options>(...)).
 std::vector<Subject> Subjects(const RegistryEntry<Algorithm>& entry, const Settings& settings = {});
+
+// The heap allocations `action` makes (malloc is counted, so operator new and Eigen's buffers
+// too), where this build can count them: not under AddressSanitizer or ThreadSanitizer, whose
+// runtimes own malloc. One counter for the suite and for any test of "allocates nothing".
+std::optional<long> CountAllocations(const std::function<void()>& action);
 
 class Conformance : public ::testing::TestWithParam<Subject> {
  protected:
