@@ -7,22 +7,8 @@ failures=0
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 
-# expect CODE PATTERN -- ARGS...: runs trajbench ARGS, checks the exit code and that the
-# combined output matches the extended regular expression PATTERN.
-expect() {
-  local code=$1 pattern=$2
-  shift 3
-  local out status
-  out=$("$bin" "$@" 2>&1)
-  status=$?
-  if [[ $status -ne $code ]] || ! grep -Eq -- "$pattern" <<<"$out"; then
-    echo "FAIL: trajbench $* -> exit $status (want $code), output:"
-    echo "$out" | head -20
-    failures=$((failures + 1))
-  else
-    echo "ok: trajbench $*"
-  fi
-}
+source "$(dirname "$0")/../support/expect.sh"  # expect CODE PATTERN -- ARGS...
+expect_command=("$bin")
 
 expect 0 "Subcommands:" -- --help
 expect 0 "list the registered" -- list --help

@@ -9,21 +9,8 @@ scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 unset TRAJBENCH_PLUGINS
 
-# expect CODE PATTERN -- ARGS...: as in cli_test.sh.
-expect() {
-  local code=$1 pattern=$2
-  shift 3
-  local out status
-  out=$("$bin" "$@" 2>&1)
-  status=$?
-  if [[ $status -ne $code ]] || ! grep -Eq -- "$pattern" <<<"$out"; then
-    echo "FAIL: trajbench $* -> exit $status (want $code), output:"
-    echo "$out" | head -20
-    failures=$((failures + 1))
-  else
-    echo "ok: trajbench $*"
-  fi
-}
+source "$(dirname "$0")/../support/expect.sh"  # expect CODE PATTERN -- ARGS...
+expect_command=("$bin")
 check() {  # check DESCRIPTION COMMAND...: a condition on the files
   if "${@:2}"; then echo "ok: $1"; else echo "FAIL: $1"; failures=$((failures + 1)); fi
 }

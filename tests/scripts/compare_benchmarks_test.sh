@@ -36,20 +36,7 @@ median() {  # median NAME UNIT TIME: an aggregate alone
   echo '{"name": "BM_D", "run_type": "iteration", "real_time": 5, "time_unit": "ns"}]}'
 } >"$scratch/new.json"
 
-expect() {  # expect CODE PATTERN -- COMMAND...
-  local code=$1 pattern=$2
-  shift 3
-  local out status
-  out=$("$@" 2>&1)
-  status=$?
-  if [[ $status -ne $code ]] || ! grep -Eq -- "$pattern" <<<"$out"; then
-    echo "FAIL: $* -> exit $status (want $code, /$pattern/), output:"
-    echo "$out" | head -20
-    failures=$((failures + 1))
-  else
-    echo "ok: $pattern"
-  fi
-}
+source "$(dirname "$0")/../support/expect.sh"  # expect CODE PATTERN -- COMMAND...
 
 # 5 against 5, every new time above every base time: exact two-sided p = 2 / C(10, 5).
 expect 0 "\| BM_A \| 5/5 \| 11 ns \| 22 ns \| 2.000 \| 0.0079 \| slower \|" -- "$script" "$scratch/base.json" "$scratch/new.json"

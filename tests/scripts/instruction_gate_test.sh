@@ -18,20 +18,8 @@ counts() {  # counts FILE SECTION=IR...
   jq -n --argjson s "$json" '{tool: "callgrind Ir", compiler: "gcc test", sections: $s}' >"$file"
 }
 
-expect() {  # expect CODE PATTERN -- ARGS...
-  local code=$1 pattern=$2
-  shift 3
-  local out status
-  out=$(bash "$gate" "$@" 2>&1)
-  status=$?
-  if [[ $status -ne $code ]] || ! grep -Eq -- "$pattern" <<<"$out"; then
-    echo "FAIL: instruction_gate.sh $* -> exit $status (want $code, /$pattern/), output:"
-    echo "$out" | head -20
-    failures=$((failures + 1))
-  else
-    echo "ok: $pattern"
-  fi
-}
+source "$(dirname "$0")/../support/expect.sh"  # expect CODE PATTERN -- ARGS...
+expect_command=(bash "$gate")
 
 counts "$scratch/base.json" a=1000000 b=2000000 c=500000
 counts "$scratch/same.json" a=1000000 b=2000000 c=500000
