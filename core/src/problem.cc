@@ -1,13 +1,23 @@
 #include "trajbench/core/problem.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "trajbench/core/error.h"
 
 namespace trajbench {
+
+nlohmann::json ToJson(const std::vector<ProblemParameter>& parameters) {
+  nlohmann::json json = nlohmann::json::array();
+  for (const auto& p : parameters) {
+    json.push_back(
+        {{"name", p.name}, {"value", p.value}, {"unit", p.unit}, {"description", p.description}});
+  }
+  return json;
+}
 
 bool Bounds::Contains(std::span<const double> x) const {
   if (x.size() != lower.size()) return false;
@@ -19,9 +29,10 @@ bool Bounds::Contains(std::span<const double> x) const {
 
 void Bounds::Validate(const std::string& owner) const {
   if (lower.empty() || lower.size() != upper.size()) {
-    throw InputError(fmt::format("{}: bounds need as many lower as upper values, at least one "
-                                 "(got {} and {})",
-                                 owner, lower.size(), upper.size()));
+    throw InputError(
+        fmt::format("{}: bounds need as many lower as upper values, at least one "
+                    "(got {} and {})",
+                    owner, lower.size(), upper.size()));
   }
   for (std::size_t i = 0; i < lower.size(); ++i) {
     if (!std::isfinite(lower[i]) || !std::isfinite(upper[i]) || lower[i] > upper[i]) {
@@ -31,7 +42,8 @@ void Bounds::Validate(const std::string& owner) const {
   }
 }
 
-Problem::Problem(std::string name, Bounds bounds) : name_(std::move(name)), bounds_(std::move(bounds)) {
+Problem::Problem(std::string name, Bounds bounds)
+    : name_(std::move(name)), bounds_(std::move(bounds)) {
   bounds_.Validate(name_);
 }
 

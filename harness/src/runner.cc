@@ -277,13 +277,7 @@ nlohmann::json ManifestJson(const ExperimentSpec& spec,
   nlohmann::json problem_info = nlohmann::json::object();
   for (std::size_t i = 0; i < problems.size(); ++i) {
     const Problem& problem = *problems[i];
-    nlohmann::json parameters = nlohmann::json::array();
-    for (const auto& parameter : problem.Describe()) {
-      parameters.push_back({{"name", parameter.name},
-                            {"value", parameter.value},
-                            {"unit", parameter.unit},
-                            {"description", parameter.description}});
-    }
+    const nlohmann::json parameters = ToJson(problem.Describe());
     problem_info[spec.problems[i].label] = {
         {"name", spec.problems[i].name},
         {"dimension", problem.dimension()},

@@ -178,11 +178,7 @@ template CellGrid<2> GridFromJson<2>(const nlohmann::json&);
 template CellGrid<3> GridFromJson<3>(const nlohmann::json&);
 
 nlohmann::json TaskToJson(const TrajectoryProblem& problem) {
-  nlohmann::json parameters = nlohmann::json::array();
-  for (const auto& p : problem.Describe()) {
-    parameters.push_back(
-        {{"name", p.name}, {"value", p.value}, {"unit", p.unit}, {"description", p.description}});
-  }
+  const nlohmann::json parameters = ToJson(problem.Describe());
   nlohmann::json grids = nlohmann::json::array();
   for (const auto& grid : problem.Grids()) {
     grids.push_back({{"name", grid.name},

@@ -26,13 +26,7 @@ double NumberOr(const nlohmann::json& json, const char* field, double missing) {
 nlohmann::json ReferenceToJson(const ReferenceBracket& bracket, const TrajectoryProblem& problem,
                                const std::string& problem_name,
                                const nlohmann::json& resolved_options) {
-  nlohmann::json spec = nlohmann::json::array();
-  for (const auto& parameter : problem.Describe()) {
-    spec.push_back({{"name", parameter.name},
-                    {"value", parameter.value},
-                    {"unit", parameter.unit},
-                    {"description", parameter.description}});
-  }
+  const nlohmann::json spec = ToJson(problem.Describe());
   nlohmann::json vertices = nlohmann::json::array();
   if (!bracket.x.empty()) {
     for (const auto& vertex : problem.EvaluateDetailed(bracket.x).vertices)

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "trajbench/core/error.h"
 
 namespace trajbench {
@@ -42,6 +44,20 @@ TEST(Problem, BatchEvaluationWorksOnBlocks) {
   Eigen::VectorXd values(4);
   problem.EvaluateBatch(population.middleCols(3, 4), values, 1);
   EXPECT_DOUBLE_EQ(values[0], population(0, 3) + 10 * population(1, 3) + 100 * population(2, 3));
+}
+
+TEST(ProblemParameter, ToJsonKeepsEveryFieldInOrder) {
+  const nlohmann::json json = ToJson({{"epsilon", "0.1", "-", "weight of the Euclidean term"},
+                                      {"theta1", "0", "deg", "the slice"}});
+  ASSERT_TRUE(json.is_array());
+  ASSERT_EQ(json.size(), 2u);
+  EXPECT_EQ(json[0], (nlohmann::json{{"name", "epsilon"},
+                                     {"value", "0.1"},
+                                     {"unit", "-"},
+                                     {"description", "weight of the Euclidean term"}}));
+  EXPECT_EQ(json[1]["name"], "theta1");
+  EXPECT_EQ(json[1]["unit"], "deg");
+  EXPECT_EQ(ToJson(std::vector<ProblemParameter>{}), nlohmann::json::array());
 }
 
 }  // namespace

@@ -1,11 +1,11 @@
 #pragma once
 
+#include <Eigen/Core>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace trajbench {
 
@@ -27,6 +27,9 @@ struct ProblemParameter {
   std::string unit;
   std::string description;
 };
+// [{"name", "value", "unit", "description"}]: the form of the manifest, task.json and the
+// reference files.
+nlohmann::json ToJson(const std::vector<ProblemParameter>& parameters);
 
 // A black-box cost to minimise over a box. Evaluate() is pure, const and thread-safe, and
 // allocates nothing: the harness evaluates one Problem object from many threads at once.
