@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "trajbench/core/error.h"
@@ -28,6 +29,12 @@ std::optional<std::int64_t> ParseSigned(std::string_view text);
 std::optional<std::uint64_t> ParseUnsigned(std::string_view text);
 std::optional<std::int64_t> JsonSigned(const nlohmann::json& value);
 std::optional<std::uint64_t> JsonUnsigned(const nlohmann::json& value);
+// `value` as an Int when there is one and it fits.
+template <typename Int, typename Wide>
+std::optional<Int> Narrow(const std::optional<Wide>& value) {
+  if (!value || !std::in_range<Int>(*value)) return {};
+  return static_cast<Int>(*value);
+}
 }  // namespace detail
 
 // The text with spaces and tabs at both ends removed.
@@ -47,15 +54,9 @@ template <typename Int>
 std::optional<Int> ParseInteger(std::string_view text) {
   static_assert(std::is_integral_v<Int> && !std::is_same_v<Int, bool>);
   if constexpr (std::is_signed_v<Int>) {
-    const auto value = detail::ParseSigned(text);
-    if (!value || *value < std::numeric_limits<Int>::min() ||
-        *value > std::numeric_limits<Int>::max())
-      return {};
-    return static_cast<Int>(*value);
+    return detail::Narrow<Int>(detail::ParseSigned(text));
   } else {
-    const auto value = detail::ParseUnsigned(text);
-    if (!value || *value > std::numeric_limits<Int>::max()) return {};
-    return static_cast<Int>(*value);
+    return detail::Narrow<Int>(detail::ParseUnsigned(text));
   }
 }
 
@@ -64,14 +65,9 @@ template <typename Int>
 std::optional<Int> JsonInteger(const nlohmann::json& value) {
   static_assert(std::is_integral_v<Int> && !std::is_same_v<Int, bool>);
   if constexpr (std::is_signed_v<Int>) {
-    const auto v = detail::JsonSigned(value);
-    if (!v || *v < std::numeric_limits<Int>::min() || *v > std::numeric_limits<Int>::max())
-      return {};
-    return static_cast<Int>(*v);
+    return detail::Narrow<Int>(detail::JsonSigned(value));
   } else {
-    const auto v = detail::JsonUnsigned(value);
-    if (!v || *v > std::numeric_limits<Int>::max()) return {};
-    return static_cast<Int>(*v);
+    return detail::Narrow<Int>(detail::JsonUnsigned(value));
   }
 }
 
