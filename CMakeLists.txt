@@ -53,9 +53,11 @@ endif()
 # destructor, compiled here, would then free pagmo's vectors with the wrong function. ASan's
 # malloc is 16-byte aligned on x86-64, so tell Eigen, and both sides agree.
 set(TRAJBENCH_ASAN_EIGEN_FIX -DEIGEN_MALLOC_ALREADY_ALIGNED=1)
+# AddressSanitizer and UndefinedBehaviorSanitizer, as `make sanitize` and the fuzz build use them.
+set(TRAJBENCH_ASAN_UBSAN_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
+                               -fno-sanitize-recover=undefined ${TRAJBENCH_ASAN_EIGEN_FIX})
 if(TRAJBENCH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined ${TRAJBENCH_ASAN_EIGEN_FIX})
+  add_compile_options(${TRAJBENCH_ASAN_UBSAN_FLAGS})
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -63,8 +65,7 @@ if(TRAJBENCH_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "TRAJBENCH_FUZZ needs clang (libFuzzer): CXX=clang++-14")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined ${TRAJBENCH_ASAN_EIGEN_FIX})
+  add_compile_options(-fsanitize=fuzzer-no-link ${TRAJBENCH_ASAN_UBSAN_FLAGS})
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(TRAJBENCH_TSAN)
