@@ -161,34 +161,33 @@ constexpr std::pair<EffectMagnitude, std::string_view> kMagnitudeNames[] = {
     {EffectMagnitude::kLarge, "large"},
 };
 
+// The value named `text`; InputError "FIELD = 'text': must be one of a, b, c" otherwise.
+template <typename Table>
+auto ValueOrRefuse(const Table& names, std::string_view text, std::string_view field) {
+  if (const auto value = detail::ValueOf(names, text)) return *value;
+  throw InputError(
+      fmt::format("{} = '{}': must be one of {}", field, text, detail::NameList(names)));
+}
+
 std::string_view ToString(Alternative alternative) {
   return detail::NameOf(kAlternativeNames, alternative, "?");
 }
-
 Alternative AlternativeFromString(std::string_view text) {
-  if (const auto alternative = detail::ValueOf(kAlternativeNames, text)) return *alternative;
-  throw InputError(fmt::format("alternative = '{}': must be one of {}", text,
-                               detail::NameList(kAlternativeNames)));
+  return ValueOrRefuse(kAlternativeNames, text, "alternative");
 }
 
 std::string_view ToString(MannWhitneyMethod method) {
   return detail::NameOf(kMethodNames, method, "?");
 }
-
 MannWhitneyMethod MannWhitneyMethodFromString(std::string_view text) {
-  if (const auto method = detail::ValueOf(kMethodNames, text)) return *method;
-  throw InputError(
-      fmt::format("method = '{}': must be one of {}", text, detail::NameList(kMethodNames)));
+  return ValueOrRefuse(kMethodNames, text, "method");
 }
 
 std::string_view ToString(EffectMagnitude magnitude) {
   return detail::NameOf(kMagnitudeNames, magnitude, "?");
 }
-
 EffectMagnitude EffectMagnitudeFromString(std::string_view text) {
-  if (const auto magnitude = detail::ValueOf(kMagnitudeNames, text)) return *magnitude;
-  throw InputError(fmt::format("effect magnitude = '{}': must be one of {}", text,
-                               detail::NameList(kMagnitudeNames)));
+  return ValueOrRefuse(kMagnitudeNames, text, "effect magnitude");
 }
 
 MannWhitneyResult MannWhitneyU(std::span<const double> x, std::span<const double> y,
