@@ -4,6 +4,7 @@ include(GoogleTest)
 # One test binary; one test file per source file, in the folder of the library it tests.
 add_executable(trajbench_tests
   core/algorithm_test.cc
+  core/enum_names_test.cc
   core/evaluator_test.cc
   core/json_test.cc
   core/options_test.cc
