@@ -88,6 +88,19 @@ TEST(RunExperiment, RefusesBadSpecsBeforeAnyWork) {
   EXPECT_THROW(RunExperiment(spec, Registries::Builtin()), InputError);
 }
 
+// A spec read from a file names it in the registry's errors too; one built in code does not.
+TEST(RunExperiment, ErrorsOfResolveNameTheSpecFile) {
+  auto spec = SmallSpec();
+  spec.algorithms = {{"simulated-annealing"}};
+  const std::string bare =
+      test_support::ErrorOf([&] { RunExperiment(spec, Registries::Builtin()); });
+  EXPECT_EQ(bare.rfind("algorithms[0] (simulated-annealing): unknown algorithm", 0), 0u) << bare;
+  spec.source = "my.json";
+  const std::string named =
+      test_support::ErrorOf([&] { RunExperiment(spec, Registries::Builtin()); });
+  EXPECT_EQ(named, "my.json: " + bare);
+}
+
 TEST(RunExperiment, BudgetFromGivesEveryAlgorithmOneRunOfTheSource) {
   ExperimentSpec spec;
   spec.problems = {{"sphere"}};
