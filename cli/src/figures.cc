@@ -70,9 +70,9 @@ std::optional<std::string> FindPlottingPython(std::string* tried) {
 }
 
 int MakeFigures(const ResultFolder& folder, const std::filesystem::path& out,
-                const Registries& registries) {
+                const Registries& registries, bool stl) {
   namespace fs = std::filesystem;
-  const auto exports = ExportFolderTasks(folder, registries, out / "export");
+  const auto exports = ExportFolderTasks(folder, registries, out / "export", 2, stl);
   for (const auto& e : exports) {
     fmt::print("exported {}: cell sets, {} best trajectories into {}\n", e.problem, e.trajectories,
                e.directory.string());

@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "flags.h"
 #include "figures.h"
+#include "flags.h"
 
 namespace trajbench::cli {
 
@@ -14,6 +14,7 @@ Command AddReportCommand(CLI::App& app, const Registries& registries) {
   auto dir = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto figures = std::make_shared<bool>(false);
+  auto stl = std::make_shared<bool>(false);
   auto options = std::make_shared<ReportOptions>();
   command->add_option("dir", *dir, "result folder")->required();
   command->add_option("--out", *out, "where to write the report files (default: the folder)");
@@ -35,6 +36,8 @@ Command AddReportCommand(CLI::App& app, const Registries& registries) {
                     "skip the anytime analysis (ERT, ECDF), e.g. for a folder without traces");
   command->add_flag("--figures", *figures,
                     "also the figures (matplotlib), the tasks' exports and report.html");
+  command->add_flag("--stl", *stl,
+                    "with --figures: the 3D cell sets' boundaries as STL too (tens of MB)");
   return {command, [=, &registries] {
             if (*no_anytime) {
               options->anytime.reset();
@@ -50,7 +53,7 @@ Command AddReportCommand(CLI::App& app, const Registries& registries) {
             fmt::print("\nwrote");
             for (const auto& path : written) fmt::print(" {}", path.string());
             fmt::print("\n");
-            return *figures ? MakeFigures(folder, target, registries) : 0;
+            return *figures ? MakeFigures(folder, target, registries, *stl) : 0;
           }};
 }
 

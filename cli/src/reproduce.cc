@@ -19,7 +19,7 @@ Command AddReproduceCommand(CLI::App& app, const Registries& registries) {
       "reproduce", "the paper's three experiments (Tables 1 and 2, the maze) with the report");
   struct Flags {
     std::string output;
-    bool quick = false, resume = false, quiet = false, figures = false, peers = false;
+    bool quick = false, resume = false, quiet = false, figures = false, stl = false, peers = false;
     int threads = 2;
     std::vector<std::string> algorithms;
   };
@@ -32,6 +32,8 @@ Command AddReproduceCommand(CLI::App& app, const Registries& registries) {
   command->add_flag("--quiet,-q", flags->quiet, "no progress display");
   command->add_flag("--figures", flags->figures,
                     "also the figures, the tasks' exports and report.html (as report --figures)");
+  command->add_flag("--stl", flags->stl,
+                    "with --figures: the 3D cell sets' boundaries as STL too (tens of MB)");
   AddIntegerFlag<int>(command, "--threads", flags->threads,
                       fmt::format("cores to use, at most {}", kMaxThreads), 1, kMaxThreads);
   command->add_option("--algorithms,-a", flags->algorithms,
@@ -78,7 +80,8 @@ Command AddReproduceCommand(CLI::App& app, const Registries& registries) {
                 "of threads x wall); trial time: {}\nreport: {}/report.md\n",
                 outcome.total, outcome.finished, elapsed, spec.threads, cpu, 100.0 * busy,
                 fmt::join(times, ", "), flags->output);
-            const int figures = flags->figures ? MakeFigures(folder, flags->output, registries) : 0;
+            const int figures =
+                flags->figures ? MakeFigures(folder, flags->output, registries, flags->stl) : 0;
             return outcome.failed ? 1 : figures;
           }};
 }

@@ -38,7 +38,7 @@ void WriteJson(const std::filesystem::path& path, const nlohmann::json& json) {
 }  // namespace
 
 std::vector<TaskExport> ExportFolderTasks(const ResultFolder& folder, const Registries& registries,
-                                          const std::filesystem::path& dir, int threads) {
+                                          const std::filesystem::path& dir, int threads, bool stl) {
   const ExperimentSpec spec = SpecFromJson(folder.info.spec, "manifest.json: spec");
   std::vector<TaskExport> exports;
   for (const ProblemSpec& p : spec.problems) {
@@ -88,7 +88,7 @@ std::vector<TaskExport> ExportFolderTasks(const ResultFolder& folder, const Regi
       points.push_back(committed->x);
     }
     const std::filesystem::path directory = dir / FolderName(p.label);
-    ExportTask(*task, directory.string(), points, threads);
+    ExportTask(*task, directory.string(), points, threads, stl);
     WriteJson(directory / "best.json", index);
     if (!reference_index.is_null()) WriteJson(directory / "reference.json", reference_index);
     exports.push_back({p.label, directory, static_cast<int>(index.size())});

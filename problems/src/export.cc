@@ -225,7 +225,7 @@ nlohmann::json TrajectoryToJson(const TrajectoryProblem& problem, std::span<cons
 
 std::vector<ExportedFile> ExportTask(const TrajectoryProblem& problem, const std::string& directory,
                                      const std::vector<std::vector<double>>& trajectories,
-                                     int threads) {
+                                     int threads, bool stl) {
   namespace fs = std::filesystem;
   std::error_code error;
   fs::create_directories(directory, error);
@@ -264,6 +264,7 @@ std::vector<ExportedFile> ExportTask(const TrajectoryProblem& problem, const std
               {path(named.name + ".json"),
                fmt::format("{}: {} cells, {}", named.name, grid->Count(), named.description)});
           if constexpr (std::is_same_v<std::decay_t<decltype(*grid)>, CellGrid<3>>) {
+            if (!stl) return;
             const auto triangles = WriteBoundaryStl(*grid, path(named.name + ".stl"));
             files.push_back(
                 {path(named.name + ".stl"), fmt::format("{}: boundary, {} triangles ({})",

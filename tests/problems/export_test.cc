@@ -214,5 +214,24 @@ TEST(Export, DeltaTasksExportTheObstaclesImage) {
   std::filesystem::remove_all(dir);
 }
 
+// Without `stl`, the 3D sets are exported as JSON only (the figures' default: the STL of
+// delta3d's sets are tens of MB); the JSON holds the same cells.
+TEST(Export, StlBoundariesAreOptIn) {
+  const auto dir = TempDirectory("no-stl");
+  Delta2dOptions options;
+  options.resolution = 2;
+  options.cell_mm = 20;
+  const auto problem = Delta2dProblem::Create(options);
+  const auto files = ExportTask(*problem, dir.string(), {}, 1, /*stl=*/false);
+  EXPECT_EQ(files.size(), 5u);  // task, A_theta, A_P, A_P_free, C_theta
+  for (const auto& file : files) EXPECT_EQ(std::filesystem::path(file.path).extension(), ".json");
+  EXPECT_FALSE(std::filesystem::exists(dir / "A_P.stl"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "A_P_free.stl"));
+  std::ifstream grid_file(dir / "A_P.json");
+  EXPECT_EQ(GridFromJson<3>(nlohmann::json::parse(grid_file)).Count(),
+            problem->output_workspace().reachable().Count());
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace trajbench

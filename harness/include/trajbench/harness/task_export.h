@@ -19,13 +19,14 @@ struct TaskExport {
 // Writes `dir`/LABEL/ (the label with anything but letters, digits, '.', '_', '-' as '_') for every
 // trajectory problem of the folder (other problems are skipped), rebuilt through `registries` from
 // the manifest's resolved spec: ExportTask's files (task.json, the cell sets as JSON, STL for 3D
-// sets, the obstacle's image for the delta tasks) with one trajectory per algorithm, its trial with
-// the lowest best value (the first such trial), and best.json, which says whose trajectory each
-// trajectory_K.json is:
+// sets when `stl`, the obstacle's image for the delta tasks) with one trajectory per algorithm, its
+// trial with the lowest best value (the first such trial), and best.json, which says whose
+// trajectory each trajectory_K.json is:
 // [{"algorithm", "trial", "seed", "best_value", "feasible", "file"}], in the spec's order.
 // `dir`/tasks.json lists them: [{"problem": label, "directory": name}].
 // Throws InputError when the manifest's spec no longer builds.
 std::vector<TaskExport> ExportFolderTasks(const ResultFolder& folder, const Registries& registries,
-                                          const std::filesystem::path& dir, int threads = 2);
+                                          const std::filesystem::path& dir, int threads = 2,
+                                          bool stl = false);
 
 }  // namespace trajbench

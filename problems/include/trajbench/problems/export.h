@@ -39,11 +39,12 @@ struct ExportedFile {
   std::string description;
 };
 // Writes into `directory` (created if missing): task.json, one GRID.json per cell set,
-// GRID.stl for each 3D one, and trajectory_K.json for each decision vector given. For the
-// delta tasks also C_theta.json (and .stl in 3D): the obstacle's image in joint space, built
-// on `threads` threads (listed in task.json's grids; the cost does not use it).
+// GRID.stl for each 3D one when `stl` (WriteBoundaryStl: tens of MB for delta3d's sets, whose
+// JSON holds the same cells in a few MB), and trajectory_K.json for each decision vector
+// given. For the delta tasks also C_theta.json (and .stl in 3D): the obstacle's image in joint
+// space, built on `threads` threads (listed in task.json's grids; the cost does not use it).
 std::vector<ExportedFile> ExportTask(const TrajectoryProblem& problem, const std::string& directory,
                                      const std::vector<std::vector<double>>& trajectories = {},
-                                     int threads = 2);
+                                     int threads = 2, bool stl = true);
 
 }  // namespace trajbench
