@@ -3,7 +3,7 @@
 
 # The plotting script travels inside the library (src/figures.h), so that an installed
 # trajbench needs no source tree. Editing the script re-runs CMake, which regenerates the source.
-set(figures_script ${PROJECT_SOURCE_DIR}/scripts/plots/make_figures.py)
+set(figures_script ${CMAKE_CURRENT_SOURCE_DIR}/src/make_figures.py)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${figures_script}
                                                                 src/figures_script.cc.in)
 file(READ ${figures_script} script)

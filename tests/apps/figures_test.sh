@@ -123,7 +123,7 @@ sys.exit(1 if bad else 0)
 PY
 
 # The script the binary carries and wrote into the folder is the repository's.
-source_script=$(dirname "$find_python")/plots/make_figures.py
+source_script=$(dirname "$0")/../../cli/src/make_figures.py
 cmp -s "$dir/figures/make_figures.py" "$source_script" ||
   fail "figures/make_figures.py differs from $source_script (rebuild trajbench)"
 

@@ -759,7 +759,7 @@ def write_page(out, manifest, report, figures, exports, colours):
     else:
         parts.append(f"<p>{html.escape(report.get('across_note') or 'Not computed.')}</p>")
     parts.append(anytime_html(out, figures.get("", {})))
-    parts.append("<p class=\"meta\">Made by scripts/plots/make_figures.py from manifest.json, "
+    parts.append("<p class=\"meta\">Made by figures/make_figures.py from manifest.json, "
                  "trials.jsonl, report.json, convergence.csv and export/; rerun it to restyle."
                  "</p></body></html>")
     page = out / "report.html"
