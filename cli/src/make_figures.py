@@ -715,8 +715,9 @@ def export_links(out, export_dir):
     files = sorted(p for p in export_dir.iterdir() if p.suffix in (".json", ".stl"))
     links = ", ".join(f'<a href="{html.escape(p.relative_to(out).as_posix())}">{p.name}</a>'
                       for p in files)
-    return (f"<p>Exports (cell sets as JSON, 3D boundaries as STL for Blender or ParaView, the "
-            f"best trajectories): {links}</p>")
+    has_stl = any(p.suffix == ".stl" for p in files)  # `--stl`: the STL export is opt-in
+    stl = "3D boundaries as STL for Blender or ParaView, " if has_stl else ""
+    return f"<p>Exports (cell sets as JSON, {stl}the best trajectories): {links}</p>"
 
 
 def write_page(out, manifest, report, figures, exports, colours):
