@@ -7,7 +7,7 @@
 #include "flags.h"
 #include "interrupt.h"
 #include "trajbench/core/error.h"
-#include "trajbench/harness/mpi.h"
+#include "trajbench/harness/detail/mpi.h"
 #include "trajbench/harness/runner.h"
 #include "trajbench/harness/shard.h"
 #include "trajbench/results/report.h"

@@ -3,7 +3,7 @@
 
 #include <stdexcept>
 
-#include "trajbench/harness/mpi.h"
+#include "trajbench/harness/detail/mpi.h"
 
 namespace trajbench::mpi {
 

@@ -1,4 +1,4 @@
-// The MPI path of `run`: the one file that includes <mpi.h> (harness/mpi.h has the contract).
+// The MPI path of `run`: the one file that includes <mpi.h> (harness/detail/mpi.h has the contract).
 //
 // Protocol, on MPI_COMM_WORLD: a worker sends a Reply (tag kReplyTag: a ReplyHeader, then the
 // payload's bytes) to rank 0, first with task.problem = -1 (ready), then one per task; rank 0
@@ -17,7 +17,7 @@
 #include <stdexcept>
 
 #include "trajbench/core/error.h"
-#include "trajbench/harness/mpi.h"
+#include "trajbench/harness/detail/mpi.h"
 
 namespace trajbench::mpi {
 namespace {

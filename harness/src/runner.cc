@@ -23,8 +23,8 @@
 #include "trajbench/core/json.h"
 #include "trajbench/core/rng.h"
 #include "trajbench/core/version.h"
-#include "trajbench/harness/mpi.h"
-#include "trajbench/harness/progress.h"
+#include "trajbench/harness/detail/mpi.h"
+#include "trajbench/harness/detail/progress.h"
 #include "trajbench/problems/committed_reference.h"
 
 namespace trajbench {

@@ -1,4 +1,4 @@
-#include "trajbench/harness/progress.h"
+#include "trajbench/harness/detail/progress.h"
 
 #include <gtest/gtest.h>
 
