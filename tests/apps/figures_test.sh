@@ -68,12 +68,14 @@ for name in names:
 sys.exit(1 if bad else 0)
 PY
 
-# The exports: every task's cell sets, STL for the 3D ones, the obstacle's image, and each
-# algorithm's best trial, whose values are the lowest of trials.jsonl.
-for f in tasks.json delta2d/C_theta.json delta3d/A_theta.stl delta3d/C_theta.stl \
-         delta3d/C_theta.json maze2d/free.json maze2d/best.json; do
+# The exports: every task's cell sets as JSON (no STL without --stl), the obstacle's image, and
+# each algorithm's best trial, whose values are the lowest of trials.jsonl.
+for f in tasks.json delta2d/C_theta.json delta3d/A_theta.json delta3d/C_theta.json \
+         maze2d/free.json maze2d/best.json; do
   [[ -s "$dir/export/$f" ]] || fail "no export/$f"
 done
+stl_files=$(find "$dir/export" -name '*.stl')
+[[ -z "$stl_files" ]] || fail "STL files without --stl: $stl_files"
 "$python" - "$dir" <<'PY' || fail "best trajectories"
 import json, pathlib, sys
 d = pathlib.Path(sys.argv[1])
@@ -145,9 +147,13 @@ stub=$scratch/python-without-matplotlib
 printf '#!/bin/sh\necho "ModuleNotFoundError: No module named matplotlib" >&2\nexit 1\n' >"$stub"
 chmod +x "$stub"
 copy=$scratch/run-copy
-out=$(TRAJBENCH_PYTHON=$stub "$bin" report "$copy" --figures 2>&1)
+out=$(TRAJBENCH_PYTHON=$stub "$bin" report "$copy" --figures --stl 2>&1)
 status=$?
 [[ $status -eq 0 ]] || fail "without matplotlib: exit $status (want 0)"
+# --stl: the 3D sets' boundaries too (the exports come before the script).
+for f in delta3d/A_theta.stl delta3d/C_theta.stl delta2d/A_P.stl; do
+  [[ -s "$copy/export/$f" ]] || fail "--stl: no export/$f"
+done
 for pattern in "figures: not made: no Python interpreter with matplotlib" \
                "apt-get install python3-matplotlib" "TRAJBENCH_PYTHON"; do
   grep -q -- "$pattern" <<<"$out" || fail "without matplotlib: no '$pattern' in: $out"
