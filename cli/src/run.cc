@@ -7,7 +7,7 @@
 #include "flags.h"
 #include "interrupt.h"
 #include "trajbench/core/error.h"
-#include "trajbench/harness/mpi.h"
+#include "trajbench/harness/detail/mpi.h"
 #include "trajbench/harness/runner.h"
 #include "trajbench/harness/shard.h"
 #include "trajbench/harness/suite.h"
@@ -125,16 +125,7 @@ Command AddRunCommand(CLI::App& app, const Registries& registries,
                            .plugins = plugins};
         std::exception_ptr error;
         try {
-          try {
-            spec = flags->Build();
-            // The registry's errors too ("algorithms[0] (es11): ..."), under the file's name.
-            ExperimentSpec(spec).Resolve(registries);
-          } catch (const InputError& e) {
-            throw InputError(flags->spec_file.empty() ||
-                                     std::string(e.what()).starts_with(flags->spec_file)
-                                 ? e.what()
-                                 : fmt::format("{}: {}", flags->spec_file, e.what()));
-          }
+          spec = flags->Build();
           if (!shard->empty()) control.shard = ParseShardFlag(*shard);
         } catch (...) {
           error = std::current_exception();

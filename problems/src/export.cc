@@ -178,11 +178,7 @@ template CellGrid<2> GridFromJson<2>(const nlohmann::json&);
 template CellGrid<3> GridFromJson<3>(const nlohmann::json&);
 
 nlohmann::json TaskToJson(const TrajectoryProblem& problem) {
-  nlohmann::json parameters = nlohmann::json::array();
-  for (const auto& p : problem.Describe()) {
-    parameters.push_back(
-        {{"name", p.name}, {"value", p.value}, {"unit", p.unit}, {"description", p.description}});
-  }
+  const nlohmann::json parameters = ToJson(problem.Describe());
   nlohmann::json grids = nlohmann::json::array();
   for (const auto& grid : problem.Grids()) {
     grids.push_back({{"name", grid.name},
@@ -229,7 +225,7 @@ nlohmann::json TrajectoryToJson(const TrajectoryProblem& problem, std::span<cons
 
 std::vector<ExportedFile> ExportTask(const TrajectoryProblem& problem, const std::string& directory,
                                      const std::vector<std::vector<double>>& trajectories,
-                                     int threads) {
+                                     int threads, bool stl) {
   namespace fs = std::filesystem;
   std::error_code error;
   fs::create_directories(directory, error);
@@ -268,6 +264,7 @@ std::vector<ExportedFile> ExportTask(const TrajectoryProblem& problem, const std
               {path(named.name + ".json"),
                fmt::format("{}: {} cells, {}", named.name, grid->Count(), named.description)});
           if constexpr (std::is_same_v<std::decay_t<decltype(*grid)>, CellGrid<3>>) {
+            if (!stl) return;
             const auto triangles = WriteBoundaryStl(*grid, path(named.name + ".stl"));
             files.push_back(
                 {path(named.name + ".stl"), fmt::format("{}: boundary, {} triangles ({})",
