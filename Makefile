@@ -6,6 +6,7 @@ BUILD ?= build/release
 SANITIZE_BUILD ?= build/sanitize
 FUZZ_BUILD ?= build/fuzz
 FUZZ_SECONDS ?= 60
+FUZZ_TARGETS ?= spec options trial_record result_folder merge shard
 TSAN_BUILD ?= build/tsan
 CLANG_CXX ?= clang++-14
 CMAKE_FLAGS ?=
@@ -38,9 +39,8 @@ SANITIZE_EXCLUDE ?=
 fuzz: setup
 	CXX=$(CLANG_CXX) cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DTRAJBENCH_FUZZ=ON -DTRAJBENCH_BUILD_TESTS=OFF -DTRAJBENCH_BUILD_BENCHMARKS=OFF $(CMAKE_FLAGS)
-	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_spec fuzz_options fuzz_trial_record \
-	  fuzz_result_folder
-	bash fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS) spec options trial_record result_folder
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target $(addprefix fuzz_,$(FUZZ_TARGETS))
+	bash fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
 # The threaded paths (batch evaluation, the runner's workers, progress) under ThreadSanitizer:
 # clang with LLVM's libomp and its TSan annotations (Archer); g++'s libgomp is not annotated and

@@ -1,5 +1,6 @@
 """Writes the fuzz targets' seed inputs, made of the real files: the committed baseline result
-folder (its manifest, its spec, its trial records and their options) and README's spec example.
+folder (its manifest, its spec, its trial records and their options) and README's spec example;
+for merge and the shard manifests, that folder cut into two shards as `run --shard K/2` writes them.
 
 usage: make_seeds.py SOURCE_DIR CORPUS_DIR   (CORPUS_DIR/NAME/ for each target; existing
 inputs are kept, so a corpus grows from run to run)
@@ -45,4 +46,27 @@ for i, line in enumerate(records):
           chr(i % 64 + 32) + "0" + ",".join(f"{k}={v}" for k, v in options.items()))
 write("result_folder", "baseline", manifest_text + "\n---\n" + "\n".join(records[:3]) + "\n")
 write("result_folder", "cut", manifest_text + "\n---\n" + records[0] + "\n" + records[1][:40])
+
+def shard_manifest(index, count):
+    return json.dumps(dict(manifest, shard={"index": index, "count": count}), indent=2)
+
+
+def merged_manifest():
+    inputs = [{"folder": f"shard-{k}", "shard": {"index": k, "count": 2}, "host": "node", "started_at":
+               manifest.get("started_at", "")} for k in range(2)]
+    return json.dumps(dict(manifest, merged_from=inputs), indent=2)
+
+
+write("result_folder", "shard", shard_manifest(1, 2) + "\n---\n" + records[1] + "\n")
+write("result_folder", "merged", merged_manifest() + "\n---\n" + "\n".join(records[:2]) + "\n")
+# merge: byte 0's low bit is --allow-incomplete; the two folders are split at a line "===".
+halves = [shard_manifest(k, 2) + "\n---\n" + "\n".join(records[k::2][:3]) + "\n" for k in range(2)]
+write("merge", "shards", "1" + halves[0] + "\n===\n" + halves[1])
+write("merge", "shards-strict", "0" + halves[0] + "\n===\n" + halves[1])
+write("merge", "overlap", "1" + halves[0] + "\n===\n" + halves[0])
+write("merge", "cut", "1" + halves[0] + "\n===\n" + halves[1][:-30])
+# shard: the --shard text; its lines are also SLURM_ARRAY_TASK_ID, _MIN and _COUNT.
+for name, text in [("k-of-n", "3/8"), ("auto", "auto"), ("slurm", "5\n1\n10"),
+                   ("slurm-no-min", "0\n\n4"), ("last", "999999/1000000")]:
+    write("shard", name, text)
 print(f"seeds: {len(specs)} specs, {len(records)} records in {corpus}")

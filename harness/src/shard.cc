@@ -61,12 +61,14 @@ Shard ShardFromSlurm(const std::function<std::optional<std::string>(const char*)
   const std::int64_t id = *number("SLURM_ARRAY_TASK_ID", true);
   const std::int64_t count = *number("SLURM_ARRAY_TASK_COUNT", true);
   const std::int64_t min = number("SLURM_ARRAY_TASK_MIN", false).value_or(0);
-  const std::int64_t index = id - min;
-  if (count < 1 || count > kMaxShards || index < 0 || index >= count) {
+  // Both are any int64 a user sets, so ID - MIN may not fit (fuzz/regressions/shard/).
+  std::int64_t index = 0;
+  const bool overflow = __builtin_sub_overflow(id, min, &index);
+  if (overflow || count < 1 || count > kMaxShards || index < 0 || index >= count) {
     throw InputError(fmt::format(
-        "--shard auto: SLURM_ARRAY_TASK_ID {} - SLURM_ARRAY_TASK_MIN {} = {} is not a shard of "
+        "--shard auto: SLURM_ARRAY_TASK_ID {} - SLURM_ARRAY_TASK_MIN {}{} is not a shard of "
         "SLURM_ARRAY_TASK_COUNT {} (0 .. {}): give the array as --array=0-{} without a step",
-        id, min, index, count, count - 1, count - 1));
+        id, min, overflow ? "" : fmt::format(" = {}", index), count, count - 1, count - 1));
   }
   return {static_cast<int>(index), static_cast<int>(count)};
 }

@@ -58,6 +58,24 @@ TEST(ShardFromSlurm, TakesTheArrayTaskAndCount) {
   }
   env.emplace("SLURM_ARRAY_TASK_COUNT", "four");
   EXPECT_THROW(ShardFromSlurm(lookup), InputError);
+  // ID - MIN beyond int64 (once a signed overflow, UBSan under fuzz_shard): refused, and the
+  // message shows both values as given, without a wrapped difference.
+  env = {{"SLURM_ARRAY_TASK_ID", "-9000000000000000000"},
+         {"SLURM_ARRAY_TASK_MIN", "9000000000000000000"},
+         {"SLURM_ARRAY_TASK_COUNT", "4"}};
+  try {
+    ShardFromSlurm(lookup);
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("SLURM_ARRAY_TASK_ID -9000000000000000000 - SLURM_ARRAY_TASK_MIN "
+                           "9000000000000000000 is not a shard"),
+              std::string::npos)
+        << message;
+  }
+  env.at("SLURM_ARRAY_TASK_ID") = "9223372036854775807";
+  env.at("SLURM_ARRAY_TASK_MIN") = "-1";
+  EXPECT_THROW(ShardFromSlurm(lookup), InputError);
 }
 
 TEST(AssignShards, GivesEachTaskOneShardAndBalancesTheExpectedCost) {
