@@ -28,3 +28,10 @@ trajbench_warnings(trajbench_reference3d)
 add_executable(trajbench_schedule_sim schedule_sim.cc)
 target_link_libraries(trajbench_schedule_sim PRIVATE trajbench::harness)
 trajbench_warnings(trajbench_schedule_sim)
+
+# Every program here on the command line: --help, a missing or bad argument (exit 2, a message).
+if(TRAJBENCH_BUILD_TESTS)
+  add_test(NAME bench_args
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/apps/bench_args_test.sh
+                   $<TARGET_FILE_DIR:trajbench_bench> ${PROJECT_SOURCE_DIR}/experiments/baselines/paper-quick)
+endif()

@@ -48,4 +48,11 @@ BENCHMARK(BM_SphereBatchThroughEvaluator);
 }  // namespace
 }  // namespace trajbench
 
-BENCHMARK_MAIN();
+// BENCHMARK_MAIN, but an unknown flag is bad input (exit 2, as every trajbench program), not 1.
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -3,6 +3,7 @@
 // it to measure the protocol's own cost per evaluation, which a client that does little else
 // leaves visible.
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -39,7 +40,27 @@ std::uint64_t SplitMix64(std::uint64_t& state) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const long long batch = argc > 1 ? std::atoll(argv[1]) : 100;
+  if (argc > 1 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
+    std::printf(
+        "usage: trajbench_external_client [BATCH]\n"
+        "  random search over the ask/tell protocol on stdin/stdout (algorithms/EXTERNAL.md), in\n"
+        "  batches of BATCH points (1 to 1000000, default 100); run by the external algorithm\n");
+    return 0;
+  }
+  long long batch = 100;
+  if (argc > 2) {
+    std::fprintf(stderr, "error: one argument at most, BATCH; see --help\n");
+    return 2;
+  }
+  if (argc == 2) {
+    char* end = nullptr;
+    errno = 0;
+    batch = std::strtoll(argv[1], &end, 10);
+    if (end == argv[1] || *end != '\0' || errno != 0 || batch < 1 || batch > 1000000) {
+      std::fprintf(stderr, "error: BATCH = \"%s\": must be an integer in [1, 1000000]\n", argv[1]);
+      return 2;
+    }
+  }
   char* line = nullptr;
   std::size_t capacity = 0;
   if (getline(&line, &capacity, stdin) < 0) return 1;

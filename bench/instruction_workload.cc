@@ -142,8 +142,13 @@ std::function<double()> Prepare(const Section& section, const Registries& regist
 
 int main(int argc, char** argv) {
   const std::vector<Section> sections = Sections();
-  if (argc != 2 || std::strcmp(argv[1], "--help") == 0) {
-    std::fprintf(stderr, "usage: trajbench_workload --list | --compiler | SECTION\n");
+  constexpr const char* kUsage = "usage: trajbench_workload --list | --compiler | SECTION\n";
+  if (argc == 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
+    std::printf("%s", kUsage);
+    return 0;
+  }
+  if (argc != 2) {
+    std::fprintf(stderr, "%s", kUsage);
     return 2;
   }
   if (std::strcmp(argv[1], "--compiler") == 0) {

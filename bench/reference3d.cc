@@ -8,16 +8,41 @@
 #include <fmt/ranges.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <exception>
-#include <sstream>
 #include <string>
 
 #include "trajbench/core/error.h"
+#include "trajbench/core/json.h"
+#include "trajbench/core/parse.h"
 #include "trajbench/problems/register.h"
 #include "trajbench/reference/solve3d.h"
 
+namespace {
+
+constexpr const char* kUsage =
+    "usage: trajbench_reference3d [TIME_LIMIT_S] [--threads T] [--x v1,...,v9]\n"
+    "                             [--options PROBLEM_OPTIONS_JSON]\n"
+    "  the certified-bracket solve of delta3d: LB <= F'* <= UB, with progress on stderr\n";
+
+double RealArgument(const std::string& name, const std::string& text) {
+  const auto value = trajbench::ParseFiniteReal(text);
+  if (!value) {
+    throw trajbench::InputError(fmt::format("{} = \"{}\": must be a finite number", name, text));
+  }
+  return *value;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace trajbench;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+      fmt::print("{}", kUsage);
+      return 0;
+    }
+  }
   try {
     ReferenceOptions options;
     Reference3dSettings settings;
@@ -29,15 +54,26 @@ int main(int argc, char** argv) {
         return argv[++i];
       };
       if (arg == "--threads") {
-        options.threads = std::stoi(value());
+        const std::string text = value();
+        const auto threads = ParseInteger<int>(text);
+        if (!threads || *threads < 1 || *threads > 1024) {  // trajbench's bound (kMaxThreads)
+          throw InputError(
+              fmt::format("--threads = \"{}\": must be an integer in [1, 1024]", text));
+        }
+        options.threads = *threads;
       } else if (arg == "--x") {
-        std::stringstream items(value());
-        for (std::string item; std::getline(items, item, ',');)
-          settings.initial_x.push_back(std::stod(item));
+        for (const std::string& item : SplitListText(value()))
+          settings.initial_x.push_back(RealArgument("--x", item));
       } else if (arg == "--options") {
-        problem_options = nlohmann::json::parse(value());
+        problem_options = ParseJson(value(), "--options");
+      } else if (arg.starts_with("-") && !ParseFiniteReal(arg)) {
+        throw InputError(fmt::format(
+            "unknown option '{}'; valid: TIME_LIMIT_S, --threads, --x, --options, --help", arg));
       } else {
-        options.time_limit_seconds = std::stod(arg);
+        options.time_limit_seconds = RealArgument("TIME_LIMIT_S", arg);
+        if (options.time_limit_seconds <= 0) {
+          throw InputError(fmt::format("TIME_LIMIT_S = \"{}\": must be > 0", arg));
+        }
       }
     }
     ProblemRegistry registry("problem");
@@ -62,7 +98,7 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "error: {}\n", e.what());
     return 2;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
-    return 1;
+    fmt::print(stderr, "internal error: {}\n", e.what());
+    return 70;
   }
 }

@@ -15,12 +15,16 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
+#include <exception>
 #include <functional>
 #include <map>
 #include <queue>
 #include <string>
 #include <vector>
 
+#include "trajbench/core/error.h"
+#include "trajbench/core/parse.h"
 #include "trajbench/harness/shard.h"
 #include "trajbench/results/result_folder.h"
 
@@ -61,32 +65,43 @@ double StaticMakespan(const std::vector<Trial>& trials, int shards) {
   return *std::max_element(load.begin(), load.end());
 }
 
-}  // namespace
+constexpr const char* kUsage =
+    "usage: trajbench_schedule_sim RESULT_FOLDER [--repeat R] [--scale-to FOLDER] [RANKS...]\n"
+    "  simulates the dynamic MPI scheduler and the static shards on the folder's trial times;\n"
+    "  R >= 1 copies of the trials (default 1), RANKS each >= 2 (default 8 64 512)\n";
 
-int main(int argc, char** argv) {
-  if (argc < 2) {
-    fmt::print(stderr, "usage: {} RESULT_FOLDER [--repeat R] [--scale-to FOLDER] [RANKS...]\n",
-               argv[0]);
-    return 2;
+// A whole number in [min, 1000000] as given on the command line, or InputError naming it.
+int CountArgument(const std::string& name, const std::string& text, int min) {
+  const auto value = trajbench::ParseInteger<int>(text);
+  if (!value || *value < min || *value > 1000000) {
+    throw trajbench::InputError(
+        fmt::format("{} = \"{}\": must be an integer in [{}, 1000000]", name, text, min));
   }
+  return *value;
+}
+
+int Simulate(int argc, char** argv) {
   int repeat = 1;
   std::string scale_to;
   std::vector<int> ranks;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--repeat" && i + 1 < argc) {
-      repeat = std::atoi(argv[++i]);
-    } else if (arg == "--scale-to" && i + 1 < argc) {
-      scale_to = argv[++i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw trajbench::InputError(fmt::format("{} needs a value", arg));
+      return argv[++i];
+    };
+    if (arg == "--repeat") {
+      repeat = CountArgument("--repeat", value(), 1);
+    } else if (arg == "--scale-to") {
+      scale_to = value();
+    } else if (arg.starts_with("-") && !trajbench::ParseInteger<int>(arg)) {
+      throw trajbench::InputError(
+          fmt::format("unknown option '{}'; valid: --repeat R, --scale-to FOLDER, --help", arg));
     } else {
-      ranks.push_back(std::atoi(argv[i]));
+      ranks.push_back(CountArgument("rank count", arg, 2));
     }
   }
   if (ranks.empty()) ranks = {8, 64, 512};
-  if (repeat < 1 || std::any_of(ranks.begin(), ranks.end(), [](int n) { return n < 2; })) {
-    fmt::print(stderr, "--repeat must be >= 1 and each rank count >= 2\n");
-    return 2;
-  }
   const trajbench::ResultFolder folder = trajbench::LoadResultFolder(argv[1]);
   std::map<std::string, double> cost_of;  // per problem label: budget x dimension
   for (std::size_t p = 0; p < folder.info.problems.size(); ++p) {
@@ -141,4 +156,32 @@ int main(int argc, char** argv) {
                100 * bound / fixed);
   }
   return 0;
+}
+
+}  // namespace
+
+// Exit codes as trajbench's: 0 done, 2 bad input, 3 a folder that cannot be read, 70 a bug.
+int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+      fmt::print("{}", kUsage);
+      return 0;
+    }
+  }
+  if (argc < 2) {
+    fmt::print(stderr, "{}", kUsage);
+    return 2;
+  }
+  try {
+    return Simulate(argc, argv);
+  } catch (const trajbench::InputError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 2;
+  } catch (const trajbench::IoError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "internal error: {}\n", e.what());
+    return 70;
+  }
 }
