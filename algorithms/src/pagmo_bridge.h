@@ -14,9 +14,11 @@
 // - Everything runs in the trial's thread: no bfe, and the problem says
 //   thread_safety::none, so pagmo never calls it from another thread; the thread count
 //   changes nothing.
-// - The generation count is the remaining budget (every generation costs at least one
-//   evaluation), so the budget is the cap that stops the run, exactly at its last
-//   evaluation; evolve() returning before that means a pagmo stopping rule fired (ftol, xtol).
+// - The generation count covers the remaining budget (GenerationsFor: ceil(remaining /
+//   population) where every generation evaluates the population, else the remaining budget,
+//   as every generation costs at least one evaluation), so the budget is the cap that stops
+//   the run, exactly at its last evaluation; evolve() returning before that means a pagmo
+//   stopping rule fired (ftol, xtol).
 
 #include <fmt/format.h>
 
@@ -99,34 +101,61 @@ inline pagmo::population FirstPopulation(const std::string& name, int size,
   return population;
 }
 
-// The generation count that covers the rest of the budget (each generation costs >= 1).
-inline unsigned GenerationsFor(const Evaluator& evaluator) {
+// The generation count that covers the rest of the budget. `per_generation` > 0: every
+// generation evaluates exactly that many points (sga, gwo: the population), so the count is
+// ceil(remaining / per_generation): the last generation ends at the budget's last evaluation or
+// is cut inside, and pagmo never runs the selection and variation of a generation that cannot
+// be evaluated; schedules over pagmo's `gen` (gwo's a, from 2 down to 0) span the run. 0: only
+// "each generation costs >= 1" is known, so the count is the remaining budget.
+inline unsigned GenerationsFor(std::int64_t remaining, std::int64_t per_generation) {
+  const std::int64_t count =
+      per_generation > 0 ? (remaining + per_generation - 1) / per_generation : remaining;
   return static_cast<unsigned>(
-      std::clamp<std::int64_t>(evaluator.remaining(), 1, std::numeric_limits<unsigned>::max()));
+      std::clamp<std::int64_t>(count, 1, std::numeric_limits<unsigned>::max()));
 }
+
+// How a peer's evolve() spends evaluations, for its generation count and its loop.
+struct PagmoPacing {
+  // evolve() is one fixed-length pass (simulated annealing: one annealing schedule): call it
+  // again until the budget is spent.
+  bool repeat = false;
+  // Every generation evaluates exactly the population (sga, gwo): GenerationsFor's
+  // per_generation.
+  bool population_per_generation = false;
+};
 
 // One pagmo algorithm as a trajbench Algorithm. `Options` has `population` and Bind();
 // `make(options, generations, seed)` builds the pagmo algorithm (a UDA with evolve()).
-// `repeat` calls evolve() again until the budget is spent, for algorithms whose evolve() is one
-// fixed-length pass (simulated annealing: one annealing schedule).
 template <typename Options, typename Make>
 class PagmoPeer final : public Algorithm {
  public:
-  PagmoPeer(std::string name, const Options& options, Make make, bool repeat)
-      : name_(std::move(name)), options_(options), make_(std::move(make)), repeat_(repeat) {}
+  PagmoPeer(std::string name, const Options& options, Make make, PagmoPacing pacing)
+      : name_(std::move(name)), options_(options), make_(std::move(make)), pacing_(pacing) {}
 
   std::string_view name() const override { return name_; }
+
+  // FirstPopulation's refusal, before any trial: the whole population is evaluated first.
+  void ValidateBudget(const Problem& /*problem*/, std::int64_t budget) const override {
+    if (options_.population <= budget) return;
+    throw InputError(fmt::format(
+        "{}.population = {}: needs a budget of at least {} evaluations, and the budget is {}: "
+        "pagmo evaluates the whole population before its first generation; lower the "
+        "population or raise the budget",
+        name_, options_.population, options_.population, budget));
+  }
 
  protected:
   Termination Search(SearchContext& context) override {
     pagmo::population population = FirstPopulation(name_, options_.population, context);
     const unsigned algorithm_seed = PagmoSeed(context.rng);
-    auto algorithm = make_(options_, GenerationsFor(context.evaluator), algorithm_seed);
+    const std::int64_t per_generation = pacing_.population_per_generation ? options_.population : 0;
+    auto algorithm = make_(options_, GenerationsFor(context.evaluator.remaining(), per_generation),
+                           algorithm_seed);
     do {
       const std::int64_t before = context.evaluator.used();
       population = algorithm.evolve(std::move(population));
       if (context.evaluator.used() == before) break;  // nothing more to do
-    } while (repeat_ && !context.evaluator.exhausted());
+    } while (pacing_.repeat && !context.evaluator.exhausted());
     // evolve() returned before the budget ran out: one of pagmo's stopping rules fired.
     return context.evaluator.exhausted() ? Termination::kBudgetExhausted : Termination::kConverged;
   }
@@ -135,16 +164,16 @@ class PagmoPeer final : public Algorithm {
   std::string name_;
   Options options_;
   Make make_;
-  bool repeat_;
+  PagmoPacing pacing_;
 };
 
 // Registers one pagmo peer: `name` ("pagmo-de"), a one-line description, and the builder.
 template <typename Options, typename Make>
 void AddPagmoPeer(AlgorithmRegistry& registry, const std::string& name, std::string description,
-                  Make make, bool repeat = false) {
+                  Make make, PagmoPacing pacing = {}) {
   registry.Add(MakeEntry<Algorithm, Options>(
-      name, std::move(description), [name, make, repeat](const Options& options) {
-        return std::make_unique<PagmoPeer<Options, Make>>(name, options, make, repeat);
+      name, std::move(description), [name, make, pacing](const Options& options) {
+        return std::make_unique<PagmoPeer<Options, Make>>(name, options, make, pacing);
       }));
 }
 

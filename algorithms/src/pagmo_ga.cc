@@ -64,13 +64,14 @@ struct SeaOptions {
 }  // namespace
 
 void RegisterPagmoGenetic(AlgorithmRegistry& registry) {
-  AddPagmoPeer<SgaOptions>(registry, "pagmo-sga",
-                           "pagmo2 simple genetic algorithm (generational, elitist)",
-                           [](const SgaOptions& o, unsigned generations, unsigned seed) {
-                             return pagmo::sga(generations, o.cr, o.eta_c, o.m, o.param_m,
-                                               static_cast<unsigned>(o.param_s), o.crossover,
-                                               o.mutation, o.selection, seed);
-                           });
+  AddPagmoPeer<SgaOptions>(
+      registry, "pagmo-sga", "pagmo2 simple genetic algorithm (generational, elitist)",
+      [](const SgaOptions& o, unsigned generations, unsigned seed) {
+        return pagmo::sga(generations, o.cr, o.eta_c, o.m, o.param_m,
+                          static_cast<unsigned>(o.param_s), o.crossover, o.mutation, o.selection,
+                          seed);
+      },
+      PagmoPacing{.population_per_generation = true});
   AddPagmoPeer<SeaOptions>(
       registry, "pagmo-sea",
       "pagmo2 simple evolutionary algorithm ((N+1)-EA, one mutant per generation)",

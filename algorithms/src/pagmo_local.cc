@@ -77,7 +77,7 @@ void RegisterPagmoLocal(AlgorithmRegistry& registry) {
                                           static_cast<unsigned>(o.n_range_adj),
                                           static_cast<unsigned>(o.bin_size), o.start_range, seed);
       },
-      /*repeat=*/true);
+      PagmoPacing{.repeat = true});
   AddPagmoPeer<HarmonyOptions>(
       registry, "pagmo-ihs", "pagmo2 improved harmony search (one new harmony per generation)",
       [](const HarmonyOptions& o, unsigned generations, unsigned seed) {

@@ -29,6 +29,20 @@ class StagedRefinement final : public Algorithm {
   // Each stage runs the wrapped algorithm in the same number of variables.
   void Validate(const Problem& problem) const override { inner_->Validate(problem); }
 
+  // The first stage gets the least: a fixed share (the wrapped algorithm's own count, which
+  // needs no check) or the budget / stages, as Search hands it out.
+  void ValidateBudget(const Problem& problem, std::int64_t budget) const override {
+    if (inner_->EvaluationsPerRun(problem.dimension())) return;
+    const std::int64_t first_share = std::max<std::int64_t>(budget / options_.stages, 1);
+    try {
+      inner_->ValidateBudget(problem, first_share);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format(
+          "{} (staged.stages = {}: the first stage gets budget / stages = {} of the {})", e.what(),
+          options_.stages, first_share, budget));
+    }
+  }
+
  protected:
   Termination Search(SearchContext& context) override {
     Evaluator& evaluator = context.evaluator;

@@ -84,8 +84,8 @@ std::vector<std::unique_ptr<Problem>> BuildProblems(const ExperimentSpec& spec,
   return problems;
 }
 
-// Every algorithm's options checked against every problem, before the folder is touched:
-// "algorithms[3] (CRS2) on problems[0] (delta2d): crs2.population = 1: ...".
+// Every algorithm's options checked against every problem and its budget, before the folder
+// is touched: "algorithms[3] (CRS2) on problems[0] (delta2d): crs2.population = 1: ...".
 void ValidateAgainstProblems(const ExperimentSpec& spec,
                              const std::vector<std::unique_ptr<Problem>>& problems,
                              const Registries& registries) {
@@ -93,7 +93,9 @@ void ValidateAgainstProblems(const ExperimentSpec& spec,
     for (std::size_t p = 0; p < spec.problems.size(); ++p) {
       const auto& algorithm = spec.algorithms[a];
       try {
-        CreateAlgorithm(registries, algorithm, spec.problems[p].label)->Validate(*problems[p]);
+        const auto created = CreateAlgorithm(registries, algorithm, spec.problems[p].label);
+        created->Validate(*problems[p]);
+        created->ValidateBudget(*problems[p], spec.BudgetFor(spec.problems[p]));
       } catch (const InputError& e) {
         throw InputError(fmt::format("algorithms[{}] ({}) on problems[{}] ({}): {}", a,
                                      algorithm.label, p, spec.problems[p].label, e.what()));

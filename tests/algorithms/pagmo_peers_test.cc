@@ -166,6 +166,27 @@ TEST(PagmoPeers, SayWhenThePopulationIsLargerThanTheBudget) {
   EXPECT_EQ(sphere.calls(), 0);
 }
 
+// The same refusal before any trial (the harness calls ValidateBudget with each problem's
+// budget), for every peer: a population of 8 needs a budget of 8.
+TEST(PagmoPeers, RefuseAPopulationLargerThanTheBudgetBeforeTheRun) {
+  const ScriptedSphere sphere;
+  for (const auto& name : Peers().Names()) {
+    auto algorithm = Peers().Create(name, {{"population", 8}});
+    EXPECT_NO_THROW(algorithm->ValidateBudget(sphere, 8)) << name;
+    try {
+      algorithm->ValidateBudget(sphere, 7);
+      ADD_FAILURE() << name << ": accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                name +
+                    ".population = 8: needs a budget of at least 8 evaluations, and the "
+                    "budget is 7: pagmo evaluates the whole population before its first "
+                    "generation; lower the population or raise the budget");
+    }
+  }
+  EXPECT_EQ(sphere.calls(), 0);
+}
+
 // pagmo's own ranges, refused by trajbench's rules with the option and the range.
 TEST(PagmoPeers, RefuseOptionsOutsidePagmosRanges) {
   const struct {

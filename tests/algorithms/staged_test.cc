@@ -29,6 +29,10 @@ class Probe final : public Algorithm {
     if (points_per_run_ == 0) return {};
     return points_per_run_;
   }
+  // Needs 100 evaluations to start, as a pagmo peer with a population of 100.
+  void ValidateBudget(const Problem&, std::int64_t budget) const override {
+    if (budget < 100) throw InputError("probe needs 100, the budget is " + std::to_string(budget));
+  }
 
  protected:
   Termination Search(SearchContext& context) override {
@@ -122,6 +126,25 @@ TEST(Staged, SplitsTheBudgetEquallyForAnAlgorithmWithoutItsOwnCount) {
   EXPECT_EQ(result.evaluations, 1001);
   EXPECT_EQ(result.termination, Termination::kBudgetExhausted);
   EXPECT_FALSE(staged->EvaluationsPerRun(2).has_value());
+}
+
+TEST(Staged, ChecksTheFirstStagesShareAgainstTheWrappedAlgorithm) {
+  std::vector<StageRecord> stages;
+  const CornerSphere problem;
+  auto staged = MakeStaged(std::make_unique<Probe>(&stages), {.stages = 4});
+  EXPECT_NO_THROW(staged->ValidateBudget(problem, 400));  // 100 per stage
+  try {
+    staged->ValidateBudget(problem, 399);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "probe needs 100, the budget is 99 (staged.stages = 4: the first stage gets "
+                 "budget / stages = 99 of the 399)");
+  }
+  // A wrapped algorithm with its own count gets that count per stage, whatever the budget.
+  auto fixed = MakeStaged(std::make_unique<Probe>(&stages, 20), {.stages = 4});
+  EXPECT_NO_THROW(fixed->ValidateBudget(problem, 10));
+  EXPECT_TRUE(stages.empty());  // nothing ran
 }
 
 TEST(Staged, StopsAtTheBudgetEvenMidStage) {

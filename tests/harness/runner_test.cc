@@ -134,6 +134,73 @@ TEST(RunExperiment, ChecksOptionsAgainstEachProblemBeforeAnyTrial) {
   EXPECT_EQ(RunExperiment(spec, Registries::Builtin()).size(), 2u);
 }
 
+TEST(RunExperiment, RefusesAPagmoPopulationLargerThanTheBudgetBeforeAnyTrial) {
+  // Once refused only at each trial's start (a failed trial per seed); now before the folder.
+  auto spec = SmallSpec();
+  spec.budget = 30;
+  spec.algorithms = {{"random"}, {"pagmo-sade", "SaDE", {{"population", 50}}}};
+  const std::string expected =
+      "algorithms[1] (SaDE) on problems[0] (sphere): pagmo-sade.population = 50: needs a "
+      "budget of at least 50 evaluations, and the budget is 30: pagmo evaluates the whole "
+      "population before its first generation; lower the population or raise the budget";
+  try {
+    RunExperiment(spec, Registries::Builtin());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), expected);
+  }
+  ScratchDir dir;
+  EXPECT_THROW(RunExperimentToFolder(spec, Registries::Builtin(), dir.path, {.quiet = true}),
+               InputError);
+  EXPECT_FALSE(std::filesystem::exists(dir.path));
+  // A problem's own budget is the one checked: enough on rastrigin3, too little on sphere.
+  spec.budget = 1000;
+  spec.problems[0].budget = 49;
+  try {
+    RunExperiment(spec, Registries::Builtin());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("on problems[0] (sphere): pagmo-sade.population = 50: "
+                                         "needs a budget of at least 50 evaluations, and the "
+                                         "budget is 49"),
+              std::string::npos)
+        << e.what();
+  }
+  // budget_from: the budget it resolves to is the one checked (GA: 10 + 2 * 3 * 5 = 40).
+  spec.problems[0].budget = 0;
+  spec.algorithms = {{"ga", "GA", {{"population", 10}, {"generations", 5}, {"crossovers", 3}}},
+                     {"pagmo-sade", "SaDE", {{"population", 50}}}};
+  spec.budget_from = "GA";
+  try {
+    RunExperiment(spec, Registries::Builtin());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("and the budget is 40:"), std::string::npos) << e.what();
+  }
+  // Staged: the first stage's share, budget / stages, must hold the population.
+  spec.budget_from.clear();
+  spec.budget = 150;
+  spec.algorithms = {{"pagmo-sade", "SaDE", {{"population", 50}}}};
+  spec.algorithms[0].staged = {{"stages", 4}};
+  try {
+    RunExperiment(spec, Registries::Builtin());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("the budget is 37: pagmo evaluates"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("(staged.stages = 4: the first stage gets budget / "
+                                         "stages = 37 of the 150)"),
+              std::string::npos)
+        << e.what();
+  }
+  // A population equal to the budget runs.
+  spec.algorithms = {{"pagmo-sade", "SaDE", {{"population", 50}}}};
+  spec.budget = 50;
+  spec.trials = 1;
+  for (const auto& record : RunExperiment(spec, Registries::Builtin()))
+    EXPECT_EQ(record.result.evaluations, 50) << record.result.message;
+}
+
 TEST(RunExperimentToFolder, WritesManifestAndOneLinePerTrial) {
   ScratchDir dir;
   const RunOutcome outcome =

@@ -77,6 +77,13 @@ class Algorithm {
   // throws InputError naming the option, its value and the constraint. The default accepts.
   virtual void Validate(const Problem& /*problem*/) const {}
 
+  // Checks, before any trial runs, that a run within `budget` evaluations on `problem` can
+  // take its first step, for algorithms that must evaluate several points first (a pagmo peer
+  // evaluates its whole population before its first generation): throws InputError naming the
+  // option, its value, the budget and the minimum. The harness calls it with each problem's
+  // budget, after Validate. The default accepts.
+  virtual void ValidateBudget(const Problem& /*problem*/, std::int64_t /*budget*/) const {}
+
  protected:
   virtual Termination Search(SearchContext& context) = 0;
 };
