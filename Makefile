@@ -11,7 +11,7 @@ TSAN_BUILD ?= build/tsan
 CLANG_CXX ?= clang++-14
 CMAKE_FLAGS ?=
 
-.PHONY: demo test sanitize fuzz tsan bench build setup format clean references
+.PHONY: demo test sanitize sanitize-build fuzz tsan bench build setup format clean references
 
 # The main job: the paper's three experiments at the quick scale (replaces out/paper-quick).
 demo: build
@@ -21,12 +21,14 @@ demo: build
 test: build
 	ctest --test-dir $(BUILD) -j $(JOBS) --output-on-failure
 
-# The test suite built with AddressSanitizer and UndefinedBehaviorSanitizer.
-sanitize: setup
+# The test suite built with AddressSanitizer and UndefinedBehaviorSanitizer (sanitize-build
+# builds it only, so that .ci/run can time the build and the tests apart).
+sanitize-build: setup
 	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTRAJBENCH_SANITIZE=ON \
 	  -DTRAJBENCH_BUILD_BENCHMARKS=OFF -DTRAJBENCH_TEST_INSTALL=OFF \
 	  -DTRAJBENCH_BUILD_PYTHON=OFF $(CMAKE_FLAGS)
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+sanitize: sanitize-build
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(SANITIZE_BUILD) -j $(JOBS) --output-on-failure \
 	  $(if $(SANITIZE_EXCLUDE),-E '$(SANITIZE_EXCLUDE)')
@@ -44,8 +46,9 @@ fuzz: setup
 
 # The threaded paths (batch evaluation, the runner's workers, progress) under ThreadSanitizer:
 # clang with LLVM's libomp and its TSan annotations (Archer); g++'s libgomp is not annotated and
-# gives false reports. Any report fails the run.
-TSAN_TESTS ?= Evaluator.*:Problem.Batch*:RunExperiment*:Progress.*
+# gives false reports. Any report fails the run. The trajectory task's batch test covers the
+# threads' segment memos (thread-local, problems/src/trajectory_problem.cc).
+TSAN_TESTS ?= Evaluator.*:Problem.Batch*:RunExperiment*:Progress.*:GridTrajectoryProblem.EvaluateAllocatesNothingAndIsThreadSafe
 tsan: setup
 	CXX=$(CLANG_CXX) cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DTRAJBENCH_TSAN=ON -DTRAJBENCH_BUILD_BENCHMARKS=OFF -DTRAJBENCH_TEST_INSTALL=OFF $(CMAKE_FLAGS)

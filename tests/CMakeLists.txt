@@ -94,6 +94,16 @@ target_include_directories(trajbench_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli/src
 target_compile_definitions(trajbench_tests PRIVATE
   TRAJBENCH_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins")
 
+# Tests, or the parts of tests, that run no compiled code of this tree (Python over source
+# files, a plotting script rerun) run in the release tree only: a sanitizer tree (ASan, TSan)
+# would repeat them to the byte.
+set(TRAJBENCH_PLAIN_TREE ON)
+set(TRAJBENCH_TREE_KIND "")
+if(TRAJBENCH_SANITIZE OR TRAJBENCH_TSAN)
+  set(TRAJBENCH_PLAIN_TREE OFF)
+  set(TRAJBENCH_TREE_KIND sanitized)
+endif()
+
 # The command line: exit codes and messages (tests/apps/cli_test.sh).
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:trajbench>)
 # --plugin through the command line: refusals, the manifest, --resume, report, compare.
@@ -102,7 +112,8 @@ add_test(NAME cli_plugins COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/plugin_t
 
 # report --figures (tests/apps/figures_test.sh); skipped (77) without a matplotlib interpreter.
 add_test(NAME figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/figures_test.sh
-                              $<TARGET_FILE:trajbench> ${PROJECT_SOURCE_DIR}/scripts/find_python.sh)
+                              $<TARGET_FILE:trajbench> ${PROJECT_SOURCE_DIR}/scripts/find_python.sh
+                              ${TRAJBENCH_TREE_KIND})
 set_tests_properties(figures PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # The anytime analysis against numpy (tests/results/anytime_check.sh); skipped (77) without numpy.
@@ -112,9 +123,11 @@ add_test(NAME anytime_numpy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results/any
 set_tests_properties(anytime_numpy PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
 # README shows examples/my-algorithm's files verbatim (tests/install/readme_sync.py).
-add_test(NAME readme_example COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/install/readme_sync.py
-                                     ${PROJECT_SOURCE_DIR}/README.md
-                                     ${PROJECT_SOURCE_DIR}/examples/my-algorithm)
+if(TRAJBENCH_PLAIN_TREE)
+  add_test(NAME readme_example
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/install/readme_sync.py
+                   ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/examples/my-algorithm)
+endif()
 
 # README's walkthrough against the installed package: install into a scratch prefix, build
 # examples/my-algorithm with find_package(trajbench) (plugin, own main, conformance test), run
@@ -126,13 +139,16 @@ if(TRAJBENCH_TEST_INSTALL)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/example_test.sh ${PROJECT_BINARY_DIR}
                    ${PROJECT_SOURCE_DIR}/examples/my-algorithm ${CMAKE_COMMAND}
                    ${PROJECT_SOURCE_DIR}/scripts/find_python.sh)
-  set_tests_properties(install_example PROPERTIES TIMEOUT 900 RUN_SERIAL ON)
+  set_tests_properties(install_example PROPERTIES TIMEOUT 900 RUN_SERIAL ON ENVIRONMENT
+                       "TRAJBENCH_EXAMPLE_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
 endif()
 
 # scripts/compare_benchmarks.py on synthetic Google Benchmark JSON files.
-add_test(NAME compare_benchmarks
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/compare_benchmarks_test.sh
-                 ${PROJECT_SOURCE_DIR}/scripts/compare_benchmarks.py)
+if(TRAJBENCH_PLAIN_TREE)
+  add_test(NAME compare_benchmarks
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/compare_benchmarks_test.sh
+                   ${PROJECT_SOURCE_DIR}/scripts/compare_benchmarks.py)
+endif()
 
 # The Python package (tests/python/module_test.py), with the interpreter it was built for.
 # Skipped (77) with the reason when no interpreter has numpy; a failure when one has numpy

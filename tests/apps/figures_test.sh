@@ -2,11 +2,15 @@
 # `trajbench report DIR --figures`: the figures (valid PNG and SVG, one per expected plot), the
 # tasks' exports, report.html (it references only files that exist, nothing on the network),
 # deterministic output, and a clear message rather than a traceback without matplotlib.
-# usage: figures_test.sh path/to/trajbench path/to/scripts/find_python.sh
+# usage: figures_test.sh path/to/trajbench path/to/scripts/find_python.sh [sanitized]
 # Exits 77 (ctest's SKIP_RETURN_CODE) when no interpreter on this machine has matplotlib.
+# `sanitized` (the ASan and TSan trees) leaves out the checks that run no compiled code (the
+# script rerun for determinism, the script alone without matplotlib): the release tree runs
+# them, and a sanitizer would repeat them to the byte.
 set -u
 bin=$1
 find_python=$2
+sanitized=$([[ ${3:-} == sanitized ]] && echo 1 || echo 0)
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
@@ -129,6 +133,7 @@ cmp -s "$dir/figures/make_figures.py" "$source_script" ||
 
 # Deterministic: the script, rerun on the same files, writes the same bytes (SVG only, to keep
 # the test short; the PNGs are drawn by the same Agg pipeline without a date).
+if [[ $sanitized -eq 0 ]]; then
 cp -r "$dir/figures" "$scratch/first"
 cp "$dir/report.html" "$scratch/first/"
 "$python" "$dir/figures/make_figures.py" "$dir" --formats svg >/dev/null ||
@@ -139,6 +144,9 @@ done
 # The page of an SVG-only run shows the SVGs; with the first run's PNGs it was the same text.
 sed 's/\.svg"/.png"/g' "$dir/report.html" | cmp -s - "$scratch/first/report.html" ||
   fail "report.html differs on a rerun"
+else
+  echo "sanitized tree: the rerun of make_figures.py is the release tree's check"
+fi
 
 # No matplotlib: the tables are written, a message says how to get the figures, exit 0.
 stub=$scratch/python-without-matplotlib
@@ -157,7 +165,9 @@ grep -q -e "Traceback" -e "ModuleNotFoundError" <<<"$out" && fail "without matpl
 [[ -e "$copy/report.html" ]] && fail "without matplotlib: a report.html"
 # The script itself, run by an interpreter without matplotlib, says so in one message.
 bare=$(command -v python3)
-if [[ -n "$bare" ]] && ! "$bare" -c "import matplotlib" 2>/dev/null; then
+if [[ $sanitized -eq 1 ]]; then
+  echo "sanitized tree: make_figures.py without matplotlib is the release tree's check"
+elif [[ -n "$bare" ]] && ! "$bare" -c "import matplotlib" 2>/dev/null; then
   out=$("$bare" "$copy/figures/make_figures.py" "$copy" 2>&1)
   status=$?
   [[ $status -ne 0 ]] || fail "make_figures.py without matplotlib: exit 0"

@@ -25,7 +25,17 @@ fi
 step "configure and build the example against the install"
 cp -r "$source" "$scratch/my-algorithm"
 cd "$scratch/my-algorithm"
-"$cmake" -S . -B build -DCMAKE_PREFIX_PATH="$scratch/prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
+# Through the tree's own compiler launcher (ccache; TRAJBENCH_EXAMPLE_LAUNCHER, set by ctest),
+# with paths taken relative to the scratch folder, so that CI's next run finds the example's
+# objects in the cache although the folder's name changes: the same build and checks, with
+# the example's six compilations taken from the cache when nothing in them changed.
+launcher=()
+if [[ -n ${TRAJBENCH_EXAMPLE_LAUNCHER:-} ]]; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER="$TRAJBENCH_EXAMPLE_LAUNCHER")
+  export CCACHE_BASEDIR=$scratch CCACHE_NOHASHDIR=1
+fi
+"$cmake" -S . -B build -DCMAKE_PREFIX_PATH="$scratch/prefix" -DCMAKE_BUILD_TYPE=Release \
+  "${launcher[@]}" >/dev/null
 "$cmake" --build build -j 2 >/dev/null
 step "conformance"
 build/es11_test --gtest_brief=1 | tail -3
