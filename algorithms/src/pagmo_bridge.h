@@ -15,8 +15,8 @@
 //   thread_safety::none, so pagmo never calls it from another thread; the thread count
 //   changes nothing.
 // - The generation count covers the remaining budget (GenerationsFor: ceil(remaining /
-//   population) where every generation evaluates the population, else the remaining budget,
-//   as every generation costs at least one evaluation), so the budget is the cap that stops
+//   population) for sga, whose every generation evaluates the population, else the remaining
+//   budget, as every generation costs at least one evaluation), so the budget is the cap that stops
 //   the run, exactly at its last evaluation; evolve() returning before that means a pagmo
 //   stopping rule fired (ftol, xtol).
 
@@ -102,11 +102,12 @@ inline pagmo::population FirstPopulation(const std::string& name, int size,
 }
 
 // The generation count that covers the rest of the budget. `per_generation` > 0: every
-// generation evaluates exactly that many points (sga, gwo: the population), so the count is
+// generation evaluates exactly that many points (sga: the population), so the count is
 // ceil(remaining / per_generation): the last generation ends at the budget's last evaluation or
 // is cut inside, and pagmo never runs the selection and variation of a generation that cannot
-// be evaluated; schedules over pagmo's `gen` (gwo's a, from 2 down to 0) span the run. 0: only
-// "each generation costs >= 1" is known, so the count is the remaining budget.
+// be evaluated. 0: only "each generation costs >= 1" is known, so the count is the remaining
+// budget. (gwo also evaluates its pack once per generation, but its `a` falls from 2 to 0 over
+// `gen`: giving it ceil(...) would change its results, README's pagmo section.)
 inline unsigned GenerationsFor(std::int64_t remaining, std::int64_t per_generation) {
   const std::int64_t count =
       per_generation > 0 ? (remaining + per_generation - 1) / per_generation : remaining;
@@ -119,8 +120,7 @@ struct PagmoPacing {
   // evolve() is one fixed-length pass (simulated annealing: one annealing schedule): call it
   // again until the budget is spent.
   bool repeat = false;
-  // Every generation evaluates exactly the population (sga, gwo): GenerationsFor's
-  // per_generation.
+  // Every generation evaluates exactly the population (sga): GenerationsFor's per_generation.
   bool population_per_generation = false;
 };
 

@@ -72,12 +72,10 @@ void RegisterPagmoSwarms(AlgorithmRegistry& registry) {
   AddPagmoPeer<PsoOptions>(registry, "pagmo-pso_gen",
                            "pagmo2 particle swarm, generational (the whole swarm, then evaluated)",
                            &MakePso<pagmo::pso_gen>);
-  AddPagmoPeer<GwoOptions>(
-      registry, "pagmo-gwo", "pagmo2 grey wolf optimiser (Mirjalili 2014)",
-      [](const GwoOptions&, unsigned generations, unsigned seed) {
-        return pagmo::gwo(generations, seed);
-      },
-      PagmoPacing{.population_per_generation = true});
+  AddPagmoPeer<GwoOptions>(registry, "pagmo-gwo", "pagmo2 grey wolf optimiser (Mirjalili 2014)",
+                           [](const GwoOptions&, unsigned generations, unsigned seed) {
+                             return pagmo::gwo(generations, seed);
+                           });
   AddPagmoPeer<BeeColonyOptions>(
       registry, "pagmo-bee_colony", "pagmo2 artificial bee colony (Karaboga)",
       [](const BeeColonyOptions& o, unsigned generations, unsigned seed) {
