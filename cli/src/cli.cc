@@ -6,11 +6,13 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <new>
+#include <string_view>
 
 #include "commands.h"
 #include "plugin_loader.h"
@@ -61,12 +63,21 @@ int RunCli(int argc, char** argv, const Registries& given) {
   };
   std::vector<std::string> names;
   for (const auto& command : commands) names.push_back(command.app->get_name());
-  // An unknown command is refused before CLI11 sees it, so `nosuchcommand --help` does not
-  // print the main help and exit 0.
-  if (argc > 1 && argv[1][0] != '-' &&
-      std::find(names.begin(), names.end(), argv[1]) == names.end()) {
-    fmt::print(stderr, "error: unknown command '{}'; valid commands: {}\n", argv[1],
-               fmt::join(names, ", "));
+  // Up to the command only the main flags may stand, and the first word must be a command:
+  // both are refused here, before CLI11, which would print the main help for
+  // `nosuchcommand --help` and exit 0, and report a missing command for `--bogus`.
+  for (int i = 1; i < argc && std::find(names.begin(), names.end(), argv[i]) == names.end(); ++i) {
+    const std::string_view argument = argv[i];
+    if (argument.starts_with('-') && argument != "-h" && argument != "--help" &&
+        argument != "--version") {
+      fmt::print(stderr, "error: unknown option '{}' before the command; the main options are "
+                         "--help, --version and --plugin PATH\n", argument);
+    } else if (!argument.starts_with('-')) {
+      fmt::print(stderr, "error: unknown command '{}'; valid commands: {}\n", argument,
+                 fmt::join(names, ", "));
+    } else {
+      continue;
+    }
     fmt::print(stderr, "run 'trajbench --help' or 'trajbench <command> --help' for usage\n");
     return kExitInputError;
   }

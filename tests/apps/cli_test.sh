@@ -198,6 +198,10 @@ rm -rf "$out"
 h=$scratch/hard
 mkdir -p "$h"
 expect 2 "unknown command 'nosuchcommand'; valid commands" -- nosuchcommand --help
+expect 2 "unknown option '--bogus' before the command" -- --bogus
+expect 2 "unknown option '--bogus' before the command" -- --bogus list problems
+expect 0 "[0-9]" -- --version
+expect 2 "unknown command 'fly'" -- --help fly
 out=$("$bin" report "$scratch/spec-out" --tolerance -1 2>&1)
 if [[ $? -ne 2 ]] || ! grep -q -- '--tolerance = "-1": must be a finite number >= 0' <<<"$out" || [[ ${#out} -gt 300 ]]; then
   echo "FAIL: report --tolerance -1 gave: $out"; failures=$((failures + 1))
