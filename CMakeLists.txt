@@ -19,11 +19,17 @@ option(TRAJBENCH_BUILD_PYTHON
        "Build the Python package (on when pybind11 and a python3 with numpy are found)" ON)
 option(TRAJBENCH_CCACHE "Compile through ccache when it is installed" ON)
 
-# Rebuilds of several checkouts (worktrees, CI's fresh clone) share one compiler cache.
+# Rebuilds of several checkouts (worktrees, CI's fresh clone) share one compiler cache: paths
+# under the source folder are hashed relative to the build folder (CCACHE_BASEDIR), and the
+# build folder itself is left out of the hash (CCACHE_NOHASHDIR, else -g builds never hit from
+# another checkout), whatever the user's ccache configuration says.
+set(TRAJBENCH_COMPILER_CACHE "")  # the ccache in use, for the install test's own build
 if(TRAJBENCH_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   find_program(TRAJBENCH_CCACHE_PROGRAM ccache)
   if(TRAJBENCH_CCACHE_PROGRAM)
-    set(CMAKE_CXX_COMPILER_LAUNCHER ${TRAJBENCH_CCACHE_PROGRAM})
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}
+        CCACHE_NOHASHDIR=true ${TRAJBENCH_CCACHE_PROGRAM})
+    set(TRAJBENCH_COMPILER_CACHE ${TRAJBENCH_CCACHE_PROGRAM})
   endif()
 endif()
 

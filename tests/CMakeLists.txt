@@ -145,7 +145,7 @@ if(TRAJBENCH_TEST_INSTALL)
                    ${PROJECT_SOURCE_DIR}/examples/my-algorithm ${CMAKE_COMMAND}
                    ${PROJECT_SOURCE_DIR}/scripts/find_python.sh)
   set_tests_properties(install_example PROPERTIES TIMEOUT 900 RUN_SERIAL ON ENVIRONMENT
-                       "TRAJBENCH_EXAMPLE_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
+                       "TRAJBENCH_EXAMPLE_LAUNCHER=${TRAJBENCH_COMPILER_CACHE}")
 endif()
 
 # scripts/compare_benchmarks.py on synthetic Google Benchmark JSON files.
