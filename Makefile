@@ -6,6 +6,7 @@ BUILD ?= build/release
 SANITIZE_BUILD ?= build/sanitize
 FUZZ_BUILD ?= build/fuzz
 FUZZ_SECONDS ?= 60
+FUZZ_CLOCK ?= wall
 FUZZ_TARGETS ?= spec options trial_record result_folder merge shard
 TSAN_BUILD ?= build/tsan
 CLANG_CXX ?= clang++-14
@@ -38,11 +39,12 @@ SANITIZE_EXCLUDE ?=
 
 # The libFuzzer targets of fuzz/ (clang, ASan, UBSan), each run for FUZZ_SECONDS from seeds made
 # of the real files; fails on any crash, which it leaves in $(FUZZ_BUILD)/crashes.
+# FUZZ_CLOCK=cpu counts FUZZ_SECONDS as CPU time per target (for a loaded machine).
 fuzz: setup
 	CXX=$(CLANG_CXX) cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DTRAJBENCH_FUZZ=ON -DTRAJBENCH_BUILD_TESTS=OFF -DTRAJBENCH_BUILD_BENCHMARKS=OFF $(CMAKE_FLAGS)
 	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target $(addprefix fuzz_,$(FUZZ_TARGETS))
-	bash fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+	FUZZ_CLOCK=$(FUZZ_CLOCK) bash fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
 # The threaded paths (batch evaluation, the runner's workers, progress) under ThreadSanitizer:
 # clang with LLVM's libomp and its TSan annotations (Archer); g++'s libgomp is not annotated and
