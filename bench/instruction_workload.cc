@@ -66,6 +66,10 @@ std::vector<Section> Sections() {
   const nlohmann::json rastrigin6 = {{"dimension", 6}};
   const nlohmann::json defaults = nlohmann::json::object();
   const nlohmann::json coarse = {{"cell_mm", 20}, {"resolution", 2}, {"threads", 1}};
+  // The paper's H = 1000 and per-generation sizes, 10 generations.
+  const nlohmann::json paper_ga = {{"population", 1000}, {"generations", 10}, {"crossovers", 500}};
+  const nlohmann::json paper_pso = {{"population", 1000}, {"iterations", 10}};
+  const nlohmann::json paper_gwo = {{"population", 1000}, {"iterations", 10}, {"offspring", 1000}};
   return {
       // The paper's tasks on uniform candidates of the box (mostly infeasible, as in an
       // algorithm's first generations). Cells of 20 mm and 2 deg instead of 10 mm and 1 deg:
@@ -91,6 +95,12 @@ std::vector<Section> Sections() {
        rastrigin6,
        "gwo",
        {{"population", 200}, {"iterations", 50}, {"offspring", 200}}},
+      // BM_AlgorithmOnSphere's runs (the paper's H = 1000 and per-generation sizes on the 6-D
+      // sphere, whose cost is a few instructions): the framework's overhead per evaluation,
+      // heavy on the steady-state replacement of the GA and GWO.
+      {"run:ga-sphere", "sphere", rastrigin6, "ga", paper_ga},
+      {"run:pso-sphere", "sphere", rastrigin6, "pso", paper_pso},
+      {"run:gwo-sphere", "sphere", rastrigin6, "gwo", paper_gwo},
       // The GA on the maze with the evaluation in: its children meet their parents' segments
       // again, which the trajectory tasks' verdict memo answers without a walk.
       {"run:ga-maze2d",

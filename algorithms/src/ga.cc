@@ -21,13 +21,18 @@ std::optional<std::int64_t> GeneticAlgorithm::EvaluationsPerRun(int /*dimension*
          2 * std::int64_t{options_.crossovers} * options_.generations;
 }
 
+double GeneticAlgorithm::DecodeOne(const Bounds& box, std::uint64_t gene, Eigen::Index i) const {
+  // bits <= 52: the level is exact as a signed integer too, whose conversion is one
+  // instruction (the unsigned one branches on the top bit).
+  const auto level = static_cast<std::int64_t>(FromGray(gene));
+  const double fraction = static_cast<double>(level) / top_level_;
+  return box.lower[i] + (box.upper[i] - box.lower[i]) * fraction;
+}
+
 void GeneticAlgorithm::Decode(const Bounds& box, const GeneMatrix& genes, Eigen::Index column,
                               Eigen::Ref<Eigen::MatrixXd> points) const {
-  const double top_level = std::ldexp(1.0, options_.bits) - 1.0;  // g - 1
-  for (Eigen::Index i = 0; i < genes.rows(); ++i) {
-    const double fraction = static_cast<double>(FromGray(genes(i, column))) / top_level;
-    points(i, column) = box.lower[i] + (box.upper[i] - box.lower[i]) * fraction;
-  }
+  for (Eigen::Index i = 0; i < genes.rows(); ++i)
+    points(i, column) = DecodeOne(box, genes(i, column), i);
 }
 
 void GeneticAlgorithm::Initialize(SearchContext& context) {
@@ -42,6 +47,7 @@ void GeneticAlgorithm::Initialize(SearchContext& context) {
   offspring_.resize(dimension, offspring);
   offspring_values_.resize(offspring);
   worst_.Reserve(size);
+  top_level_ = std::ldexp(1.0, options_.bits) - 1.0;  // g - 1
 
   // A uniform Gray code is a uniform level: the code is a bijection on [0, g).
   const int drop = 64 - options_.bits;
@@ -52,16 +58,19 @@ void GeneticAlgorithm::Initialize(SearchContext& context) {
   if (!context.start_point.empty()) {
     // The carried-over best enters as itself; its genes are the nearest level, so its
     // offspring inherit it up to half a level.
-    const double top_level = std::ldexp(1.0, options_.bits) - 1.0;
     for (Eigen::Index i = 0; i < dimension; ++i) {
       const double width = box.upper[i] - box.lower[i];
       const double fraction =
           width > 0 ? std::clamp((context.start_point[i] - box.lower[i]) / width, 0.0, 1.0) : 0.0;
-      genes_(i, 0) = ToGray(static_cast<std::uint64_t>(std::llround(fraction * top_level)));
+      genes_(i, 0) = ToGray(static_cast<std::uint64_t>(std::llround(fraction * top_level_)));
       population_(i, 0) = context.start_point[i];
     }
   }
   context.evaluator.EvaluateBatch(population_, values_);
+  // From here on population_ is the decode of genes_, which the children copy from.
+  if (!context.start_point.empty()) Decode(box, genes_, 0, population_);
+  // values_ change only by the tracker's offers from now on, so it is built once.
+  worst_.Build(values_);
 }
 
 Eigen::Index GeneticAlgorithm::Select(Rng& rng) const {
@@ -75,7 +84,11 @@ Eigen::Index GeneticAlgorithm::Select(Rng& rng) const {
 }
 
 bool GeneticAlgorithm::Step(SearchContext& context, std::int64_t /*iteration*/) {
-  Rng& rng = context.rng;
+  const Bounds& box = context.bounds;
+  // A copy of the engine for the loop, written back after it (as GWO and PSO do): the same
+  // draws in the same order, with the state in registers rather than in memory that the
+  // stores into the offspring might alias.
+  Rng rng = context.rng;
   const Eigen::Index dimension = genes_.rows();
   const int bits = options_.bits;
   const std::uint64_t chromosome_bits = static_cast<std::uint64_t>(dimension) * bits;
@@ -91,15 +104,21 @@ bool GeneticAlgorithm::Step(SearchContext& context, std::int64_t /*iteration*/) 
         chromosome_bits > 1 ? 1 + rng.UniformInt(chromosome_bits - 1) : chromosome_bits;
     const auto split = static_cast<Eigen::Index>(point / bits);  // the parameter it falls in
     const int head_bits = static_cast<int>(point % bits);        // its bits from the first
+    // A parameter copied whole from a parent decodes to the parent's point (Decode is a pure
+    // function of the gene): only the split parameter and a mutated one are decoded again.
     for (Eigen::Index i = 0; i < dimension; ++i) {
       const std::uint64_t a = genes_(i, first);
       const std::uint64_t b = genes_(i, second);
       if (i < split) {
         offspring_genes_(i, child) = a;
         offspring_genes_(i, child + 1) = b;
+        offspring_(i, child) = population_(i, first);
+        offspring_(i, child + 1) = population_(i, second);
       } else if (i > split) {
         offspring_genes_(i, child) = b;
         offspring_genes_(i, child + 1) = a;
+        offspring_(i, child) = population_(i, second);
+        offspring_(i, child + 1) = population_(i, first);
       } else {
         // Bits are numbered from the most significant: the head is the high bits.
         const std::uint64_t tail_mask = all_ones >> head_bits;
@@ -108,18 +127,20 @@ bool GeneticAlgorithm::Step(SearchContext& context, std::int64_t /*iteration*/) 
       }
     }
     for (Eigen::Index c = child; c < child + 2; ++c) {
+      if (split < dimension)
+        offspring_(split, c) = DecodeOne(box, offspring_genes_(split, c), split);
       if (rng.Bernoulli(options_.mutation)) {
         const std::uint64_t bit = rng.UniformInt(chromosome_bits);
-        offspring_genes_(static_cast<Eigen::Index>(bit / bits), c) ^= std::uint64_t{1}
-                                                                      << (bit % bits);
+        const auto mutated = static_cast<Eigen::Index>(bit / bits);
+        offspring_genes_(mutated, c) ^= std::uint64_t{1} << (bit % bits);
+        offspring_(mutated, c) = DecodeOne(box, offspring_genes_(mutated, c), mutated);
       }
-      Decode(context.bounds, offspring_genes_, c, offspring_);
     }
   }
+  context.rng = rng;
 
   context.evaluator.EvaluateBatch(offspring_, offspring_values_);
 
-  worst_.Build(values_);
   for (Eigen::Index c = 0; c < offspring_.cols(); ++c) {
     const Eigen::Index replaced = worst_.Offer(offspring_values_[c]);
     if (replaced < 0) continue;

@@ -27,12 +27,15 @@ class GeneticAlgorithm final : public IterativeAlgorithm {
   using GeneMatrix = Eigen::Matrix<std::uint64_t, Eigen::Dynamic, Eigen::Dynamic>;
 
   Eigen::Index Select(Rng& rng) const;
+  // Parameter i of the point that the Gray-coded `gene` stands for.
+  double DecodeOne(const Bounds& box, std::uint64_t gene, Eigen::Index i) const;
   void Decode(const Bounds& box, const GeneMatrix& genes, Eigen::Index column,
               Eigen::Ref<Eigen::MatrixXd> points) const;
 
   GaOptions options_;
   GeneMatrix genes_;            // dimension x H, Gray code
-  Eigen::MatrixXd population_;  // dimension x H, decoded
+  double top_level_ = 0;        // g - 1
+  Eigen::MatrixXd population_;  // dimension x H, decoded (but the start point when evaluated)
   Eigen::VectorXd values_;      // H
   GeneMatrix offspring_genes_;  // dimension x 2S
   Eigen::MatrixXd offspring_;   // dimension x 2S

@@ -25,6 +25,8 @@ void GreyWolf::Initialize(SearchContext& context) {
     pack_.col(0) = Eigen::Map<const Eigen::VectorXd>(context.start_point.data(), dimension);
   }
   context.evaluator.EvaluateBatch(pack_, values_);
+  // values_ change only by the tracker's offers from now on, so it is built once.
+  worst_.Build(values_);
 }
 
 bool GreyWolf::Step(SearchContext& context, std::int64_t iteration) {
@@ -34,7 +36,10 @@ bool GreyWolf::Step(SearchContext& context, std::int64_t iteration) {
   // candidates_ might alias context.rng's and force it through memory at every draw.
   Rng rng = context.rng;
   const double a = 2.0 * (1.0 - static_cast<double>(iteration) / options_.iterations);
-  const double two_a = 2.0 * a;  // 2 a r1 - a below is (2 a) r1 - a, the same product
+  // A = 2 a r1 - a and C = 2 r2 with r = k 2^-53 (Rng::Uniform, k the draw's 53 bits): scaling
+  // by a power of two is exact here (no overflow, no subnormal), so (2 a) r1 = (2 a 2^-53) k
+  // and 2 r2 = 2^-52 k round the same real numbers: one product per draw instead of two.
+  const double two_a_unit = (2.0 * a) * 0x1.0p-53;
   detail::BestIndices(values_, leaders_);
   const Eigen::Index dimension = pack_.rows();
   const double* alpha = pack_.col(leaders_[0]).data();
@@ -49,8 +54,8 @@ bool GreyWolf::Step(SearchContext& context, std::int64_t iteration) {
       const double x = position[i];
       double sum = 0;
       for (const double l : {alpha[i], beta[i], delta[i]}) {
-        const double big_a = two_a * rng.Uniform() - a;
-        const double big_c = 2.0 * rng.Uniform();
+        const double big_a = two_a_unit * rng.UniformBits53() - a;
+        const double big_c = 0x1.0p-52 * rng.UniformBits53();
         sum += l - big_a * std::abs(big_c * l - x);
       }
       candidate[i] = std::clamp(sum / 3.0, box.lower[i], box.upper[i]);
@@ -60,7 +65,6 @@ bool GreyWolf::Step(SearchContext& context, std::int64_t iteration) {
 
   context.evaluator.EvaluateBatch(candidates_, candidate_values_);
 
-  worst_.Build(values_);
   for (Eigen::Index s = 0; s < candidates_.cols(); ++s) {
     const Eigen::Index replaced = worst_.Offer(candidate_values_[s]);
     if (replaced < 0) continue;

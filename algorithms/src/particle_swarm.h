@@ -23,7 +23,7 @@ class ParticleSwarm final : public IterativeAlgorithm {
   bool Step(SearchContext& context, std::int64_t iteration) override;
 
  private:
-  Eigen::Index GroupOf(Eigen::Index particle) const;
+  Eigen::Index FirstOf(Eigen::Index group) const;  // the group's first particle
   void UpdateBests();
 
   PsoOptions options_;

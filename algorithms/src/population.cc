@@ -8,9 +8,14 @@ namespace {
 
 // (value, index) pairs in lexicographic order, as std::less on pairs, but evaluated without
 // short-circuit branches.
-bool Worse(const std::pair<double, Eigen::Index>& a, const std::pair<double, Eigen::Index>& b) {
-  return (a.first > b.first) | ((a.first == b.first) & (a.second > b.second));
+template <typename E>
+bool Worse(const E& a, const E& b) {
+  return (a.value > b.value) | ((a.value == b.value) & (a.index > b.index));
 }
+
+// Padding leaves: never the worst of a group holding an individual, even one of cost -inf
+// (the index breaks that tie).
+constexpr double kNoValue = -std::numeric_limits<double>::infinity();
 
 }  // namespace
 
@@ -22,51 +27,70 @@ void SampleUniform(const Bounds& box, Rng& rng, Eigen::Ref<Eigen::MatrixXd> poin
   }
 }
 
-// A 4-ary max-heap under Worse: node h's children are 4h + 1 .. 4h + 4. Half the depth of a
-// binary heap (5 levels for 1000 individuals), and the worst of four children is found by
-// three independent comparisons, so a sift-down waits on half as many dependent loads.
 // (value, index) pairs are all distinct (indices are), so Worse is a strict total order and
-// the top is the one worst pair whatever the heap's shape: the replaced index of every offer
-// is the naive rule's.
-void WorstTracker::SiftDown(std::size_t hole, const std::pair<double, Eigen::Index> entry) {
-  const std::size_t size = heap_.size();
-  while (true) {
-    const std::size_t first = 4 * hole + 1;
-    if (first >= size) break;
-    std::size_t worst = first;
-    if (first + 3 < size) {
-      // Without branches: their outcome is unpredictable, and mispredictions were most of
-      // the cost.
-      const std::size_t left =
-          first + static_cast<std::size_t>(Worse(heap_[first + 1], heap_[first]));
-      const std::size_t right =
-          first + 2 + static_cast<std::size_t>(Worse(heap_[first + 3], heap_[first + 2]));
-      worst = Worse(heap_[right], heap_[left]) ? right : left;
-    } else {
-      for (std::size_t child = first + 1; child < size; ++child)
-        if (Worse(heap_[child], heap_[worst])) worst = child;
-    }
-    if (!Worse(heap_[worst], entry)) break;
-    heap_[hole] = heap_[worst];
-    hole = worst;
+// the root is the one worst pair however the comparisons are grouped: the replaced index of
+// every offer is the naive rule's.
+void WorstTracker::Reserve(Eigen::Index size) {
+  size_ = size;
+  levels_ = 0;
+  std::size_t leaves = 1;
+  while (leaves < static_cast<std::size_t>(size)) {
+    leaves *= 4;
+    ++levels_;
   }
-  heap_[hole] = entry;
+  // 4^L + 4^(L-1) + ... + 1 nodes.
+  nodes_.resize((4 * leaves - 1) / 3);
 }
 
 void WorstTracker::Build(const Eigen::Ref<const Eigen::VectorXd>& values) {
-  heap_.clear();
-  for (Eigen::Index i = 0; i < values.size(); ++i) heap_.emplace_back(values[i], i);
-  // Bottom-up: every node from the last parent to the root sifted down into its subtree.
-  for (std::size_t node = heap_.size() / 4 + 1; node-- > 0;) {
-    if (4 * node + 1 < heap_.size()) SiftDown(node, heap_[node]);
+  if (values.size() != size_ || nodes_.empty()) Reserve(values.size());
+  std::size_t width = std::size_t{1} << (2 * levels_);
+  for (std::size_t i = 0; i < width; ++i) {
+    nodes_[i] = i < static_cast<std::size_t>(size_)
+                    ? Entry{values[static_cast<Eigen::Index>(i)], static_cast<Eigen::Index>(i)}
+                    : Entry{kNoValue, -1};
+  }
+  for (std::size_t below = 0; width > 1; below += width, width /= 4) {
+    Entry* children = &nodes_[below];
+    Entry* parents = children + width;
+    for (std::size_t p = 0; p < width / 4; ++p) {
+      const Entry* c = children + 4 * p;
+      const Entry& left = Worse(c[1], c[0]) ? c[1] : c[0];
+      const Entry& right = Worse(c[3], c[2]) ? c[3] : c[2];
+      parents[p] = Worse(right, left) ? right : left;
+    }
   }
 }
 
 Eigen::Index WorstTracker::Offer(double value) {
-  if (heap_.empty() || !(value < heap_.front().first)) return -1;
-  const Eigen::Index replaced = heap_.front().second;
-  // Replace the top and sift it down: one pass, about half the work of a pop and a push.
-  SiftDown(0, {value, replaced});
+  if (size_ == 0 || !(value < nodes_.back().value)) return -1;
+  const Eigen::Index replaced = nodes_.back().index;
+  // The new leaf climbs the replaced one's path: at each level the node becomes the worse of
+  // it and the worst of its three siblings. The siblings are not on the path, so their
+  // comparisons (index arithmetic, no branches: their outcome is unpredictable) do not wait
+  // on the climb; only the one comparison per level with the climbing entry does.
+  Entry climbing{value, replaced};
+  auto pos = static_cast<std::size_t>(replaced);
+  Entry* level = nodes_.data();
+  std::size_t width = std::size_t{1} << (2 * levels_);
+  level[pos] = climbing;
+  for (int l = 0; l < levels_; ++l) {
+    const std::size_t base = pos & ~std::size_t{3}, j = pos & 3;
+    const std::size_t sibling = base + (j ^ 1);
+    const std::size_t pair = base + ((j & 2) ^ 2);  // the other two children
+    const std::size_t pair_worst =
+        pair + static_cast<std::size_t>(Worse(level[pair + 1], level[pair]));
+    // sibling or pair_worst by a mask: a conditional here compiles to a branch that
+    // mispredicts about every other level.
+    const std::size_t mask = 0 - static_cast<std::size_t>(Worse(level[pair_worst], level[sibling]));
+    const Entry& others = level[sibling ^ ((sibling ^ pair_worst) & mask)];
+    // Mostly the same outcome level after level (the new leaf is better than most): a branch.
+    if (Worse(others, climbing)) climbing = others;
+    level += width;
+    width /= 4;
+    pos /= 4;
+    level[pos] = climbing;
+  }
   return replaced;
 }
 

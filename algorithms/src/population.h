@@ -20,31 +20,37 @@ namespace trajbench::detail {
 void SampleUniform(const Bounds& box, Rng& rng, Eigen::Ref<Eigen::MatrixXd> points);
 
 // The steady-state rule of the paper's GA and GWO: "a candidate replaces the worst individual
-// when it is better". A 4-ary max-heap over (value, index) finds the worst in O(log H), so
-// offering 2S candidates to H individuals costs O(H + S log H) rather than O(S H). Ties are
-// broken by index, so the worst is one definite individual whatever the heap's layout.
+// when it is better". A 4-ary tournament tree over (value, index) pairs: each leaf is an
+// individual, each inner node holds the worst of its four children, the root the worst of all,
+// so offering 2S candidates to H individuals costs O(H + S log H) rather than O(S H). Ties are
+// broken by index, so the worst is one definite individual.
 class WorstTracker {
  public:
   // Reserves room for `size` individuals (call once, before the steady state).
-  void Reserve(Eigen::Index size) { heap_.reserve(static_cast<std::size_t>(size)); }
+  void Reserve(Eigen::Index size);
 
-  // Builds the heap over the current values.
+  // Builds the tree over the current values. It stays true to them as long as they change
+  // only by Offer, so a steady state builds it once.
   void Build(const Eigen::Ref<const Eigen::VectorXd>& values);
 
   // The index of the worst individual.
-  Eigen::Index worst() const { return heap_.front().second; }
-  double worst_value() const { return heap_.front().first; }
+  Eigen::Index worst() const { return nodes_.back().index; }
+  double worst_value() const { return nodes_.back().value; }
 
   // Offers a candidate of cost `value`: returns the index it replaces (the worst, whose new
   // value is now `value`), or -1 when it is not strictly better than the worst.
   Eigen::Index Offer(double value);
 
  private:
-  // Puts `entry` at `hole` and moves it down to where the heap order holds. By value: it may
-  // be a copy of an element that the sift overwrites.
-  void SiftDown(std::size_t hole, std::pair<double, Eigen::Index> entry);
+  struct Entry {
+    double value;
+    Eigen::Index index;
+  };
 
-  std::vector<std::pair<double, Eigen::Index>> heap_;
+  // Level 0 (the leaves, individual i at i, padded to 4^levels_) first, the root last.
+  std::vector<Entry> nodes_;
+  int levels_ = 0;
+  Eigen::Index size_ = 0;
 };
 
 // The indices of the `count` best values (count <= 3 in practice), best first; ties by index.

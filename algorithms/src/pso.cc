@@ -13,8 +13,10 @@ std::optional<std::int64_t> ParticleSwarm::EvaluationsPerRun(int /*dimension*/) 
   return std::int64_t{options_.population} * (std::int64_t{options_.iterations} + 1);
 }
 
-Eigen::Index ParticleSwarm::GroupOf(Eigen::Index particle) const {
-  return particle * options_.groups / positions_.cols();
+// Particle p is in group floor(p G / H), so group g starts at the first p with p G >= g H.
+// Loops walk the groups' ranges in particle order rather than divide per particle.
+Eigen::Index ParticleSwarm::FirstOf(Eigen::Index group) const {
+  return (group * positions_.cols() + options_.groups - 1) / options_.groups;
 }
 
 void ParticleSwarm::Initialize(SearchContext& context) {
@@ -43,15 +45,17 @@ void ParticleSwarm::Initialize(SearchContext& context) {
 
 void ParticleSwarm::UpdateBests() {
   // In particle order, after the parallel batch: the result does not depend on threads.
-  for (Eigen::Index i = 0; i < positions_.cols(); ++i) {
-    const Eigen::Index group = GroupOf(i);
-    if (values_[i] < group_best_values_[group]) {
-      group_best_values_[group] = values_[i];
-      group_best_.col(group) = positions_.col(i);
-    }
-    if (values_[i] < swarm_best_value_) {
-      swarm_best_value_ = values_[i];
-      swarm_best_ = positions_.col(i);
+  for (Eigen::Index group = 0; group < options_.groups; ++group) {
+    const Eigen::Index end = FirstOf(group + 1);
+    for (Eigen::Index i = FirstOf(group); i < end; ++i) {
+      if (values_[i] < group_best_values_[group]) {
+        group_best_values_[group] = values_[i];
+        group_best_.col(group) = positions_.col(i);
+      }
+      if (values_[i] < swarm_best_value_) {
+        swarm_best_value_ = values_[i];
+        swarm_best_ = positions_.col(i);
+      }
     }
   }
 }
@@ -64,19 +68,22 @@ bool ParticleSwarm::Step(SearchContext& context, std::int64_t /*iteration*/) {
   Rng rng = context.rng;
   const double alpha = options_.alpha, beta = options_.beta, gamma = options_.gamma;
   const Eigen::Index dimension = positions_.rows();
-  for (Eigen::Index p = 0; p < positions_.cols(); ++p) {
-    const double* group_best = group_best_.col(GroupOf(p)).data();
-    double* position = positions_.col(p).data();
-    double* velocity = velocities_.col(p).data();
-    for (Eigen::Index i = 0; i < dimension; ++i) {
-      const double width = box.upper[i] - box.lower[i];
-      const double q = position[i];
-      // Eq. (9), then (8).
-      double v = alpha * velocity[i] + rng.Uniform(0, beta) * (group_best[i] - q) +
-                 rng.Uniform(0, gamma) * (swarm_best_[i] - q);
-      v = std::clamp(v, -width, width);
-      velocity[i] = v;
-      position[i] = std::clamp(q + v, box.lower[i], box.upper[i]);
+  for (Eigen::Index group = 0; group < options_.groups; ++group) {
+    const double* group_best = group_best_.col(group).data();
+    const Eigen::Index end = FirstOf(group + 1);
+    for (Eigen::Index p = FirstOf(group); p < end; ++p) {
+      double* position = positions_.col(p).data();
+      double* velocity = velocities_.col(p).data();
+      for (Eigen::Index i = 0; i < dimension; ++i) {
+        const double width = box.upper[i] - box.lower[i];
+        const double q = position[i];
+        // Eq. (9), then (8).
+        double v = alpha * velocity[i] + rng.Uniform(0, beta) * (group_best[i] - q) +
+                   rng.Uniform(0, gamma) * (swarm_best_[i] - q);
+        v = std::clamp(v, -width, width);
+        velocity[i] = v;
+        position[i] = std::clamp(q + v, box.lower[i], box.upper[i]);
+      }
     }
   }
   context.rng = rng;

@@ -6,9 +6,6 @@
 namespace trajbench {
 namespace {
 
-// GCC and Clang's 128-bit integer, for the one wide multiply below.
-__extension__ using Uint128 = unsigned __int128;
-
 // The SplitMix64 output function, also a good 64-bit mixer on its own.
 constexpr std::uint64_t Mix(std::uint64_t z) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
@@ -26,22 +23,6 @@ std::uint64_t SplitMix64::Next() {
 Rng::Rng(std::uint64_t seed) {
   SplitMix64 seeder(seed);
   for (auto& word : s_) word = seeder.Next();
-}
-
-std::uint64_t Rng::UniformInt(std::uint64_t n) {
-  assert(n > 0);
-  // Lemire's multiply-and-reject: the high word of x * n is uniform on [0, n) once the
-  // few low words that would bias it are rejected.
-  Uint128 product = static_cast<Uint128>(NextU64()) * n;
-  std::uint64_t low = static_cast<std::uint64_t>(product);
-  if (low < n) {
-    const std::uint64_t threshold = (0 - n) % n;
-    while (low < threshold) {
-      product = static_cast<Uint128>(NextU64()) * n;
-      low = static_cast<std::uint64_t>(product);
-    }
-  }
-  return static_cast<std::uint64_t>(product >> 64);
 }
 
 std::int64_t Rng::UniformInt(std::int64_t lo, std::int64_t hi) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <limits>
 #include <vector>
 
 namespace trajbench::detail {
@@ -42,6 +43,37 @@ TEST(WorstTracker, ReplacesTheWorstExactlyAsTheNaiveRule) {
       if (replaced >= 0) values[replaced] = offer;
     }
     EXPECT_EQ(std::vector<double>(values.data(), values.data() + size), expected);
+  }
+}
+
+// Every offer's replaced index, not only the final values, on sizes that fill the tree's
+// levels partly (padding leaves), with ties and infinite costs, over many rounds of offers
+// without a rebuild (the steady state builds the tracker once).
+TEST(WorstTracker, ReplacesTheNaiveRulesIndexAtEveryOffer) {
+  Rng rng(5);
+  for (const int size : {1, 2, 3, 4, 5, 15, 16, 17, 64, 65, 200, 257}) {
+    const auto draw = [&rng] {
+      const std::uint64_t k = rng.UniformInt(std::uint64_t{12});
+      return k == 0    ? -std::numeric_limits<double>::infinity()
+             : k == 11 ? std::numeric_limits<double>::infinity()
+                       : static_cast<double>(k);
+    };
+    std::vector<double> naive(static_cast<std::size_t>(size));
+    for (double& v : naive) v = draw();
+    Eigen::VectorXd values = Eigen::Map<Eigen::VectorXd>(naive.data(), size);
+    WorstTracker tracker;
+    tracker.Reserve(size);
+    tracker.Build(values);
+    for (int offer_index = 0; offer_index < 20 * size + 50; ++offer_index) {
+      const double offer = draw();
+      std::size_t worst = 0;
+      for (std::size_t i = 1; i < naive.size(); ++i) {
+        if (naive[i] >= naive[worst]) worst = i;
+      }
+      const Eigen::Index expected = offer < naive[worst] ? static_cast<Eigen::Index>(worst) : -1;
+      if (expected >= 0) naive[worst] = offer;
+      ASSERT_EQ(tracker.Offer(offer), expected) << "size " << size << ", offer " << offer_index;
+    }
   }
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cassert>
 #include <cstdint>
 #include <string_view>
 
@@ -37,12 +38,30 @@ class Rng {
     s_[3] = RotateLeft(s_[3], 45);
     return result;
   }
+  // The integer k in [0, 2^53) that Uniform() scales by 2^-53, as a double (exact), for
+  // callers that fold the scaling into a constant of their own.
+  double UniformBits53() { return static_cast<double>(NextU64() >> 11); }
   // Uniform in [0, 1) with 53 random bits.
-  double Uniform() { return static_cast<double>(NextU64() >> 11) * 0x1.0p-53; }
+  double Uniform() { return UniformBits53() * 0x1.0p-53; }
   // Uniform in [lo, hi).
   double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
-  // Uniform integer in [0, n), unbiased (Lemire 2019). n must be > 0.
-  std::uint64_t UniformInt(std::uint64_t n);
+  // Uniform integer in [0, n), unbiased (Lemire 2019). n must be > 0. Inline too: the GA's
+  // tournaments and GWO's choice of wolf draw one per parent or candidate.
+  std::uint64_t UniformInt(std::uint64_t n) {
+    assert(n > 0);
+    // Lemire's multiply-and-reject: the high word of x * n is uniform on [0, n) once the
+    // few low words that would bias it are rejected.
+    Uint128 product = static_cast<Uint128>(NextU64()) * n;
+    std::uint64_t low = static_cast<std::uint64_t>(product);
+    if (low < n) {
+      const std::uint64_t threshold = (0 - n) % n;
+      while (low < threshold) {
+        product = static_cast<Uint128>(NextU64()) * n;
+        low = static_cast<std::uint64_t>(product);
+      }
+    }
+    return static_cast<std::uint64_t>(product >> 64);
+  }
   // Uniform integer in [lo, hi], inclusive.
   std::int64_t UniformInt(std::int64_t lo, std::int64_t hi);
   // Standard normal by Marsaglia's polar method. Bit-identical wherever std::log and std::sqrt
@@ -52,6 +71,9 @@ class Rng {
   bool Bernoulli(double p) { return Uniform() < p; }
 
  private:
+  // GCC and Clang's 128-bit integer, for the one wide multiply of UniformInt.
+  __extension__ using Uint128 = unsigned __int128;
+
   static constexpr std::uint64_t RotateLeft(std::uint64_t x, int k) {
     return (x << k) | (x >> (64 - k));
   }
