@@ -1,23 +1,10 @@
 #include "population.h"
 
 #include <algorithm>
-#include <limits>
+#include <bit>
 
 namespace trajbench::detail {
-namespace {
-
-// (value, index) pairs in lexicographic order, as std::less on pairs, but evaluated without
-// short-circuit branches.
-template <typename E>
-bool Worse(const E& a, const E& b) {
-  return (a.value > b.value) | ((a.value == b.value) & (a.index > b.index));
-}
-
-// Padding leaves: never the worst of a group holding an individual, even one of cost -inf
-// (the index breaks that tie).
-constexpr double kNoValue = -std::numeric_limits<double>::infinity();
-
-}  // namespace
+namespace {}  // namespace
 
 void SampleUniform(const Bounds& box, Rng& rng, Eigen::Ref<Eigen::MatrixXd> points) {
   for (Eigen::Index j = 0; j < points.cols(); ++j) {
@@ -27,9 +14,22 @@ void SampleUniform(const Bounds& box, Rng& rng, Eigen::Ref<Eigen::MatrixXd> poin
   }
 }
 
-// (value, index) pairs are all distinct (indices are), so Worse is a strict total order and
-// the root is the one worst pair however the comparisons are grouped: the replaced index of
-// every offer is the naive rule's.
+// (value, index) pairs are all distinct (indices are), so their order is a strict total order
+// and the root is the one worst pair however the comparisons are grouped: the replaced index
+// of every offer is the naive rule's.
+WorstTracker::Entry WorstTracker::MakeEntry(double value, Eigen::Index index) {
+  // + 0.0 turns -0 into +0 and leaves every other value as it is. Positive values keep their
+  // bits' order with the top bit set; negative ones (top bit set) reverse it when negated.
+  const auto bits = std::bit_cast<std::uint64_t>(value + 0.0);
+  const std::uint64_t key = bits >> 63 ? ~bits : bits | (std::uint64_t{1} << 63);
+  return (static_cast<Entry>(key) << 64) | static_cast<std::uint64_t>(index + 1);
+}
+
+double WorstTracker::ValueOf(Entry entry) {
+  const auto key = static_cast<std::uint64_t>(entry >> 64);
+  return std::bit_cast<double>(key >> 63 ? key & ~(std::uint64_t{1} << 63) : ~key);
+}
+
 void WorstTracker::Reserve(Eigen::Index size) {
   size_ = size;
   levels_ = 0;
@@ -46,46 +46,36 @@ void WorstTracker::Build(const Eigen::Ref<const Eigen::VectorXd>& values) {
   if (values.size() != size_ || nodes_.empty()) Reserve(values.size());
   std::size_t width = std::size_t{1} << (2 * levels_);
   for (std::size_t i = 0; i < width; ++i) {
-    nodes_[i] = i < static_cast<std::size_t>(size_)
-                    ? Entry{values[static_cast<Eigen::Index>(i)], static_cast<Eigen::Index>(i)}
-                    : Entry{kNoValue, -1};
+    const auto index = static_cast<Eigen::Index>(i);
+    // Padding leaves are 0: below every individual, even one of cost -inf.
+    nodes_[i] = index < size_ ? MakeEntry(values[index], index) : Entry{0};
   }
   for (std::size_t below = 0; width > 1; below += width, width /= 4) {
     Entry* children = &nodes_[below];
     Entry* parents = children + width;
     for (std::size_t p = 0; p < width / 4; ++p) {
       const Entry* c = children + 4 * p;
-      const Entry& left = Worse(c[1], c[0]) ? c[1] : c[0];
-      const Entry& right = Worse(c[3], c[2]) ? c[3] : c[2];
-      parents[p] = Worse(right, left) ? right : left;
+      parents[p] = std::max(std::max(c[0], c[1]), std::max(c[2], c[3]));
     }
   }
 }
 
 Eigen::Index WorstTracker::Offer(double value) {
-  if (size_ == 0 || !(value < nodes_.back().value)) return -1;
-  const Eigen::Index replaced = nodes_.back().index;
+  if (size_ == 0 || !(value < worst_value())) return -1;
+  const Eigen::Index replaced = worst();
   // The new leaf climbs the replaced one's path: at each level the node becomes the worse of
   // it and the worst of its three siblings. The siblings are not on the path, so their
-  // comparisons (index arithmetic, no branches: their outcome is unpredictable) do not wait
-  // on the climb; only the one comparison per level with the climbing entry does.
-  Entry climbing{value, replaced};
+  // comparisons do not wait on the climb; only the one per level with the climbing entry does.
+  Entry climbing = MakeEntry(value, replaced);
   auto pos = static_cast<std::size_t>(replaced);
   Entry* level = nodes_.data();
   std::size_t width = std::size_t{1} << (2 * levels_);
   level[pos] = climbing;
   for (int l = 0; l < levels_; ++l) {
     const std::size_t base = pos & ~std::size_t{3}, j = pos & 3;
-    const std::size_t sibling = base + (j ^ 1);
-    const std::size_t pair = base + ((j & 2) ^ 2);  // the other two children
-    const std::size_t pair_worst =
-        pair + static_cast<std::size_t>(Worse(level[pair + 1], level[pair]));
-    // sibling or pair_worst by a mask: a conditional here compiles to a branch that
-    // mispredicts about every other level.
-    const std::size_t mask = 0 - static_cast<std::size_t>(Worse(level[pair_worst], level[sibling]));
-    const Entry& others = level[sibling ^ ((sibling ^ pair_worst) & mask)];
-    // Mostly the same outcome level after level (the new leaf is better than most): a branch.
-    if (Worse(others, climbing)) climbing = others;
+    const Entry others =
+        std::max(level[base + (j ^ 1)], std::max(level[base + (j ^ 2)], level[base + (j ^ 3)]));
+    climbing = std::max(climbing, others);
     level += width;
     width /= 4;
     pos /= 4;

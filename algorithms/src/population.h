@@ -34,18 +34,24 @@ class WorstTracker {
   void Build(const Eigen::Ref<const Eigen::VectorXd>& values);
 
   // The index of the worst individual.
-  Eigen::Index worst() const { return nodes_.back().index; }
-  double worst_value() const { return nodes_.back().value; }
+  Eigen::Index worst() const { return IndexOf(nodes_.back()); }
+  double worst_value() const { return ValueOf(nodes_.back()); }
 
   // Offers a candidate of cost `value`: returns the index it replaces (the worst, whose new
   // value is now `value`), or -1 when it is not strictly better than the worst.
   Eigen::Index Offer(double value);
 
  private:
-  struct Entry {
-    double value;
-    Eigen::Index index;
-  };
+  // (value, index) as one 128-bit integer whose order is theirs, so that a comparison is two
+  // instructions: the high word the value's bits mapped to an unsigned integer in the same
+  // order (-0 as +0: they compare equal), the low word index + 1 (0: a padding leaf).
+  // Values are never NaN (the Evaluator makes NaN +inf).
+  __extension__ using Entry = unsigned __int128;
+  static Entry MakeEntry(double value, Eigen::Index index);
+  static Eigen::Index IndexOf(Entry entry) {
+    return static_cast<Eigen::Index>(static_cast<std::uint64_t>(entry)) - 1;
+  }
+  static double ValueOf(Entry entry);
 
   // Level 0 (the leaves, individual i at i, padded to 4^levels_) first, the root last.
   std::vector<Entry> nodes_;
