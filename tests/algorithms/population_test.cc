@@ -47,16 +47,19 @@ TEST(WorstTracker, ReplacesTheWorstExactlyAsTheNaiveRule) {
 }
 
 // Every offer's replaced index, not only the final values, on sizes that fill the tree's
-// levels partly (padding leaves), with ties and infinite costs, over many rounds of offers
-// without a rebuild (the steady state builds the tracker once).
+// levels partly (padding leaves), with ties (-0 and +0 among them), negative and infinite costs,
+// over many rounds of offers without a rebuild (the steady state builds the tracker once).
 TEST(WorstTracker, ReplacesTheNaiveRulesIndexAtEveryOffer) {
   Rng rng(5);
   for (const int size : {1, 2, 3, 4, 5, 15, 16, 17, 64, 65, 200, 257}) {
     const auto draw = [&rng] {
       const std::uint64_t k = rng.UniformInt(std::uint64_t{12});
+      // -0 and +0 compare equal: a tie broken by index, as any other.
       return k == 0    ? -std::numeric_limits<double>::infinity()
              : k == 11 ? std::numeric_limits<double>::infinity()
-                       : static_cast<double>(k);
+             : k == 1  ? -0.0
+             : k == 2  ? 0.0
+                       : static_cast<double>(k) - 5.5;
     };
     std::vector<double> naive(static_cast<std::size_t>(size));
     for (double& v : naive) v = draw();
