@@ -66,7 +66,9 @@ bool ParticleSwarm::Step(SearchContext& context, std::int64_t /*iteration*/) {
   // order, but a local object's state can stay in registers rather than go through memory
   // at every draw (the stores into the swarm's matrices might alias context.rng's).
   Rng rng = context.rng;
-  const double alpha = options_.alpha, beta = options_.beta, gamma = options_.gamma;
+  // Uniform(0, b) is 0 + b r: for b >= 0 (validated) b r >= +0, so adding 0 changes nothing
+  // but the sign of a zero, which (b + 0) r also makes +0. One addition less per draw.
+  const double alpha = options_.alpha, beta = options_.beta + 0.0, gamma = options_.gamma + 0.0;
   const Eigen::Index dimension = positions_.rows();
   for (Eigen::Index group = 0; group < options_.groups; ++group) {
     const double* group_best = group_best_.col(group).data();
@@ -78,8 +80,8 @@ bool ParticleSwarm::Step(SearchContext& context, std::int64_t /*iteration*/) {
         const double width = box.upper[i] - box.lower[i];
         const double q = position[i];
         // Eq. (9), then (8).
-        double v = alpha * velocity[i] + rng.Uniform(0, beta) * (group_best[i] - q) +
-                   rng.Uniform(0, gamma) * (swarm_best_[i] - q);
+        double v = alpha * velocity[i] + beta * rng.Uniform() * (group_best[i] - q) +
+                   gamma * rng.Uniform() * (swarm_best_[i] - q);
         v = std::clamp(v, -width, width);
         velocity[i] = v;
         position[i] = std::clamp(q + v, box.lower[i], box.upper[i]);
