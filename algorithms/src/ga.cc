@@ -73,7 +73,8 @@ void GeneticAlgorithm::Initialize(SearchContext& context) {
   worst_.Build(values_);
 }
 
-Eigen::Index GeneticAlgorithm::Select(Rng& rng) const {
+// Inlined into Step, where GCC would otherwise call it (two calls per crossover).
+[[gnu::always_inline]] inline Eigen::Index GeneticAlgorithm::Select(Rng& rng) const {
   const auto size = static_cast<std::uint64_t>(population_.cols());
   auto winner = static_cast<Eigen::Index>(rng.UniformInt(size));
   for (int round = 1; round < options_.tournament; ++round) {
