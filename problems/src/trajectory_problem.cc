@@ -166,6 +166,16 @@ bool GridTrajectoryProblem<Dim>::WalkInside(const Point& u_from, const Point& u_
     upper[axis] = FloorToInt(high);
   }
   if (clearance_.BoxInside(lower, upper)) return true;
+  // An early refusal: the cells at t = 1/2, 1/4 and 3/4 are cells the walk itself visits
+  // (CellAtParameter), so one of them outside is its verdict. Most segments of uniform
+  // candidates that leave the workspace do so over a stretch that one of them lands in, and
+  // are refused in a few loads instead of a walk to their first outside cell. (More samples
+  // refuse more of them but cost every segment that is inside: README, Performance.)
+  static constexpr double kSamples[] = {0.5, 0.25, 0.75};
+  for (const double t : kSamples) {
+    Cell<Dim> cell;
+    if (CellAtParameter<Dim>(u_from, u_to, t, cell) && !workspace_.Contains(cell)) return false;
+  }
   // The walk steps over cells that the clearance grid shows to be inside (segment_cells.h):
   // the answer is that of testing every cell of B, with fewer tests.
   return WalkSegment<Dim>(u_from, u_to,

@@ -266,5 +266,46 @@ TEST(SegmentCells, JumpsSkipProbes) {
   }));
 }
 
+// CellAtParameter claims only cells the walk visits: segments whose sample point lies on, a
+// hair off, or just beyond the margin from a boundary (also far from the origin, where the
+// rounding of the coordinates is coarse), at every parameter the cost samples.
+template <int Dim>
+void SampledCellsAreWalked(std::uint64_t seed, int count) {
+  Rng rng(seed);
+  constexpr double kTs[] = {0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875};  // (the cost uses 3)
+  const double m = kSampleMargin;  // on a boundary, a hair off, at the margin, well inside
+  const double offsets[] = {0.0, 1e-15, -1e-15, 1e-9, -1e-9, m, -m, 1.01 * m, -1.01 * m, 0.3, 0.5};
+  int claimed = 0;
+  for (int i = 0; i < count; ++i) {
+    const double t = kTs[i % 7];
+    const double base = i % 3 == 0 ? std::ldexp(1.0, 29) : 0.0;  // coordinates near 2^29
+    Point<Dim> from{}, to{};
+    for (int axis = 0; axis < Dim; ++axis) {
+      from[axis] = base + rng.Uniform(-10.0, 10.0);
+      if (rng.Bernoulli(0.1)) from[axis] = std::round(from[axis]);  // a start on a boundary
+      // The point at t lands near a boundary plus one of the offsets, or anywhere.
+      const double target = rng.Bernoulli(0.8)
+                                ? std::round(from[axis] + rng.Uniform(-8.0, 8.0)) +
+                                      offsets[rng.UniformInt(std::uint64_t{std::size(offsets)})]
+                                : from[axis] + rng.Uniform(-8.0, 8.0);
+      to[axis] = rng.Bernoulli(0.1) ? from[axis] : from[axis] + (target - from[axis]) / t;
+    }
+    Cell<Dim> cell;
+    if (!CellAtParameter<Dim>(from, to, t, cell)) continue;
+    ++claimed;
+    const std::vector<Cell<Dim>> walked = WalkCells<Dim>(from, to);
+    ASSERT_TRUE(std::find(walked.begin(), walked.end(), cell) != walked.end())
+        << ::testing::PrintToString(cell) << " at t = " << t << " of "
+        << ::testing::PrintToString(from) << " -> " << ::testing::PrintToString(to);
+    if (base == 0.0) {
+      ASSERT_TRUE(BruteForceCells<Dim>(from, to).count(cell));
+    }
+  }
+  EXPECT_GT(claimed, count / 4);  // the margin refuses only points near a boundary
+}
+
+TEST(SegmentCells, SampledCells2dAreWalked) { SampledCellsAreWalked<2>(23, 40000); }
+TEST(SegmentCells, SampledCells3dAreWalked) { SampledCellsAreWalked<3>(24, 20000); }
+
 }  // namespace
 }  // namespace trajbench

@@ -191,6 +191,35 @@ bool WalkSegment(const std::array<double, Dim>& from, const std::array<double, D
   }
 }
 
+// A cell of B found without the walk: the cell holding the point at parameter t of the segment
+// (0 < t < 1), when that point, as computed, lies at least kSampleMargin inside its cell on
+// every axis; false when it is that close to a boundary (no cell is claimed then).
+//
+// Why it is a cell the walk visits: on each moving axis the walk's current cell at parameter t
+// is the one reached after the boundary crossings whose computed times (boundary - from) /
+// delta are <= t (every crossing at or before t is processed, and after each event the current
+// cell is probed). The computed point p = from + t * delta is within 2^-53 (|p| + |delta|) of
+// the exact point x(t), and a computed crossing time within a relative 2^-52 of the exact one,
+// so with coordinates below 2^30 a point p at least 11 * 2^-23 < kSampleMargin inside its cell
+// has x(t) in the same cell, every boundary before it crossed at a computed time <= t and the
+// next one at a computed time > t. A still axis keeps p = from, its cell floor(from) (the walk
+// visits it, and the cell below too when from lies on a boundary, which the margin excludes).
+// So the cell is one that WalkSegment and TraverseSegment visit: an outside cell there proves
+// the walk's verdict false.
+inline constexpr double kSampleMargin = 1.0 / 65536;  // 2^-16 of a cell
+
+template <int Dim>
+bool CellAtParameter(const std::array<double, Dim>& from, const std::array<double, Dim>& to,
+                     double t, Cell<Dim>& cell) {
+  for (int axis = 0; axis < Dim; ++axis) {
+    const double p = from[axis] + t * (to[axis] - from[axis]);
+    cell[axis] = FloorToInt(p);
+    const double lower = cell[axis];  // f + margin and f + 1 - margin are exact below 2^30
+    if (!(p >= lower + kSampleMargin && p <= lower + (1.0 - kSampleMargin))) return false;
+  }
+  return true;
+}
+
 template <int Dim, typename Visit>
 bool TraverseSegment(const std::array<double, Dim>& from, const std::array<double, Dim>& to,
                      Visit&& visit) {
