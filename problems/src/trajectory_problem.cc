@@ -16,6 +16,8 @@ namespace trajbench {
 namespace {
 
 constexpr double kMaxGridCoordinate = 1 << 30;  // cell indices stay well inside an int
+// WalkInside samples a segment only when at least 1 / kSparseBox of its box's cells are outside.
+constexpr std::int64_t kSparseBox = 4;
 
 template <int Dim>
 struct SegmentLengths {
@@ -165,16 +167,22 @@ bool GridTrajectoryProblem<Dim>::WalkInside(const Point& u_from, const Point& u_
     lower[axis] = -FloorToInt(-low) - 1;  // ceil(low) - 1
     upper[axis] = FloorToInt(high);
   }
-  if (clearance_.BoxInside(lower, upper)) return true;
+  const int outside = clearance_.BoxOutside(lower, upper);  // -1: not counted
+  if (outside == 0) return true;
   // An early refusal: the cells at t = 1/2, 1/4 and 3/4 are cells the walk itself visits
   // (CellAtParameter), so one of them outside is its verdict. Most segments of uniform
   // candidates that leave the workspace do so over a stretch that one of them lands in, and
-  // are refused in a few loads instead of a walk to their first outside cell. (More samples
-  // refuse more of them but cost every segment that is inside: README, Performance.)
-  static constexpr double kSamples[] = {0.5, 0.25, 0.75};
-  for (const double t : kSamples) {
-    Cell<Dim> cell;
-    if (CellAtParameter<Dim>(u_from, u_to, t, cell) && !workspace_.Contains(cell)) return false;
+  // are refused in a few loads instead of a walk to their first outside cell. Where few cells
+  // of the box are outside (a good segment passing an obstacle's corner), the samples would
+  // rarely land in one: those go straight to the walk. (Only the work depends on this choice.)
+  std::int64_t box_cells = 1;
+  for (int axis = 0; axis < Dim; ++axis) box_cells *= upper[axis] - lower[axis] + 1;
+  if (outside < 0 || outside * kSparseBox >= box_cells) {
+    static constexpr double kSamples[] = {0.5, 0.25, 0.75};
+    for (const double t : kSamples) {
+      Cell<Dim> cell;
+      if (CellAtParameter<Dim>(u_from, u_to, t, cell) && !workspace_.Contains(cell)) return false;
+    }
   }
   // The walk steps over cells that the clearance grid shows to be inside (segment_cells.h):
   // the answer is that of testing every cell of B, with fewer tests.

@@ -42,16 +42,21 @@ class ClearanceGrid {
   // or more (too large to count; callers then test its cells another way). 2^Dim loads of the
   // prefix-count table (inclusion-exclusion).
   bool BoxInside(const Cell<Dim>& lower, const Cell<Dim>& upper) const {
+    return BoxOutside(lower, upper) == 0;
+  }
+  // The number of cells outside the set in that box, or -1 when it is not counted (empty,
+  // reaching outside the grid's box, or 2^16 cells or more).
+  int BoxOutside(const Cell<Dim>& lower, const Cell<Dim>& upper) const {
     std::int64_t cells = 1;
     for (int axis = 0; axis < Dim; ++axis) {
-      if (lower[axis] < 0 || upper[axis] >= size_[axis] || lower[axis] > upper[axis]) return false;
+      if (lower[axis] < 0 || upper[axis] >= size_[axis] || lower[axis] > upper[axis]) return -1;
       cells *= upper[axis] - lower[axis] + 1;
     }
-    if (cells >= kLargestCountedBox) return false;
+    if (cells >= kLargestCountedBox) return -1;
     // Corner k takes upper + 1 on the axes of k's bits and lower on the others; the count in
     // the box is the sum of the corners' prefix counts with sign (-1)^(Dim - bits of k).
     // Unsigned arithmetic wraps modulo 2^16, the residue of the true count, which is below
-    // 2^16: the sum is zero exactly when no cell of the box is outside.
+    // 2^16: the sum is that count exactly.
     std::uint16_t outside = 0;
     for (unsigned corner = 0; corner < (1u << Dim); ++corner) {
       std::size_t index = 0;
@@ -63,7 +68,7 @@ class ClearanceGrid {
       outside = static_cast<std::uint16_t>(add ? outside + prefix_outside_[index]
                                                : outside - prefix_outside_[index]);
     }
-    return outside == 0;
+    return outside;
   }
 
  private:
