@@ -1,6 +1,7 @@
 #include "trajbench/problems/maze.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,20 +15,163 @@
 namespace trajbench {
 namespace {
 
-constexpr int kMaxAttempts = 1000;
+// What maze2d and maze3d name and count differently; everything else is one code.
+template <int Dim>
+struct MazeKind;
 
-// The distance from p to the closed rectangle (0 inside).
-double Distance(const Rect& rect, double x, double y) {
-  const double dx = std::max({rect.x0 - x, 0.0, x - rect.x1});
-  const double dy = std::max({rect.y0 - y, 0.0, y - rect.y1});
-  return std::hypot(dx, dy);
+template <>
+struct MazeKind<2> {
+  static constexpr const char* kName = "maze2d";
+  static constexpr const char* kUnit = "mm";
+  static constexpr int kMaxAttempts = 1000;
+  static constexpr const char* kObstacles = "rectangles";
+  static constexpr const char* kMeasure = "area";
+  static NamedGrid FreeGrid(const CellGrid<2>& free) {
+    return {"free", "mm", "free cells of the domain", &free};
+  }
+};
+
+template <>
+struct MazeKind<3> {
+  static constexpr const char* kName = "maze3d";
+  static constexpr const char* kUnit = "deg";
+  static constexpr int kMaxAttempts = 200;  // each draw is a flood fill of up to 16.7 M cells
+  static constexpr const char* kObstacles = "boxes";
+  static constexpr const char* kMeasure = "volume";
+  // A_theta, as delta3d's: the maze is a workspace of drive angles (the figures draw it so).
+  static NamedGrid FreeGrid(const CellGrid<3>& free) {
+    return {"A_theta", "deg", "joint workspace: the free cells of the maze", &free};
+  }
+};
+
+template <int Dim>
+std::array<double, Dim> ToPoint(const std::vector<double>& v) {
+  std::array<double, Dim> p{};
+  std::copy_n(v.begin(), Dim, p.begin());
+  return p;
 }
 
-bool StraightLineBlocked(const CellGrid<2>& grid, const std::array<double, 2>& start,
-                         const std::array<double, 2>& end) {
-  const std::array<double, 2> from{grid.ToGrid(0, start[0]), grid.ToGrid(1, start[1])};
-  const std::array<double, 2> to{grid.ToGrid(0, end[0]), grid.ToGrid(1, end[1])};
-  return !TraverseSegment<2>(from, to, [&](const Cell<2>& cell) { return grid.Contains(cell); });
+// The Euclidean distance from p to the closed box (0 inside).
+template <int Dim>
+double Distance(const MazeBox<Dim>& box, const std::array<double, Dim>& p) {
+  std::array<double, Dim> d{};
+  for (int axis = 0; axis < Dim; ++axis)
+    d[axis] = std::max({box.low[axis] - p[axis], 0.0, p[axis] - box.high[axis]});
+  // maze2d has always measured with hypot: kept, so that its instances stay the same bit for bit.
+  if constexpr (Dim == 2) {
+    return std::hypot(d[0], d[1]);
+  } else {
+    double sum = 0.0;
+    for (double v : d) sum += v * v;
+    return std::sqrt(sum);
+  }
+}
+
+template <int Dim>
+bool StraightLineBlocked(const CellGrid<Dim>& grid, const std::array<double, Dim>& start,
+                         const std::array<double, Dim>& end) {
+  std::array<double, Dim> from{}, to{};
+  for (int axis = 0; axis < Dim; ++axis) {
+    from[axis] = grid.ToGrid(axis, start[axis]);
+    to[axis] = grid.ToGrid(axis, end[axis]);
+  }
+  return !TraverseSegment<Dim>(from, to,
+                               [&](const Cell<Dim>& cell) { return grid.Contains(cell); });
+}
+
+// Blocks the cells whose interior meets the box's.
+template <int Dim>
+void Block(CellGrid<Dim>& grid, const MazeBox<Dim>& box) {
+  Cell<Dim> first = grid.CellOf(box.low), last = grid.CellOf(box.high);
+  for (int axis = 0; axis < Dim; ++axis) {
+    first[axis] = std::max(0, first[axis]);
+    last[axis] = std::min(last[axis], grid.size()[axis]);
+    if (first[axis] >= last[axis]) return;
+  }
+  for (Cell<Dim> cell = first;;) {
+    grid.Set(cell, false);
+    int axis = 0;
+    for (; axis < Dim; ++axis) {  // the next cell of [first, last), axis 0 fastest
+      if (++cell[axis] < last[axis]) break;
+      cell[axis] = first[axis];
+    }
+    if (axis == Dim) return;
+  }
+}
+
+template <int Dim, typename Options>
+Maze<Dim> Generate(const Options& options) {
+  using Kind = MazeKind<Dim>;
+  const double hw = options.half_width, res = options.resolution;
+  for (const auto& [point, field] : {std::pair{&options.start, "start"}, {&options.end, "end"}}) {
+    for (double v : *point) {
+      if (!(v > -hw && v < hw)) {
+        throw InputError(fmt::format("{}.{} = ({}) {}: outside the domain [{}, {}]^{}", Kind::kName,
+                                     field, fmt::join(*point, ", "), Kind::kUnit, -hw, hw, Dim));
+      }
+    }
+  }
+  const auto start = ToPoint<Dim>(options.start), end = ToPoint<Dim>(options.end);
+  Rng rng(static_cast<std::uint64_t>(options.seed));
+  const auto snap = [res](double v) { return std::round(v / res) * res; };
+  std::array<double, Dim> lower{}, upper{}, resolution{};
+  lower.fill(-hw);
+  upper.fill(hw);
+  resolution.fill(res);
+  for (int attempt = 1; attempt <= Kind::kMaxAttempts; ++attempt) {
+    Maze<Dim> maze;
+    maze.attempts = attempt;
+    maze.free = CellGrid<Dim>::Covering(lower, upper, resolution);
+    maze.free.Fill([](const Cell<Dim>&) { return true; }, 1);
+    // Draw until `obstacles` boxes are placed (a bounded number of tries, since the clearance
+    // may refuse some).
+    for (int tries = 0; static_cast<int>(maze.obstacles.size()) < options.obstacles &&
+                        tries < 100 * std::max(options.obstacles, 1);
+         ++tries) {
+      // The draws' order (every side, then every centre coordinate) fixes the instances.
+      std::array<double, Dim> side{};
+      for (int axis = 0; axis < Dim; ++axis)
+        side[axis] = std::max(res, snap(rng.Uniform(options.min_size, options.max_size)));
+      MazeBox<Dim> box;
+      for (int axis = 0; axis < Dim; ++axis) {
+        const double centre = rng.Uniform(-hw, hw);
+        box.low[axis] = snap(centre - side[axis] / 2);
+        box.high[axis] = std::min(hw, box.low[axis] + side[axis]);
+        box.low[axis] = std::max(-hw, box.low[axis]);
+      }
+      if (Distance<Dim>(box, start) <= options.clearance ||
+          Distance<Dim>(box, end) <= options.clearance)
+        continue;
+      maze.obstacles.push_back(box);
+      Block<Dim>(maze.free, box);
+    }
+    if (!StraightLineBlocked<Dim>(maze.free, start, end)) continue;  // the cheap test first
+    if (!Connected<Dim>(maze.free, maze.free.CellOf(start), maze.free.CellOf(end))) continue;
+    return maze;
+  }
+  throw InputError(
+      fmt::format("{}.seed = {}: no instance with a free path and a blocked straight line in {} "
+                  "draws; change the seed or the obstacles",
+                  Kind::kName, options.seed, Kind::kMaxAttempts));
+}
+
+// The options both kinds word alike, bound after each kind's own (whose words and ranges
+// differ): the weights of eqs. (3) and (6), and the checks across options, with the kind's cap
+// on the cells a side.
+template <typename Options>
+void BindWeightsAndChecks(OptionList& list, Options& o, int max_cells_a_side) {
+  list.Add("epsilon", &o.epsilon, "weight of the Euclidean length, eq. (3)", Rule::AtLeast(0));
+  list.Add("p1", &o.p1, "penalty per unit length of a segment outside, eq. (6)", Rule::AtLeast(0));
+  list.Add("p2", &o.p2, "penalty per segment outside, eq. (6)", Rule::AtLeast(0));
+  list.AddCheck([&o]() -> std::optional<std::string> {
+    if (o.min_size <= o.max_size) return std::nullopt;
+    return fmt::format("min_size = {} must not exceed max_size = {}", o.min_size, o.max_size);
+  });
+  list.AddCheck([&o, max_cells_a_side]() -> std::optional<std::string> {
+    if (2.0 * o.half_width / o.resolution <= max_cells_a_side) return std::nullopt;
+    return fmt::format("half_width = {} at resolution = {}: more than {} cells a side",
+                       o.half_width, o.resolution, max_cells_a_side);
+  });
 }
 
 }  // namespace
@@ -44,126 +188,98 @@ void MazeOptions::Bind(OptionList& list) {
   list.Add("resolution", &resolution, "mm, cell size", Rule::Between(0.05, 100));
   list.Add("start", &start, "mm, the first vertex", Rule::Size(2));
   list.Add("end", &end, "mm, the last vertex", Rule::Size(2));
-  list.Add("epsilon", &epsilon, "weight of the Euclidean length, eq. (3)", Rule::AtLeast(0));
-  list.Add("p1", &p1, "penalty per unit length of a segment outside, eq. (6)", Rule::AtLeast(0));
-  list.Add("p2", &p2, "penalty per segment outside, eq. (6)", Rule::AtLeast(0));
-  list.AddCheck([this]() -> std::optional<std::string> {
-    if (min_size <= max_size) return std::nullopt;
-    return fmt::format("min_size = {} must not exceed max_size = {}", min_size, max_size);
-  });
-  list.AddCheck([this]() -> std::optional<std::string> {
-    if (2.0 * half_width / resolution <= 4096.0) return std::nullopt;
-    return fmt::format("half_width = {} at resolution = {}: more than 4096 cells a side",
-                       half_width, resolution);
-  });
+  BindWeightsAndChecks(list, *this, 4096);
 }
 
-Maze GenerateMaze(const MazeOptions& options) {
-  const double hw = options.half_width, res = options.resolution;
-  for (const auto& [point, field] : {std::pair{&options.start, "start"}, {&options.end, "end"}}) {
-    for (double v : *point) {
-      if (!(v > -hw && v < hw)) {
-        throw InputError(fmt::format("maze2d.{} = ({}, {}) mm: outside the domain [{}, {}]^2",
-                                     field, (*point)[0], (*point)[1], -hw, hw));
-      }
-    }
-  }
-  const std::array<double, 2> start{options.start[0], options.start[1]};
-  const std::array<double, 2> end{options.end[0], options.end[1]};
-  Rng rng(static_cast<std::uint64_t>(options.seed));
-  const auto snap = [res](double v) { return std::round(v / res) * res; };
-  for (int attempt = 1; attempt <= kMaxAttempts; ++attempt) {
-    Maze maze;
-    maze.attempts = attempt;
-    maze.free = CellGrid<2>::Covering({-hw, -hw}, {hw, hw}, {res, res});
-    maze.free.Fill([](const Cell<2>&) { return true; }, 1);
-    // Draw until `obstacles` rectangles are placed (a bounded number of tries, since the
-    // clearance may refuse some).
-    for (int tries = 0; static_cast<int>(maze.obstacles.size()) < options.obstacles &&
-                        tries < 100 * std::max(options.obstacles, 1);
-         ++tries) {
-      const double width = std::max(res, snap(rng.Uniform(options.min_size, options.max_size)));
-      const double height = std::max(res, snap(rng.Uniform(options.min_size, options.max_size)));
-      const double cx = rng.Uniform(-hw, hw), cy = rng.Uniform(-hw, hw);
-      Rect rect{snap(cx - width / 2), snap(cy - height / 2), 0.0, 0.0};
-      rect.x1 = std::min(hw, rect.x0 + width);
-      rect.y1 = std::min(hw, rect.y0 + height);
-      rect.x0 = std::max(-hw, rect.x0);
-      rect.y0 = std::max(-hw, rect.y0);
-      if (Distance(rect, start[0], start[1]) <= options.clearance ||
-          Distance(rect, end[0], end[1]) <= options.clearance)
-        continue;
-      maze.obstacles.push_back(rect);
-      // The cells whose interior meets the rectangle's.
-      const Cell<2> low = maze.free.CellOf({rect.x0, rect.y0});
-      const Cell<2> high = maze.free.CellOf({rect.x1, rect.y1});
-      for (int j = std::max(0, low[1]); j < std::min(high[1], maze.free.size()[1]); ++j) {
-        for (int i = std::max(0, low[0]); i < std::min(high[0], maze.free.size()[0]); ++i)
-          maze.free.Set({i, j}, false);
-      }
-    }
-    if (!StraightLineBlocked(maze.free, start, end)) continue;  // the cheap test first
-    if (!Connected<2>(maze.free, maze.free.CellOf(start), maze.free.CellOf(end))) continue;
-    return maze;
-  }
-  throw InputError(
-      fmt::format("maze2d.seed = {}: no instance with a free path and a blocked "
-                  "straight line in {} draws; change the seed or the obstacles",
-                  options.seed, kMaxAttempts));
+void Maze3dOptions::Bind(OptionList& list) {
+  list.Add("n", &n, "free vertices of the polyline (p = 3n parameters)", Rule::Between(1, 100));
+  list.Add("seed", &seed, "the instance", Rule::AtLeast(0));
+  list.Add("obstacles", &obstacles, "boxes of blocked drive angles per instance",
+           Rule::Between(0, 1000));
+  list.Add("min_size", &min_size, "deg, least side of a box", Rule::Above(0));
+  list.Add("max_size", &max_size, "deg, largest side of a box", Rule::Above(0));
+  list.Add("clearance", &clearance, "deg, kept free around the start and the end",
+           Rule::AtLeast(0));
+  list.Add("half_width", &half_width, "deg, the domain of (theta1, theta2, theta3) is [-hw, hw]^3",
+           Rule::Between(1, 180));
+  list.Add("resolution", &resolution, "deg, Delta_j: cell size (eq. (4))", Rule::Between(0.25, 20));
+  list.Add("start", &start, "deg, (theta1, theta2, theta3) of the first vertex", Rule::Size(3));
+  list.Add("end", &end, "deg, (theta1, theta2, theta3) of the last vertex", Rule::Size(3));
+  BindWeightsAndChecks(list, *this, 256);
 }
 
-std::unique_ptr<MazeProblem> MazeProblem::Create(const MazeOptions& options) {
-  Maze maze = GenerateMaze(options);
-  const auto explain = [&](const std::array<double, 2>& q) {
+Maze<2> GenerateMaze(const MazeOptions& options) { return Generate<2>(options); }
+Maze<3> GenerateMaze(const Maze3dOptions& options) { return Generate<3>(options); }
+
+template <int Dim>
+std::unique_ptr<MazeProblem<Dim>> MazeProblem<Dim>::Create(const Options& options) {
+  using Kind = MazeKind<Dim>;
+  Maze<Dim> maze = GenerateMaze(options);
+  const auto explain = [&](const std::array<double, Dim>& q) {
     for (std::size_t k = 0; k < maze.obstacles.size(); ++k) {
-      const Rect& r = maze.obstacles[k];
-      if (Distance(r, q[0], q[1]) == 0.0)
-        return fmt::format("inside obstacle {} [{}, {}] x [{}, {}] mm", k, r.x0, r.x1, r.y0, r.y1);
+      const MazeBox<Dim>& box = maze.obstacles[k];
+      if (Distance<Dim>(box, q) != 0.0) continue;
+      std::vector<std::string> sides;
+      for (int axis = 0; axis < Dim; ++axis)
+        sides.push_back(fmt::format("[{}, {}]", box.low[axis], box.high[axis]));
+      return fmt::format("inside obstacle {} {} {}", k, fmt::join(sides, " x "), Kind::kUnit);
     }
     return std::string("not in a free cell");
   };
-  RequireInside<2>(maze.free, {options.start[0], options.start[1]}, "maze2d", "start", "mm",
-                   explain);
-  RequireInside<2>(maze.free, {options.end[0], options.end[1]}, "maze2d", "end", "mm", explain);
+  for (const auto& [point, field] : {std::pair{&options.start, "start"}, {&options.end, "end"}})
+    RequireInside<Dim>(maze.free, ToPoint<Dim>(*point), Kind::kName, field, Kind::kUnit, explain);
   auto problem = std::unique_ptr<MazeProblem>(new MazeProblem(std::move(maze), options));
-  if (const auto reference = FindCommittedReference("maze2d", OptionsToJson("maze2d", options)))
+  if (const auto reference =
+          FindCommittedReference(Kind::kName, OptionsToJson(Kind::kName, options)))
     problem->set_best_known_value(reference->ub);
   return problem;
 }
 
-MazeProblem::MazeProblem(Maze maze, const MazeOptions& options)
-    : GridTrajectoryProblem<2>("maze2d", maze.free, {options.start[0], options.start[1]},
-                               {options.end[0], options.end[1]}, options.n,
-                               {options.epsilon, options.p1, options.p2},
-                               Bounds{std::vector<double>(2 * options.n, -options.half_width),
-                                      std::vector<double>(2 * options.n, options.half_width)},
-                               "mm"),
+template <int Dim>
+MazeProblem<Dim>::MazeProblem(Maze<Dim> maze, const Options& options)
+    : GridTrajectoryProblem<Dim>(MazeKind<Dim>::kName, std::move(maze.free),
+                                 ToPoint<Dim>(options.start), ToPoint<Dim>(options.end), options.n,
+                                 {options.epsilon, options.p1, options.p2},
+                                 Bounds{std::vector<double>(Dim * options.n, -options.half_width),
+                                        std::vector<double>(Dim * options.n, options.half_width)},
+                                 MazeKind<Dim>::kUnit),
       obstacles_(std::move(maze.obstacles)),
       seed_(options.seed),
       attempts_(maze.attempts) {}
 
-std::vector<NamedGrid> MazeProblem::Grids() const {
-  return {{"free", "mm", "free cells of the domain", &workspace()}};
+template <int Dim>
+std::vector<NamedGrid> MazeProblem<Dim>::Grids() const {
+  return {MazeKind<Dim>::FreeGrid(this->workspace())};
 }
 
-std::vector<ProblemParameter> MazeProblem::Describe() const {
-  auto parameters = GridTrajectoryProblem<2>::Describe();
-  const double blocked = 1.0 - static_cast<double>(workspace().Count()) /
-                                   static_cast<double>(workspace().cell_count());
+template <int Dim>
+std::vector<ProblemParameter> MazeProblem<Dim>::Describe() const {
+  auto parameters = GridTrajectoryProblem<Dim>::Describe();
+  const double blocked = 1.0 - static_cast<double>(this->workspace().Count()) /
+                                   static_cast<double>(this->workspace().cell_count());
   parameters.push_back(
       {"seed", std::to_string(seed_), "-",
        fmt::format("instance (drawn {} time(s) to meet the guarantees)", attempts_)});
   parameters.push_back({"obstacles", std::to_string(obstacles_.size()), "-",
-                        fmt::format("rectangles, {:.1f} % of the area blocked", 100.0 * blocked)});
+                        fmt::format("{}, {:.1f} % of the {} blocked", MazeKind<Dim>::kObstacles,
+                                    100.0 * blocked, MazeKind<Dim>::kMeasure)});
   return parameters;
 }
+
+template class MazeProblem<2>;
+template class MazeProblem<3>;
 
 void RegisterMaze(ProblemRegistry& registry) {
   registry.Add(MakeEntry<Problem, MazeOptions>(
       "maze2d",
       "2D domain [-100, 100]^2 mm with tens of random rectangles (seeded): from (-95, -95) to "
       "(85, 85) mm, n = 7 (paper, Section 4.3)",
-      [](const MazeOptions& options) { return MazeProblem::Create(options); }));
+      &MazeProblem<2>::Create));
+  registry.Add(MakeEntry<Problem, Maze3dOptions>(
+      "maze3d",
+      "3D joint-space domain [-50, 50]^3 deg with tens of random boxes (seeded): from (-45, -45, "
+      "-45) to (40, 40, 40) deg, n = 3 (issue 18: the maze of Section 4.3 in 3D)",
+      &MazeProblem<3>::Create));
 }
 
 }  // namespace trajbench

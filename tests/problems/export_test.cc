@@ -164,7 +164,7 @@ TEST(Export, GridJsonRoundTrips) {
 
 TEST(Export, TaskFilesLetAToolRecomputeTheCost) {
   const auto dir = TempDirectory("task");
-  const auto problem = MazeProblem::Create({});
+  const auto problem = MazeProblem<2>::Create({});
   std::vector<double> x(14);
   for (int i = 0; i < 7; ++i) x[2 * i] = x[2 * i + 1] = -95 + 22.5 * (i + 1);
   const auto files = ExportTask(*problem, dir.string(), {x});

@@ -1,9 +1,8 @@
-#include "trajbench/problems/maze3d.h"
-
 #include <gtest/gtest.h>
 
 #include "trajbench/core/error.h"
 #include "trajbench/problems/detail/reference_cost.h"
+#include "trajbench/problems/maze.h"
 #include "trajbench/problems/register.h"
 
 namespace trajbench {
@@ -28,20 +27,22 @@ Maze3dOptions Coarse() {
 }
 
 void ExpectGuarantees(const Maze3dOptions& options) {
-  const auto problem = Maze3dProblem::Create(options);
+  const auto problem = MazeProblem<3>::Create(options);
   const CellGrid<3>& grid = problem->workspace();
   const std::array<double, 3> start{options.start[0], options.start[1], options.start[2]};
   const std::array<double, 3> end{options.end[0], options.end[1], options.end[2]};
   EXPECT_TRUE(Connected<3>(grid, grid.CellOf(start), grid.CellOf(end)));
   EXPECT_FALSE(problem->SegmentInside(start, end)) << "seed " << options.seed;
   EXPECT_EQ(static_cast<int>(problem->obstacles().size()), options.obstacles);
-  for (const Box3d& box : problem->obstacles()) {
+  for (const MazeBox<3>& box : problem->obstacles()) {
     // Every box is outside the clearance of both ends.
     for (const auto& p : {start, end}) {
-      const double dx = std::max({box.x0 - p[0], 0.0, p[0] - box.x1});
-      const double dy = std::max({box.y0 - p[1], 0.0, p[1] - box.y1});
-      const double dz = std::max({box.z0 - p[2], 0.0, p[2] - box.z1});
-      EXPECT_GT(std::sqrt(dx * dx + dy * dy + dz * dz), options.clearance);
+      double squared = 0.0;
+      for (int axis = 0; axis < 3; ++axis) {
+        const double d = std::max({box.low[axis] - p[axis], 0.0, p[axis] - box.high[axis]});
+        squared += d * d;
+      }
+      EXPECT_GT(std::sqrt(squared), options.clearance);
     }
   }
 }
@@ -50,7 +51,7 @@ TEST(Maze3d, DefaultInstance) {
   ProblemRegistry registry("problem");
   RegisterBuiltinProblems(registry);
   const auto problem = registry.Create("maze3d");
-  const auto& maze = dynamic_cast<const Maze3dProblem&>(*problem);
+  const auto& maze = dynamic_cast<const MazeProblem<3>&>(*problem);
   EXPECT_EQ(maze.dimension(), 9);  // n = 3, p = 3n
   EXPECT_EQ(maze.workspace().size(), (Cell<3>{100, 100, 100}));
   EXPECT_EQ(maze.bounds().lower, std::vector<double>(9, -50.0));
@@ -61,20 +62,20 @@ TEST(Maze3d, DefaultInstance) {
       for (int i = 0; i < 100; ++i) {
         const double x = -49.5 + i, y = -49.5 + j, z = -49.5 + k;
         bool covered = false;
-        for (const Box3d& b : maze.obstacles())
-          covered =
-              covered || (x > b.x0 && x < b.x1 && y > b.y0 && y < b.y1 && z > b.z0 && z < b.z1);
+        for (const MazeBox<3>& b : maze.obstacles())
+          covered = covered || (x > b.low[0] && x < b.high[0] && y > b.low[1] && y < b.high[1] &&
+                                z > b.low[2] && z < b.high[2]);
         ASSERT_EQ(maze.workspace().Contains({i, j, k}), !covered) << i << " " << j << " " << k;
       }
 }
 
 TEST(Maze3d, SeedsGiveADeterministicFamily) {
   Maze3dOptions options = Coarse();
-  const Maze3d first = GenerateMaze3d(options);
-  EXPECT_EQ(GenerateMaze3d(options).obstacles, first.obstacles);
+  const Maze<3> first = GenerateMaze(options);
+  EXPECT_EQ(GenerateMaze(options).obstacles, first.obstacles);
   for (std::int64_t seed = 2; seed <= 8; ++seed) {
     options.seed = seed;
-    EXPECT_NE(GenerateMaze3d(options).obstacles, first.obstacles);
+    EXPECT_NE(GenerateMaze(options).obstacles, first.obstacles);
     ExpectGuarantees(options);
   }
   options.obstacles = 60;
@@ -82,7 +83,7 @@ TEST(Maze3d, SeedsGiveADeterministicFamily) {
 }
 
 TEST(Maze3d, ReferenceCostAgrees) {
-  const auto problem = Maze3dProblem::Create(Coarse());
+  const auto problem = MazeProblem<3>::Create(Coarse());
   Rng rng(18);
   for (int i = 0; i < 100; ++i) {
     std::vector<double> x(9);

@@ -10,7 +10,7 @@ namespace trajbench {
 namespace {
 
 void ExpectGuarantees(const MazeOptions& options) {
-  const auto problem = MazeProblem::Create(options);
+  const auto problem = MazeProblem<2>::Create(options);
   const CellGrid<2>& grid = problem->workspace();
   const std::array<double, 2> start{options.start[0], options.start[1]};
   const std::array<double, 2> end{options.end[0], options.end[1]};
@@ -28,7 +28,7 @@ TEST(Maze, CanonicalInstance) {
   ProblemRegistry registry("problem");
   RegisterBuiltinProblems(registry);
   const auto problem = registry.Create("maze2d");
-  const auto& maze = dynamic_cast<const MazeProblem&>(*problem);
+  const auto& maze = dynamic_cast<const MazeProblem<2>&>(*problem);
   EXPECT_EQ(maze.dimension(), 14);  // n = 7
   EXPECT_EQ(maze.bounds().lower, std::vector<double>(14, -100.0));
   EXPECT_EQ(maze.workspace().size(), (Cell<2>{200, 200}));
@@ -38,15 +38,15 @@ TEST(Maze, CanonicalInstance) {
     for (int i = 0; i < 200; ++i) {
       const double x = -99.5 + i, y = -99.5 + j;
       bool covered = false;
-      for (const Rect& r : maze.obstacles())
-        covered = covered || (x > r.x0 && x < r.x1 && y > r.y0 && y < r.y1);
+      for (const MazeBox<2>& r : maze.obstacles())
+        covered = covered || (x > r.low[0] && x < r.high[0] && y > r.low[1] && y < r.high[1]);
       ASSERT_EQ(maze.workspace().Contains({i, j}), !covered) << i << " " << j;
     }
 }
 
 TEST(Maze, SeedsGiveADeterministicFamily) {
   MazeOptions options;
-  const Maze first = GenerateMaze(options);
+  const Maze<2> first = GenerateMaze(options);
   EXPECT_EQ(GenerateMaze(options).obstacles, first.obstacles);  // same seed, same instance
   for (std::int64_t seed = 2; seed <= 25; ++seed) {
     options.seed = seed;
@@ -56,7 +56,7 @@ TEST(Maze, SeedsGiveADeterministicFamily) {
 }
 
 TEST(Maze, ReferenceCostAgrees) {
-  const auto problem = MazeProblem::Create({});
+  const auto problem = MazeProblem<2>::Create({});
   Rng rng(8);
   for (int i = 0; i < 300; ++i) {
     std::vector<double> x(14);
@@ -69,7 +69,7 @@ TEST(Maze, RefusesBadInput) {
   MazeOptions options;
   options.start = {-120, 0};
   try {
-    MazeProblem::Create(options);
+    MazeProblem<2>::Create(options);
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "maze2d.start = (-120, 0) mm: outside the domain [-100, 100]^2");
@@ -77,7 +77,7 @@ TEST(Maze, RefusesBadInput) {
   // Impossible to block the straight line with no obstacles at all.
   options = {};
   options.obstacles = 0;
-  EXPECT_THROW(MazeProblem::Create(options), InputError);
+  EXPECT_THROW(MazeProblem<2>::Create(options), InputError);
 }
 
 }  // namespace
