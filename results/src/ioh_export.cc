@@ -2,9 +2,8 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
-
 #include "format.h"
+#include "text_files.h"
 #include "trajbench/core/error.h"
 #include "trajbench/results/success.h"
 
@@ -18,13 +17,6 @@ std::string SafeName(const std::string& name) {
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '.') c = '_';
   }
   return safe;
-}
-
-void WriteFile(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  out.flush();
-  if (!out) throw IoError(fmt::format("cannot write {}", path.string()));
 }
 
 }  // namespace
@@ -92,7 +84,7 @@ int ExportIoh(const ResultFolder& folder, const std::filesystem::path& out) {
         }
         ++runs;
       }
-      WriteFile(algorithm_dir / data_dir / data_file, dat);
+      detail::WriteTextFile(algorithm_dir / data_dir / data_file, dat);
       const nlohmann::json meta = {
           {"version", "0.3.3"},
           {"suite", "trajbench"},
@@ -106,7 +98,7 @@ int ExportIoh(const ResultFolder& folder, const std::filesystem::path& out) {
                                                 {"path", data_dir + "/" + data_file},
                                                 {"runs", run_list}}})},
       };
-      WriteFile(
+      detail::WriteTextFile(
           algorithm_dir / fmt::format("IOHprofiler_f{}_{}.json", function_id, SafeName(problem)),
           meta.dump(2) + "\n");
     }

@@ -4,11 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 
 #include "format.h"
 #include "reference_gap.h"
+#include "text_files.h"
 #include "trajbench/core/detail/enum_names.h"
 #include "trajbench/core/error.h"
 
@@ -485,22 +485,10 @@ std::vector<std::filesystem::path> WriteReportFiles(const Report& report,
     throw IoError(fmt::format("cannot create {}: {}", dir.string(),
                               error ? error.message() : "it exists and is not a folder"));
   }
-  const std::pair<const char*, std::string> files[] = {
-      {"report.md", FormatMarkdown(report)},
-      {"summary.csv", FormatCsv(report)},
-      {"report.json", ToJson(report).dump(2) + "\n"},
-      {"convergence.csv", FormatConvergenceCsv(folder)},
-  };
-  std::vector<std::filesystem::path> written;
-  for (const auto& [name, text] : files) {
-    const auto path = dir / name;
-    std::ofstream out(path);
-    out << text;
-    out.flush();
-    if (!out) throw IoError(fmt::format("cannot write {}", path.string()));
-    written.push_back(path);
-  }
-  return written;
+  return detail::WriteTextFiles(dir, {{"report.md", FormatMarkdown(report)},
+                                      {"summary.csv", FormatCsv(report)},
+                                      {"report.json", ToJson(report).dump(2) + "\n"},
+                                      {"convergence.csv", FormatConvergenceCsv(folder)}});
 }
 
 }  // namespace trajbench

@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <map>
 
+#include "text_files.h"
 #include "trajbench/core/error.h"
 
 namespace trajbench {
@@ -270,20 +270,8 @@ nlohmann::json ToJson(const SuiteReport& suite) {
 
 std::vector<std::filesystem::path> WriteSuiteReportFiles(const SuiteReport& suite,
                                                          const std::filesystem::path& dir) {
-  const std::pair<const char*, std::string> files[] = {
-      {"suite.md", FormatSuiteMarkdown(suite)},
-      {"suite.json", ToJson(suite).dump(2) + "\n"},
-  };
-  std::vector<std::filesystem::path> written;
-  for (const auto& [name, text] : files) {
-    const auto path = dir / name;
-    std::ofstream out(path);
-    out << text;
-    out.flush();
-    if (!out) throw IoError(fmt::format("cannot write {}", path.string()));
-    written.push_back(path);
-  }
-  return written;
+  return detail::WriteTextFiles(dir, {{"suite.md", FormatSuiteMarkdown(suite)},
+                                      {"suite.json", ToJson(suite).dump(2) + "\n"}});
 }
 
 }  // namespace trajbench
