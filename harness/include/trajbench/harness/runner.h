@@ -65,7 +65,7 @@ struct RunOutcome {
 // Under mpirun with more than one rank (an mpi::Session initialised MPI), every rank calls it
 // with the same spec: rank 0 checks the folder, hands trials out one at a time to the workers
 // as they ask, longest expected first, and alone writes; each worker builds the problems once
-// and runs its trials with spec.threads threads. Errors are agreed on by all ranks (mpi.h).
+// and runs its trials with spec.threads threads. Errors are agreed on by all ranks (detail/mpi.h).
 RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registries,
                                  const std::filesystem::path& dir, const RunControl& control = {});
 
