@@ -9,19 +9,25 @@
 
 namespace trajbench {
 
+namespace {
+
+// An in-house algorithm, its options type read off its factory's argument.
+template <typename Options>
+void Add(AlgorithmRegistry& registry, std::string name, std::string description,
+         std::unique_ptr<Algorithm> (*make)(const Options&)) {
+  registry.Add(MakeEntry<Algorithm, Options>(std::move(name), std::move(description), make));
+}
+
+}  // namespace
+
 void RegisterBuiltinAlgorithms(AlgorithmRegistry& registry) {
-  registry.Add(MakeEntry<Algorithm, RandomSearchOptions>(
-      "random", "uniform random sampling of the box (the baseline to beat)",
-      [](const RandomSearchOptions& options) { return MakeRandomSearch(options); }));
-  registry.Add(MakeEntry<Algorithm, GaOptions>(
-      "ga", "genetic algorithm, Gray-coded, steady-state replacement (paper 3.1)",
-      [](const GaOptions& options) { return MakeGeneticAlgorithm(options); }));
-  registry.Add(MakeEntry<Algorithm, PsoOptions>(
-      "pso", "particle swarm in G groups, eqs. (8)-(9) (paper 3.2)",
-      [](const PsoOptions& options) { return MakeParticleSwarm(options); }));
-  registry.Add(MakeEntry<Algorithm, GwoOptions>(
-      "gwo", "grey wolf optimiser, Diveev & Konstantinov's steady-state form (paper 3.3)",
-      [](const GwoOptions& options) { return MakeGreyWolf(options); }));
+  Add(registry, "random", "uniform random sampling of the box (the baseline to beat)",
+      MakeRandomSearch);
+  Add(registry, "ga", "genetic algorithm, Gray-coded, steady-state replacement (paper 3.1)",
+      MakeGeneticAlgorithm);
+  Add(registry, "pso", "particle swarm in G groups, eqs. (8)-(9) (paper 3.2)", MakeParticleSwarm);
+  Add(registry, "gwo", "grey wolf optimiser, Diveev & Konstantinov's steady-state form (paper 3.3)",
+      MakeGreyWolf);
   RegisterNloptBaselines(registry);
   RegisterPagmoPeers(registry);
 }

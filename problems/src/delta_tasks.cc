@@ -326,12 +326,12 @@ void RegisterDeltaTasks(ProblemRegistry& registry) {
       "delta2d",
       "delta robot, slice theta1 = 0 of the joint workspace with an obstacle: (theta2, theta3) "
       "from (-70, 20) to (50, 0) deg, n = 3 (paper, Section 4.1)",
-      [](const Delta2dOptions& options) { return Delta2dProblem::Create(options); }));
+      &Delta2dProblem::Create));
   registry.Add(MakeEntry<Problem, Delta3dOptions>(
       "delta3d",
       "delta robot, 3D joint workspace with an obstacle: from the IK of (250, 250, -500) to that "
       "of (-270, -270, -450) mm, n = 3 (paper, Section 4.2)",
-      [](const Delta3dOptions& options) { return Delta3dProblem::Create(options); }));
+      &Delta3dProblem::Create));
 }
 
 }  // namespace trajbench
