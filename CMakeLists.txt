@@ -57,23 +57,16 @@ set(TRAJBENCH_ASAN_EIGEN_FIX -DEIGEN_MALLOC_ALREADY_ALIGNED=1)
 set(TRAJBENCH_ASAN_UBSAN_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
                                -fno-sanitize-recover=undefined ${TRAJBENCH_ASAN_EIGEN_FIX})
 if(TRAJBENCH_SANITIZE)
-  add_compile_options(${TRAJBENCH_ASAN_UBSAN_FLAGS})
-  add_link_options(-fsanitize=address,undefined)
+  trajbench_instrument(COMPILE ${TRAJBENCH_ASAN_UBSAN_FLAGS} LINK -fsanitize=address,undefined)
 endif()
-
 if(TRAJBENCH_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "TRAJBENCH_FUZZ needs clang (libFuzzer): CXX=clang++-14")
-  endif()
-  add_compile_options(-fsanitize=fuzzer-no-link ${TRAJBENCH_ASAN_UBSAN_FLAGS})
-  add_link_options(-fsanitize=address,undefined)
+  trajbench_instrument(CLANG_FOR "TRAJBENCH_FUZZ needs clang (libFuzzer)"
+                       COMPILE -fsanitize=fuzzer-no-link ${TRAJBENCH_ASAN_UBSAN_FLAGS}
+                       LINK -fsanitize=address,undefined)
 endif()
 if(TRAJBENCH_TSAN)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "TRAJBENCH_TSAN needs clang with LLVM's libomp: CXX=clang++-14")
-  endif()
-  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=thread)
+  trajbench_instrument(CLANG_FOR "TRAJBENCH_TSAN needs clang with LLVM's libomp"
+                       COMPILE -fsanitize=thread -fno-omit-frame-pointer LINK -fsanitize=thread)
 endif()
 
 add_subdirectory(core)

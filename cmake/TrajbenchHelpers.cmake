@@ -23,10 +23,33 @@ function(trajbench_library name)
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN detail EXCLUDE)
 endfunction()
 
+# trajbench_program(NAME SOURCES... [LINK targets...])
+# A program that is built, not installed (bench/): its executable, linked privately to LINK,
+# with the warnings.
+function(trajbench_program name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LINK})
+  trajbench_warnings(${name})
+endfunction()
+
 function(trajbench_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
                                            -Wno-unknown-pragmas
                                            -Wno-missing-field-initializers)
+endfunction()
+
+# trajbench_instrument(COMPILE flags... LINK flags... [CLANG_FOR "MESSAGE"])
+# An instrumented build (sanitizers, libFuzzer): these flags on every target below this folder.
+# With CLANG_FOR, a compiler other than clang stops the configure with "MESSAGE: CXX=clang++-14".
+function(trajbench_instrument)
+  cmake_parse_arguments(ARG "" "CLANG_FOR" "COMPILE;LINK" ${ARGN})
+  if(ARG_CLANG_FOR AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "${ARG_CLANG_FOR}: CXX=clang++-14")
+  endif()
+  # A directory's options: a function has its own variables, not its own directory.
+  add_compile_options(${ARG_COMPILE})
+  add_link_options(${ARG_LINK})
 endfunction()
 
 # trajbench_embed_text(OUTPUT FILE.cc NAMESPACE NS ENTRIES VARIABLE PATH [VARIABLE PATH...])
