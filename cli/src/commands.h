@@ -45,6 +45,19 @@ struct ProblemArgument {
   std::string set;
 };
 void AddProblemArgument(CLI::App* command, ProblemArgument& argument, const std::string& what);
+// A command on one problem (eval, export, reference): its arguments are one struct with a
+// ProblemArgument `problem`, the first argument (`what` in the help); `declare(command, args)`
+// adds the command's own flags, and `run(args, registries)` is its action.
+template <typename Arguments, typename Declare>
+Command AddProblemCommand(CLI::App& app, const Registries& registries, const std::string& name,
+                          const std::string& description, const std::string& what, Declare declare,
+                          int (*run)(const Arguments&, const Registries&)) {
+  auto* command = app.add_subcommand(name, description);
+  auto args = std::make_shared<Arguments>();
+  AddProblemArgument(command, args->problem, what);
+  declare(command, *args);
+  return {command, [args, &registries, run] { return run(*args, registries); }};
+}
 // Name and merged options; InputError for a malformed text or option.
 ProblemSpec ResolveProblemArgument(const ProblemArgument& argument);
 std::unique_ptr<Problem> CreateProblem(const Registries& registries,

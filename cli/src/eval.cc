@@ -119,17 +119,18 @@ int Evaluate(const EvalArguments& args, const Registries& registries) {
 }  // namespace
 
 Command AddEvalCommand(CLI::App& app, const Registries& registries) {
-  auto* command = app.add_subcommand(
-      "eval", "evaluate one decision vector: F', F, feasibility and the per-segment table");
-  auto args = std::make_shared<EvalArguments>();
-  AddProblemArgument(command, args->problem, "problem");
-  command->add_option("--x", args->x, "the decision vector, v1,v2,... (the n free vertices)")
-      ->required()
-      ->allow_extra_args(false);
-  command->add_flag("--json", args->json, "machine-readable output");
-  AddRealFlag(command, "--omega-max", args->omega_max,
-              "maximum drive speed for the duration of eq. (2), units per second", 0.0, true);
-  return {command, [args, &registries] { return Evaluate(*args, registries); }};
+  const auto declare = [](CLI::App* command, EvalArguments& args) {
+    command->add_option("--x", args.x, "the decision vector, v1,v2,... (the n free vertices)")
+        ->required()
+        ->allow_extra_args(false);
+    command->add_flag("--json", args.json, "machine-readable output");
+    AddRealFlag(command, "--omega-max", args.omega_max,
+                "maximum drive speed for the duration of eq. (2), units per second", 0.0, true);
+  };
+  return AddProblemCommand<EvalArguments>(
+      app, registries, "eval",
+      "evaluate one decision vector: F', F, feasibility and the per-segment table", "problem",
+      declare, Evaluate);
 }
 
 }  // namespace trajbench::cli

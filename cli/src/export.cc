@@ -62,16 +62,17 @@ int Export(const ExportArguments& args, const Registries& registries) {
 }  // namespace
 
 Command AddExportCommand(CLI::App& app, const Registries& registries) {
-  auto* command = app.add_subcommand(
-      "export", "write a task's cell sets (JSON; STL boundaries for 3D sets) and trajectories");
-  auto args = std::make_shared<ExportArguments>();
-  AddProblemArgument(command, args->problem, "problem");
-  command->add_option("-o,--output", args->directory, "directory to write into")->required();
-  command->add_option("--x", args->trajectories, "a decision vector v1,v2,... (repeatable)")
-      ->take_all()
-      ->delimiter(' ');
-  command->add_flag("--force", args->force, "write over another task's export in the folder");
-  return {command, [args, &registries] { return Export(*args, registries); }};
+  const auto declare = [](CLI::App* command, ExportArguments& args) {
+    command->add_option("-o,--output", args.directory, "directory to write into")->required();
+    command->add_option("--x", args.trajectories, "a decision vector v1,v2,... (repeatable)")
+        ->take_all()
+        ->delimiter(' ');
+    command->add_flag("--force", args.force, "write over another task's export in the folder");
+  };
+  return AddProblemCommand<ExportArguments>(
+      app, registries, "export",
+      "write a task's cell sets (JSON; STL boundaries for 3D sets) and trajectories", "problem",
+      declare, Export);
 }
 
 }  // namespace trajbench::cli

@@ -75,19 +75,20 @@ int SolveCommand(const ReferenceArguments& args, const Registries& registries) {
 }  // namespace
 
 Command AddReferenceCommand(CLI::App& app, const Registries& registries) {
-  auto* command = app.add_subcommand(
-      "reference", "bracket a trajectory task's optimum: certified LB <= F'* <= UB (a trajectory)");
-  auto args = std::make_shared<ReferenceArguments>();
-  AddProblemArgument(command, args->problem, "trajectory task");
-  command->add_option("--time-limit", args->time_limit, "wall-clock limit, s")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  command->add_option("--threads", args->threads, "threads of the lower bound's DP")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 256));
-  command->add_option("-o,--output", args->output, "write the reference as JSON to this file");
-  command->add_flag("--quiet", args->quiet, "no progress line on stderr");
-  return {command, [args, &registries] { return SolveCommand(*args, registries); }};
+  const auto declare = [](CLI::App* command, ReferenceArguments& args) {
+    command->add_option("--time-limit", args.time_limit, "wall-clock limit, s")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    command->add_option("--threads", args.threads, "threads of the lower bound's DP")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 256));
+    command->add_option("-o,--output", args.output, "write the reference as JSON to this file");
+    command->add_flag("--quiet", args.quiet, "no progress line on stderr");
+  };
+  return AddProblemCommand<ReferenceArguments>(
+      app, registries, "reference",
+      "bracket a trajectory task's optimum: certified LB <= F'* <= UB (a trajectory)",
+      "trajectory task", declare, SolveCommand);
 }
 
 }  // namespace trajbench::cli
