@@ -75,6 +75,7 @@ add_executable(trajbench_reference_tests
 )
 target_link_libraries(trajbench_reference_tests PRIVATE trajbench::reference trajbench::problems
                                                         GTest::gtest GTest::gtest_main)
+target_include_directories(trajbench_reference_tests PRIVATE ${PROJECT_SOURCE_DIR})  # tests/support/
 # The committed baseline's trials are read from the source tree.
 target_compile_definitions(trajbench_reference_tests
                            PRIVATE TRAJBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -29,16 +29,21 @@ int BruteForceRadius(const CellGrid<Dim>& grid, const Cell<Dim>& cell) {
   return 254;
 }
 
+// A grid of unit cells, each one blocked with probability `blocked_share` (draws of `rng`).
+template <int Dim>
+CellGrid<Dim> RandomGrid(const Cell<Dim>& size, double blocked_share, Rng& rng) {
+  typename CellGrid<Dim>::Point ones;
+  ones.fill(1.0);
+  CellGrid<Dim> grid(size, {}, ones);
+  for (std::int64_t i = 0; i < grid.cell_count(); ++i)
+    grid.Set(grid.CellAt(i), !rng.Bernoulli(blocked_share));
+  return grid;
+}
+
 template <int Dim>
 void ExpectRadiiMatchBruteForce(const Cell<Dim>& size, double blocked_share, std::uint64_t seed) {
   Rng rng(seed);
-  CellGrid<Dim> grid(size, {}, [] {
-    typename CellGrid<Dim>::Point ones;
-    ones.fill(1.0);
-    return ones;
-  }());
-  for (std::int64_t i = 0; i < grid.cell_count(); ++i)
-    grid.Set(grid.CellAt(i), !rng.Bernoulli(blocked_share));
+  const CellGrid<Dim> grid = RandomGrid<Dim>(size, blocked_share, rng);
   const ClearanceGrid<Dim> clearance(grid);
   for (std::int64_t i = 0; i < grid.cell_count(); ++i) {
     const Cell<Dim> cell = grid.CellAt(i);
@@ -86,13 +91,7 @@ template <int Dim>
 void ExpectBoxesMatchBruteForce(const Cell<Dim>& size, double blocked_share, int max_side,
                                 std::uint64_t seed) {
   Rng rng(seed);
-  CellGrid<Dim> grid(size, {}, [] {
-    typename CellGrid<Dim>::Point ones;
-    ones.fill(1.0);
-    return ones;
-  }());
-  for (std::int64_t i = 0; i < grid.cell_count(); ++i)
-    grid.Set(grid.CellAt(i), !rng.Bernoulli(blocked_share));
+  const CellGrid<Dim> grid = RandomGrid<Dim>(size, blocked_share, rng);
   const ClearanceGrid<Dim> clearance(grid);
   int inside = 0, outside = 0;
   for (int i = 0; i < 20000; ++i) {

@@ -20,6 +20,14 @@ std::filesystem::path TempDirectory(const std::string& name) {
   return path;
 }
 
+// delta2d at 2 deg and 20 mm cells: the sets of a delta task, quickly.
+std::unique_ptr<Delta2dProblem> CoarseDelta2d() {
+  Delta2dOptions options;
+  options.resolution = 2;
+  options.cell_mm = 20;
+  return Delta2dProblem::Create(options);
+}
+
 TEST(Export, StlMergesCoplanarFacesIntoRectangles) {
   const auto dir = TempDirectory("stl");
   std::filesystem::create_directories(dir);
@@ -186,13 +194,10 @@ TEST(Export, TaskFilesLetAToolRecomputeTheCost) {
 }
 
 // The delta tasks also export the obstacle's image in joint space, listed with the other sets,
-// disjoint from A_theta (a coarse delta2d keeps the test fast).
+// disjoint from A_theta.
 TEST(Export, DeltaTasksExportTheObstaclesImage) {
   const auto dir = TempDirectory("image");
-  Delta2dOptions options;
-  options.resolution = 2;
-  options.cell_mm = 20;
-  const auto problem = Delta2dProblem::Create(options);
+  const auto problem = CoarseDelta2d();
   const auto files = ExportTask(*problem, dir.string());
   EXPECT_EQ(files.size(), 7u);  // task, A_theta, A_P (+ stl), A_P_free (+ stl), C_theta
   std::ifstream task_file(dir / "task.json");
@@ -218,10 +223,7 @@ TEST(Export, DeltaTasksExportTheObstaclesImage) {
 // delta3d's sets are tens of MB); the JSON holds the same cells.
 TEST(Export, StlBoundariesAreOptIn) {
   const auto dir = TempDirectory("no-stl");
-  Delta2dOptions options;
-  options.resolution = 2;
-  options.cell_mm = 20;
-  const auto problem = Delta2dProblem::Create(options);
+  const auto problem = CoarseDelta2d();
   const auto files = ExportTask(*problem, dir.string(), {}, 1, /*stl=*/false);
   EXPECT_EQ(files.size(), 5u);  // task, A_theta, A_P, A_P_free, C_theta
   for (const auto& file : files) EXPECT_EQ(std::filesystem::path(file.path).extension(), ".json");

@@ -8,6 +8,7 @@
 #include <queue>
 #include <vector>
 
+#include "tests/support/grid_support.h"
 #include "trajbench/core/rng.h"
 #include "trajbench/problems/trajectory_problem.h"
 
@@ -15,29 +16,11 @@ namespace trajbench {
 namespace {
 
 using Point = std::array<double, 3>;
-using Box3 = std::array<int, 6>;  // blocked cells [x0, x1) x [y0, y1) x [z0, z1)
+using Box3 = test_support::CellBox3;
+using test_support::BoxedGrid;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 GeodesicClock::time_point Never() { return GeodesicClock::now() + std::chrono::hours(1); }
-
-CellGrid<3> MakeGrid(int size, const std::vector<Box3>& blocked, double resolution = 1.0,
-                     double random_blocked = 0.0, std::uint64_t seed = 1) {
-  CellGrid<3> grid({size, size, size}, {0.0, 0.0, 0.0}, {resolution, resolution, resolution});
-  Rng rng(seed);
-  std::vector<char> noise(static_cast<std::size_t>(size * size * size));
-  for (char& c : noise) c = rng.Uniform() < random_blocked;
-  grid.Fill(
-      [&](const Cell<3>& c) {
-        if (noise[static_cast<std::size_t>((c[2] * size + c[1]) * size + c[0])]) return false;
-        for (const Box3& b : blocked)
-          if (c[0] >= b[0] && c[0] < b[1] && c[1] >= b[2] && c[1] < b[3] && c[2] >= b[4] &&
-              c[2] < b[5])
-            return false;
-        return true;
-      },
-      1);
-  return grid;
-}
 
 // The cells (index units, of side 1 / sub of a grid cell) that hold the grid point u.
 std::vector<std::array<int, 3>> Holding(const Point& u, int n) {
@@ -126,7 +109,7 @@ double BruteForceBound(const CellGrid<3>& grid, const Point& start, const Point&
 
 TEST(GeodesicBound, TheKingWalkMatchesABruteForceSearch) {
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-    const CellGrid<3> grid = MakeGrid(7, {{3, 4, 0, 6, 0, 7}}, 1.0, 0.15, seed);
+    const CellGrid<3> grid = BoxedGrid(7, {{3, 4, 0, 6, 0, 7}}, 1.0, 0.15, seed);
     const Point start{0.5, 0.5, 3.25}, end{6.5, 1.75, 3.0};
     for (int sub : {1, 2}) {
       const double bound = ChebyshevPathBound(grid, start, end, sub, Never());
@@ -138,7 +121,7 @@ TEST(GeodesicBound, TheKingWalkMatchesABruteForceSearch) {
 
 TEST(GeodesicBound, TheHopLayersMatchABruteForceSearch) {
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-    const CellGrid<3> grid = MakeGrid(8, {{3, 5, 0, 7, 0, 8}}, 2.0, 0.1, seed);
+    const CellGrid<3> grid = BoxedGrid(8, {{3, 5, 0, 7, 0, 8}}, 2.0, 0.1, seed);
     const Point start{1.0, 1.0, 8.5}, end{15.0, 3.5, 8.0};
     for (int sub : {1, 2})
       for (double hop : {2.0, 3.3, 5.0, 7.9}) {
@@ -233,7 +216,7 @@ TEST(GeodesicBound, NoFeasiblePathIsShorterAndTheBoundsAreClose) {
        true},
   };
   for (const Case& c : cases) {
-    const auto task = MakeTask(MakeGrid(c.size, c.blocked), c.start, c.end);
+    const auto task = MakeTask(BoxedGrid(c.size, c.blocked), c.start, c.end);
     ASSERT_FALSE(task->SegmentInside(c.start, c.end));
     const double chebyshev = ChebyshevPathBound(task->workspace(), c.start, c.end, 2, Never());
     double euclidean = 0.0;
@@ -265,7 +248,7 @@ TEST(GeodesicBound, NoFeasiblePathIsShorterAndTheBoundsAreClose) {
 }
 
 TEST(GeodesicBound, RandomFeasiblePolylinesAreNotShorter) {
-  const auto task = MakeTask(MakeGrid(10, {{3, 7, 2, 8, 0, 7}}), {1.5, 5.0, 3.0}, {8.5, 5.0, 3.0});
+  const auto task = MakeTask(BoxedGrid(10, {{3, 7, 2, 8, 0, 7}}), {1.5, 5.0, 3.0}, {8.5, 5.0, 3.0});
   const Point start{1.5, 5.0, 3.0}, end{8.5, 5.0, 3.0};
   const double chebyshev = ChebyshevPathBound(task->workspace(), start, end, 2, Never());
   const double euclidean = EuclideanPathBound(task->workspace(), start, end, 2.5, 4, Never());
@@ -300,7 +283,7 @@ TEST(GeodesicBound, RandomFeasiblePolylinesAreNotShorter) {
 }
 
 TEST(GeodesicBound, FreeSpaceGivesTheStraightLineWithinASubCell) {
-  const CellGrid<3> grid = MakeGrid(9, {});
+  const CellGrid<3> grid = BoxedGrid(9, {});
   const Point start{0.7, 1.2, 4.0}, end{8.1, 5.5, 2.25};
   for (int sub : {1, 2, 3}) {
     const double bound = ChebyshevPathBound(grid, start, end, sub, Never());
@@ -312,7 +295,7 @@ TEST(GeodesicBound, FreeSpaceGivesTheStraightLineWithinASubCell) {
 }
 
 TEST(GeodesicBound, AWallWithoutAGapIsInfinite) {
-  const CellGrid<3> grid = MakeGrid(8, {{3, 5, 0, 8, 0, 8}});
+  const CellGrid<3> grid = BoxedGrid(8, {{3, 5, 0, 8, 0, 8}});
   const Point start{1.5, 4.0, 4.0}, end{6.5, 4.0, 4.0};
   EXPECT_EQ(ChebyshevPathBound(grid, start, end, 2, Never()), kInf);
   EXPECT_EQ(EuclideanPathBound(grid, start, end, 1.5, 1, Never()), kInf);
@@ -323,7 +306,7 @@ TEST(GeodesicBound, AWallWithoutAGapIsInfinite) {
 // Past the deadline the walks stop after their first layer, with the weaker bound that the
 // completed layers prove: at most the full bound, and no less than what layer 0 proves.
 TEST(GeodesicBound, APassedDeadlineGivesAWeakerBound) {
-  const CellGrid<3> grid = MakeGrid(12, {{4, 8, 3, 9, 3, 9}});
+  const CellGrid<3> grid = BoxedGrid(12, {{4, 8, 3, 9, 3, 9}});
   const Point start{1.5, 6.0, 6.0}, end{10.5, 6.0, 6.0};
   const auto past = GeodesicClock::now() - std::chrono::seconds(1);
   EXPECT_DOUBLE_EQ(ChebyshevPathBound(grid, start, end, 2, past), 0.5);  // h * 1

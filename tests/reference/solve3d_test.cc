@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "tests/support/grid_support.h"
 #include "trajbench/core/error.h"
 #include "trajbench/core/rng.h"
 #include "trajbench/reference/geodesic3d.h"
@@ -15,22 +16,13 @@ namespace trajbench {
 namespace {
 
 using Point = std::array<double, 3>;
-using Box3 = std::array<int, 6>;  // blocked cells [x0, x1) x [y0, y1) x [z0, z1)
+using Box3 = test_support::CellBox3;
 
 // A size^3 grid of unit cells (real coordinates = grid coordinates), every cell free except
 // the given boxes.
 std::unique_ptr<GridTrajectoryProblem<3>> MakeTask(int size, const std::vector<Box3>& blocked,
                                                    const Point& start, const Point& end, int n) {
-  CellGrid<3> grid({size, size, size}, {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0});
-  grid.Fill(
-      [&](const Cell<3>& c) {
-        for (const Box3& b : blocked)
-          if (c[0] >= b[0] && c[0] < b[1] && c[1] >= b[2] && c[1] < b[3] && c[2] >= b[4] &&
-              c[2] < b[5])
-            return false;
-        return true;
-      },
-      1);
+  CellGrid<3> grid = test_support::BoxedGrid(size, blocked);
   Bounds bounds{std::vector<double>(static_cast<std::size_t>(3 * n), 0.0),
                 std::vector<double>(static_cast<std::size_t>(3 * n), double(size))};
   return std::make_unique<GridTrajectoryProblem<3>>("box3d", std::move(grid), start, end, n,

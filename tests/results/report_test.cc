@@ -12,11 +12,8 @@ namespace {
 
 TrialRecord Trial(const std::string& problem, const std::string& algorithm, int trial, double value,
                   bool feasible = true) {
-  TrialRecord record = fixture::MakeTrial(problem, algorithm, trial, value, feasible);
-  record.result.best_point = {value};
-  record.result.evaluations = 1000;
+  TrialRecord record = fixture::MakeTracedTrial(problem, algorithm, trial, value, feasible);
   record.result.wall_seconds = 0.25;
-  record.result.trace = {{1, value + 100}, {10, value + 1}, {500, value}};
   return record;
 }
 

@@ -12,14 +12,7 @@
 namespace trajbench {
 namespace {
 
-TrialRecord Trial(const std::string& problem, const std::string& algorithm, int trial,
-                  double value) {
-  TrialRecord record = fixture::MakeTrial(problem, algorithm, trial, value);
-  record.result.best_point = {value};
-  record.result.evaluations = 1000;
-  record.result.trace = {{1, value + 100}, {10, value + 1}, {500, value}};
-  return record;
-}
+using fixture::MakeTracedTrial;
 
 // Three instances of two families: fa (a1, a2, both with a reference of UB 10) and fb (b1,
 // without). Algorithm "x" has values 10, 10.5, ..., "y" 11, 11.5, ... on a1; on a2 "y" wins.
@@ -42,15 +35,15 @@ ResultFolder Folder() {
   folder.info.problem_info["b1"].name = "fb";
   folder.info.problem_info["b1"].dimension = 9;
   for (int t = 0; t < 5; ++t) {
-    folder.trials.push_back(Trial("a1", "x", t, 10.0 + 0.5 * t));  // median 11, best 10
-    folder.trials.push_back(Trial("a1", "y", t, 11.0 + 0.5 * t));  // median 12
-    folder.trials.push_back(Trial("a1", "z", t, 13.0 + 0.5 * t));  // median 14
-    folder.trials.push_back(Trial("a2", "x", t, 12.0 + 0.5 * t));  // median 13
-    folder.trials.push_back(Trial("a2", "y", t, 10.0 + 0.5 * t));  // median 11, best 10
-    folder.trials.push_back(Trial("a2", "z", t, 14.0 + 0.5 * t));  // median 15
-    folder.trials.push_back(Trial("b1", "x", t, 1.0 + t));         // median 3
-    folder.trials.push_back(Trial("b1", "y", t, 2.0 + t));         // median 4
-    folder.trials.push_back(Trial("b1", "z", t, 0.5 + t));         // median 2.5
+    folder.trials.push_back(MakeTracedTrial("a1", "x", t, 10.0 + 0.5 * t));  // median 11, best 10
+    folder.trials.push_back(MakeTracedTrial("a1", "y", t, 11.0 + 0.5 * t));  // median 12
+    folder.trials.push_back(MakeTracedTrial("a1", "z", t, 13.0 + 0.5 * t));  // median 14
+    folder.trials.push_back(MakeTracedTrial("a2", "x", t, 12.0 + 0.5 * t));  // median 13
+    folder.trials.push_back(MakeTracedTrial("a2", "y", t, 10.0 + 0.5 * t));  // median 11, best 10
+    folder.trials.push_back(MakeTracedTrial("a2", "z", t, 14.0 + 0.5 * t));  // median 15
+    folder.trials.push_back(MakeTracedTrial("b1", "x", t, 1.0 + t));         // median 3
+    folder.trials.push_back(MakeTracedTrial("b1", "y", t, 2.0 + t));         // median 4
+    folder.trials.push_back(MakeTracedTrial("b1", "z", t, 0.5 + t));         // median 2.5
   }
   return folder;
 }
