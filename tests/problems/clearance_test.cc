@@ -57,9 +57,15 @@ void ExpectRadiiMatchBruteForce(const Cell<Dim>& size, double blocked_share, std
   EXPECT_EQ(clearance.Radius(outside), -1);
 }
 
-TEST(ClearanceGrid, FullGridRadiusIsTheDistanceToTheBorder) {
-  CellGrid<2> grid({5, 7}, {0, 0}, {1, 1});
+// A grid of unit cells, every one a member.
+CellGrid<2> FullGrid(const Cell<2>& size) {
+  CellGrid<2> grid(size, {0, 0}, {1, 1});
   for (std::int64_t i = 0; i < grid.cell_count(); ++i) grid.Set(grid.CellAt(i));
+  return grid;
+}
+
+TEST(ClearanceGrid, FullGridRadiusIsTheDistanceToTheBorder) {
+  const CellGrid<2> grid = FullGrid({5, 7});
   const ClearanceGrid<2> clearance(grid);
   EXPECT_EQ(clearance.Radius({0, 0}), 0);
   EXPECT_EQ(clearance.Radius({1, 3}), 1);
@@ -77,8 +83,7 @@ TEST(ClearanceGrid, RandomGridsMatchBruteForce) {
 }
 
 TEST(ClearanceGrid, RadiusIsCappedAt254) {
-  CellGrid<2> grid({600, 600}, {0, 0}, {1, 1});
-  for (std::int64_t i = 0; i < grid.cell_count(); ++i) grid.Set(grid.CellAt(i));
+  const CellGrid<2> grid = FullGrid({600, 600});
   const ClearanceGrid<2> clearance(grid);
   EXPECT_EQ(clearance.Radius({300, 300}), 254);
   EXPECT_EQ(clearance.Radius({3, 300}), 3);
