@@ -23,9 +23,13 @@ test: build
 	ctest --test-dir $(BUILD) -j $(JOBS) --output-on-failure
 
 # The test suite built with AddressSanitizer and UndefinedBehaviorSanitizer (sanitize-build
-# builds it only, so that .ci/run can time the build and the tests apart).
+# builds it only, so that .ci/run can time the build and the tests apart). -O1 (what ASan's
+# documentation advises) and -g1 (line tables: reports keep file and line) compile in half the
+# CPU time of RelWithDebInfo's -O2 -g (README, Fuzzing and ThreadSanitizer).
+SANITIZE_FLAGS ?= -O1 -g1 -DNDEBUG
 sanitize-build: setup
 	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTRAJBENCH_SANITIZE=ON \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$(SANITIZE_FLAGS)" \
 	  -DTRAJBENCH_BUILD_BENCHMARKS=OFF -DTRAJBENCH_TEST_INSTALL=OFF \
 	  -DTRAJBENCH_BUILD_PYTHON=OFF $(CMAKE_FLAGS)
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
