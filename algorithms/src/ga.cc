@@ -5,14 +5,6 @@
 
 namespace trajbench {
 
-std::uint64_t ToGray(std::uint64_t level) { return level ^ (level >> 1); }
-
-std::uint64_t FromGray(std::uint64_t gray) {
-  // Each binary bit is the XOR of all Gray bits at and above it.
-  for (int shift = 1; shift < 64; shift <<= 1) gray ^= gray >> shift;
-  return gray;
-}
-
 GeneticAlgorithm::GeneticAlgorithm(const GaOptions& options)
     : IterativeAlgorithm(options.generations), options_(options) {}
 
@@ -21,7 +13,10 @@ std::optional<std::int64_t> GeneticAlgorithm::EvaluationsPerRun(int /*dimension*
          2 * std::int64_t{options_.crossovers} * options_.generations;
 }
 
-double GeneticAlgorithm::DecodeOne(const Bounds& box, std::uint64_t gene, Eigen::Index i) const {
+// Inlined into Step (GCC would call it, once or twice per child).
+[[gnu::always_inline]] inline double GeneticAlgorithm::DecodeOne(const Bounds& box,
+                                                                 std::uint64_t gene,
+                                                                 Eigen::Index i) const {
   // bits <= 52: the level is exact as a signed integer too, whose conversion is one
   // instruction (the unsigned one branches on the top bit).
   const auto level = static_cast<std::int64_t>(FromGray(gene));

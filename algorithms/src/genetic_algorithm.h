@@ -43,8 +43,13 @@ class GeneticAlgorithm final : public IterativeAlgorithm {
   detail::WorstTracker worst_;
 };
 
-// Gray code of the integer `level`, and back (exposed for tests).
-std::uint64_t ToGray(std::uint64_t level);
-std::uint64_t FromGray(std::uint64_t gray);
+// Gray code of the integer `level`, and back (exposed for tests; inline: the GA decodes a
+// gene or two per child).
+inline std::uint64_t ToGray(std::uint64_t level) { return level ^ (level >> 1); }
+inline std::uint64_t FromGray(std::uint64_t gray) {
+  // Each binary bit is the XOR of all Gray bits at and above it.
+  for (int shift = 1; shift < 64; shift <<= 1) gray ^= gray >> shift;
+  return gray;
+}
 
 }  // namespace trajbench

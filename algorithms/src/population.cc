@@ -1,11 +1,8 @@
 #include "population.h"
 
 #include <algorithm>
-#include <bit>
 
 namespace trajbench::detail {
-namespace {}  // namespace
-
 void SampleUniform(const Bounds& box, Rng& rng, Eigen::Ref<Eigen::MatrixXd> points) {
   for (Eigen::Index j = 0; j < points.cols(); ++j) {
     for (Eigen::Index i = 0; i < points.rows(); ++i) {
@@ -15,16 +12,8 @@ void SampleUniform(const Bounds& box, Rng& rng, Eigen::Ref<Eigen::MatrixXd> poin
 }
 
 // (value, index) pairs are all distinct (indices are), so their order is a strict total order
-// and the root is the one worst pair however the comparisons are grouped: the replaced index
-// of every offer is the naive rule's.
-WorstTracker::Entry WorstTracker::MakeEntry(double value, Eigen::Index index) {
-  // + 0.0 turns -0 into +0 and leaves every other value as it is. Positive values keep their
-  // bits' order with the top bit set; negative ones (top bit set) reverse it when negated.
-  const auto bits = std::bit_cast<std::uint64_t>(value + 0.0);
-  const std::uint64_t key = bits >> 63 ? ~bits : bits | (std::uint64_t{1} << 63);
-  return (static_cast<Entry>(key) << 64) | static_cast<std::uint64_t>(index + 1);
-}
-
+// and the worst is the one largest pair however the matches are grouped: the replaced index of
+// every offer is the naive rule's.
 double WorstTracker::ValueOf(Entry entry) {
   const auto key = static_cast<std::uint64_t>(entry >> 64);
   return std::bit_cast<double>(key >> 63 ? key & ~(std::uint64_t{1} << 63) : ~key);
@@ -32,56 +21,26 @@ double WorstTracker::ValueOf(Entry entry) {
 
 void WorstTracker::Reserve(Eigen::Index size) {
   size_ = size;
-  levels_ = 0;
-  std::size_t leaves = 1;
-  while (leaves < static_cast<std::size_t>(size)) {
-    leaves *= 4;
-    ++levels_;
-  }
-  // 4^L + 4^(L-1) + ... + 1 nodes.
-  nodes_.resize((4 * leaves - 1) / 3);
+  leaves_ = 1;
+  while (leaves_ < static_cast<std::size_t>(size)) leaves_ *= 2;
+  losers_.resize(leaves_);
 }
 
 void WorstTracker::Build(const Eigen::Ref<const Eigen::VectorXd>& values) {
-  if (values.size() != size_ || nodes_.empty()) Reserve(values.size());
-  std::size_t width = std::size_t{1} << (2 * levels_);
-  for (std::size_t i = 0; i < width; ++i) {
+  if (values.size() != size_ || losers_.empty()) Reserve(values.size());
+  // The winner of every node, leaves included, bottom up; the tree keeps the losers.
+  std::vector<Entry> winners(2 * leaves_);
+  for (std::size_t i = 0; i < leaves_; ++i) {
     const auto index = static_cast<Eigen::Index>(i);
-    // Padding leaves are 0: below every individual, even one of cost -inf.
-    nodes_[i] = index < size_ ? MakeEntry(values[index], index) : Entry{0};
+    winners[leaves_ + i] = index < size_ ? (static_cast<Entry>(KeyOf(values[index])) << 64) |
+                                               static_cast<std::uint64_t>(index + 1)
+                                         : Entry{0};
   }
-  for (std::size_t below = 0; width > 1; below += width, width /= 4) {
-    Entry* children = &nodes_[below];
-    Entry* parents = children + width;
-    for (std::size_t p = 0; p < width / 4; ++p) {
-      const Entry* c = children + 4 * p;
-      parents[p] = std::max(std::max(c[0], c[1]), std::max(c[2], c[3]));
-    }
+  for (std::size_t node = leaves_ - 1; node > 0; --node) {
+    winners[node] = std::max(winners[2 * node], winners[2 * node + 1]);
+    losers_[node] = std::min(winners[2 * node], winners[2 * node + 1]);
   }
-}
-
-Eigen::Index WorstTracker::Offer(double value) {
-  if (size_ == 0 || !(value < worst_value())) return -1;
-  const Eigen::Index replaced = worst();
-  // The new leaf climbs the replaced one's path: at each level the node becomes the worse of
-  // it and the worst of its three siblings. The siblings are not on the path, so their
-  // comparisons do not wait on the climb; only the one per level with the climbing entry does.
-  Entry climbing = MakeEntry(value, replaced);
-  auto pos = static_cast<std::size_t>(replaced);
-  Entry* level = nodes_.data();
-  std::size_t width = std::size_t{1} << (2 * levels_);
-  level[pos] = climbing;
-  for (int l = 0; l < levels_; ++l) {
-    const std::size_t base = pos & ~std::size_t{3}, j = pos & 3;
-    const Entry others =
-        std::max(level[base + (j ^ 1)], std::max(level[base + (j ^ 2)], level[base + (j ^ 3)]));
-    climbing = std::max(climbing, others);
-    level += width;
-    width /= 4;
-    pos /= 4;
-    level[pos] = climbing;
-  }
-  return replaced;
+  worst_ = winners[1];
 }
 
 void BestIndices(const Eigen::Ref<const Eigen::VectorXd>& values, std::span<Eigen::Index> best) {

@@ -5,6 +5,7 @@
 // names and behaviour may change without notice.
 
 #include <Eigen/Core>
+#include <bit>
 #include <cstdint>
 #include <span>
 #include <utility>
@@ -20,10 +21,13 @@ namespace trajbench::detail {
 void SampleUniform(const Bounds& box, Rng& rng, Eigen::Ref<Eigen::MatrixXd> points);
 
 // The steady-state rule of the paper's GA and GWO: "a candidate replaces the worst individual
-// when it is better". A 4-ary tournament tree over (value, index) pairs: each leaf is an
-// individual, each inner node holds the worst of its four children, the root the worst of all,
-// so offering 2S candidates to H individuals costs O(H + S log H) rather than O(S H). Ties are
-// broken by index, so the worst is one definite individual.
+// when it is better". A tournament tree over (value, index) pairs, kept as a loser tree: each
+// leaf is an individual, each inner node holds the better pair of the match played there (its
+// loser), and the worst of all is kept apart. A replacement always hits the worst's leaf, which
+// won every match on its path, so the new pair replays just those matches against the losers
+// stored there: one comparison per level, no sibling to read. Offering 2S candidates to H
+// individuals costs O(H + S log H) rather than O(S H). Ties are broken by index, so the worst
+// is one definite individual.
 class WorstTracker {
  public:
   // Reserves room for `size` individuals (call once, before the steady state).
@@ -34,12 +38,29 @@ class WorstTracker {
   void Build(const Eigen::Ref<const Eigen::VectorXd>& values);
 
   // The index of the worst individual.
-  Eigen::Index worst() const { return IndexOf(nodes_.back()); }
-  double worst_value() const { return ValueOf(nodes_.back()); }
+  Eigen::Index worst() const { return IndexOf(worst_); }
+  double worst_value() const { return ValueOf(worst_); }
 
   // Offers a candidate of cost `value`: returns the index it replaces (the worst, whose new
-  // value is now `value`), or -1 when it is not strictly better than the worst.
-  Eigen::Index Offer(double value);
+  // value is now `value`), or -1 when it is not strictly better than the worst. Inline: the
+  // refusal is one comparison of keys, and the replay a short loop.
+  Eigen::Index Offer(double value) {
+    const std::uint64_t key = KeyOf(value);
+    // key < the worst's key exactly when value < the worst value (the keys keep the order).
+    if (!(key < static_cast<std::uint64_t>(worst_ >> 64))) return -1;
+    const Eigen::Index replaced = worst();
+    Entry climbing = (static_cast<Entry>(key) << 64) | static_cast<std::uint64_t>(replaced + 1);
+    for (std::size_t node = (leaves_ + static_cast<std::size_t>(replaced)) / 2; node > 0;
+         node /= 2) {
+      // The worse pair goes on up, the better one stays as this match's loser.
+      const Entry loser = losers_[node];
+      const bool up = loser > climbing;
+      losers_[node] = up ? climbing : loser;
+      climbing = up ? loser : climbing;
+    }
+    worst_ = climbing;
+    return replaced;
+  }
 
  private:
   // (value, index) as one 128-bit integer whose order is theirs, so that a comparison is two
@@ -47,15 +68,24 @@ class WorstTracker {
   // order (-0 as +0: they compare equal), the low word index + 1 (0: a padding leaf).
   // Values are never NaN (the Evaluator makes NaN +inf).
   __extension__ using Entry = unsigned __int128;
-  static Entry MakeEntry(double value, Eigen::Index index);
+  static std::uint64_t KeyOf(double value) {
+    // + 0.0 turns -0 into +0 and leaves every other value as it is. Positive values keep
+    // their bits' order with the top bit set; negative ones (top bit set) reverse it when
+    // negated.
+    const auto bits = std::bit_cast<std::uint64_t>(value + 0.0);
+    return bits >> 63 ? ~bits : bits | (std::uint64_t{1} << 63);
+  }
   static Eigen::Index IndexOf(Entry entry) {
     return static_cast<Eigen::Index>(static_cast<std::uint64_t>(entry)) - 1;
   }
   static double ValueOf(Entry entry);
 
-  // Level 0 (the leaves, individual i at i, padded to 4^levels_) first, the root last.
-  std::vector<Entry> nodes_;
-  int levels_ = 0;
+  // Inner node k (1 <= k < leaves_) plays the winners of nodes 2k and 2k + 1; leaf i is node
+  // leaves_ + i (not stored), padded to a power of two with pairs of 0, below every
+  // individual (even one of cost -inf). losers_[0] is unused.
+  std::vector<Entry> losers_;
+  Entry worst_ = 0;
+  std::size_t leaves_ = 1;
   Eigen::Index size_ = 0;
 };
 

@@ -23,7 +23,9 @@ void Evaluator::LimitTo(std::int64_t evaluations) {
   limit_ = std::min(budget_, used_ + std::max<std::int64_t>(evaluations, 0));
 }
 
-void Evaluator::Record(std::span<const double> x, double value) {
+// Inlined into both callers: a batch records each of its points, and most are no improvement
+// (a count and a comparison).
+[[gnu::always_inline]] inline void Evaluator::Record(std::span<const double> x, double value) {
   ++used_;
   if (value < best_value_ || best_point_.empty()) {
     const bool improved = value < best_value_;
