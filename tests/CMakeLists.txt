@@ -61,7 +61,7 @@ target_link_libraries(trajbench_tests PRIVATE trajbench::harness trajbench::resu
                                               GTest::gtest GTest::gtest_main)
 # The private headers of results/ (format.h, reference_gap.h) have tests of their own.
 target_include_directories(trajbench_tests PRIVATE ${PROJECT_SOURCE_DIR}/results/src)
-# Tests of a library's private classes include them by path: "algorithms/src/grey_wolf.h".
+# Tests of a library's private pieces include them by path: "algorithms/src/population.h".
 target_include_directories(trajbench_tests PRIVATE ${PROJECT_SOURCE_DIR})
 
 # The reference optima (issue #10): the solver and the committed references, in a binary of

@@ -43,6 +43,19 @@ void WorstTracker::Build(const Eigen::Ref<const Eigen::VectorXd>& values) {
   worst_ = winners[1];
 }
 
+void SteadyState::Resize(Eigen::Index dimension, Eigen::Index size, Eigen::Index batch) {
+  population.resize(dimension, size);
+  values.resize(size);
+  candidates.resize(dimension, batch);
+  candidate_values.resize(batch);
+  worst_.Reserve(size);
+}
+
+void SteadyState::EvaluatePopulation(Evaluator& evaluator) {
+  evaluator.EvaluateBatch(population, values);
+  worst_.Build(values);
+}
+
 void BestIndices(const Eigen::Ref<const Eigen::VectorXd>& values, std::span<Eigen::Index> best) {
   const auto better = [&](Eigen::Index a, Eigen::Index b) {
     return values[a] < values[b] || (values[a] == values[b] && a < b);

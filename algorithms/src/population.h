@@ -7,10 +7,17 @@
 #include <Eigen/Core>
 #include <bit>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <span>
+#include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
+#include "trajbench/core/algorithm.h"
+#include "trajbench/core/evaluator.h"
+#include "trajbench/core/options.h"
 #include "trajbench/core/problem.h"
 #include "trajbench/core/rng.h"
 
@@ -88,6 +95,88 @@ class WorstTracker {
   std::size_t leaves_ = 1;
   Eigen::Index size_ = 0;
 };
+
+// The steady state of the paper's GA and GWO: H individuals and a batch of candidates that
+// replace the worst individual one by one, in their order, when they are better.
+class SteadyState {
+ public:
+  // Sizes the population (dimension x H), the candidates (dimension x batch) and the tracker.
+  void Resize(Eigen::Index dimension, Eigen::Index size, Eigen::Index batch);
+
+  // Evaluates the first population and builds the tracker over its values, which from then
+  // on change only by EvaluateCandidates: a run builds it once.
+  void EvaluatePopulation(Evaluator& evaluator);
+
+  // Evaluates the candidates and offers them in column order: an accepted one takes the
+  // worst's column and value, and `replaced(individual, candidate)` is told, for the caller's
+  // own per-individual state (the GA's genes).
+  template <typename Replaced>
+  void EvaluateCandidates(Evaluator& evaluator, Replaced&& replaced) {
+    evaluator.EvaluateBatch(candidates, candidate_values);
+    for (Eigen::Index c = 0; c < candidates.cols(); ++c) {
+      const Eigen::Index individual = worst_.Offer(candidate_values[c]);
+      if (individual < 0) continue;
+      population.col(individual) = candidates.col(c);
+      values[individual] = candidate_values[c];
+      replaced(individual, c);
+    }
+  }
+
+  Eigen::MatrixXd population;  // dimension x H
+  Eigen::VectorXd values;      // H
+  Eigen::MatrixXd candidates;  // dimension x batch
+  Eigen::VectorXd candidate_values;
+
+ private:
+  WorstTracker worst_;
+};
+
+// The frame every in-house algorithm (GA, GWO, PSO, random search) shares: its options, its
+// name, the evaluations a run uses on its own, and the iterative driver's two hooks, which
+// go to the algorithm's `State` (its state between generations):
+//   void Initialize(const Options& options, SearchContext& context);
+//   bool Step(const Options& options, SearchContext& context, std::int64_t iteration);
+// So an algorithm writes only its state, its initialisation and one step.
+template <typename Options, typename State>
+class InHouseAlgorithm final : public IterativeAlgorithm {
+ public:
+  // `iterations`: the generations the driver runs; `evaluations_per_run`: none when a run
+  // goes on until the budget is spent.
+  InHouseAlgorithm(std::string_view name, const Options& options, std::int64_t iterations,
+                   std::optional<std::int64_t> evaluations_per_run)
+      : IterativeAlgorithm(iterations),
+        name_(name),
+        options_(options),
+        evaluations_per_run_(evaluations_per_run) {}
+
+  std::string_view name() const override { return name_; }
+  std::optional<std::int64_t> EvaluationsPerRun(int /*dimension*/) const override {
+    return evaluations_per_run_;
+  }
+
+ protected:
+  void Initialize(SearchContext& context) override { state_.Initialize(options_, context); }
+  bool Step(SearchContext& context, std::int64_t iteration) override {
+    return state_.Step(options_, context, iteration);
+  }
+
+ private:
+  std::string_view name_;
+  Options options_;
+  std::optional<std::int64_t> evaluations_per_run_;
+  State state_;
+};
+
+// The factories' common body: validates `options` (an InputError naming the option) and
+// builds the algorithm; the arguments are InHouseAlgorithm's.
+template <typename State, typename Options>
+std::unique_ptr<Algorithm> MakeInHouse(std::string_view name, const Options& options,
+                                       std::int64_t iterations,
+                                       std::optional<std::int64_t> evaluations_per_run) {
+  ValidateOptions(std::string(name), options);
+  return std::make_unique<InHouseAlgorithm<Options, State>>(name, options, iterations,
+                                                            evaluations_per_run);
+}
 
 // The indices of the `count` best values (count <= 3 in practice), best first; ties by index.
 // Fills `best` (preallocated to `count`) without allocating.

@@ -1,33 +1,38 @@
+#include "trajbench/algorithms/random_search.h"
+
 #include <limits>
 
-#include "random_search_algorithm.h"
+#include "population.h"
 
 namespace trajbench {
+namespace {
 
-RandomSearch::RandomSearch(const RandomSearchOptions& options)
-    : IterativeAlgorithm(std::numeric_limits<std::int64_t>::max()), options_(options) {}
+// A batch of uniform points and their values; nothing is carried from one batch to the next.
+struct RandomSearch {
+  Eigen::MatrixXd points;
+  Eigen::VectorXd values;
 
-void RandomSearch::Initialize(SearchContext& context) {
-  points_.resize(context.bounds.dimension(), options_.batch);
-  values_.resize(options_.batch);
-  // A start point (from a previous stage) is evaluated first, so it is never lost.
-  if (!context.start_point.empty()) context.evaluator.Evaluate(context.start_point);
-}
-
-bool RandomSearch::Step(SearchContext& context, std::int64_t /*iteration*/) {
-  const Bounds& box = context.bounds;
-  for (Eigen::Index j = 0; j < points_.cols(); ++j) {
-    for (Eigen::Index i = 0; i < points_.rows(); ++i) {
-      points_(i, j) = context.rng.Uniform(box.lower[i], box.upper[i]);
-    }
+  void Initialize(const RandomSearchOptions& options, SearchContext& context) {
+    points.resize(context.bounds.dimension(), options.batch);
+    values.resize(options.batch);
+    // A start point (from a previous stage) is evaluated first, so it is never lost.
+    if (!context.start_point.empty()) context.evaluator.Evaluate(context.start_point);
   }
-  context.evaluator.EvaluateBatch(points_, values_);
-  return true;
-}
+
+  bool Step(const RandomSearchOptions& /*options*/, SearchContext& context,
+            std::int64_t /*iteration*/) {
+    detail::SampleUniform(context.bounds, context.rng, points);
+    context.evaluator.EvaluateBatch(points, values);
+    return true;
+  }
+};
+
+}  // namespace
 
 std::unique_ptr<Algorithm> MakeRandomSearch(const RandomSearchOptions& options) {
-  ValidateOptions("random", options);
-  return std::make_unique<RandomSearch>(options);
+  // No iteration limit and no count of its own: a run goes on until the budget is spent.
+  return detail::MakeInHouse<RandomSearch>("random", options,
+                                           std::numeric_limits<std::int64_t>::max(), {});
 }
 
 }  // namespace trajbench

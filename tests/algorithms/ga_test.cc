@@ -1,10 +1,12 @@
+#include "trajbench/algorithms/ga.h"
+
 #include <gtest/gtest.h>
 
 #include <bit>
 #include <mutex>
 #include <set>
 
-#include "algorithms/src/genetic_algorithm.h"
+#include "algorithms/src/gray_code.h"
 #include "trajbench/algorithms/register.h"
 #include "trajbench/core/error.h"
 #include "trajbench/problems/benchmark_functions.h"
@@ -47,25 +49,26 @@ TEST(GeneticAlgorithm, HasThePapersDefaults) {
   EXPECT_EQ(defaults.crossovers, 500);
   EXPECT_EQ(defaults.bits, 25);
   EXPECT_EQ(defaults.mutation, 0.7);
-  EXPECT_EQ(GeneticAlgorithm(defaults).EvaluationsPerRun(6), 1000 + 2 * 500 * 250);
+  EXPECT_EQ(MakeGeneticAlgorithm(defaults)->EvaluationsPerRun(6), 1000 + 2 * 500 * 250);
 }
 
 TEST(GeneticAlgorithm, RunsItsGenerationsInHPlus2SWEvaluations) {
   const TestFunctionProblem sphere(TestFunction::kSphere, 3);
-  GeneticAlgorithm ga({.population = 20, .generations = 7, .crossovers = 5});
+  const auto ga = MakeGeneticAlgorithm({.population = 20, .generations = 7, .crossovers = 5});
   Rng rng(1);
-  const RunResult result = ga.Run(sphere, {.budget = 100000}, rng);
+  const RunResult result = ga->Run(sphere, {.budget = 100000}, rng);
   EXPECT_EQ(result.termination, Termination::kIterationLimit);
   EXPECT_EQ(result.evaluations, 20 + 2 * 5 * 7);
-  EXPECT_EQ(ga.EvaluationsPerRun(3), result.evaluations);
+  EXPECT_EQ(ga->EvaluationsPerRun(3), result.evaluations);
 }
 
 TEST(GeneticAlgorithm, EvaluatesOnlyTheGLevelsOfEachParameter) {
   // 2 bits: g = 4 levels, spread over [0, 3] ends included, so every coordinate is an integer.
   RecordingProblem problem({{0, 0}, {3, 3}});
-  GeneticAlgorithm ga({.population = 10, .generations = 20, .crossovers = 5, .bits = 2});
+  const auto ga =
+      MakeGeneticAlgorithm({.population = 10, .generations = 20, .crossovers = 5, .bits = 2});
   Rng rng(2);
-  ga.Run(problem, {.budget = 100000}, rng);
+  ga->Run(problem, {.budget = 100000}, rng);
   std::set<double> seen;
   for (const auto& point : problem.points()) seen.insert(point.begin(), point.end());
   EXPECT_EQ(seen, (std::set<double>{0, 1, 2, 3}));
@@ -73,12 +76,12 @@ TEST(GeneticAlgorithm, EvaluatesOnlyTheGLevelsOfEachParameter) {
 
 TEST(GeneticAlgorithm, PutsTheStartPointIntoItsFirstPopulation) {
   RecordingProblem problem({{0, 0}, {1, 1}});
-  GeneticAlgorithm ga({.population = 10, .generations = 3, .crossovers = 2});
+  const auto ga = MakeGeneticAlgorithm({.population = 10, .generations = 3, .crossovers = 2});
   Evaluator evaluator(problem, 10);  // the first population only
   Rng rng(3);
   const std::vector<double> start{0.3, 0.3};
   SearchContext context{evaluator, problem.bounds(), rng, start};
-  EXPECT_THROW(ga.Minimize(context), BudgetExhausted);
+  EXPECT_THROW(ga->Minimize(context), BudgetExhausted);
   EXPECT_EQ(evaluator.best_point(), start);
   EXPECT_EQ(evaluator.best_value(), 0.0);
 }
@@ -88,10 +91,10 @@ TEST(GeneticAlgorithm, MutationInvertsOneBitOfAnOffspring) {
   // mutation can create a level the first population lacks.
   const auto run = [](double mutation, std::uint64_t seed) {
     auto problem = std::make_unique<RecordingProblem>(Bounds{{0}, {1}});
-    GeneticAlgorithm ga(
+    const auto ga = MakeGeneticAlgorithm(
         {.population = 2, .generations = 30, .crossovers = 1, .bits = 1, .mutation = mutation});
     Rng rng(seed);
-    ga.Run(*problem, {.budget = 100000}, rng);
+    ga->Run(*problem, {.budget = 100000}, rng);
     return problem;
   };
   int uniform_starts = 0;

@@ -1,6 +1,7 @@
+#include "trajbench/algorithms/pso.h"
+
 #include <gtest/gtest.h>
 
-#include "algorithms/src/particle_swarm.h"
 #include "trajbench/algorithms/register.h"
 #include "trajbench/core/error.h"
 #include "trajbench/problems/benchmark_functions.h"
@@ -27,14 +28,14 @@ TEST(ParticleSwarm, HasThePapersDefaults) {
   EXPECT_EQ(defaults.alpha, 0.7);
   EXPECT_EQ(defaults.beta, 1.4);
   EXPECT_EQ(defaults.gamma, 1.4);
-  EXPECT_EQ(ParticleSwarm(defaults).EvaluationsPerRun(6), 1000 * 251);
+  EXPECT_EQ(MakeParticleSwarm(defaults)->EvaluationsPerRun(6), 1000 * 251);
 }
 
 TEST(ParticleSwarm, RunsItsIterationsInHTimesWPlusOneEvaluations) {
   const TestFunctionProblem sphere(TestFunction::kSphere, 4);
-  ParticleSwarm pso({.population = 12, .iterations = 9});
+  const auto pso = MakeParticleSwarm({.population = 12, .iterations = 9});
   Rng rng(1);
-  const RunResult result = pso.Run(sphere, {.budget = 100000}, rng);
+  const RunResult result = pso->Run(sphere, {.budget = 100000}, rng);
   EXPECT_EQ(result.termination, Termination::kIterationLimit);
   EXPECT_EQ(result.evaluations, 12 * 10);
 }
@@ -42,9 +43,9 @@ TEST(ParticleSwarm, RunsItsIterationsInHTimesWPlusOneEvaluations) {
 // The last evaluation that improved the best, in a run of `options` on sphere.
 std::int64_t LastImprovement(const PsoOptions& options) {
   const TestFunctionProblem sphere(TestFunction::kSphere, 4);
-  ParticleSwarm pso(options);
+  const auto pso = MakeParticleSwarm(options);
   Rng rng(2);
-  return pso.Run(sphere, {.budget = 100000}, rng).trace.back().evaluations;
+  return pso->Run(sphere, {.budget = 100000}, rng).trace.back().evaluations;
 }
 
 TEST(ParticleSwarm, MovesOnlyByTheTermsOfEquationNine) {
@@ -63,12 +64,12 @@ TEST(ParticleSwarm, MovesOnlyByTheTermsOfEquationNine) {
 
 TEST(ParticleSwarm, PutsTheStartPointIntoItsFirstSwarm) {
   const TestFunctionProblem sphere(TestFunction::kSphere, 3);
-  ParticleSwarm pso({.population = 8, .iterations = 3});
+  const auto pso = MakeParticleSwarm({.population = 8, .iterations = 3});
   Evaluator evaluator(sphere, 8);
   Rng rng(3);
   const std::vector<double> start{0, 0, 0};
   SearchContext context{evaluator, sphere.bounds(), rng, start};
-  EXPECT_THROW(pso.Minimize(context), BudgetExhausted);
+  EXPECT_THROW(pso->Minimize(context), BudgetExhausted);
   EXPECT_EQ(evaluator.best_value(), 0.0);
 }
 

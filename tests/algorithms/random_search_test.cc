@@ -1,6 +1,7 @@
+#include "trajbench/algorithms/random_search.h"
+
 #include <gtest/gtest.h>
 
-#include "algorithms/src/random_search_algorithm.h"
 #include "trajbench/algorithms/register.h"
 #include "trajbench/problems/benchmark_functions.h"
 
@@ -9,9 +10,9 @@ namespace {
 
 RunResult RunRandom(std::uint64_t seed, std::int64_t budget, int batch = 100, int threads = 1) {
   TestFunctionProblem sphere(TestFunction::kSphere, 4);
-  RandomSearch search({.batch = batch});
+  const auto search = MakeRandomSearch({.batch = batch});
   Rng rng(seed);
-  return search.Run(sphere, {.budget = budget, .threads = threads}, rng);
+  return search->Run(sphere, {.budget = budget, .threads = threads}, rng);
 }
 
 TEST(RandomSearch, NeverExceedsItsBudget) {
