@@ -24,8 +24,18 @@ struct MazeKind<2> {
   static constexpr const char* kName = "maze2d";
   static constexpr const char* kUnit = "mm";
   static constexpr int kMaxAttempts = 1000;
+  static constexpr const char* kObstacle = "rectangle";
   static constexpr const char* kObstacles = "rectangles";
   static constexpr const char* kMeasure = "area";
+  // The option texts and ranges that are the kind's own (BindMaze words the rest alike).
+  static constexpr const char* kSeedText = "the instance; 1 is the canonical one";
+  static constexpr const char* kObstaclesText = "rectangles per instance";
+  static constexpr const char* kHalfWidthText = "mm, the domain is [-half_width, half_width]^2";
+  static constexpr double kMaxHalfWidth = 10000;
+  static constexpr const char* kResolutionText = "mm, cell size";
+  static constexpr double kMinResolution = 0.05, kMaxResolution = 100;
+  static constexpr const char* kVertexOf = "";  // start and end: "mm, the first vertex"
+  static constexpr int kMaxCellsASide = 4096;
   static NamedGrid FreeGrid(const CellGrid<2>& free) {
     return {"free", "mm", "free cells of the domain", &free};
   }
@@ -36,8 +46,18 @@ struct MazeKind<3> {
   static constexpr const char* kName = "maze3d";
   static constexpr const char* kUnit = "deg";
   static constexpr int kMaxAttempts = 200;  // each draw is a flood fill of up to 16.7 M cells
+  static constexpr const char* kObstacle = "box";
   static constexpr const char* kObstacles = "boxes";
   static constexpr const char* kMeasure = "volume";
+  static constexpr const char* kSeedText = "the instance";
+  static constexpr const char* kObstaclesText = "boxes of blocked drive angles per instance";
+  static constexpr const char* kHalfWidthText =
+      "deg, the domain of (theta1, theta2, theta3) is [-hw, hw]^3";
+  static constexpr double kMaxHalfWidth = 180;
+  static constexpr const char* kResolutionText = "deg, Delta_j: cell size (eq. (4))";
+  static constexpr double kMinResolution = 0.25, kMaxResolution = 20;
+  static constexpr const char* kVertexOf = "(theta1, theta2, theta3) of ";
+  static constexpr int kMaxCellsASide = 256;
   // A_theta, as delta3d's: the maze is a workspace of drive angles (the figures draw it so).
   static NamedGrid FreeGrid(const CellGrid<3>& free) {
     return {"A_theta", "deg", "joint workspace: the free cells of the maze", &free};
@@ -155,11 +175,30 @@ Maze<Dim> Generate(const Options& options) {
                   Kind::kName, options.seed, Kind::kMaxAttempts));
 }
 
-// The options both kinds word alike, bound after each kind's own (whose words and ranges
-// differ): the weights of eqs. (3) and (6), and the checks across options, with the kind's cap
-// on the cells a side.
-template <typename Options>
-void BindWeightsAndChecks(OptionList& list, Options& o, int max_cells_a_side) {
+// One option list for both kinds, in the same order: the words and ranges that differ are
+// the kind's (MazeKind), the rest is worded alike with its unit and obstacle.
+template <int Dim, typename Options>
+void BindMaze(OptionList& list, Options& o) {
+  using Kind = MazeKind<Dim>;
+  const std::string unit = Kind::kUnit;
+  list.Add("n", &o.n, fmt::format("free vertices of the polyline (p = {}n parameters)", Dim),
+           Rule::Between(1, 100));
+  list.Add("seed", &o.seed, Kind::kSeedText, Rule::AtLeast(0));
+  list.Add("obstacles", &o.obstacles, Kind::kObstaclesText, Rule::Between(0, 1000));
+  list.Add("min_size", &o.min_size, fmt::format("{}, least side of a {}", unit, Kind::kObstacle),
+           Rule::Above(0));
+  list.Add("max_size", &o.max_size, fmt::format("{}, largest side of a {}", unit, Kind::kObstacle),
+           Rule::Above(0));
+  list.Add("clearance", &o.clearance, unit + ", kept free around the start and the end",
+           Rule::AtLeast(0));
+  list.Add("half_width", &o.half_width, Kind::kHalfWidthText,
+           Rule::Between(1, Kind::kMaxHalfWidth));
+  list.Add("resolution", &o.resolution, Kind::kResolutionText,
+           Rule::Between(Kind::kMinResolution, Kind::kMaxResolution));
+  list.Add("start", &o.start, fmt::format("{}, {}the first vertex", unit, Kind::kVertexOf),
+           Rule::Size(Dim));
+  list.Add("end", &o.end, fmt::format("{}, {}the last vertex", unit, Kind::kVertexOf),
+           Rule::Size(Dim));
   list.Add("epsilon", &o.epsilon, "weight of the Euclidean length, eq. (3)", Rule::AtLeast(0));
   list.Add("p1", &o.p1, "penalty per unit length of a segment outside, eq. (6)", Rule::AtLeast(0));
   list.Add("p2", &o.p2, "penalty per segment outside, eq. (6)", Rule::AtLeast(0));
@@ -167,46 +206,17 @@ void BindWeightsAndChecks(OptionList& list, Options& o, int max_cells_a_side) {
     if (o.min_size <= o.max_size) return std::nullopt;
     return fmt::format("min_size = {} must not exceed max_size = {}", o.min_size, o.max_size);
   });
-  list.AddCheck([&o, max_cells_a_side]() -> std::optional<std::string> {
-    if (2.0 * o.half_width / o.resolution <= max_cells_a_side) return std::nullopt;
+  list.AddCheck([&o]() -> std::optional<std::string> {
+    if (2.0 * o.half_width / o.resolution <= Kind::kMaxCellsASide) return std::nullopt;
     return fmt::format("half_width = {} at resolution = {}: more than {} cells a side",
-                       o.half_width, o.resolution, max_cells_a_side);
+                       o.half_width, o.resolution, Kind::kMaxCellsASide);
   });
 }
 
 }  // namespace
 
-void MazeOptions::Bind(OptionList& list) {
-  list.Add("n", &n, "free vertices of the polyline (p = 2n parameters)", Rule::Between(1, 100));
-  list.Add("seed", &seed, "the instance; 1 is the canonical one", Rule::AtLeast(0));
-  list.Add("obstacles", &obstacles, "rectangles per instance", Rule::Between(0, 1000));
-  list.Add("min_size", &min_size, "mm, least side of a rectangle", Rule::Above(0));
-  list.Add("max_size", &max_size, "mm, largest side of a rectangle", Rule::Above(0));
-  list.Add("clearance", &clearance, "mm, kept free around the start and the end", Rule::AtLeast(0));
-  list.Add("half_width", &half_width, "mm, the domain is [-half_width, half_width]^2",
-           Rule::Between(1, 10000));
-  list.Add("resolution", &resolution, "mm, cell size", Rule::Between(0.05, 100));
-  list.Add("start", &start, "mm, the first vertex", Rule::Size(2));
-  list.Add("end", &end, "mm, the last vertex", Rule::Size(2));
-  BindWeightsAndChecks(list, *this, 4096);
-}
-
-void Maze3dOptions::Bind(OptionList& list) {
-  list.Add("n", &n, "free vertices of the polyline (p = 3n parameters)", Rule::Between(1, 100));
-  list.Add("seed", &seed, "the instance", Rule::AtLeast(0));
-  list.Add("obstacles", &obstacles, "boxes of blocked drive angles per instance",
-           Rule::Between(0, 1000));
-  list.Add("min_size", &min_size, "deg, least side of a box", Rule::Above(0));
-  list.Add("max_size", &max_size, "deg, largest side of a box", Rule::Above(0));
-  list.Add("clearance", &clearance, "deg, kept free around the start and the end",
-           Rule::AtLeast(0));
-  list.Add("half_width", &half_width, "deg, the domain of (theta1, theta2, theta3) is [-hw, hw]^3",
-           Rule::Between(1, 180));
-  list.Add("resolution", &resolution, "deg, Delta_j: cell size (eq. (4))", Rule::Between(0.25, 20));
-  list.Add("start", &start, "deg, (theta1, theta2, theta3) of the first vertex", Rule::Size(3));
-  list.Add("end", &end, "deg, (theta1, theta2, theta3) of the last vertex", Rule::Size(3));
-  BindWeightsAndChecks(list, *this, 256);
-}
+void MazeOptions::Bind(OptionList& list) { BindMaze<2>(list, *this); }
+void Maze3dOptions::Bind(OptionList& list) { BindMaze<3>(list, *this); }
 
 Maze<2> GenerateMaze(const MazeOptions& options) { return Generate<2>(options); }
 Maze<3> GenerateMaze(const Maze3dOptions& options) { return Generate<3>(options); }
