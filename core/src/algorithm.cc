@@ -12,24 +12,17 @@
 namespace trajbench {
 namespace {
 
-constexpr std::array<std::pair<Termination, std::string_view>, 5> kTerminationNames{{
-    {Termination::kBudgetExhausted, "budget_exhausted"},
-    {Termination::kIterationLimit, "iteration_limit"},
-    {Termination::kConverged, "converged"},
-    {Termination::kStopped, "stopped"},
-    {Termination::kFailed, "failed"},
-}};
+constexpr auto kTerminationNames = detail::EnumNames<Termination>(
+    "budget_exhausted", "iteration_limit", "converged", "stopped", "failed");
 
 }  // namespace
 
-std::string_view ToString(Termination termination) {
-  return detail::NameOf(kTerminationNames, termination);
-}
+std::string_view ToString(Termination termination) { return kTerminationNames.NameOf(termination); }
 
 Termination TerminationFromString(std::string_view text) {
-  if (const auto termination = detail::ValueOf(kTerminationNames, text)) return *termination;
-  throw InputError(fmt::format("unknown termination '{}'; valid: {}", text,
-                               detail::NameList(kTerminationNames)));
+  if (const auto termination = kTerminationNames.ValueOf(text)) return *termination;
+  throw InputError(
+      fmt::format("unknown termination '{}'; valid: {}", text, kTerminationNames.NameList()));
 }
 
 RunResult Algorithm::Run(const Problem& problem, const RunSettings& settings, Rng& rng) {

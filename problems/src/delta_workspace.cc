@@ -10,22 +10,11 @@
 namespace trajbench {
 namespace {
 
-constexpr std::pair<PoseStatus, std::string_view> kPoseNames[] = {
-    {PoseStatus::kFree, "free"},
-    {PoseStatus::kOutsideBox, "outside_box"},
-    {PoseStatus::kUnreachable, "unreachable"},
-    {PoseStatus::kOtherAssembly, "other_assembly"},
-    {PoseStatus::kDriveLimit, "drive_limit"},
-    {PoseStatus::kNearSingular, "near_singular"},
-    {PoseStatus::kInObstacle, "in_obstacle"},
-};
-
-constexpr std::pair<JointStatus, std::string_view> kJointNames[] = {
-    {JointStatus::kFree, "free"},
-    {JointStatus::kNoAssembly, "no_assembly"},
-    {JointStatus::kOtherWorkingMode, "other_working_mode"},
-    {JointStatus::kPoseNotFree, "pose_not_free"},
-};
+constexpr auto kPoseNames =
+    detail::EnumNames<PoseStatus>("free", "outside_box", "unreachable", "other_assembly",
+                                  "drive_limit", "near_singular", "in_obstacle");
+constexpr auto kJointNames =
+    detail::EnumNames<JointStatus>("free", "no_assembly", "other_working_mode", "pose_not_free");
 
 // A pose is the forward kinematics' own when FK(IK(p)) returns p (to rounding: 1e-9 reached).
 constexpr double kAssemblyTolerance = 1e-6;  // mm
@@ -51,16 +40,16 @@ std::string Box3::ToString() const {
                      upper.y(), lower.z(), upper.z());
 }
 
-std::string_view ToString(PoseStatus status) { return detail::NameOf(kPoseNames, status); }
+std::string_view ToString(PoseStatus status) { return kPoseNames.NameOf(status); }
 
 std::optional<PoseStatus> PoseStatusFromString(std::string_view text) {
-  return detail::ValueOf(kPoseNames, text);
+  return kPoseNames.ValueOf(text);
 }
 
-std::string_view ToString(JointStatus status) { return detail::NameOf(kJointNames, status); }
+std::string_view ToString(JointStatus status) { return kJointNames.NameOf(status); }
 
 std::optional<JointStatus> JointStatusFromString(std::string_view text) {
-  return detail::ValueOf(kJointNames, text);
+  return kJointNames.ValueOf(text);
 }
 
 DeltaWorkspace::DeltaWorkspace(const DeltaWorkspaceSpec& spec, int threads)

@@ -504,35 +504,23 @@ std::string FormatStatistical(const Comparison& c) {
 
 }  // namespace
 
-constexpr std::pair<CompareMode, std::string_view> kModeNames[] = {
-    {CompareMode::kAuto, "auto"},
-    {CompareMode::kExact, "exact"},
-    {CompareMode::kStatistical, "statistical"},
-};
-constexpr std::pair<TrialChangeKind, std::string_view> kChangeNames[] = {
-    {TrialChangeKind::kChanged, "changed"},
-    {TrialChangeKind::kOnlyInBase, "only in base"},
-    {TrialChangeKind::kOnlyInNew, "only in new"},
-};
-constexpr std::pair<CellVerdict, std::string_view> kVerdictNames[] = {
-    {CellVerdict::kUnchanged, "unchanged"},
-    {CellVerdict::kImprovement, "improvement"},
-    {CellVerdict::kRegression, "regression"},
-};
+constexpr auto kModeNames = detail::EnumNames<CompareMode>("auto", "exact", "statistical");
+constexpr auto kChangeNames =
+    detail::EnumNames<TrialChangeKind>("changed", "only in base", "only in new");
+constexpr auto kVerdictNames =
+    detail::EnumNames<CellVerdict>("unchanged", "improvement", "regression");
 
-std::string_view ToString(CompareMode mode) { return detail::NameOf(kModeNames, mode, "?"); }
+std::string_view ToString(CompareMode mode) { return kModeNames.NameOf(mode, "?"); }
 
 CompareMode CompareModeFromString(std::string_view text) {
-  if (const auto mode = detail::ValueOf(kModeNames, text)) return *mode;
+  if (const auto mode = kModeNames.ValueOf(text)) return *mode;
   throw InputError(
-      fmt::format("unknown compare mode '{}'; valid: {}", text, detail::NameList(kModeNames)));
+      fmt::format("unknown compare mode '{}'; valid: {}", text, kModeNames.NameList()));
 }
 
-std::string_view ToString(TrialChangeKind kind) { return detail::NameOf(kChangeNames, kind, "?"); }
+std::string_view ToString(TrialChangeKind kind) { return kChangeNames.NameOf(kind, "?"); }
 
-std::string_view ToString(CellVerdict verdict) {
-  return detail::NameOf(kVerdictNames, verdict, "?");
-}
+std::string_view ToString(CellVerdict verdict) { return kVerdictNames.NameOf(verdict, "?"); }
 
 void CompareOptions::Validate() const {
   if (!(alpha > 0 && alpha < 1)) {

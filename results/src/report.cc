@@ -167,13 +167,9 @@ void BuildAcross(Report& report) {
 
 }  // namespace
 
-constexpr std::pair<VersusBest, std::string_view> kVersusNames[] = {
-    {VersusBest::kBest, "best"},
-    {VersusBest::kNotSignificant, "not_significant"},
-    {VersusBest::kWorse, "worse"},
-};
+constexpr auto kVersusNames = detail::EnumNames<VersusBest>("best", "not_significant", "worse");
 
-std::string_view ToString(VersusBest versus) { return detail::NameOf(kVersusNames, versus); }
+std::string_view ToString(VersusBest versus) { return kVersusNames.NameOf(versus); }
 
 Report BuildReport(const ResultFolder& folder, const ReportOptions& options) {
   if (folder.trials.empty()) {

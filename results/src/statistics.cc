@@ -144,47 +144,32 @@ std::vector<double> AverageRanks(std::span<const double> values) {
 
 // ---------------------------------------------------------------------------------------------
 
-constexpr std::pair<Alternative, std::string_view> kAlternativeNames[] = {
-    {Alternative::kTwoSided, "two-sided"},
-    {Alternative::kLess, "less"},
-    {Alternative::kGreater, "greater"},
-};
-constexpr std::pair<MannWhitneyMethod, std::string_view> kMethodNames[] = {
-    {MannWhitneyMethod::kAuto, "auto"},
-    {MannWhitneyMethod::kExact, "exact"},
-    {MannWhitneyMethod::kAsymptotic, "asymptotic"},
-};
-constexpr std::pair<EffectMagnitude, std::string_view> kMagnitudeNames[] = {
-    {EffectMagnitude::kNegligible, "negligible"},
-    {EffectMagnitude::kSmall, "small"},
-    {EffectMagnitude::kMedium, "medium"},
-    {EffectMagnitude::kLarge, "large"},
-};
+constexpr auto kAlternativeNames = detail::EnumNames<Alternative>("two-sided", "less", "greater");
+constexpr auto kMethodNames = detail::EnumNames<MannWhitneyMethod>("auto", "exact", "asymptotic");
+constexpr auto kMagnitudeNames =
+    detail::EnumNames<EffectMagnitude>("negligible", "small", "medium", "large");
 
 // The value named `text`; InputError "FIELD = 'text': must be one of a, b, c" otherwise.
 template <typename Table>
 auto ValueOrRefuse(const Table& names, std::string_view text, std::string_view field) {
-  if (const auto value = detail::ValueOf(names, text)) return *value;
-  throw InputError(
-      fmt::format("{} = '{}': must be one of {}", field, text, detail::NameList(names)));
+  if (const auto value = names.ValueOf(text)) return *value;
+  throw InputError(fmt::format("{} = '{}': must be one of {}", field, text, names.NameList()));
 }
 
 std::string_view ToString(Alternative alternative) {
-  return detail::NameOf(kAlternativeNames, alternative, "?");
+  return kAlternativeNames.NameOf(alternative, "?");
 }
 Alternative AlternativeFromString(std::string_view text) {
   return ValueOrRefuse(kAlternativeNames, text, "alternative");
 }
 
-std::string_view ToString(MannWhitneyMethod method) {
-  return detail::NameOf(kMethodNames, method, "?");
-}
+std::string_view ToString(MannWhitneyMethod method) { return kMethodNames.NameOf(method, "?"); }
 MannWhitneyMethod MannWhitneyMethodFromString(std::string_view text) {
   return ValueOrRefuse(kMethodNames, text, "method");
 }
 
 std::string_view ToString(EffectMagnitude magnitude) {
-  return detail::NameOf(kMagnitudeNames, magnitude, "?");
+  return kMagnitudeNames.NameOf(magnitude, "?");
 }
 EffectMagnitude EffectMagnitudeFromString(std::string_view text) {
   return ValueOrRefuse(kMagnitudeNames, text, "effect magnitude");

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "trajbench/core/detail/enum_names.h"
 #include "trajbench/core/error.h"
 
 namespace trajbench {
@@ -20,10 +21,9 @@ void SuccessOptions::Validate() const {
 }
 
 std::string_view ToString(ReferenceSource source) {
-  // In the enum's order.
-  constexpr std::string_view kNames[] = {"reference", "best_known", "best_found"};
-  const auto i = static_cast<std::size_t>(source);
-  return i < std::size(kNames) ? kNames[i] : "unknown";
+  constexpr auto kNames =
+      detail::EnumNames<ReferenceSource>("reference", "best_known", "best_found");
+  return kNames.NameOf(source);
 }
 
 double ProblemReference::GapOf(double f) const {

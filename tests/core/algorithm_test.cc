@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/test_support.h"
 #include "trajbench/core/error.h"
 
 namespace trajbench {
@@ -16,7 +17,8 @@ class QuadraticProblem : public Problem {
 // Walks from the upper bound to the lower in fixed steps: a deterministic toy algorithm.
 class Walker : public IterativeAlgorithm {
  public:
-  Walker(std::int64_t iterations, bool fail = false) : IterativeAlgorithm(iterations), fail_(fail) {}
+  Walker(std::int64_t iterations, bool fail = false)
+      : IterativeAlgorithm(iterations), fail_(fail) {}
   std::string_view name() const override { return "walker"; }
 
  protected:
@@ -33,11 +35,14 @@ class Walker : public IterativeAlgorithm {
   double x_ = 0;
 };
 
+// The names are the trial records' (trials.jsonl): each value's is pinned here.
 TEST(Termination, RoundTripsThroughText) {
-  for (auto t : {Termination::kBudgetExhausted, Termination::kIterationLimit,
-                 Termination::kConverged, Termination::kStopped, Termination::kFailed}) {
-    EXPECT_EQ(TerminationFromString(ToString(t)), t);
-  }
+  test_support::ExpectNames<Termination>({{Termination::kBudgetExhausted, "budget_exhausted"},
+                                          {Termination::kIterationLimit, "iteration_limit"},
+                                          {Termination::kConverged, "converged"},
+                                          {Termination::kStopped, "stopped"},
+                                          {Termination::kFailed, "failed"}},
+                                         TerminationFromString);
   EXPECT_THROW(TerminationFromString("bored"), InputError);
 }
 

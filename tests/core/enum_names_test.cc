@@ -2,40 +2,39 @@
 
 #include <gtest/gtest.h>
 
-#include <array>
 #include <string_view>
-#include <utility>
 
 namespace trajbench::detail {
 namespace {
 
 enum class Colour { kRed, kGreen, kBlue };
 
-constexpr std::pair<Colour, std::string_view> kColourNames[] = {
-    {Colour::kRed, "red"},
-    {Colour::kGreen, "green"},
-};
+// Blue has no name: a table shorter than its enum.
+constexpr auto kColourNames = EnumNames<Colour>("red", "green");
 
 TEST(EnumNames, NameOfFindsTheNameOrSaysUnknown) {
-  EXPECT_EQ(NameOf(kColourNames, Colour::kRed), "red");
-  EXPECT_EQ(NameOf(kColourNames, Colour::kGreen), "green");
-  EXPECT_EQ(NameOf(kColourNames, Colour::kBlue), "unknown");
-  EXPECT_EQ(NameOf(kColourNames, Colour::kBlue, "?"), "?");
-  static_assert(NameOf(kColourNames, Colour::kGreen) == "green");
+  EXPECT_EQ(kColourNames.NameOf(Colour::kRed), "red");
+  EXPECT_EQ(kColourNames.NameOf(Colour::kGreen), "green");
+  EXPECT_EQ(kColourNames.NameOf(Colour::kBlue), "unknown");
+  EXPECT_EQ(kColourNames.NameOf(Colour::kBlue, "?"), "?");
+  EXPECT_EQ(kColourNames.NameOf(static_cast<Colour>(-1)), "unknown");
+  static_assert(kColourNames.NameOf(Colour::kGreen) == "green");
 }
 
 TEST(EnumNames, ValueOfIsTheInverseAndRefusesOtherText) {
-  for (const auto& [value, name] : kColourNames) EXPECT_EQ(ValueOf(kColourNames, name), value);
-  EXPECT_FALSE(ValueOf(kColourNames, "blue").has_value());
-  EXPECT_FALSE(ValueOf(kColourNames, "Red").has_value());
-  EXPECT_FALSE(ValueOf(kColourNames, "").has_value());
+  EXPECT_EQ(kColourNames.ValueOf("red"), Colour::kRed);
+  EXPECT_EQ(kColourNames.ValueOf("green"), Colour::kGreen);
+  EXPECT_FALSE(kColourNames.ValueOf("blue").has_value());
+  EXPECT_FALSE(kColourNames.ValueOf("Red").has_value());
+  EXPECT_FALSE(kColourNames.ValueOf("").has_value());
+  static_assert(kColourNames.ValueOf("green") == Colour::kGreen);
 }
 
-TEST(EnumNames, NameListIsInTableOrderAndWorksOnStdArray) {
-  EXPECT_EQ(NameList(kColourNames), "red, green");
-  constexpr std::array<std::pair<Colour, std::string_view>, 1> one{{{Colour::kBlue, "blue"}}};
-  EXPECT_EQ(NameList(one), "blue");
-  EXPECT_EQ(ValueOf(one, "blue"), Colour::kBlue);
+TEST(EnumNames, NameListIsInTheEnumsOrder) {
+  EXPECT_EQ(kColourNames.NameList(), "red, green");
+  constexpr auto one = EnumNames<Colour>("red");
+  EXPECT_EQ(one.NameList(), "red");
+  EXPECT_EQ(one.ValueOf("red"), Colour::kRed);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/test_support.h"
 #include "trajbench/core/error.h"
 
 namespace trajbench {
@@ -154,13 +155,19 @@ TEST(DeltaWorkspace, ObstacleImageIsWhatTheObstacleTakesFromJointSpace) {
 }
 
 TEST(DeltaWorkspace, StatusNamesRoundTrip) {
-  for (auto s : {PoseStatus::kFree, PoseStatus::kOutsideBox, PoseStatus::kUnreachable,
-                 PoseStatus::kOtherAssembly, PoseStatus::kDriveLimit, PoseStatus::kNearSingular,
-                 PoseStatus::kInObstacle})
-    EXPECT_EQ(PoseStatusFromString(ToString(s)), s);
-  for (auto s : {JointStatus::kFree, JointStatus::kNoAssembly, JointStatus::kOtherWorkingMode,
-                 JointStatus::kPoseNotFree})
-    EXPECT_EQ(JointStatusFromString(ToString(s)), s);
+  test_support::ExpectNames<PoseStatus>({{PoseStatus::kFree, "free"},
+                                         {PoseStatus::kOutsideBox, "outside_box"},
+                                         {PoseStatus::kUnreachable, "unreachable"},
+                                         {PoseStatus::kOtherAssembly, "other_assembly"},
+                                         {PoseStatus::kDriveLimit, "drive_limit"},
+                                         {PoseStatus::kNearSingular, "near_singular"},
+                                         {PoseStatus::kInObstacle, "in_obstacle"}},
+                                        PoseStatusFromString);
+  test_support::ExpectNames<JointStatus>({{JointStatus::kFree, "free"},
+                                          {JointStatus::kNoAssembly, "no_assembly"},
+                                          {JointStatus::kOtherWorkingMode, "other_working_mode"},
+                                          {JointStatus::kPoseNotFree, "pose_not_free"}},
+                                         JointStatusFromString);
   EXPECT_FALSE(PoseStatusFromString("nowhere"));
 }
 

@@ -8,6 +8,7 @@
 #include <functional>
 #include <limits>
 
+#include "tests/support/test_support.h"
 #include "trajbench/core/error.h"
 #include "trial_fixture.h"
 
@@ -464,6 +465,19 @@ TEST(CompareFolders, RefusesAFolderWithoutTrialsAndBadOptions) {
   EXPECT_THROW(options.Validate(), InputError);
   EXPECT_EQ(CompareModeFromString("statistical"), CompareMode::kStatistical);
   EXPECT_THROW(CompareModeFromString("fuzzy"), InputError);
+}
+
+TEST(CompareNames, AreTheOnesTheOutputPrints) {
+  test_support::ExpectNames<CompareMode>({{CompareMode::kAuto, "auto"},
+                                          {CompareMode::kExact, "exact"},
+                                          {CompareMode::kStatistical, "statistical"}},
+                                         CompareModeFromString);
+  test_support::ExpectNames<TrialChangeKind>({{TrialChangeKind::kChanged, "changed"},
+                                              {TrialChangeKind::kOnlyInBase, "only in base"},
+                                              {TrialChangeKind::kOnlyInNew, "only in new"}});
+  test_support::ExpectNames<CellVerdict>({{CellVerdict::kUnchanged, "unchanged"},
+                                          {CellVerdict::kImprovement, "improvement"},
+                                          {CellVerdict::kRegression, "regression"}});
 }
 
 TEST(CompareResultFolders, NamesTheMissingFile) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "tests/support/test_support.h"
 #include "trajbench/core/error.h"
 #include "trial_fixture.h"
 
@@ -100,6 +101,12 @@ TEST(BuildReport, ComparesAcrossProblems) {
   one.problems = {"p1"};
   EXPECT_FALSE(BuildReport(one).across.has_value());
   EXPECT_FALSE(BuildReport(one).across_note.empty());
+}
+
+TEST(VersusBest, NamesAreTheReportJsons) {
+  test_support::ExpectNames<VersusBest>({{VersusBest::kBest, "best"},
+                                         {VersusBest::kNotSignificant, "not_significant"},
+                                         {VersusBest::kWorse, "worse"}});
 }
 
 TEST(BuildReport, RefusesAnEmptyFolder) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/test_support.h"
 #include "trajbench/core/error.h"
 
 namespace trajbench {
@@ -245,14 +246,19 @@ TEST(MannWhitneyU, EdgeCases) {
 }
 
 TEST(Alternative, StringsRoundTrip) {
-  for (Alternative a : {Alternative::kTwoSided, Alternative::kLess, Alternative::kGreater})
-    EXPECT_EQ(AlternativeFromString(ToString(a)), a);
-  for (MannWhitneyMethod m :
-       {MannWhitneyMethod::kAuto, MannWhitneyMethod::kExact, MannWhitneyMethod::kAsymptotic})
-    EXPECT_EQ(MannWhitneyMethodFromString(ToString(m)), m);
-  for (EffectMagnitude m : {EffectMagnitude::kNegligible, EffectMagnitude::kSmall,
-                            EffectMagnitude::kMedium, EffectMagnitude::kLarge})
-    EXPECT_EQ(EffectMagnitudeFromString(ToString(m)), m);
+  test_support::ExpectNames<Alternative>({{Alternative::kTwoSided, "two-sided"},
+                                          {Alternative::kLess, "less"},
+                                          {Alternative::kGreater, "greater"}},
+                                         AlternativeFromString);
+  test_support::ExpectNames<MannWhitneyMethod>({{MannWhitneyMethod::kAuto, "auto"},
+                                                {MannWhitneyMethod::kExact, "exact"},
+                                                {MannWhitneyMethod::kAsymptotic, "asymptotic"}},
+                                               MannWhitneyMethodFromString);
+  test_support::ExpectNames<EffectMagnitude>({{EffectMagnitude::kNegligible, "negligible"},
+                                              {EffectMagnitude::kSmall, "small"},
+                                              {EffectMagnitude::kMedium, "medium"},
+                                              {EffectMagnitude::kLarge, "large"}},
+                                             EffectMagnitudeFromString);
   ExpectInputError([] { AlternativeFromString("two_sided"); }, "two-sided, less, greater");
 }
 

@@ -6,13 +6,28 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <initializer_list>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 #include "trajbench/core/error.h"
 
 namespace trajbench::test_support {
+
+// An enum's text form as the files and the output spell it: ToString(value) is each value's
+// name, and `from_string(name)` (when given) reads the value back.
+template <typename Enum, typename FromString = std::nullptr_t>
+void ExpectNames(std::initializer_list<std::pair<Enum, const char*>> names,
+                 FromString from_string = nullptr) {
+  for (const auto& [value, name] : names) {
+    EXPECT_EQ(ToString(value), name);
+    if constexpr (!std::is_null_pointer_v<FromString>) EXPECT_EQ(from_string(name), value) << name;
+  }
+}
 
 // The message of the InputError that `action` throws; "" when it throws none.
 inline std::string ErrorOf(const std::function<void()>& action) {
