@@ -8,6 +8,19 @@
 namespace trajbench::detail {
 namespace {
 
+// A range option pair, NAME_min and NAME_max ("minimum WHAT", "maximum WHAT"), both under
+// `rule`, and the check that the minimum does not exceed the maximum.
+void AddMinMax(OptionList& list, const std::string& name, double* min, double* max,
+               const std::string& what, const Rule& rule) {
+  const std::string min_name = name + "_min", max_name = name + "_max";
+  list.Add(min_name, min, "minimum " + what, rule);
+  list.Add(max_name, max, fmt::format("maximum {} (>= {})", what, min_name), rule);
+  list.AddCheck([=]() -> std::optional<std::string> {
+    if (*min <= *max) return std::nullopt;
+    return fmt::format("{} = {}: must be <= {} ({})", min_name, *min, max_name, *max);
+  });
+}
+
 // pagmo::simulated_annealing anneals one individual (the population's best) through a fixed
 // schedule of n_T_adj * n_range_adj * bin_size * dimension evaluations per evolve(); trajbench
 // calls evolve() again from the best so far until the budget is spent (re-annealing), as an
@@ -49,20 +62,8 @@ struct HarmonyOptions {
   void Bind(OptionList& list) {
     list.Add("population", &population, "harmony memory size", Rule::AtLeast(1));
     list.Add("phmcr", &phmcr, "probability of choosing from memory", Rule::Between(0, 1));
-    list.Add("ppar_min", &ppar_min, "minimum pitch adjustment rate", Rule::Between(0, 1));
-    list.Add("ppar_max", &ppar_max, "maximum pitch adjustment rate (>= ppar_min)",
-             Rule::Between(0, 1));
-    list.Add("bw_min", &bw_min, "minimum distance bandwidth", Rule::Between(1e-300, 1e300));
-    list.Add("bw_max", &bw_max, "maximum distance bandwidth (>= bw_min)",
-             Rule::Between(1e-300, 1e300));
-    list.AddCheck([this]() -> std::optional<std::string> {
-      if (ppar_min > ppar_max) {
-        return fmt::format("ppar_min = {}: must be <= ppar_max ({})", ppar_min, ppar_max);
-      }
-      if (bw_min > bw_max)
-        return fmt::format("bw_min = {}: must be <= bw_max ({})", bw_min, bw_max);
-      return {};
-    });
+    AddMinMax(list, "ppar", &ppar_min, &ppar_max, "pitch adjustment rate", Rule::Between(0, 1));
+    AddMinMax(list, "bw", &bw_min, &bw_max, "distance bandwidth", Rule::Between(1e-300, 1e300));
   }
 };
 
