@@ -164,7 +164,14 @@ namespace {
 
 constexpr std::int64_t kSphereBudget = 30000;    // evaluations; staged or not
 constexpr std::int64_t kRastriginBudget = 5000;  // evaluations per trial
+constexpr std::int64_t kShortBudget = 3000;      // the reproducibility and seed checks' runs
 constexpr double kSphereTolerance = 1e-6;
+
+// The 6-D Rastrigin the run checks share: many local minima, so runs from other seeds part ways.
+const Problem& Rastrigin() {
+  static const TestFunctionProblem rastrigin(TestFunction::kRastrigin, 6);
+  return rastrigin;
+}
 
 std::unique_ptr<Algorithm> RandomSearch() {
   static const AlgorithmRegistry registry = [] {
@@ -263,9 +270,8 @@ TEST_P(Conformance, EvaluatesOnlyInsideTheBounds) {
 
 TEST_P(Conformance, IsReproducibleForASeedWhateverTheThreadCount) {
   TRAJBENCH_SKIP_IF_ASKED();
-  const TestFunctionProblem rastrigin(TestFunction::kRastrigin, 6);
-  const RunResult one = RunOn(rastrigin, 3000, 7, 1);
-  const RunResult two = RunOn(rastrigin, 3000, 7, 2);
+  const RunResult one = RunOn(Rastrigin(), kShortBudget, 7, 1);
+  const RunResult two = RunOn(Rastrigin(), kShortBudget, 7, 2);
   EXPECT_EQ(one.best_value, two.best_value);
   EXPECT_EQ(one.best_point, two.best_point);
   EXPECT_EQ(one.trace, two.trace);
@@ -274,8 +280,8 @@ TEST_P(Conformance, IsReproducibleForASeedWhateverTheThreadCount) {
   // The same object, run again, forgets its last run (a staged wrapper reruns its inner one).
   auto algorithm = subject().Create();
   Rng first_rng(7), second_rng(7);
-  const RunResult first = algorithm->Run(rastrigin, {.budget = 3000}, first_rng);
-  const RunResult second = algorithm->Run(rastrigin, {.budget = 3000}, second_rng);
+  const RunResult first = algorithm->Run(Rastrigin(), {.budget = kShortBudget}, first_rng);
+  const RunResult second = algorithm->Run(Rastrigin(), {.budget = kShortBudget}, second_rng);
   EXPECT_EQ(first.trace, one.trace);
   EXPECT_EQ(second.trace, one.trace);
   EXPECT_EQ(second.best_point, one.best_point);
@@ -283,20 +289,18 @@ TEST_P(Conformance, IsReproducibleForASeedWhateverTheThreadCount) {
 
 TEST_P(Conformance, AnotherSeedGivesAnotherTrace) {
   TRAJBENCH_SKIP_IF_ASKED();
-  const TestFunctionProblem rastrigin(TestFunction::kRastrigin, 6);
-  const RunResult a = RunOn(rastrigin, 3000, 7);
-  const RunResult b = RunOn(rastrigin, 3000, 8);
+  const RunResult a = RunOn(Rastrigin(), kShortBudget, 7);
+  const RunResult b = RunOn(Rastrigin(), kShortBudget, 8);
   EXPECT_NE(a.trace, b.trace);
   EXPECT_NE(a.best_point, b.best_point);
 }
 
 TEST_P(Conformance, ReportsTheValueOfItsBestPoint) {
   TRAJBENCH_SKIP_IF_ASKED();
-  const TestFunctionProblem rastrigin(TestFunction::kRastrigin, 6);
-  const RunResult result = RunOn(rastrigin, 3000, 9);
+  const RunResult result = RunOn(Rastrigin(), kShortBudget, 9);
   ASSERT_EQ(result.best_point.size(), 6u);
-  EXPECT_TRUE(rastrigin.bounds().Contains(result.best_point));
-  EXPECT_EQ(rastrigin.Evaluate(result.best_point), result.best_value);
+  EXPECT_TRUE(Rastrigin().bounds().Contains(result.best_point));
+  EXPECT_EQ(Rastrigin().Evaluate(result.best_point), result.best_value);
   ASSERT_FALSE(result.trace.empty());
   EXPECT_EQ(result.trace.back().best_value, result.best_value);
   EXPECT_LE(result.trace.back().evaluations, result.evaluations);
@@ -313,13 +317,12 @@ TEST_P(Conformance, SolvesTheSphere) {
 
 TEST_P(Conformance, BeatsRandomSearchOnRastrigin) {
   TRAJBENCH_SKIP_IF_ASKED();
-  const TestFunctionProblem rastrigin(TestFunction::kRastrigin, 6);
   const auto median_over_seeds = [&](const std::function<std::unique_ptr<Algorithm>()>& make) {
     std::vector<double> values;
     for (std::uint64_t seed = 100; seed < 111; ++seed) {
       auto algorithm = make();
       Rng rng(seed);
-      values.push_back(algorithm->Run(rastrigin, {.budget = kRastriginBudget}, rng).best_value);
+      values.push_back(algorithm->Run(Rastrigin(), {.budget = kRastriginBudget}, rng).best_value);
     }
     std::nth_element(values.begin(), values.begin() + 5, values.end());
     return values[5];
