@@ -495,6 +495,48 @@ double PairWeight(const Geometry& geometry, const Point& ca, double ra, const Po
   return geometry.Norm(clamp(cb[0] - ca[0]), clamp(cb[1] - ca[1]));
 }
 
+// The boxes in `order` sorted by their value in a layer, `values[box * stride + layer]`, lowest
+// first; returns how many of those values are finite: the prefix a relaxation scans.
+std::size_t SortByLayer(std::vector<std::size_t>& order, const std::vector<double>& values,
+                        std::size_t stride, int layer) {
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return values[a * stride + layer] < values[b * stride + layer];
+  });
+  std::size_t reachable = 0;
+  while (reachable < order.size() && std::isfinite(values[order[reachable] * stride + layer]))
+    ++reachable;
+  return reachable;
+}
+
+// One box's step of the DP: the least value[a] + PairWeight over the first `reachable` boxes a
+// of `order` (sorted by value[a], so the scan stops at the first whose value alone exceeds the
+// best so far), skipping forbidden pairs. Forward the pair runs a -> b (f_i from f_{i-1}),
+// backward b -> a (b_i from b_{i+1}); each direction keeps its own argument order, so the sums
+// are the same to the bit. Lowers `best` and returns the box that gave it, -1 for none.
+template <bool kForward>
+int Relax(const Geometry& geometry, const std::vector<Point>& centre,
+          const std::vector<double>& radius, const std::vector<std::size_t>& order,
+          std::size_t reachable, const std::vector<double>& values, std::size_t stride, int layer,
+          std::size_t b, double& best) {
+  int best_box = -1;
+  for (std::size_t k = 0; k < reachable; ++k) {
+    const std::size_t a = order[k];
+    const double prior = values[a * stride + layer];
+    if (prior > best) break;
+    const double value =
+        prior + (kForward ? PairWeight(geometry, centre[a], radius[a], centre[b], radius[b])
+                          : PairWeight(geometry, centre[b], radius[b], centre[a], radius[a]));
+    if (value > best) continue;
+    if (kForward ? geometry.PairForbidden(centre[a], centre[b], std::max(radius[a], radius[b]))
+                 : geometry.PairForbidden(centre[b], centre[a], std::max(radius[b], radius[a])))
+      continue;
+    best = value;
+    best_box = static_cast<int>(a);
+  }
+  return best_box;
+}
+
 struct DpResult {
   double lower_bound = kInf;
   std::vector<double> forward, backward;  // [box * (n + 1) + i]
@@ -532,28 +574,13 @@ DpResult BoxDp(const Geometry& geometry, const Boxes& boxes, const Point& start,
   std::vector<std::size_t> order(count);
   for (int i = 2; i <= n; ++i) {
     if (clock.Expired()) return result;
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return f[a * stride + i - 1] < f[b * stride + i - 1];
-    });
-    std::size_t reachable = 0;
-    while (reachable < count && std::isfinite(f[order[reachable] * stride + i - 1])) ++reachable;
+    const std::size_t reachable = SortByLayer(order, f, stride, i - 1);
 #pragma omp parallel for schedule(dynamic, 16) num_threads(threads)
     for (std::size_t b = 0; b < count; ++b) {
       if (clock.Expired()) continue;
       double best = limit - boxes.backward_lb[b * stride + i];
-      int best_parent = -1;
-      for (std::size_t k = 0; k < reachable; ++k) {
-        const std::size_t a = order[k];
-        const double before = f[a * stride + i - 1];
-        if (before > best) break;
-        const double value =
-            before + PairWeight(geometry, centre[a], radius[a], centre[b], radius[b]);
-        if (value > best) continue;
-        if (geometry.PairForbidden(centre[a], centre[b], std::max(radius[a], radius[b]))) continue;
-        best = value;
-        best_parent = static_cast<int>(a);
-      }
+      const int best_parent =
+          Relax<true>(geometry, centre, radius, order, reachable, f, stride, i - 1, b, best);
       if (best_parent >= 0) {
         f[b * stride + i] = std::max(best, boxes.forward_lb[b * stride + i]);
         parent[b * stride + i] = best_parent;
@@ -572,29 +599,13 @@ DpResult BoxDp(const Geometry& geometry, const Boxes& boxes, const Point& start,
   }
   for (int i = n - 1; i >= 1; --i) {
     if (clock.Expired()) return result;
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return g[a * stride + i + 1] < g[b * stride + i + 1];
-    });
-    std::size_t reachable = 0;
-    while (reachable < count && std::isfinite(g[order[reachable] * stride + i + 1])) ++reachable;
+    const std::size_t reachable = SortByLayer(order, g, stride, i + 1);
 #pragma omp parallel for schedule(dynamic, 16) num_threads(threads)
     for (std::size_t b = 0; b < count; ++b) {
       if (clock.Expired() || !(f[b * stride + i] <= limit)) continue;
       double best = limit - f[b * stride + i];
-      bool found = false;
-      for (std::size_t k = 0; k < reachable; ++k) {
-        const std::size_t c = order[k];
-        const double after = g[c * stride + i + 1];
-        if (after > best) break;
-        const double value =
-            after + PairWeight(geometry, centre[b], radius[b], centre[c], radius[c]);
-        if (value > best) continue;
-        if (geometry.PairForbidden(centre[b], centre[c], std::max(radius[b], radius[c]))) continue;
-        best = value;
-        found = true;
-      }
-      if (found) g[b * stride + i] = std::max(best, boxes.backward_lb[b * stride + i]);
+      if (Relax<false>(geometry, centre, radius, order, reachable, g, stride, i + 1, b, best) >= 0)
+        g[b * stride + i] = std::max(best, boxes.backward_lb[b * stride + i]);
     }
   }
   if (clock.Expired()) return result;
