@@ -41,14 +41,9 @@ nlohmann::json JsonNumber(double value) {
 }
 
 nlohmann::json ToJson(const Descriptive& d) {
-  return {{"n", d.n},
-          {"mean", JsonNumber(d.mean)},
-          {"stddev", JsonNumber(d.stddev)},
-          {"min", JsonNumber(d.min)},
-          {"q1", JsonNumber(d.q1)},
-          {"median", JsonNumber(d.median)},
-          {"q3", JsonNumber(d.q3)},
-          {"max", JsonNumber(d.max)}};
+  nlohmann::json json = {{"n", d.n}};
+  for (const auto& [name, field] : kDescriptiveFields) json[name] = JsonNumber(d.*field);
+  return json;
 }
 
 double NumberFromJson(const nlohmann::json& json) {

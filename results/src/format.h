@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "trajbench/results/statistics.h"
 
@@ -30,8 +31,15 @@ std::string CsvField(const std::string& text);
 
 // JSON has no infinity or NaN: a non-finite number is written as null ...
 nlohmann::json JsonNumber(double value);
-// A sample's descriptive statistics as report.json and compare --json write them: n, mean,
-// stddev, min, q1, median, q3, max (non-finite ones null).
+// A sample's descriptive statistics by the names the result files give them, in their order
+// after n (a count): mean, stddev, min, q1, median, q3, max (summary.csv's rows, report.json's
+// fields).
+inline constexpr std::pair<const char*, double Descriptive::*> kDescriptiveFields[] = {
+    {"mean", &Descriptive::mean}, {"stddev", &Descriptive::stddev}, {"min", &Descriptive::min},
+    {"q1", &Descriptive::q1},     {"median", &Descriptive::median}, {"q3", &Descriptive::q3},
+    {"max", &Descriptive::max}};
+// ... as report.json and compare --json write them: n, then the fields above, non-finite ones
+// null.
 nlohmann::json ToJson(const Descriptive& d);
 
 // ... and null is read back as +inf (a cost never evaluated, the only non-finite value a result

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -298,40 +299,38 @@ std::string FormatMarkdown(const Report& report) {
   return out + detail::FormatReferenceGapsMarkdown(report);
 }
 
+namespace {
+
+// A cell's numbers that summary.csv and report.json both carry besides its sample's
+// (kDescriptiveFields), by their name in both files.
+constexpr std::pair<const char*, double CellReport::*> kCellRates[] = {
+    {"feasibility_rate", &CellReport::feasibility_rate},
+    {"success_rate", &CellReport::success_rate},
+    {"mean_evaluations", &CellReport::mean_evaluations},
+    {"mean_seconds", &CellReport::mean_seconds}};
+
+// ... and its gap to the certified optimum, (f - UB) / |UB| (NaN without a reference).
+constexpr std::pair<const char*, double CellReport::*> kCellGaps[] = {
+    {"gap_median", &CellReport::gap_median}, {"gap_best", &CellReport::gap_best}};
+
+}  // namespace
+
 std::string FormatCsv(const Report& report) {
   std::string out = "problem,algorithm,statistic,value\n";
   for (const auto& problem : report.problems) {
     for (const auto& cell : problem.cells) {
-      const auto& v = cell.values;
-      const std::pair<const char*, double> rows[] = {
-          {"n", v.n},
-          {"mean", v.mean},
-          {"stddev", v.stddev},
-          {"min", v.min},
-          {"q1", v.q1},
-          {"median", v.median},
-          {"q3", v.q3},
-          {"max", v.max},
-          {"feasibility_rate", cell.feasibility_rate},
-          {"success_rate", cell.success_rate},
-          {"mean_evaluations", cell.mean_evaluations},
-          {"mean_seconds", cell.mean_seconds},
-      };
-      for (const auto& [statistic, value] : rows) {
+      const auto row = [&](const char* statistic, double value) {
         out += fmt::format("{},{},{},{}\n", CsvField(problem.label), CsvField(cell.algorithm),
                            statistic, CsvNumber(value));
-      }
-      if (problem.reference) {  // the gap to the certified optimum, (f - UB) / |UB|
-        const std::pair<const char*, double> gaps[] = {
-            {"reference_lb", problem.reference->lb},
-            {"reference_ub", problem.reference->ub},
-            {"gap_median", cell.gap_median},
-            {"gap_best", cell.gap_best},
-        };
-        for (const auto& [statistic, value] : gaps) {
-          out += fmt::format("{},{},{},{}\n", CsvField(problem.label), CsvField(cell.algorithm),
-                             statistic, CsvNumber(value));
-        }
+      };
+      row("n", cell.values.n);
+      for (const auto& [statistic, field] : detail::kDescriptiveFields)
+        row(statistic, cell.values.*field);
+      for (const auto& [statistic, field] : kCellRates) row(statistic, cell.*field);
+      if (problem.reference) {
+        row("reference_lb", problem.reference->lb);
+        row("reference_ub", problem.reference->ub);
+        for (const auto& [statistic, field] : kCellGaps) row(statistic, cell.*field);
       }
     }
   }
@@ -345,15 +344,11 @@ nlohmann::json ToJson(const Report& report) {
     nlohmann::json cells = nlohmann::json::array();
     for (const auto& cell : problem.cells) {
       nlohmann::json json = detail::ToJson(cell.values);  // n, mean, ..., max
+      for (const auto& [name, field] : kCellRates) json[name] = cell.*field;
+      for (const auto& [name, field] : kCellGaps) json[name] = JsonNumber(cell.*field);
       json.update({{"algorithm", cell.algorithm},
                    {"feasible", cell.feasible},
-                   {"feasibility_rate", cell.feasibility_rate},
                    {"successes", cell.successes},
-                   {"success_rate", cell.success_rate},
-                   {"mean_evaluations", cell.mean_evaluations},
-                   {"mean_seconds", cell.mean_seconds},
-                   {"gap_median", JsonNumber(cell.gap_median)},
-                   {"gap_best", JsonNumber(cell.gap_best)},
                    {"versus_best", std::string(ToString(cell.versus_best))}});
       cells.push_back(std::move(json));
     }
