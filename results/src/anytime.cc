@@ -268,6 +268,11 @@ void Aggregate(AnytimeReport& report, const ResultFolder& folder) {
 
 std::string DeltaName(double delta) { return fmt::format("{:.3g}", delta); }
 
+// A fixed-budget row's quartiles, by name: report.json's fields, summary.csv's
+// fixed_budget_NAME rows.
+constexpr std::pair<const char*, double FixedBudgetRow::*> kFixedBudgetQuartiles[] = {
+    {"median", &FixedBudgetRow::median}, {"q1", &FixedBudgetRow::q1}, {"q3", &FixedBudgetRow::q3}};
+
 std::string TargetName(const AnytimeProblem& problem, const TargetErt& e) {
   return std::isnan(e.delta) ? fmt::format("target={}", Number(e.target))
                              : fmt::format("delta={}", DeltaName(e.delta));
@@ -576,10 +581,8 @@ std::string FormatAnytimeCsvRows(const AnytimeReport& report) {
       for (const auto& point : cell.ecdf)
         row(fmt::format("ecdf[budget={}]", point.budget), point.fraction);
       for (const auto& fb : cell.fixed_budget) {
-        const std::string b = fmt::format("budget={}", fb.evaluations);
-        row(fmt::format("fixed_budget_median[{}]", b), fb.median);
-        row(fmt::format("fixed_budget_q1[{}]", b), fb.q1);
-        row(fmt::format("fixed_budget_q3[{}]", b), fb.q3);
+        for (const auto& [name, field] : kFixedBudgetQuartiles)
+          row(fmt::format("fixed_budget_{}[budget={}]", name, fb.evaluations), fb.*field);
       }
     }
   }
@@ -612,11 +615,10 @@ nlohmann::json ToJson(const AnytimeReport& report) {
       for (const auto& point : cell.ecdf) ecdf.push_back({point.budget, point.fraction});
       nlohmann::json fixed = nlohmann::json::array();
       for (const auto& row : cell.fixed_budget) {
-        fixed.push_back({{"fraction", row.fraction},
-                         {"evaluations", row.evaluations},
-                         {"median", JsonNumber(row.median)},
-                         {"q1", JsonNumber(row.q1)},
-                         {"q3", JsonNumber(row.q3)}});
+        nlohmann::json entry = {{"fraction", row.fraction}, {"evaluations", row.evaluations}};
+        for (const auto& [name, field] : kFixedBudgetQuartiles)
+          entry[name] = JsonNumber(row.*field);
+        fixed.push_back(std::move(entry));
       }
       cells.push_back({{"algorithm", cell.algorithm},
                        {"trials", cell.trials},
