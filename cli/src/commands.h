@@ -47,16 +47,20 @@ struct ProblemArgument {
 void AddProblemArgument(CLI::App* command, ProblemArgument& argument, const std::string& what);
 // A command on one problem (eval, export, reference): its arguments are one struct with a
 // ProblemArgument `problem`, the first argument (`what` in the help); `declare(command, args)`
-// adds the command's own flags, and `run(args, registries)` is its action.
+// adds the command's own flags, and `run(args, registries)` is its action (exit code 0; a
+// failure throws, as everywhere in the CLI).
 template <typename Arguments, typename Declare>
 Command AddProblemCommand(CLI::App& app, const Registries& registries, const std::string& name,
                           const std::string& description, const std::string& what, Declare declare,
-                          int (*run)(const Arguments&, const Registries&)) {
+                          void (*run)(const Arguments&, const Registries&)) {
   auto* command = app.add_subcommand(name, description);
   auto args = std::make_shared<Arguments>();
   AddProblemArgument(command, args->problem, what);
   declare(command, *args);
-  return {command, [args, &registries, run] { return run(*args, registries); }};
+  return {command, [args, &registries, run] {
+            run(*args, registries);
+            return 0;
+          }};
 }
 // Name and merged options; InputError for a malformed text or option.
 ProblemSpec ResolveProblemArgument(const ProblemArgument& argument);

@@ -67,7 +67,7 @@ std::string FormatVertex(const std::vector<double>& v) {
   return fmt::format("({})", fmt::join(items, ", "));
 }
 
-int Evaluate(const EvalArguments& args, const Registries& registries) {
+void Evaluate(const EvalArguments& args, const Registries& registries) {
   const auto problem = CreateProblem(registries, args.problem);
   const std::vector<double> x = ParseNumbers(args.x, "--x");
   if (static_cast<int>(x.size()) != problem->dimension()) {
@@ -87,7 +87,7 @@ int Evaluate(const EvalArguments& args, const Registries& registries) {
       fmt::print("{}: f = {:.10g}, {}\n", problem->name(), value,
                  feasible ? "feasible" : "infeasible");
     }
-    return 0;
+    return;
   }
   const TrajectoryReport report = trajectory->EvaluateDetailed(x);
   if (args.json) {
@@ -95,7 +95,7 @@ int Evaluate(const EvalArguments& args, const Registries& registries) {
     out["omega_max"] = args.omega_max;
     out["duration"] = report.Duration(args.omega_max);
     fmt::print("{}\n", out.dump(1));
-    return 0;
+    return;
   }
   int inside = 0;
   for (const auto& segment : report.segments) inside += segment.inside ? 1 : 0;
@@ -113,7 +113,6 @@ int Evaluate(const EvalArguments& args, const Registries& registries) {
                FormatVertex(report.vertices[i]), FormatVertex(report.vertices[i + 1]), s.chebyshev,
                s.euclidean, s.cells, s.inside ? "yes" : "no");
   }
-  return 0;
 }
 
 }  // namespace

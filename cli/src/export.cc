@@ -45,7 +45,7 @@ void RefuseOtherExport(const TrajectoryProblem& problem, const std::string& dire
   }
 }
 
-int Export(const ExportArguments& args, const Registries& registries) {
+void Export(const ExportArguments& args, const Registries& registries) {
   const auto problem = CreateProblem(registries, args.problem);
   const TrajectoryProblem& trajectory = RequireTrajectory(
       *problem, fmt::format("export: '{}' is not a trajectory problem; try delta2d, "
@@ -56,7 +56,6 @@ int Export(const ExportArguments& args, const Registries& registries) {
   if (!args.force) RefuseOtherExport(trajectory, args.directory);
   for (const auto& file : ExportTask(trajectory, args.directory, vectors))
     fmt::print("{}  {}\n", file.path, file.description);
-  return 0;
 }
 
 }  // namespace

@@ -28,7 +28,7 @@ std::string Bound(double value) {
   return fmt::format("{:.6f}", value);
 }
 
-int SolveCommand(const ReferenceArguments& args, const Registries& registries) {
+void SolveCommand(const ReferenceArguments& args, const Registries& registries) {
   const std::string name = ResolveProblemArgument(args.problem).name;
   nlohmann::json resolved;
   const auto problem = CreateProblem(registries, args.problem, &resolved);
@@ -69,7 +69,6 @@ int SolveCommand(const ReferenceArguments& args, const Registries& registries) {
     if (!out) throw InputError(fmt::format("-o {}: cannot write the file", args.output));
     out << ReferenceToJson(bracket, trajectory, name, resolved).dump(2) << "\n";
   }
-  return 0;
 }
 
 }  // namespace

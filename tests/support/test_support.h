@@ -25,7 +25,9 @@ void ExpectNames(std::initializer_list<std::pair<Enum, const char*>> names,
                  FromString from_string = nullptr) {
   for (const auto& [value, name] : names) {
     EXPECT_EQ(ToString(value), name);
-    if constexpr (!std::is_null_pointer_v<FromString>) EXPECT_EQ(from_string(name), value) << name;
+    if constexpr (!std::is_null_pointer_v<FromString>) {
+      EXPECT_EQ(from_string(name), value) << name;  // (braces: EXPECT_EQ is an if-else)
+    }
   }
 }
 
