@@ -16,8 +16,11 @@ namespace trajbench {
 namespace {
 
 constexpr double kMaxGridCoordinate = 1 << 30;  // cell indices stay well inside an int
-// WalkInside samples a segment only when at least 1 / kSparseBox of its box's cells are outside.
+// WalkInside samples a segment when at least 1 / kSparseBox of its box's cells are outside (or
+// the box is not counted), and tries a cover when fewer are (or the box is not counted).
 constexpr std::int64_t kSparseBox = 4;
+// The cover halves a segment at most this many times (pieces down to 1 / 2^kCoverDepth of it).
+constexpr int kCoverDepth = 7;
 
 template <int Dim>
 struct SegmentLengths {
@@ -85,6 +88,68 @@ VerdictMemo<Dim>& ThreadMemo() {
   thread_local VerdictMemo<Dim> memo;
   return memo;
 }
+
+// The box of cells c with ceil(min - margin) - 1 <= c <= floor(max + margin) per axis, min and
+// max over the two points a and b.
+template <int Dim>
+void PieceBox(const std::array<double, Dim>& a, const std::array<double, Dim>& b, double margin,
+              Cell<Dim>& lower, Cell<Dim>& upper) {
+  for (int axis = 0; axis < Dim; ++axis) {
+    const double low = std::min(a[axis], b[axis]) - margin;
+    const double high = std::max(a[axis], b[axis]) + margin;
+    lower[axis] = -FloorToInt(-low) - 1;  // ceil(low) - 1
+    upper[axis] = FloorToInt(high);
+  }
+}
+
+// WalkInside's acceptance by cover, with the proof that it is exact. Let x(t) = from + t (to -
+// from), 0 <= t <= 1, be the exact segment between the two computed ends. Every cell that the
+// walk (TraverseSegment) visits is visited at an event whose computed time t_c lies in [0, 1],
+// and on each axis its span [c, c + 1] comes within 2^-20 of x(t_c): on a moving axis the
+// current index is the one reached after the crossings whose computed times are <= t_c and
+// before those whose times are > t_c; a cell behind a crossing shares the boundary crossed at
+// t_c; and a computed crossing time (b - from) / delta is within a relative 3 * 2^-53 of the
+// exact one, which moves x(t) by at most 3 * 2^-53 |b - from| < 2^-20 (coordinates below
+// 2^30). A still axis gives floor(from), or from - 1 and from when it is an integer. Now cut
+// [0, 1] at t_0 = 0 < t_1 < ... < t_k = 1: t_c lies in some [t_i, t_(i+1)], where each axis of
+// x(t_c) lies between those of x(t_i) and x(t_(i+1)), and the computed point from + t_i delta
+// is within 2^-21 of x(t_i). So every cell of B lies in some piece's PieceBox with a margin of
+// kSampleMargin = 2^-16 (more than 2^-20 + 2^-21 and the rounding of adding it), and when no
+// piece's box holds a cell outside, B is inside: the walk's verdict. Pieces are halves of
+// halves (parameters k / 2^j, exact), and each cut point is also a sample (CellHoldingSample,
+// from + t delta as CellAtParameter computes it): a sample cell outside is the walk's verdict
+// false. Whatever the outcome, only the work depends on it.
+enum class Cover { kInside, kOutside, kUnknown };  // kUnknown: the walk decides
+
+template <int Dim>
+struct SegmentCover {
+  const ClearanceGrid<Dim>& clearance;
+  const CellGrid<Dim>& workspace;
+  const std::array<double, Dim>& from;
+  const std::array<double, Dim>& delta;  // to - from
+
+  // The piece between the points a and b at parameters t_a < t_b: its box, else its halves.
+  Cover Piece(const std::array<double, Dim>& a, const std::array<double, Dim>& b, double t_a,
+              double t_b, int halvings) const {
+    Cell<Dim> lower, upper;
+    PieceBox<Dim>(a, b, kSampleMargin, lower, upper);
+    if (clearance.BoxOutside(lower, upper) == 0) return Cover::kInside;
+    return halvings > 0 ? Halves(a, b, t_a, t_b, halvings - 1) : Cover::kUnknown;
+  }
+  // The cut point's sample, then the two halves, the first one first; a half that is not
+  // covered ends the cover (the walk is usually quicker than more halvings then).
+  Cover Halves(const std::array<double, Dim>& a, const std::array<double, Dim>& b, double t_a,
+               double t_b, int halvings) const {
+    const double t_m = 0.5 * (t_a + t_b);
+    std::array<double, Dim> m;
+    for (int axis = 0; axis < Dim; ++axis) m[axis] = from[axis] + t_m * delta[axis];
+    Cell<Dim> cell;
+    if (CellHoldingSample<Dim>(m, cell) && !workspace.Contains(cell)) return Cover::kOutside;
+    const Cover first = Piece(a, m, t_a, t_m, halvings);
+    if (first != Cover::kInside) return first;
+    return Piece(m, b, t_m, t_b, halvings);
+  }
+};
 
 }  // namespace
 
@@ -161,28 +226,33 @@ bool GridTrajectoryProblem<Dim>::WalkInside(const Point& u_from, const Point& u_
   // when that box holds no cell outside the workspace, B is inside, which is what the walk
   // would find. Most segments of good trajectories pass so, with no walk at all.
   Cell<Dim> lower, upper;
-  for (int axis = 0; axis < Dim; ++axis) {
-    const double low = std::min(u_from[axis], u_to[axis]);
-    const double high = std::max(u_from[axis], u_to[axis]);
-    lower[axis] = -FloorToInt(-low) - 1;  // ceil(low) - 1
-    upper[axis] = FloorToInt(high);
-  }
+  PieceBox<Dim>(u_from, u_to, 0.0, lower, upper);
   const int outside = clearance_.BoxOutside(lower, upper);  // -1: not counted
   if (outside == 0) return true;
-  // An early refusal: the cells at t = 1/2, 1/4 and 3/4 are cells the walk itself visits
-  // (CellAtParameter), so one of them outside is its verdict. Most segments of uniform
-  // candidates that leave the workspace do so over a stretch that one of them lands in, and
-  // are refused in a few loads instead of a walk to their first outside cell. Where few cells
-  // of the box are outside (a good segment passing an obstacle's corner), the samples would
-  // rarely land in one: those go straight to the walk. (Only the work depends on this choice.)
+  // Where many cells of the box are outside, an early refusal: the cells at t = 1/2, 1/4 and
+  // 3/4 are cells the walk itself visits (CellAtParameter), so one of them outside is its
+  // verdict. Most segments of uniform candidates that leave the workspace do so over a stretch
+  // that one of them lands in, and are refused in a few loads instead of a walk to their first
+  // outside cell. Where few are (a good segment passing an obstacle's corner), the samples
+  // would rarely land in one, but the boxes of the segment's halves, or of their halves, are
+  // often free: an acceptance by cover (SegmentCover). A box too large to count gets both.
+  // (Only the work depends on these choices.)
   std::int64_t box_cells = 1;
   for (int axis = 0; axis < Dim; ++axis) box_cells *= upper[axis] - lower[axis] + 1;
-  if (outside < 0 || outside * kSparseBox >= box_cells) {
+  const bool dense = outside < 0 || outside * kSparseBox >= box_cells;
+  if (dense) {
     static constexpr double kSamples[] = {0.5, 0.25, 0.75};
     for (const double t : kSamples) {
       Cell<Dim> cell;
       if (CellAtParameter<Dim>(u_from, u_to, t, cell) && !workspace_.Contains(cell)) return false;
     }
+  }
+  if (!dense || outside < 0) {
+    Point delta;
+    for (int axis = 0; axis < Dim; ++axis) delta[axis] = u_to[axis] - u_from[axis];
+    const SegmentCover<Dim> cover{clearance_, workspace_, u_from, delta};
+    const Cover verdict = cover.Halves(u_from, u_to, 0.0, 1.0, kCoverDepth - 1);
+    if (verdict != Cover::kUnknown) return verdict == Cover::kInside;
   }
   // The walk steps over cells that the clearance grid shows to be inside (segment_cells.h):
   // the answer is that of testing every cell of B, with fewer tests.

@@ -9,6 +9,7 @@
 #include "tests/support/test_support.h"
 #include "trajbench/core/error.h"
 #include "trajbench/core/rng.h"
+#include "trajbench/problems/clearance.h"
 #include "trajbench/problems/detail/reference_cost.h"
 #include "trajbench/problems/detail/segment_cells.h"
 #include "trajbench/problems/register.h"
@@ -107,18 +108,10 @@ TEST(GridTrajectoryProblem, EvaluateAllocatesNothingAndIsThreadSafe) {
   EXPECT_EQ(one, two);
 }
 
-// The fast segment test (the walk with its jumps) against the definition, on the real tasks:
-// B collected the paper's way (detail::CollectSegmentCells), every cell tested. 10^5 random
-// segments per task, most of them at the workspace's edge: uniform ones in and around the grid,
-// ones starting in a boundary cell (a member cell with a neighbour outside), ones whose ends lie
-// exactly on cell corners or edges there, a hair (1e-9 cells) off them, or on an axis-aligned
-// line through a corner. Any faster walk must keep every verdict.
+// The member cells of `grid` with a face neighbour outside.
 template <int Dim>
-void ExpectSegmentVerdictsMatchDefinition(const GridTrajectoryProblem<Dim>& problem,
-                                          std::uint64_t seed) {
-  using Point = std::array<double, Dim>;
-  const CellGrid<Dim>& grid = problem.workspace();
-  std::vector<Cell<Dim>> edge;  // member cells with a face neighbour outside
+std::vector<Cell<Dim>> EdgeCells(const CellGrid<Dim>& grid) {
+  std::vector<Cell<Dim>> edge;
   for (std::int64_t i = 0; i < grid.cell_count(); ++i) {
     const Cell<Dim> cell = grid.CellAt(i);
     if (!grid.Contains(cell)) continue;
@@ -132,6 +125,21 @@ void ExpectSegmentVerdictsMatchDefinition(const GridTrajectoryProblem<Dim>& prob
     }
     if (at_edge) edge.push_back(cell);
   }
+  return edge;
+}
+
+// The fast segment test (the walk with its jumps) against the definition, on the real tasks:
+// B collected the paper's way (detail::CollectSegmentCells), every cell tested. 10^5 random
+// segments per task, most of them at the workspace's edge: uniform ones in and around the grid,
+// ones starting in a boundary cell (a member cell with a neighbour outside), ones whose ends lie
+// exactly on cell corners or edges there, a hair (1e-9 cells) off them, or on an axis-aligned
+// line through a corner. Any faster walk must keep every verdict.
+template <int Dim>
+void ExpectSegmentVerdictsMatchDefinition(const GridTrajectoryProblem<Dim>& problem,
+                                          std::uint64_t seed) {
+  using Point = std::array<double, Dim>;
+  const CellGrid<Dim>& grid = problem.workspace();
+  const std::vector<Cell<Dim>> edge = EdgeCells(grid);
   ASSERT_FALSE(edge.empty());
   Rng rng(seed);
   const auto near_edge = [&](int kind) {
@@ -207,6 +215,116 @@ TEST(GridTrajectoryProblem, SegmentVerdictsMatchTheDefinitionOnEveryTask) {
       ExpectSegmentVerdictsMatchDefinition<2>(*task, ++seed);
     } else {
       ExpectSegmentVerdictsMatchDefinition<3>(
+          dynamic_cast<const GridTrajectoryProblem<3>&>(*problem), ++seed);
+    }
+  }
+}
+
+// The acceptance by cover (WalkInside: the boxes of a segment's halves, and of their halves,
+// each cut point also a sample) against the walk, 10^5 segments per task around the
+// workspace's edge, where pieces' boxes just miss or just meet outside cells: a cut point
+// (parameter k / 2^j, j <= 7) on a corner of an edge cell, or 1e-9, 2^-16 or 1.01 * 2^-16 of a
+// cell off it (the sample margin); a segment through such a corner at any parameter, half of
+// them on a diagonal (through a corner at every step); and ends on corners with an integer run
+// of a multiple of 2^j cells, so that the cut points fall on corners too. Reaches of 6, 16 and
+// 40 cells, so that several halvings are needed.
+template <int Dim>
+void ExpectCoverVerdictsMatchDefinition(const GridTrajectoryProblem<Dim>& problem,
+                                        std::uint64_t seed) {
+  using Point = std::array<double, Dim>;
+  const CellGrid<Dim>& grid = problem.workspace();
+  const ClearanceGrid<Dim> clearance(grid);
+  const std::vector<Cell<Dim>> edge = EdgeCells(grid);
+  ASSERT_FALSE(edge.empty());
+  Rng rng(seed);
+  constexpr int kSegments = 100000;
+  int inside = 0, inside_past_box = 0, reference_differs = 0;
+  for (int i = 0; i < kSegments; ++i) {
+    const Cell<Dim>& cell = edge[rng.UniformInt(edge.size())];
+    static constexpr double kReaches[] = {6.0, 16.0, 40.0};  // cells
+    const double reach = kReaches[rng.UniformInt(3)];
+    Point corner{}, run{};
+    for (int axis = 0; axis < Dim; ++axis) {
+      corner[axis] = cell[axis] + static_cast<double>(rng.UniformInt(2));
+      run[axis] = rng.Uniform(-reach, reach);
+    }
+    const int levels = 1 + static_cast<int>(rng.UniformInt(7));
+    const double scale = std::ldexp(1.0, -levels);
+    double t = scale * static_cast<double>(2 * rng.UniformInt(std::size_t{1} << (levels - 1)) + 1);
+    const int kind = i % 4;
+    if (kind == 1) {  // off the corner by a hair or about the sample margin
+      static constexpr double kOffsets[] = {1e-9, kSampleMargin, 1.01 * kSampleMargin};
+      for (int axis = 0; axis < Dim; ++axis)
+        corner[axis] += (rng.UniformInt(2) ? 1 : -1) * kOffsets[rng.UniformInt(3)];
+    } else if (kind == 2) {  // through the corner at any parameter, half on a diagonal
+      t = rng.Uniform(0.0, 1.0);
+      if (i % 8 == 2)
+        for (int axis = 1; axis < Dim; ++axis)
+          run[axis] = (rng.UniformInt(2) ? 1 : -1) * std::abs(run[0]);
+    } else if (kind == 3) {  // ends on corners, the cut points too
+      const double unit = std::ldexp(1.0, static_cast<int>(rng.UniformInt(6)));
+      for (int axis = 0; axis < Dim; ++axis)
+        run[axis] = unit * static_cast<double>(rng.UniformInt(-40, 40) / static_cast<int>(unit));
+    }
+    Point a{}, b{};
+    for (int axis = 0; axis < Dim; ++axis) {
+      a[axis] = kind == 3 ? corner[axis] : corner[axis] - t * run[axis];
+      b[axis] = a[axis] + run[axis];
+    }
+    Point from{}, to{}, u_from{}, u_to{};
+    for (int axis = 0; axis < Dim; ++axis) {
+      from[axis] = grid.FromGrid(axis, a[axis]);
+      to[axis] = grid.FromGrid(axis, b[axis]);
+      u_from[axis] = grid.ToGrid(axis, from[axis]);  // what the cost itself sees
+      u_to[axis] = grid.ToGrid(axis, to[axis]);
+    }
+    bool expected = true;
+    for (const Cell<Dim>& c : detail::CollectSegmentCells<Dim>(u_from, u_to))
+      expected = expected && grid.Contains(c);
+    // The walk over every cell: what the cost has always returned. The paper-style reference
+    // agrees with it but on segments that pass within rounding of a cell corner (here up to
+    // 0.7 % of them): it computes each crossing point, and where one rounds onto a boundary it
+    // takes the cells on both sides, also one that the segment between the two ends misses
+    // (by about 1e-15 cells in one case checked in exact rational arithmetic).
+    const bool walked = TraverseSegment<Dim>(
+        u_from, u_to, [&](const Cell<Dim>& c) { return grid.Contains(c); });
+    if (walked != expected) {
+      // Only ever a cell the reference adds: it refuses, the walk accepts.
+      EXPECT_TRUE(walked) << problem.name() << " segment " << i << " (kind " << kind << ")";
+      ++reference_differs;
+    }
+    expected = walked;
+    ASSERT_EQ(problem.SegmentInside(from, to), expected)
+        << problem.name() << " segment " << i << " (kind " << kind << ")";
+    inside += expected;
+    if (expected) {  // accepted, but not by the whole segment's box: a cover or the walk
+      Cell<Dim> lower, upper;
+      for (int axis = 0; axis < Dim; ++axis) {
+        lower[axis] = static_cast<int>(std::ceil(std::min(u_from[axis], u_to[axis]))) - 1;
+        upper[axis] = static_cast<int>(std::floor(std::max(u_from[axis], u_to[axis])));
+      }
+      inside_past_box += clearance.BoxOutside(lower, upper) != 0;
+    }
+  }
+  EXPECT_GT(inside, kSegments / 20);
+  EXPECT_LT(inside, kSegments - kSegments / 20);
+  EXPECT_GT(inside_past_box, kSegments / 100);
+  EXPECT_LT(reference_differs, kSegments / 50);
+  std::printf("%s: the reference refuses %d of the walk's acceptances\n", problem.name().c_str(),
+              reference_differs);
+}
+
+TEST(GridTrajectoryProblem, CoverVerdictsMatchTheDefinitionOnEveryTask) {
+  ProblemRegistry registry("problem");
+  RegisterBuiltinProblems(registry);
+  std::uint64_t seed = 71;
+  for (const std::string name : {"delta2d", "delta3d", "maze2d"}) {
+    SCOPED_TRACE(name);
+    const auto problem = registry.Create(name, nlohmann::json::object());
+    if (const auto* task = dynamic_cast<const GridTrajectoryProblem<2>*>(problem.get())) {
+      ExpectCoverVerdictsMatchDefinition<2>(*task, ++seed);
+    } else {
+      ExpectCoverVerdictsMatchDefinition<3>(
           dynamic_cast<const GridTrajectoryProblem<3>&>(*problem), ++seed);
     }
   }

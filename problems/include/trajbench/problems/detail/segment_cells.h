@@ -208,16 +208,25 @@ bool WalkSegment(const std::array<double, Dim>& from, const std::array<double, D
 // the walk's verdict false.
 inline constexpr double kSampleMargin = 1.0 / 65536;  // 2^-16 of a cell
 
+// The cell holding the point p, computed as from + t * (to - from) (each axis rounded on its
+// own, as above), when p lies at least kSampleMargin inside it on every axis.
+template <int Dim>
+bool CellHoldingSample(const std::array<double, Dim>& p, Cell<Dim>& cell) {
+  for (int axis = 0; axis < Dim; ++axis) {
+    cell[axis] = FloorToInt(p[axis]);
+    const double lower = cell[axis];  // f + margin and f + 1 - margin are exact below 2^30
+    if (!(p[axis] >= lower + kSampleMargin && p[axis] <= lower + (1.0 - kSampleMargin)))
+      return false;
+  }
+  return true;
+}
+
 template <int Dim>
 bool CellAtParameter(const std::array<double, Dim>& from, const std::array<double, Dim>& to,
                      double t, Cell<Dim>& cell) {
-  for (int axis = 0; axis < Dim; ++axis) {
-    const double p = from[axis] + t * (to[axis] - from[axis]);
-    cell[axis] = FloorToInt(p);
-    const double lower = cell[axis];  // f + margin and f + 1 - margin are exact below 2^30
-    if (!(p >= lower + kSampleMargin && p <= lower + (1.0 - kSampleMargin))) return false;
-  }
-  return true;
+  std::array<double, Dim> p;
+  for (int axis = 0; axis < Dim; ++axis) p[axis] = from[axis] + t * (to[axis] - from[axis]);
+  return CellHoldingSample<Dim>(p, cell);
 }
 
 template <int Dim, typename Visit>
