@@ -128,6 +128,29 @@ std::vector<Cell<Dim>> EdgeCells(const CellGrid<Dim>& grid) {
   return edge;
 }
 
+// A segment given by its ends a and b in grid coordinates: the real ends, and the grid ends
+// that the cost itself sees (FromGrid then ToGrid round).
+template <int Dim>
+struct TestSegment {
+  using Point = std::array<double, Dim>;
+  Point from{}, to{}, u_from{}, u_to{};
+  TestSegment(const CellGrid<Dim>& grid, const Point& a, const Point& b) {
+    for (int axis = 0; axis < Dim; ++axis) {
+      from[axis] = grid.FromGrid(axis, a[axis]);
+      to[axis] = grid.FromGrid(axis, b[axis]);
+      u_from[axis] = grid.ToGrid(axis, from[axis]);
+      u_to[axis] = grid.ToGrid(axis, to[axis]);
+    }
+  }
+  // B collected the paper's way (detail::CollectSegmentCells), every cell tested.
+  bool ReferenceInside(const CellGrid<Dim>& grid) const {
+    bool inside = true;
+    for (const Cell<Dim>& cell : detail::CollectSegmentCells<Dim>(u_from, u_to))
+      inside = inside && grid.Contains(cell);
+    return inside;
+  }
+};
+
 // The fast segment test (the walk with its jumps) against the definition, on the real tasks:
 // B collected the paper's way (detail::CollectSegmentCells), every cell tested. 10^5 random
 // segments per task, most of them at the workspace's edge: uniform ones in and around the grid,
@@ -185,16 +208,9 @@ void ExpectSegmentVerdictsMatchDefinition(const GridTrajectoryProblem<Dim>& prob
           if (axis != moving) b[axis] = a[axis];
       }
     }
-    Point from{}, to{}, u_from{}, u_to{};
-    for (int axis = 0; axis < Dim; ++axis) {
-      from[axis] = grid.FromGrid(axis, a[axis]);
-      to[axis] = grid.FromGrid(axis, b[axis]);
-      u_from[axis] = grid.ToGrid(axis, from[axis]);  // what the cost itself sees
-      u_to[axis] = grid.ToGrid(axis, to[axis]);
-    }
-    bool expected = true;
-    for (const Cell<Dim>& cell : detail::CollectSegmentCells<Dim>(u_from, u_to))
-      expected = expected && grid.Contains(cell);
+    const TestSegment<Dim> segment(grid, a, b);
+    const auto& [from, to, u_from, u_to] = segment;
+    bool expected = segment.ReferenceInside(grid);
     ASSERT_EQ(problem.SegmentInside(from, to), expected)
         << problem.name() << " segment " << i << " (kind " << kind << ")";
     inside += expected;
@@ -204,20 +220,27 @@ void ExpectSegmentVerdictsMatchDefinition(const GridTrajectoryProblem<Dim>& prob
   EXPECT_LT(inside, kSegments - kSegments / 20);
 }
 
-TEST(GridTrajectoryProblem, SegmentVerdictsMatchTheDefinitionOnEveryTask) {
+// Calls check(task, seed) on each built-in grid task with its default options, the seeds
+// first + 1, first + 2, ...
+template <typename Check>
+void ForEveryTask(std::uint64_t seed, Check&& check) {
   ProblemRegistry registry("problem");
   RegisterBuiltinProblems(registry);
-  std::uint64_t seed = 31;
   for (const std::string name : {"delta2d", "delta3d", "maze2d"}) {
     SCOPED_TRACE(name);
     const auto problem = registry.Create(name, nlohmann::json::object());
     if (const auto* task = dynamic_cast<const GridTrajectoryProblem<2>*>(problem.get())) {
-      ExpectSegmentVerdictsMatchDefinition<2>(*task, ++seed);
+      check(*task, ++seed);
     } else {
-      ExpectSegmentVerdictsMatchDefinition<3>(
-          dynamic_cast<const GridTrajectoryProblem<3>&>(*problem), ++seed);
+      check(dynamic_cast<const GridTrajectoryProblem<3>&>(*problem), ++seed);
     }
   }
+}
+
+TEST(GridTrajectoryProblem, SegmentVerdictsMatchTheDefinitionOnEveryTask) {
+  ForEveryTask(31, [](const auto& task, std::uint64_t seed) {
+    ExpectSegmentVerdictsMatchDefinition(task, seed);
+  });
 }
 
 // The acceptance by cover (WalkInside: the boxes of a segment's halves, and of their halves,
@@ -229,7 +252,7 @@ TEST(GridTrajectoryProblem, SegmentVerdictsMatchTheDefinitionOnEveryTask) {
 // of a multiple of 2^j cells, so that the cut points fall on corners too. Reaches of 6, 16 and
 // 40 cells, so that several halvings are needed.
 template <int Dim>
-void ExpectCoverVerdictsMatchDefinition(const GridTrajectoryProblem<Dim>& problem,
+void ExpectCoverVerdictsMatchTheWalk(const GridTrajectoryProblem<Dim>& problem,
                                         std::uint64_t seed) {
   using Point = std::array<double, Dim>;
   const CellGrid<Dim>& grid = problem.workspace();
@@ -271,16 +294,9 @@ void ExpectCoverVerdictsMatchDefinition(const GridTrajectoryProblem<Dim>& proble
       a[axis] = kind == 3 ? corner[axis] : corner[axis] - t * run[axis];
       b[axis] = a[axis] + run[axis];
     }
-    Point from{}, to{}, u_from{}, u_to{};
-    for (int axis = 0; axis < Dim; ++axis) {
-      from[axis] = grid.FromGrid(axis, a[axis]);
-      to[axis] = grid.FromGrid(axis, b[axis]);
-      u_from[axis] = grid.ToGrid(axis, from[axis]);  // what the cost itself sees
-      u_to[axis] = grid.ToGrid(axis, to[axis]);
-    }
-    bool expected = true;
-    for (const Cell<Dim>& c : detail::CollectSegmentCells<Dim>(u_from, u_to))
-      expected = expected && grid.Contains(c);
+    const TestSegment<Dim> segment(grid, a, b);
+    const auto& [from, to, u_from, u_to] = segment;
+    bool expected = segment.ReferenceInside(grid);
     // The walk over every cell: what the cost has always returned. The paper-style reference
     // agrees with it but on segments that pass within rounding of a cell corner (here up to
     // 0.7 % of them): it computes each crossing point, and where one rounds onto a boundary it
@@ -314,20 +330,10 @@ void ExpectCoverVerdictsMatchDefinition(const GridTrajectoryProblem<Dim>& proble
               reference_differs);
 }
 
-TEST(GridTrajectoryProblem, CoverVerdictsMatchTheDefinitionOnEveryTask) {
-  ProblemRegistry registry("problem");
-  RegisterBuiltinProblems(registry);
-  std::uint64_t seed = 71;
-  for (const std::string name : {"delta2d", "delta3d", "maze2d"}) {
-    SCOPED_TRACE(name);
-    const auto problem = registry.Create(name, nlohmann::json::object());
-    if (const auto* task = dynamic_cast<const GridTrajectoryProblem<2>*>(problem.get())) {
-      ExpectCoverVerdictsMatchDefinition<2>(*task, ++seed);
-    } else {
-      ExpectCoverVerdictsMatchDefinition<3>(
-          dynamic_cast<const GridTrajectoryProblem<3>&>(*problem), ++seed);
-    }
-  }
+TEST(GridTrajectoryProblem, CoverVerdictsMatchTheWalkOnEveryTask) {
+  ForEveryTask(71, [](const auto& task, std::uint64_t seed) {
+    ExpectCoverVerdictsMatchTheWalk(task, seed);
+  });
 }
 
 // The verdict memo changes the work only: GA-like children (a parent's head, the other's
