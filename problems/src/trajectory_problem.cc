@@ -229,11 +229,11 @@ bool GridTrajectoryProblem<Dim>::WalkInside(const Point& u_from, const Point& u_
   PieceBox<Dim>(u_from, u_to, 0.0, lower, upper);
   const int outside = clearance_.BoxOutside(lower, upper);  // -1: not counted
   if (outside == 0) return true;
-  // Where many cells of the box are outside, an early refusal: the cells at t = 1/2, 1/4 and
-  // 3/4 are cells the walk itself visits (CellAtParameter), so one of them outside is its
-  // verdict. Most segments of uniform candidates that leave the workspace do so over a stretch
-  // that one of them lands in, and are refused in a few loads instead of a walk to their first
-  // outside cell. Where few are (a good segment passing an obstacle's corner), the samples
+  // Where many cells of the box are outside, an early refusal: the cells at t = k / 8 (1/2,
+  // 1/4 and 3/4 first) are cells the walk itself visits (CellAtParameter), so one of them
+  // outside is its verdict. Most segments of uniform candidates that leave the workspace do so
+  // over a stretch that one of them lands in, and are refused in a few loads instead of a walk
+  // to their first outside cell. Where few are (a good segment passing an obstacle's corner), the samples
   // would rarely land in one, but the boxes of the segment's halves, or of their halves, are
   // often free: an acceptance by cover (SegmentCover). A box too large to count gets both.
   // (Only the work depends on these choices.)
@@ -241,7 +241,7 @@ bool GridTrajectoryProblem<Dim>::WalkInside(const Point& u_from, const Point& u_
   for (int axis = 0; axis < Dim; ++axis) box_cells *= upper[axis] - lower[axis] + 1;
   const bool dense = outside < 0 || outside * kSparseBox >= box_cells;
   if (dense) {
-    static constexpr double kSamples[] = {0.5, 0.25, 0.75};
+    static constexpr double kSamples[] = {0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875};
     for (const double t : kSamples) {
       Cell<Dim> cell;
       if (CellAtParameter<Dim>(u_from, u_to, t, cell) && !workspace_.Contains(cell)) return false;
