@@ -229,6 +229,18 @@ bool GridTrajectoryProblem<Dim>::WalkInside(const Point& u_from, const Point& u_
   PieceBox<Dim>(u_from, u_to, 0.0, lower, upper);
   const int outside = clearance_.BoxOutside(lower, upper);  // -1: not counted
   if (outside == 0) return true;
+  const auto walk = [&] {
+    // The walk steps over cells that the clearance grid shows to be inside (segment_cells.h):
+    // the answer is that of testing every cell of B, with fewer tests.
+    return WalkSegment<Dim>(u_from, u_to,
+                            [this](const Cell<Dim>& cell) { return clearance_.Radius(cell); });
+  };
+  // A box reaching outside the grid means an end on or beyond its edge (ceil(low) - 1 < 0
+  // only for low <= 0, floor(high) >= size only for high >= size): a cell of B at that end
+  // lies outside the grid and the walk refuses. Samples and a cover would only delay it
+  // (clamped candidates, as PSO's, have vertices on the edge).
+  for (int axis = 0; axis < Dim; ++axis)
+    if (lower[axis] < 0 || upper[axis] >= workspace_.size()[axis]) return walk();
   // Where many cells of the box are outside, an early refusal: the cells at t = k / 8 (1/2,
   // 1/4 and 3/4 first) are cells the walk itself visits (CellAtParameter), so one of them
   // outside is its verdict. Most segments of uniform candidates that leave the workspace do so
@@ -254,10 +266,7 @@ bool GridTrajectoryProblem<Dim>::WalkInside(const Point& u_from, const Point& u_
     const Cover verdict = cover.Halves(u_from, u_to, 0.0, 1.0, kCoverDepth - 1);
     if (verdict != Cover::kUnknown) return verdict == Cover::kInside;
   }
-  // The walk steps over cells that the clearance grid shows to be inside (segment_cells.h):
-  // the answer is that of testing every cell of B, with fewer tests.
-  return WalkSegment<Dim>(u_from, u_to,
-                          [this](const Cell<Dim>& cell) { return clearance_.Radius(cell); });
+  return walk();
 }
 
 template <int Dim>
