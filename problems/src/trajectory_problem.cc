@@ -245,10 +245,10 @@ bool GridTrajectoryProblem<Dim>::WalkInside(const Point& u_from, const Point& u_
   // 1/4 and 3/4 first) are cells the walk itself visits (CellAtParameter), so one of them
   // outside is its verdict. Most segments of uniform candidates that leave the workspace do so
   // over a stretch that one of them lands in, and are refused in a few loads instead of a walk
-  // to their first outside cell. Where few are (a good segment passing an obstacle's corner), the samples
-  // would rarely land in one, but the boxes of the segment's halves, or of their halves, are
-  // often free: an acceptance by cover (SegmentCover). A box too large to count gets both.
-  // (Only the work depends on these choices.)
+  // to their first outside cell. Where few are (a good segment passing an obstacle's corner),
+  // the samples would rarely land in one, but the boxes of the segment's halves, or of their
+  // halves, are often free: an acceptance by cover (SegmentCover). A box too large to count
+  // gets both. (Only the work depends on these choices.)
   std::int64_t box_cells = 1;
   for (int axis = 0; axis < Dim; ++axis) box_cells *= upper[axis] - lower[axis] + 1;
   const bool dense = outside < 0 || outside * kSparseBox >= box_cells;

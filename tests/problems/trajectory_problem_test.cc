@@ -253,7 +253,7 @@ TEST(GridTrajectoryProblem, SegmentVerdictsMatchTheDefinitionOnEveryTask) {
 // 40 cells, so that several halvings are needed.
 template <int Dim>
 void ExpectCoverVerdictsMatchTheWalk(const GridTrajectoryProblem<Dim>& problem,
-                                        std::uint64_t seed) {
+                                     std::uint64_t seed) {
   using Point = std::array<double, Dim>;
   const CellGrid<Dim>& grid = problem.workspace();
   const ClearanceGrid<Dim> clearance(grid);
@@ -302,8 +302,8 @@ void ExpectCoverVerdictsMatchTheWalk(const GridTrajectoryProblem<Dim>& problem,
     // 0.7 % of them): it computes each crossing point, and where one rounds onto a boundary it
     // takes the cells on both sides, also one that the segment between the two ends misses
     // (by about 1e-15 cells in one case checked in exact rational arithmetic).
-    const bool walked = TraverseSegment<Dim>(
-        u_from, u_to, [&](const Cell<Dim>& c) { return grid.Contains(c); });
+    const bool walked =
+        TraverseSegment<Dim>(u_from, u_to, [&](const Cell<Dim>& c) { return grid.Contains(c); });
     if (walked != expected) {
       // Only ever a cell the reference adds: it refuses, the walk accepts.
       EXPECT_TRUE(walked) << problem.name() << " segment " << i << " (kind " << kind << ")";
