@@ -121,6 +121,36 @@ void PieceBox(const std::array<double, Dim>& a, const std::array<double, Dim>& b
 // false. Whatever the outcome, only the work depends on it.
 enum class Cover { kInside, kOutside, kUnknown };  // kUnknown: the walk decides
 
+// Whether the cover of a sparse box is worth trying, from this thread's recent record on the
+// task: the share of the last few dozen such covers that decided (fixed point, 1 << 16 = all), updated after each cover. A
+// workload whose segments pass obstacles' corners closely (a swarm converging on the maze)
+// leaves most covers undecided and walks anyway; there the cover is tried only every
+// kCoverRetry-th time, to notice when the candidates change. The record steers only the work:
+// every path returns the walk's own verdict, so values do not depend on it (nor on threads).
+struct CoverRecord {
+  static constexpr std::uint32_t kFull = 1u << 16;
+  static constexpr std::uint32_t kWorthIt = kFull / 4;  // decided at least this often
+  static constexpr std::uint32_t kCoverRetry = 16;
+  std::uint32_t decided = kFull;  // start by trying
+  std::uint32_t skipped = 0;
+
+  bool Try() {
+    if (decided >= kWorthIt || ++skipped >= kCoverRetry) return skipped = 0, true;
+    return false;
+  }
+  void Note(bool was_decided) {  // an average over about the last 32 covers
+    decided = decided - (decided >> 5) + (was_decided ? kFull >> 5 : 0);
+  }
+};
+
+// This thread's record for the task marked `owner` (the memo's mark): a new task starts afresh.
+inline CoverRecord& ThreadCoverRecord(std::uint64_t owner) {
+  thread_local CoverRecord record;
+  thread_local std::uint64_t record_owner = 0;
+  if (record_owner != owner) record = CoverRecord{}, record_owner = owner;
+  return record;
+}
+
 template <int Dim>
 struct SegmentCover {
   const ClearanceGrid<Dim>& clearance;
@@ -259,11 +289,15 @@ bool GridTrajectoryProblem<Dim>::WalkInside(const Point& u_from, const Point& u_
       if (CellAtParameter<Dim>(u_from, u_to, t, cell) && !workspace_.Contains(cell)) return false;
     }
   }
-  if (!dense || outside < 0) {
+  // A box too large to count always gets a cover (its walk is long); a sparse one when this
+  // thread's record on this task says covers of sparse boxes often decide.
+  CoverRecord& record = ThreadCoverRecord(memo_owner_);
+  if (outside < 0 || (!dense && record.Try())) {
     Point delta;
     for (int axis = 0; axis < Dim; ++axis) delta[axis] = u_to[axis] - u_from[axis];
     const SegmentCover<Dim> cover{clearance_, workspace_, u_from, delta};
     const Cover verdict = cover.Halves(u_from, u_to, 0.0, 1.0, kCoverDepth - 1);
+    if (outside >= 0) record.Note(verdict != Cover::kUnknown);
     if (verdict != Cover::kUnknown) return verdict == Cover::kInside;
   }
   return walk();
