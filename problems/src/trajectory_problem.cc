@@ -122,11 +122,11 @@ void PieceBox(const std::array<double, Dim>& a, const std::array<double, Dim>& b
 enum class Cover { kInside, kOutside, kUnknown };  // kUnknown: the walk decides
 
 // Whether the cover of a sparse box is worth trying, from this thread's recent record on the
-// task: the share of the last few dozen such covers that decided (fixed point, 1 << 16 = all), updated after each cover. A
-// workload whose segments pass obstacles' corners closely (a swarm converging on the maze)
-// leaves most covers undecided and walks anyway; there the cover is tried only every
-// kCoverRetry-th time, to notice when the candidates change. The record steers only the work:
-// every path returns the walk's own verdict, so values do not depend on it (nor on threads).
+// task: the share of the last few dozen such covers that decided (fixed point, 1 << 16 = all),
+// updated after each cover. A workload whose segments pass obstacles' corners closely (a swarm
+// converging on the maze) leaves most covers undecided and walks anyway; there the cover is tried
+// only every kCoverRetry-th time, to notice when the candidates change. The record steers only the
+// work: every path returns the walk's own verdict, so values do not depend on it (nor on threads).
 struct CoverRecord {
   static constexpr std::uint32_t kFull = 1u << 16;
   static constexpr std::uint32_t kWorthIt = kFull / 4;  // decided at least this often
