@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -10,6 +11,7 @@
 #include "trajbench/core/error.h"
 #include "trajbench/core/rng.h"
 #include "trajbench/problems/clearance.h"
+#include "trajbench/problems/committed_reference.h"
 #include "trajbench/problems/detail/reference_cost.h"
 #include "trajbench/problems/detail/segment_cells.h"
 #include "trajbench/problems/register.h"
@@ -380,6 +382,57 @@ TEST(GridTrajectoryProblem, VerdictMemoChangesNoValue) {
       Bounds{std::vector<double>(6, 0), std::vector<double>(6, 10)}, "mm");
   EXPECT_EQ(replaced->Evaluate(through), replaced->EvaluateWithoutMemo(through));
   EXPECT_LT(replaced->Evaluate(through), with_wall);
+}
+
+// The cover of a sparse box is tried or skipped by a record of how often it paid lately on the
+// thread and task (trajectory_problem.cc, CoverRecord): a swarm within 2e-5 of the box around
+// the committed optimum trains it one way (on delta2d most of its covers leave the segment to
+// the walk, so the record turns them off), uniform candidates another. Evaluated in either
+// order, on two instances of the task (each with a fresh record), every value is the same to
+// the bit. (Checked to fail when skipped covers are made to accept.)
+TEST(GridTrajectoryProblem, CoverRecordChangesNoValue) {
+  ForEveryTask(40, [](const auto& task, std::uint64_t seed) {
+    ProblemRegistry registry("problem");
+    RegisterBuiltinProblems(registry);
+    nlohmann::json resolved;
+    const auto twin = registry.Create(task.name(), nlohmann::json::object(), &resolved);
+    Rng rng(seed);
+    const Bounds& bounds = task.bounds();
+    const auto dimension = static_cast<std::size_t>(task.dimension());
+    // The swarm converges on the committed optimum, which passes obstacles' corners closely.
+    const auto reference = FindCommittedReference(task.name(), resolved);
+    ASSERT_TRUE(reference.has_value());
+    const std::vector<double>& centre = reference->x;
+    std::vector<std::vector<double>> swarm, uniform;
+    for (int i = 0; i < 1500; ++i) {
+      std::vector<double> near(dimension), anywhere(dimension);
+      for (std::size_t j = 0; j < dimension; ++j) {
+        const double width = bounds.upper[j] - bounds.lower[j];
+        near[j] = std::clamp(centre[j] + rng.Uniform(-2e-5, 2e-5) * width, bounds.lower[j],
+                             bounds.upper[j]);
+        anywhere[j] = rng.Uniform(bounds.lower[j], bounds.upper[j]);
+      }
+      swarm.push_back(near);
+      uniform.push_back(anywhere);
+    }
+    std::vector<double> first, second;  // swarm then uniform on `task`, the reverse on `twin`
+    for (const auto* set : {&swarm, &uniform})
+      for (const auto& x : *set) first.push_back(task.EvaluateWithoutMemo(x));
+    for (const auto* set : {&uniform, &swarm})
+      for (const auto& x : *set) second.push_back(twin->Evaluate(x));
+    std::rotate(second.begin(), second.begin() + static_cast<std::ptrdiff_t>(uniform.size()),
+                second.end());
+    int inside = 0, outside = 0;  // segments: both verdicts must occur for the test to mean much
+    for (std::size_t i = 0; i < first.size(); ++i) {
+      ASSERT_EQ(first[i], second[i]) << i;
+      const auto& x = i < swarm.size() ? swarm[i] : uniform[i - swarm.size()];
+      const TrajectoryReport report = task.EvaluateDetailed(x);
+      ASSERT_DOUBLE_EQ(first[i], report.penalised_cost) << i;
+      for (const auto& segment : report.segments) ++(segment.inside ? inside : outside);
+    }
+    EXPECT_GT(inside, 1000);
+    EXPECT_GT(outside, 1000);
+  });
 }
 
 TEST(GridTrajectoryProblem, RefusesMismatchedBounds) {
