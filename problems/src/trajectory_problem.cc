@@ -289,17 +289,26 @@ bool GridTrajectoryProblem<Dim>::WalkInside(const Point& u_from, const Point& u_
       if (CellAtParameter<Dim>(u_from, u_to, t, cell) && !workspace_.Contains(cell)) return false;
     }
   }
-  // A box too large to count always gets a cover (its walk is long); a sparse one when this
-  // thread's record on this task says covers of sparse boxes often decide.
-  CoverRecord& record = ThreadCoverRecord(memo_owner_);
-  if (outside < 0 || (!dense && record.Try())) {
+  const auto cover = [&] {
     Point delta;
     for (int axis = 0; axis < Dim; ++axis) delta[axis] = u_to[axis] - u_from[axis];
-    const SegmentCover<Dim> cover{clearance_, workspace_, u_from, delta};
-    const Cover verdict = cover.Halves(u_from, u_to, 0.0, 1.0, kCoverDepth - 1);
-    if (outside >= 0) record.Note(verdict != Cover::kUnknown);
-    if (verdict != Cover::kUnknown) return verdict == Cover::kInside;
+    const SegmentCover<Dim> pieces{clearance_, workspace_, u_from, delta};
+    return pieces.Halves(u_from, u_to, 0.0, 1.0, kCoverDepth - 1);
+  };
+  // A box too large to count always gets a cover (its walk is long); a sparse one when this
+  // thread's record on this task says covers of sparse boxes often decide (a dense, counted
+  // box goes to the walk without the record).
+  Cover verdict = Cover::kUnknown;
+  if (outside < 0) {
+    verdict = cover();
+  } else if (!dense) {
+    CoverRecord& record = ThreadCoverRecord(memo_owner_);
+    if (record.Try()) {
+      verdict = cover();
+      record.Note(verdict != Cover::kUnknown);
+    }
   }
+  if (verdict != Cover::kUnknown) return verdict == Cover::kInside;
   return walk();
 }
 
