@@ -7,21 +7,51 @@
 namespace trajbench::detail {
 namespace {
 
-// Adds every cell around point p: on each axis the cell holding p_j, and the one below too
-// when p_j lies on a boundary.
+// The cells of one axis that the segment's point at parameter t lies in: every c whose closed
+// slab [c, c + 1] holds it. Which side of a boundary the point is on is decided by comparing t
+// with that axis' own crossing times, (b - from) / delta, as the definition of B does (the slab
+// test: a cell belongs to B when the parameter intervals of its slabs meet within [0, 1]); a
+// still axis holds from's cell, and the one below too on a boundary. Rounding the point's
+// coordinate from + t delta instead can put it on a boundary that the times say it misses (a
+// segment passing a cell corner within ~1e-15 cells), which would add a cell the segment misses.
 template <int Dim>
-void InsertAround(const std::array<double, Dim>& p, std::set<Cell<Dim>>& cells) {
-  std::array<int, Dim> low{}, count{};
+std::array<int, 2> SlabsAt(const std::array<double, Dim>& from, const std::array<double, Dim>& to,
+                           int axis, double t) {
+  const double delta = to[axis] - from[axis];
+  if (delta == 0.0) {
+    const double lower = std::floor(from[axis]);
+    return {static_cast<int>(lower) - (lower == from[axis] ? 1 : 0), static_cast<int>(lower)};
+  }
+  const auto time = [&](double boundary) { return (boundary - from[axis]) / delta; };
+  // The coordinate's cell as a guess (it is off by at most one), then every slab near it whose
+  // interval between its two boundaries' times holds t.
+  const int guess = static_cast<int>(std::floor(from[axis] + t * delta));
+  int first = guess + 2, last = guess - 2;
+  for (int c = guess - 2; c <= guess + 2; ++c) {
+    const double t_low = time(c), t_high = time(c + 1.0);
+    if (std::min(t_low, t_high) <= t && t <= std::max(t_low, t_high)) {
+      first = std::min(first, c);
+      last = std::max(last, c);
+    }
+  }
+  return {first, last};
+}
+
+// Adds every cell around the segment's point at parameter t: on each axis every slab holding it.
+template <int Dim>
+void InsertAround(const std::array<double, Dim>& from, const std::array<double, Dim>& to, double t,
+                  std::set<Cell<Dim>>& cells) {
+  std::array<int, Dim> low{}, high{};
   for (int axis = 0; axis < Dim; ++axis) {
-    const double lower = std::floor(p[axis]);
-    low[axis] = static_cast<int>(lower) - (lower == p[axis] ? 1 : 0);
-    count[axis] = lower == p[axis] ? 2 : 1;
+    const std::array<int, 2> slabs = SlabsAt<Dim>(from, to, axis, t);
+    low[axis] = slabs[0];
+    high[axis] = slabs[1];
   }
   Cell<Dim> cell = low;
   while (true) {
     cells.insert(cell);
     int axis = 0;
-    while (axis < Dim && ++cell[axis] >= low[axis] + count[axis]) {
+    while (axis < Dim && ++cell[axis] > high[axis]) {
       cell[axis] = low[axis];
       ++axis;
     }
@@ -35,19 +65,14 @@ template <int Dim>
 std::set<Cell<Dim>> CollectSegmentCells(const std::array<double, Dim>& from,
                                         const std::array<double, Dim>& to) {
   std::set<Cell<Dim>> cells;
-  InsertAround<Dim>(from, cells);
-  InsertAround<Dim>(to, cells);
+  InsertAround<Dim>(from, to, 0.0, cells);
+  InsertAround<Dim>(from, to, 1.0, cells);
   for (int axis = 0; axis < Dim; ++axis) {
     const double delta = to[axis] - from[axis];
     if (delta == 0.0) continue;
     const double low = std::min(from[axis], to[axis]), high = std::max(from[axis], to[axis]);
-    for (double plane = std::ceil(low); plane <= high; plane += 1.0) {
-      const double t = (plane - from[axis]) / delta;
-      std::array<double, Dim> crossing{};
-      for (int j = 0; j < Dim; ++j)
-        crossing[j] = j == axis ? plane : from[j] + t * (to[j] - from[j]);
-      InsertAround<Dim>(crossing, cells);
-    }
+    for (double plane = std::ceil(low); plane <= high; plane += 1.0)
+      InsertAround<Dim>(from, to, (plane - from[axis]) / delta, cells);
   }
   return cells;
 }

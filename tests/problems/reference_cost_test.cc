@@ -39,5 +39,31 @@ TEST(ReferenceCost, PlaneSweepFindsTheWalksCells) {
     EXPECT_EQ(CollectSegmentCells<3>(a, b), Walk<3>(a, b));
 }
 
+// Segments through a cell corner at a random parameter: in floating point the segment passes
+// the corner within rounding, on one side or the other, and the crossing times say which. The
+// sweep places each crossing point by those times (not by its rounded coordinates, which put it
+// on the corner in about 1 case of 10^4 here: a cell too many), so it still finds the walk's set.
+TEST(ReferenceCost, PlaneSweepPlacesCrossingsByTheirTimes) {
+  Rng rng(15);
+  for (int i = 0; i < 20000; ++i) {
+    const double t = rng.Uniform(0, 1);
+    const std::array<double, 3> corner{3, 4, -2};
+    std::array<double, 3> a{}, b{};
+    for (int j = 0; j < 3; ++j) {
+      const double run = rng.Uniform(-9, 9);
+      a[j] = corner[j] - t * run;
+      b[j] = a[j] + run;
+    }
+    ASSERT_EQ(CollectSegmentCells<3>(a, b), Walk<3>(a, b)) << i;
+    const std::array<double, 2> a2{a[0], a[1]}, b2{b[0], b[1]};
+    ASSERT_EQ(CollectSegmentCells<2>(a2, b2), Walk<2>(a2, b2)) << i;
+  }
+  // One that the coordinates' rounding put on the corner (3, 4): 7 cells by it, the walk's 6.
+  const std::array<double, 2> from{1.4691577030107217, 3.5933050277455738};
+  const std::array<double, 2> to{5.7946246292923638, 4.7424408041944464};
+  EXPECT_EQ(CollectSegmentCells<2>(from, to).size(), 6u);
+  EXPECT_EQ(CollectSegmentCells<2>(from, to), Walk<2>(from, to));
+}
+
 }  // namespace
 }  // namespace trajbench::detail

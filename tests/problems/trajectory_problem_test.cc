@@ -246,7 +246,8 @@ TEST(GridTrajectoryProblem, SegmentVerdictsMatchTheDefinitionOnEveryTask) {
 }
 
 // The acceptance by cover (WalkInside: the boxes of a segment's halves, and of their halves,
-// each cut point also a sample) against the walk, 10^5 segments per task around the
+// each cut point also a sample) against the definition (the reference, which the walk over every
+// cell agrees with here too), 10^5 segments per task around the
 // workspace's edge, where pieces' boxes just miss or just meet outside cells: a cut point
 // (parameter k / 2^j, j <= 7) on a corner of an edge cell, or 1e-9, 2^-16 or 1.01 * 2^-16 of a
 // cell off it (the sample margin); a segment through such a corner at any parameter, half of
@@ -254,7 +255,7 @@ TEST(GridTrajectoryProblem, SegmentVerdictsMatchTheDefinitionOnEveryTask) {
 // of a multiple of 2^j cells, so that the cut points fall on corners too. Reaches of 6, 16 and
 // 40 cells, so that several halvings are needed.
 template <int Dim>
-void ExpectCoverVerdictsMatchTheWalk(const GridTrajectoryProblem<Dim>& problem,
+void ExpectCoverVerdictsMatchTheDefinition(const GridTrajectoryProblem<Dim>& problem,
                                      std::uint64_t seed) {
   using Point = std::array<double, Dim>;
   const CellGrid<Dim>& grid = problem.workspace();
@@ -263,7 +264,7 @@ void ExpectCoverVerdictsMatchTheWalk(const GridTrajectoryProblem<Dim>& problem,
   ASSERT_FALSE(edge.empty());
   Rng rng(seed);
   constexpr int kSegments = 100000;
-  int inside = 0, inside_past_box = 0, reference_differs = 0;
+  int inside = 0, inside_past_box = 0;
   for (int i = 0; i < kSegments; ++i) {
     const Cell<Dim>& cell = edge[rng.UniformInt(edge.size())];
     static constexpr double kReaches[] = {6.0, 16.0, 40.0};  // cells
@@ -298,20 +299,13 @@ void ExpectCoverVerdictsMatchTheWalk(const GridTrajectoryProblem<Dim>& problem,
     }
     const TestSegment<Dim> segment(grid, a, b);
     const auto& [from, to, u_from, u_to] = segment;
-    bool expected = segment.ReferenceInside(grid);
-    // The walk over every cell: what the cost has always returned. The paper-style reference
-    // agrees with it but on segments that pass within rounding of a cell corner (here up to
-    // 0.7 % of them): it computes each crossing point, and where one rounds onto a boundary it
-    // takes the cells on both sides, also one that the segment between the two ends misses
-    // (by about 1e-15 cells in one case checked in exact rational arithmetic).
+    const bool expected = segment.ReferenceInside(grid);
+    // The walk over every cell, what the cost has always returned, agrees with the reference on
+    // these segments too, which pass within rounding of cell corners (the reference places each
+    // crossing point by the crossing times, as the walk does: reference_cost.cc).
     const bool walked =
         TraverseSegment<Dim>(u_from, u_to, [&](const Cell<Dim>& c) { return grid.Contains(c); });
-    if (walked != expected) {
-      // Only ever a cell the reference adds: it refuses, the walk accepts.
-      EXPECT_TRUE(walked) << problem.name() << " segment " << i << " (kind " << kind << ")";
-      ++reference_differs;
-    }
-    expected = walked;
+    ASSERT_EQ(walked, expected) << problem.name() << " segment " << i << " (kind " << kind << ")";
     ASSERT_EQ(problem.SegmentInside(from, to), expected)
         << problem.name() << " segment " << i << " (kind " << kind << ")";
     inside += expected;
@@ -327,14 +321,11 @@ void ExpectCoverVerdictsMatchTheWalk(const GridTrajectoryProblem<Dim>& problem,
   EXPECT_GT(inside, kSegments / 20);
   EXPECT_LT(inside, kSegments - kSegments / 20);
   EXPECT_GT(inside_past_box, kSegments / 100);
-  EXPECT_LT(reference_differs, kSegments / 50);
-  std::printf("%s: the reference refuses %d of the walk's acceptances\n", problem.name().c_str(),
-              reference_differs);
 }
 
-TEST(GridTrajectoryProblem, CoverVerdictsMatchTheWalkOnEveryTask) {
+TEST(GridTrajectoryProblem, CoverVerdictsMatchTheDefinitionOnEveryTask) {
   ForEveryTask(71, [](const auto& task, std::uint64_t seed) {
-    ExpectCoverVerdictsMatchTheWalk(task, seed);
+    ExpectCoverVerdictsMatchTheDefinition(task, seed);
   });
 }
 
