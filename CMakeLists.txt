@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(trajbench VERSION 0.1.0 DESCRIPTION "Benchmarking optimisers on robot trajectory planning"
+project(trajbench VERSION 0.2.0 DESCRIPTION "Benchmarking optimisers on robot trajectory planning"
         LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)

@@ -77,24 +77,34 @@ struct GeneticAlgorithm {
       const int head_bits = static_cast<int>(point % bits);        // its bits from the first
       // A parameter copied whole from a parent decodes to the parent's point (decoding is a
       // pure function of the gene): only the split parameter and a mutated one are decoded.
+      // Through column pointers: with the matrices' element access GCC reloads their data
+      // pointers and strides after every store (a store might alias them).
+      const std::uint64_t* genes_a = genes.col(first).data();
+      const std::uint64_t* genes_b = genes.col(second).data();
+      const double* point_a = population.col(first).data();
+      const double* point_b = population.col(second).data();
+      std::uint64_t* genes_0 = offspring_genes.col(child).data();
+      std::uint64_t* genes_1 = offspring_genes.col(child + 1).data();
+      double* point_0 = offspring.col(child).data();
+      double* point_1 = offspring.col(child + 1).data();
       for (Eigen::Index i = 0; i < dimension; ++i) {
-        const std::uint64_t a = genes(i, first);
-        const std::uint64_t b = genes(i, second);
+        const std::uint64_t a = genes_a[i];
+        const std::uint64_t b = genes_b[i];
         if (i < split) {
-          offspring_genes(i, child) = a;
-          offspring_genes(i, child + 1) = b;
-          offspring(i, child) = population(i, first);
-          offspring(i, child + 1) = population(i, second);
+          genes_0[i] = a;
+          genes_1[i] = b;
+          point_0[i] = point_a[i];
+          point_1[i] = point_b[i];
         } else if (i > split) {
-          offspring_genes(i, child) = b;
-          offspring_genes(i, child + 1) = a;
-          offspring(i, child) = population(i, second);
-          offspring(i, child + 1) = population(i, first);
+          genes_0[i] = b;
+          genes_1[i] = a;
+          point_0[i] = point_b[i];
+          point_1[i] = point_a[i];
         } else {
           // Bits are numbered from the most significant: the head is the high bits.
           const std::uint64_t tail_mask = all_ones >> head_bits;
-          offspring_genes(i, child) = (a & ~tail_mask) | (b & tail_mask);
-          offspring_genes(i, child + 1) = (b & ~tail_mask) | (a & tail_mask);
+          genes_0[i] = (a & ~tail_mask) | (b & tail_mask);
+          genes_1[i] = (b & ~tail_mask) | (a & tail_mask);
         }
       }
       for (Eigen::Index c = child; c < child + 2; ++c) {

@@ -50,15 +50,26 @@ Problem::Problem(std::string name, Bounds bounds)
 void Problem::EvaluateBatch(const Eigen::Ref<const Eigen::MatrixXd>& population,
                             Eigen::Ref<Eigen::VectorXd> values, int threads) const {
   const Eigen::Index count = population.cols();
+  // No more threads than columns: a run may ask for 1024 threads on a batch of 10.
+  const auto team =
+      static_cast<int>(std::max<Eigen::Index>(1, std::min<Eigen::Index>(threads, count)));
+  double* out = values.data();
+  // One contiguous share per thread; each value is a pure function of its column, so the
+  // split does not change any of them.
+#pragma omp parallel for num_threads(team) schedule(static) if (team > 1)
+  for (int share = 0; share < team; ++share) {
+    const Eigen::Index begin = count * share / team;
+    const Eigen::Index end = count * (share + 1) / team;
+    if (begin < end) EvaluateColumns(population, begin, end, out);
+  }
+}
+
+void Problem::EvaluateColumns(const Eigen::Ref<const Eigen::MatrixXd>& population,
+                              Eigen::Index begin, Eigen::Index end, double* values) const {
   const std::size_t dim = static_cast<std::size_t>(population.rows());
   // Columns of a column-major matrix are contiguous; Eigen::Ref guarantees an inner stride of 1.
-  const double* data = population.data();
-  const Eigen::Index stride = population.outerStride();
-  // No more threads than columns: a run may ask for 1024 threads on a batch of 10.
-  const int team = static_cast<int>(std::min<Eigen::Index>(threads, count));
-#pragma omp parallel for num_threads(team) schedule(static) if (team > 1)
-  for (Eigen::Index i = 0; i < count; ++i) {
-    values[i] = Evaluate(std::span<const double>(data + i * stride, dim));
+  for (Eigen::Index i = begin; i < end; ++i) {
+    values[i] = Evaluate(std::span<const double>(population.col(i).data(), dim));
   }
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <nlohmann/json.hpp>
 
 #include "trajbench/core/error.h"
@@ -44,6 +46,37 @@ TEST(Problem, BatchEvaluationWorksOnBlocks) {
   Eigen::VectorXd values(4);
   problem.EvaluateBatch(population.middleCols(3, 4), values, 1);
   EXPECT_DOUBLE_EQ(values[0], population(0, 3) + 10 * population(1, 3) + 100 * population(2, 3));
+}
+
+// Counts the shares EvaluateBatch hands out; each value is its column's index.
+class ShareCountingProblem final : public Problem {
+ public:
+  ShareCountingProblem() : Problem("shares", {{0}, {1}}) {}
+  double Evaluate(std::span<const double>) const override { return -1; }
+  mutable std::atomic<int> shares{0};
+
+ protected:
+  void EvaluateColumns(const Eigen::Ref<const Eigen::MatrixXd>&, Eigen::Index begin,
+                       Eigen::Index end, double* values) const override {
+    ++shares;
+    for (Eigen::Index i = begin; i < end; ++i) values[i] += static_cast<double>(i + 1);
+  }
+};
+
+TEST(Problem, BatchGivesEachColumnToOneShare) {
+  // Contiguous shares, one per thread and never more than columns; a thread count below 1
+  // runs one share. Each value is written exactly once (values start at 0, += index + 1).
+  for (const int threads : {-1, 0, 1, 2, 3, 64}) {
+    for (const Eigen::Index count : {0, 1, 2, 7, 100}) {
+      ShareCountingProblem problem;
+      const Eigen::MatrixXd population = Eigen::MatrixXd::Zero(1, count);
+      Eigen::VectorXd values = Eigen::VectorXd::Zero(count);
+      problem.EvaluateBatch(population, values, threads);
+      const Eigen::Index team = std::max<Eigen::Index>(1, std::min<Eigen::Index>(threads, count));
+      EXPECT_EQ(problem.shares, count == 0 ? 0 : team) << threads << " threads, " << count;
+      for (Eigen::Index i = 0; i < count; ++i) EXPECT_EQ(values[i], static_cast<double>(i + 1));
+    }
+  }
 }
 
 TEST(ProblemParameter, ToJsonKeepsEveryFieldInOrder) {

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
+
 #include "trajbench/problems/register.h"
 
 namespace trajbench {
@@ -30,6 +33,29 @@ TEST(TestFunctions, ValuesAwayFromTheOptimum) {
   EXPECT_DOUBLE_EQ(TestFunctionProblem(TestFunction::kRosenbrock, 2).Evaluate(zeros), 1.0);
   EXPECT_NEAR(TestFunctionProblem(TestFunction::kAckley, 2).Evaluate(ones), 3.6253849384403627,
               1e-12);
+}
+
+TEST(TestFunctions, BatchValuesAreEvaluatesToTheBit) {
+  // The batch loop inlines the cost (EvaluateColumns): the same expression, so the same bits,
+  // for every function, dimension, thread count and a block of a larger matrix.
+  for (const TestFunction function : {TestFunction::kSphere, TestFunction::kRastrigin,
+                                      TestFunction::kRosenbrock, TestFunction::kAckley}) {
+    for (const int dimension : {1, 2, 6}) {
+      const TestFunctionProblem problem(function, dimension);
+      const Eigen::MatrixXd points = 4.0 * Eigen::MatrixXd::Random(dimension, 101);
+      for (const int threads : {1, 2, 3}) {
+        Eigen::VectorXd values(97);
+        problem.EvaluateBatch(points.middleCols(3, 97), values, threads);
+        for (Eigen::Index i = 0; i < 97; ++i) {
+          const Eigen::VectorXd x = points.col(3 + i);
+          EXPECT_EQ(std::bit_cast<std::uint64_t>(values[i]),
+                    std::bit_cast<std::uint64_t>(
+                        problem.Evaluate({x.data(), static_cast<std::size_t>(x.size())})))
+              << problem.name() << " d " << dimension << " threads " << threads << " point " << i;
+        }
+      }
+    }
+  }
 }
 
 TEST(TestFunctions, DimensionOptionIsValidated) {

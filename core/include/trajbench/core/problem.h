@@ -46,7 +46,8 @@ class Problem {
   virtual double Evaluate(std::span<const double> x) const = 0;
 
   // Evaluates each column of `population` (dimension x count) into `values` (count), with up
-  // to `threads` OpenMP threads. The result does not depend on the thread count.
+  // to `threads` OpenMP threads, each given one contiguous share (EvaluateColumns). The
+  // result does not depend on the thread count.
   void EvaluateBatch(const Eigen::Ref<const Eigen::MatrixXd>& population,
                      Eigen::Ref<Eigen::VectorXd> values, int threads) const;
 
@@ -64,6 +65,13 @@ class Problem {
   const std::optional<std::vector<double>>& known_optimum() const { return known_optimum_; }
 
  protected:
+  // One thread's share of EvaluateBatch: columns [begin, end) of `population` into
+  // values[begin, end). The default calls Evaluate on each column. A problem whose cost is a
+  // few instructions overrides it with its own loop (one virtual call per share rather than
+  // per point); each value must be exactly Evaluate's.
+  virtual void EvaluateColumns(const Eigen::Ref<const Eigen::MatrixXd>& population,
+                               Eigen::Index begin, Eigen::Index end, double* values) const;
+
   void set_best_known_value(double value) { best_known_value_ = value; }
   void set_known_optimum(std::vector<double> point, double value) {
     known_optimum_ = std::move(point);

@@ -30,6 +30,12 @@ class TestFunctionProblem final : public Problem {
   double Evaluate(std::span<const double> x) const override;
   std::vector<ProblemParameter> Describe() const override;
 
+ protected:
+  // The batch loop with the cost inlined: these costs are a few instructions, as cheap as a
+  // virtual call per point.
+  void EvaluateColumns(const Eigen::Ref<const Eigen::MatrixXd>& population, Eigen::Index begin,
+                       Eigen::Index end, double* values) const override;
+
  private:
   TestFunction function_;
 };
