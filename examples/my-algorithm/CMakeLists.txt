@@ -7,7 +7,7 @@ set(CMAKE_CXX_STANDARD 20)
 # Finds trajbench's own dependencies too (Eigen, fmt, nlohmann_json, NLopt, Boost, OpenMP,
 # pagmo, CLI11): their -dev packages must be installed (scripts/setup.sh). GoogleTest is needed
 # only for trajbench::testing.
-find_package(trajbench 0.1 REQUIRED)
+find_package(trajbench 0.2 REQUIRED)
 find_package(GTest REQUIRED)
 
 # 1. The plugin, for the installed program: trajbench --plugin build/es11_plugin.so run ...
