@@ -116,11 +116,7 @@ class SteadyState {
     for (Eigen::Index c = 0; c < candidates.cols(); ++c) {
       const Eigen::Index individual = worst_.Offer(candidate_values[c]);
       if (individual < 0) continue;
-      // A plain loop: Eigen's column assignment peels for alignment, about 50 instructions
-      // for a column of 6.
-      const double* from = candidates.col(c).data();
-      double* to = population.col(individual).data();
-      for (Eigen::Index i = 0; i < candidates.rows(); ++i) to[i] = from[i];
+      population.col(individual) = candidates.col(c);
       values[individual] = candidate_values[c];
       replaced(individual, c);
     }
