@@ -22,12 +22,16 @@ std::array<int, 2> SlabsAt(const std::array<double, Dim>& from, const std::array
     const double lower = std::floor(from[axis]);
     return {static_cast<int>(lower) - (lower == from[axis] ? 1 : 0), static_cast<int>(lower)};
   }
+  // B keeps within the segment's span on each axis (segment_cells.h, the far end's rule): a
+  // crossing time that rounds to 1 cannot take a cell beyond the far end's.
+  const int span_low = static_cast<int>(std::ceil(std::min(from[axis], to[axis]))) - 1;
+  const int span_high = static_cast<int>(std::floor(std::max(from[axis], to[axis])));
   const auto time = [&](double boundary) { return (boundary - from[axis]) / delta; };
   // The coordinate's cell as a guess (it is off by at most one), then every slab near it whose
   // interval between its two boundaries' times holds t.
   const int guess = static_cast<int>(std::floor(from[axis] + t * delta));
   int first = guess + 2, last = guess - 2;
-  for (int c = guess - 2; c <= guess + 2; ++c) {
+  for (int c = std::max(guess - 2, span_low); c <= std::min(guess + 2, span_high); ++c) {
     const double t_low = time(c), t_high = time(c + 1.0);
     if (std::min(t_low, t_high) <= t && t <= std::max(t_low, t_high)) {
       first = std::min(first, c);

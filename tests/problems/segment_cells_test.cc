@@ -15,12 +15,14 @@ template <int Dim>
 using Point = std::array<double, Dim>;
 
 // The reference: does the closed segment meet the closed cell? The slab test, with the
-// crossing times computed by the same expression, (boundary - from) / delta, as the walk.
+// crossing times computed by the same expression, (boundary - from) / delta, as the walk, within
+// the segment's span on each axis (the far end's rule).
 template <int Dim>
 bool SegmentMeetsCell(const Point<Dim>& from, const Point<Dim>& to, const Cell<Dim>& cell) {
   double enter = 0.0, exit = 1.0;
   for (int axis = 0; axis < Dim; ++axis) {
     const double low = cell[axis], high = cell[axis] + 1.0;
+    if (high < std::min(from[axis], to[axis]) || low > std::max(from[axis], to[axis])) return false;
     const double delta = to[axis] - from[axis];
     if (delta == 0.0) {
       if (from[axis] < low || from[axis] > high) return false;
@@ -170,6 +172,45 @@ void RandomSegmentsMatchBruteForce(std::uint64_t seed, int count) {
 
 TEST(SegmentCells, RandomSegments2dMatchBruteForce) { RandomSegmentsMatchBruteForce<2>(11, 4000); }
 TEST(SegmentCells, RandomSegments3dMatchBruteForce) { RandomSegmentsMatchBruteForce<3>(12, 4000); }
+
+// The far end a few ulps short of a boundary, where the crossing time of that boundary can
+// round to exactly 1: the walk keeps within the segment's span (no cell beyond the far end's),
+// as the brute force does. Counts the cases where the time did round to 1, so that the rule is
+// exercised (without it the walk takes the cell beyond: checked to fail).
+template <int Dim>
+void FarEndShortOfABoundaryMatchesBruteForce(std::uint64_t seed, int count) {
+  Rng rng(seed);
+  int rounded_to_one = 0;
+  for (int i = 0; i < count; ++i) {
+    Point<Dim> from{}, to{};
+    for (int axis = 0; axis < Dim; ++axis) {
+      from[axis] = rng.Uniform(-6.0, 6.0);
+      const double boundary = static_cast<double>(rng.UniformInt(-5, 5));
+      const int ulps = static_cast<int>(rng.UniformInt(1, 4));
+      // short of the boundary as seen from `from`
+      to[axis] = boundary;
+      for (int k = 0; k < ulps; ++k) to[axis] = std::nextafter(to[axis], from[axis]);
+      if (from[axis] != to[axis] && (boundary - from[axis]) / (to[axis] - from[axis]) == 1.0)
+        ++rounded_to_one;
+    }
+    ExpectSameAsBruteForce<Dim>(from, to);
+    if (::testing::Test::HasFailure()) return;
+  }
+  EXPECT_GT(rounded_to_one, count / 100);
+}
+
+TEST(SegmentCells, FarEndShortOfABoundary2dMatchesBruteForce) {
+  FarEndShortOfABoundaryMatchesBruteForce<2>(13, 4000);
+  // (9 - from) / (to - from) rounds to 1 here: without the rule the walk took cell 9 on x.
+  const Point<2> from{0.8730263032964585, 0.5}, to{8.999999999999998, 0.5};
+  ASSERT_EQ((9.0 - from[0]) / (to[0] - from[0]), 1.0);
+  const std::vector<Cell<2>> cells = WalkCells<2>(from, to);
+  EXPECT_EQ(cells.size(), 9u);
+  EXPECT_EQ(cells.back(), (Cell<2>{8, 0}));
+}
+TEST(SegmentCells, FarEndShortOfABoundary3dMatchesBruteForce) {
+  FarEndShortOfABoundaryMatchesBruteForce<3>(14, 3000);
+}
 
 TEST(SegmentCells, StopsAtTheFirstRefusedCell) {
   int visits = 0;

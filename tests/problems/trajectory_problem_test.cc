@@ -329,6 +329,31 @@ TEST(GridTrajectoryProblem, CoverVerdictsMatchTheDefinitionOnEveryTask) {
   });
 }
 
+// The far end an ulp short of x = 9, where (9 - from) / (to - from) rounds to 1, and the
+// column x = 9 outside: the segment does not reach it, and every path says so alike, the box
+// test (flat: no outside cell in its box), the walk (sloped: cell (2, 1) in the box is outside,
+// off the segment), the reference and the detailed report. (Before the far end's rule the walk
+// took cell (9, 1): the sloped segment was refused, the flat one accepted.)
+TEST(GridTrajectoryProblem, FarEndShortOfABoundaryKeepsEveryPathAlike) {
+  auto grid = CellGrid<2>::Covering({0, 0}, {16, 16}, {1, 1});
+  grid.Fill([](const Cell<2>& c) { return c[0] != 9 && !(c[0] == 2 && c[1] == 1); }, 1);
+  const GridTrajectoryProblem<2> problem(
+      "column", grid, {0.873, 0.5}, {15, 0.5}, 1, CostWeights{},
+      Bounds{std::vector<double>(2, 0), std::vector<double>(2, 16)}, "mm");
+  const std::array<double, 2> from{0.8730263032964585, 0.5};
+  for (const double end_y : {0.5, 1.5}) {
+    const std::array<double, 2> to{8.999999999999998, end_y};
+    ASSERT_EQ((9.0 - from[0]) / (to[0] - from[0]), 1.0);
+    const TestSegment<2> segment(grid, from, to);
+    ASSERT_EQ(segment.u_to[0], to[0]);  // the grid coordinates are the points themselves
+    EXPECT_TRUE(segment.ReferenceInside(grid)) << end_y;
+    EXPECT_TRUE(problem.SegmentInside(from, to)) << end_y;
+    bool inside = false;
+    problem.CountSegmentCells(from, to, &inside);
+    EXPECT_TRUE(inside) << end_y;
+  }
+}
+
 // The verdict memo changes the work only: GA-like children (a parent's head, the other's
 // tail, one coordinate moved) meet their parents' segments again, and every value equals the
 // one with every segment walked. Two tasks with the same segments and different workspaces
