@@ -55,14 +55,7 @@ bool TraverseSegment(const std::array<double, Dim>& from, const std::array<doubl
 // per axis; when T is past the far end, the walk ends there.
 template <int Dim, typename Probe>
 bool WalkSegment(const std::array<double, Dim>& from, const std::array<double, Dim>& to,
-                 Probe&& probe);
-
-namespace detail {
-
-// WalkSegment's walk by crossing times alone (see there for the far end's rule).
-template <int Dim, typename Probe>
-bool WalkCrossings(const std::array<double, Dim>& from, const std::array<double, Dim>& to,
-                   Probe&& probe) {
+                 Probe&& probe) {
   static_assert(Dim >= 1 && Dim <= 3);
   constexpr double kNever = std::numeric_limits<double>::infinity();
   Cell<Dim> cell{};
@@ -179,7 +172,20 @@ bool WalkCrossings(const std::array<double, Dim>& from, const std::array<double,
     if (radius >= kLeastJump && !jump(radius)) return true;
     double t = kNever;
     for (int axis = 0; axis < Dim; ++axis) t = std::min(t, t_cross[axis]);
-    if (!(t <= 1.0)) return true;
+    if (!(t < 1.0)) {
+      if (t != 1.0) return true;  // past the far end
+      // The far end's rule: B keeps within the segment's span on each axis. The time of the
+      // boundary just past the far end can round to exactly 1 when the far end lies an ulp or
+      // so short of it, and crossing it would take a cell the segment does not reach (its ends
+      // are exact). So at t = 1 a boundary past the far end is not crossed. (An event at
+      // exactly t = 1 is the last; the test costs nothing before it.)
+      for (int axis = 0; axis < Dim; ++axis)
+        if (t_cross[axis] == 1.0 && (boundary[axis] - to[axis]) * step[axis] > 0.0)
+          t_cross[axis] = kNever;
+      t = kNever;
+      for (int axis = 0; axis < Dim; ++axis) t = std::min(t, t_cross[axis]);
+      if (t != 1.0) return true;
+    }
     unsigned crossing = 0;
     for (int axis = 0; axis < Dim; ++axis) {
       if (t_cross[axis] != t) continue;
@@ -196,39 +202,6 @@ bool WalkCrossings(const std::array<double, Dim>& from, const std::array<double,
     }
     if (radius < 0) return false;
   }
-}
-
-}  // namespace detail
-
-// The far end's rule. A crossing time (b - to) / delta of the boundary b just past the far end
-// (to an ulp or so short of it) can round to exactly 1, and the crossings alone would then take
-// the cell beyond b, which the segment does not reach: its ends are exact, and a cell beyond the
-// far end's on an axis misses the segment's span on it. B keeps within the spans (so the
-// bounding box of WalkInside holds every cell of B): on an axis whose far end lies within
-// kFarEndBand short of the next boundary (a quotient can round to 1 only within ~2^-21 of it,
-// coordinates below 2^30), cells past the far end's are not probed. Elsewhere nothing changes.
-inline constexpr double kFarEndBand = 1.0 / (1 << 20);
-
-template <int Dim, typename Probe>
-bool WalkSegment(const std::array<double, Dim>& from, const std::array<double, Dim>& to,
-                 Probe&& probe) {
-  Cell<Dim> far{};
-  unsigned clip = 0;  // axes whose far end lies just short of a boundary
-  for (int axis = 0; axis < Dim; ++axis) {
-    far[axis] = FloorToInt(to[axis]);
-    const double above = to[axis] - far[axis];  // exact below 2^30
-    if ((to[axis] > from[axis] && 1.0 - above < kFarEndBand) ||
-        (to[axis] < from[axis] && above != 0.0 && above < kFarEndBand))
-      clip |= 1u << axis;
-  }
-  if (clip == 0) return detail::WalkCrossings<Dim>(from, to, probe);
-  return detail::WalkCrossings<Dim>(from, to, [&](const Cell<Dim>& cell) {
-    for (int axis = 0; axis < Dim; ++axis) {
-      const bool past = to[axis] > from[axis] ? cell[axis] > far[axis] : cell[axis] < far[axis];
-      if (((clip >> axis) & 1u) && past) return 0;  // not in B: accepted, no promise
-    }
-    return probe(cell);
-  });
 }
 
 // A cell of B found without the walk: the cell holding the point at parameter t of the segment
