@@ -1,6 +1,7 @@
 #include "trajbench/problems/clearance.h"
 
 #include <algorithm>
+#include <array>
 
 namespace trajbench {
 namespace {
@@ -112,7 +113,50 @@ ClearanceGrid<Dim>::ClearanceGrid(const CellGrid<Dim>& grid) : size_(grid.size()
   }
 }
 
+template <int Dim>
+OrthantClearance<Dim>::OrthantClearance(const CellGrid<Dim>& grid)
+    : size_(grid.size()), cell_count_(static_cast<std::size_t>(grid.cell_count())) {
+  reach_.assign((std::size_t{1} << Dim) * cell_count_, 0);
+  std::array<std::int64_t, Dim> stride;  // of each axis in the linear order
+  stride[0] = 1;
+  for (int axis = 1; axis < Dim; ++axis) stride[axis] = stride[axis - 1] * size_[axis - 1];
+  for (unsigned orthant = 0; orthant < (1u << Dim); ++orthant) {
+    std::uint8_t* reach = reach_.data() + orthant * cell_count_;
+    // The largest block ahead of c is one cell more than the smallest of those ahead of its
+    // 2^Dim - 1 neighbours ahead (c + the orthant's direction on a nonempty subset of axes):
+    // those blocks and c make up c's. So cells are visited with their neighbours ahead first,
+    // in linear order with the axes ahead reversed.
+    Cell<Dim> ordered{};
+    for (std::size_t i = 0; i < cell_count_; ++i, Advance<Dim>(ordered, size_, 1)) {
+      Cell<Dim> cell;
+      for (int axis = 0; axis < Dim; ++axis)
+        cell[axis] = (orthant >> axis) & 1u ? ordered[axis] : size_[axis] - 1 - ordered[axis];
+      if (!grid.Contains(cell)) continue;  // 0
+      std::int64_t linear = 0;
+      for (int axis = 0; axis < Dim; ++axis) linear += cell[axis] * stride[axis];
+      int radius = 254;  // the cap (stored + 1 in a byte)
+      for (unsigned subset = 1; subset < (1u << Dim); ++subset) {
+        std::int64_t neighbour = linear;
+        bool in_box = true;
+        for (int axis = 0; axis < Dim; ++axis) {
+          if (!((subset >> axis) & 1u)) continue;
+          const int ahead = (orthant >> axis) & 1u ? -1 : 1;
+          const int index = cell[axis] + ahead;
+          in_box = in_box && index >= 0 && index < size_[axis];
+          neighbour += ahead * stride[axis];
+        }
+        // c's radius is one more than the least of its neighbours' radii, which is the least of
+        // their stored values (radius + 1); a neighbour outside the box counts as outside, 0.
+        radius = std::min(radius, in_box ? int{reach[neighbour]} : 0);
+      }
+      reach[linear] = static_cast<std::uint8_t>(radius + 1);
+    }
+  }
+}
+
 template class ClearanceGrid<2>;
 template class ClearanceGrid<3>;
+template class OrthantClearance<2>;
+template class OrthantClearance<3>;
 
 }  // namespace trajbench

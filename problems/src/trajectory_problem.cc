@@ -191,6 +191,8 @@ GridTrajectoryProblem<Dim>::GridTrajectoryProblem(std::string name, CellGrid<Dim
     : TrajectoryProblem(std::move(name), std::move(bounds)),
       workspace_(std::move(workspace)),
       clearance_(workspace_),
+      orthant_clearance_(kOrthantClearance ? OrthantClearance<Dim>(workspace_)
+                                           : OrthantClearance<Dim>{}),
       start_(start),
       end_(end),
       start_vector_(start.begin(), start.end()),
@@ -260,8 +262,22 @@ bool GridTrajectoryProblem<Dim>::WalkInside(const Point& u_from, const Point& u_
   const int outside = clearance_.BoxOutside(lower, upper);  // -1: not counted
   if (outside == 0) return true;
   const auto walk = [&] {
-    // The walk steps over cells that the clearance grid shows to be inside (segment_cells.h):
-    // the answer is that of testing every cell of B, with fewer tests.
+    // The walk steps over cells that the clearance grids show to be inside (segment_cells.h):
+    // the answer is that of testing every cell of B, with fewer tests. A segment that moves on
+    // every axis reads the clearance ahead in its orthant (larger promises), others the ball's.
+    if constexpr (kOrthantClearance) {
+      unsigned orthant = 0;
+      bool moves = true;
+      for (int axis = 0; axis < Dim; ++axis) {
+        moves = moves && u_to[axis] != u_from[axis];
+        if (u_to[axis] < u_from[axis]) orthant |= 1u << axis;
+      }
+      if (moves) {
+        return WalkSegment<Dim>(u_from, u_to, [this, orthant](const Cell<Dim>& cell) {
+          return orthant_clearance_.Radius(orthant, cell);
+        });
+      }
+    }
     return WalkSegment<Dim>(u_from, u_to,
                             [this](const Cell<Dim>& cell) { return clearance_.Radius(cell); });
   };

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 #include "trajbench/core/rng.h"
+#include "trajbench/problems/detail/segment_cells.h"
 
 namespace trajbench {
 namespace {
@@ -137,6 +140,118 @@ TEST(ClearanceGrid, BoxInsideLeavesBoxesOf65536CellsOrMoreUncounted) {
   EXPECT_FALSE(clearance.BoxInside({0, 0}, {255, 255}));  // 65536: not counted
   EXPECT_FALSE(clearance.BoxInside({0, 0}, {299, 300}));  // beyond the grid
   EXPECT_FALSE(clearance.BoxInside({5, 5}, {4, 9}));      // empty
+}
+
+// The largest r <= 254 such that every cell of the block ahead of `cell` in `orthant` (index
+// cell[a] .. cell[a] + r on each axis, mirrored where the orthant's bit is set) is a member, or
+// -1: by testing blocks of growing size.
+template <int Dim>
+int BruteForceOrthantRadius(const CellGrid<Dim>& grid, unsigned orthant, const Cell<Dim>& cell) {
+  if (!grid.Contains(cell)) return -1;
+  for (int r = 1; r <= 254; ++r) {
+    Cell<Dim> offset{};
+    while (true) {
+      Cell<Dim> n;
+      for (int axis = 0; axis < Dim; ++axis)
+        n[axis] = cell[axis] + ((orthant >> axis) & 1u ? -offset[axis] : offset[axis]);
+      if (!grid.Contains(n)) return r - 1;
+      int axis = 0;
+      while (axis < Dim && ++offset[axis] > r) offset[axis++] = 0;
+      if (axis == Dim) break;
+    }
+  }
+  return 254;
+}
+
+template <int Dim>
+void ExpectOrthantRadiiMatchBruteForce(const Cell<Dim>& size, double blocked_share,
+                                       std::uint64_t seed) {
+  Rng rng(seed);
+  const CellGrid<Dim> grid = RandomGrid<Dim>(size, blocked_share, rng);
+  const ClearanceGrid<Dim> ball(grid);
+  const OrthantClearance<Dim> ahead(grid);
+  int larger = 0;
+  for (std::int64_t i = 0; i < grid.cell_count(); ++i) {
+    const Cell<Dim> cell = grid.CellAt(i);
+    for (unsigned orthant = 0; orthant < (1u << Dim); ++orthant) {
+      const int radius = ahead.Radius(orthant, cell);
+      ASSERT_EQ(radius, BruteForceOrthantRadius<Dim>(grid, orthant, cell))
+          << ::testing::PrintToString(cell) << " orthant " << orthant;
+      // The block ahead lies in the ball of the same radius: never a smaller promise.
+      ASSERT_GE(radius, ball.Radius(cell));
+      larger += radius > ball.Radius(cell);
+    }
+    Cell<Dim> outside = cell;
+    outside[Dim - 1] = -1;
+    EXPECT_EQ(ahead.Radius(0, outside), -1);
+    outside[Dim - 1] = size[Dim - 1];
+    EXPECT_EQ(ahead.Radius((1u << Dim) - 1, outside), -1);
+  }
+  EXPECT_GT(larger, grid.cell_count() / 4);
+}
+
+TEST(OrthantClearance, RandomGridsMatchBruteForce) {
+  ExpectOrthantRadiiMatchBruteForce<2>({31, 23}, 0.02, 41);
+  ExpectOrthantRadiiMatchBruteForce<2>({40, 40}, 0.002, 42);
+  ExpectOrthantRadiiMatchBruteForce<2>({17, 9}, 0.3, 43);
+  ExpectOrthantRadiiMatchBruteForce<3>({13, 11, 9}, 0.01, 44);
+  ExpectOrthantRadiiMatchBruteForce<3>({12, 12, 12}, 0.0005, 45);
+}
+
+TEST(OrthantClearance, RadiusIsCappedAt254) {
+  const CellGrid<2> grid = FullGrid({600, 600});
+  const OrthantClearance<2> ahead(grid);
+  EXPECT_EQ(ahead.Radius(0, {300, 300}), 254);
+  EXPECT_EQ(ahead.Radius(0, {3, 500}), 99);  // 600 - 1 - 500 cells ahead on axis 1
+  EXPECT_EQ(ahead.Radius(3, {3, 500}), 3);   // 3 cells behind on axis 0
+}
+
+// The walk with the promises of the block ahead in the segment's orthant (what WalkInside
+// gives a segment that moves on every axis) returns the verdict of the walk over every cell, on
+// random segments over random grids, many through corners (ends on a quarter-cell lattice).
+template <int Dim>
+void ExpectOrthantWalksMatchTheWalkOverEveryCell(const Cell<Dim>& size, double blocked_share,
+                                                 std::uint64_t seed) {
+  Rng rng(seed);
+  const CellGrid<Dim> grid = RandomGrid<Dim>(size, blocked_share, rng);
+  const OrthantClearance<Dim> ahead(grid);
+  int inside = 0, probes = 0, cells = 0;
+  for (int i = 0; i < 20000; ++i) {
+    std::array<double, Dim> from{}, to{};
+    unsigned orthant = 0;
+    bool moves = true;
+    for (int axis = 0; axis < Dim; ++axis) {
+      from[axis] = rng.Uniform(-1.0, size[axis] + 1.0);
+      to[axis] = rng.Uniform(-1.0, size[axis] + 1.0);
+      if (i % 2 == 1) {
+        from[axis] = std::round(from[axis] * 4.0) / 4.0;
+        to[axis] = std::round(to[axis] * 4.0) / 4.0;
+      }
+      moves = moves && to[axis] != from[axis];
+      if (to[axis] < from[axis]) orthant |= 1u << axis;
+    }
+    if (!moves) continue;
+    const bool expected = TraverseSegment<Dim>(from, to, [&](const Cell<Dim>& cell) {
+      ++cells;
+      return grid.Contains(cell);
+    });
+    const bool walked = WalkSegment<Dim>(from, to, [&](const Cell<Dim>& cell) {
+      ++probes;
+      return ahead.Radius(orthant, cell);
+    });
+    ASSERT_EQ(walked, expected) << ::testing::PrintToString(from) << " -> "
+                                << ::testing::PrintToString(to);
+    inside += expected;
+  }
+  EXPECT_GT(inside, 1000);  // both verdicts well represented
+  EXPECT_LT(inside, 19000);
+  EXPECT_LT(probes, cells);  // and the promises were used
+}
+
+TEST(OrthantClearance, WalksMatchTheWalkOverEveryCell) {
+  ExpectOrthantWalksMatchTheWalkOverEveryCell<2>({60, 50}, 0.002, 46);
+  ExpectOrthantWalksMatchTheWalkOverEveryCell<2>({40, 40}, 0.0005, 47);
+  ExpectOrthantWalksMatchTheWalkOverEveryCell<3>({20, 18, 16}, 0.0002, 48);
 }
 
 }  // namespace

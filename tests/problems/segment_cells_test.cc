@@ -246,7 +246,8 @@ TEST(SegmentCells, CellsComeInOrderAlongTheSegment) {
 }
 
 // WalkSegment with arbitrary promises: every cell it probes is in B, and every cell of B is
-// probed or lies within the promise of a probed cell. Promises are drawn at random per probe
+// probed or lies within the promise of a probed cell, the block ahead of it (index + k * step,
+// 0 <= k <= r, on a moving axis; within r on a still one). Promises are drawn at random per probe
 // (large ones make the walk jump often, also past the far end), on the same random and
 // snapped segments as above.
 template <int Dim>
@@ -279,7 +280,9 @@ void JumpsCoverEveryCell(std::uint64_t seed, int count) {
     for (const Cell<Dim>& cell : expected) {
       const bool covered = std::any_of(probed.begin(), probed.end(), [&](const auto& probe) {
         for (int axis = 0; axis < Dim; ++axis) {
-          if (std::abs(cell[axis] - probe.first[axis]) > probe.second) return false;
+          const int offset = cell[axis] - probe.first[axis];
+          const int ahead = to[axis] > from[axis] ? offset : to[axis] < from[axis] ? -offset : 0;
+          if (std::abs(offset) > probe.second || ahead < 0) return false;
         }
         return true;
       });

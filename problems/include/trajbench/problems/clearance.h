@@ -82,7 +82,40 @@ class ClearanceGrid {
   std::vector<std::uint16_t> prefix_outside_;
 };
 
+// How far the set extends ahead of each cell, per orthant: Radius(orthant, cell) is -1 for a cell
+// outside the set (or the box), else the largest r <= 254 such that every cell c with
+// cell[a] <= c[a] <= cell[a] + r on each axis a, mirrored on the axes of `orthant` (bit a set:
+// cell[a] - r <= c[a] <= cell[a]), is in the set, cells outside the box counting as outside.
+// A walk that moves in that orthant only ever visits cells ahead of the one it stands on, so this
+// promise is all it needs (segment_cells.h); it holds wherever ClearanceGrid's does and is often
+// much larger: an outside cell behind the walk or on the side it moves away from does not limit
+// it (a trajectory running along the workspace's edge or past an obstacle's corner).
+// 2^Dim bytes per cell, one table per orthant: a walk reads only its own.
+template <int Dim>
+class OrthantClearance {
+ public:
+  OrthantClearance() = default;
+  explicit OrthantClearance(const CellGrid<Dim>& grid);
+  int Radius(unsigned orthant, const Cell<Dim>& cell) const {
+    for (int axis = 0; axis < Dim; ++axis) {
+      if (static_cast<unsigned>(cell[axis]) >= static_cast<unsigned>(size_[axis])) return -1;
+    }
+    std::size_t index = static_cast<std::size_t>(cell[Dim - 1]);
+    for (int axis = Dim - 2; axis >= 0; --axis)
+      index = index * static_cast<std::size_t>(size_[axis]) + static_cast<std::size_t>(cell[axis]);
+    return int{reach_[orthant * cell_count_ + index]} - 1;
+  }
+
+ private:
+  Cell<Dim> size_{};
+  std::size_t cell_count_ = 0;
+  // Orthant-major, then CellGrid's linear order: 0 outside the set, else the radius + 1.
+  std::vector<std::uint8_t> reach_;
+};
+
 extern template class ClearanceGrid<2>;
 extern template class ClearanceGrid<3>;
+extern template class OrthantClearance<2>;
+extern template class OrthantClearance<3>;
 
 }  // namespace trajbench

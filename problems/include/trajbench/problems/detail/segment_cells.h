@@ -41,16 +41,18 @@ bool TraverseSegment(const std::array<double, Dim>& from, const std::array<doubl
 
 // The same walk, able to step over cells known to be accepted: probe(cell) returns -1 to refuse
 // the cell (the walk stops and returns false), or r >= 0 to accept it and promise that every
-// cell within Chebyshev distance r of it would be accepted too. After a promise of r >= 1
-// about the walk's current cell, the walk jumps to the state it would reach by itself after
-// every event (boundary crossing) before T, the time of the r-th next crossing of the soonest
-// axis. Before T no axis crosses more than r boundaries, so every cell those events would
-// visit (the current cell, a cell behind it on an axis just crossed, or beside it on a still
-// axis that lies on a boundary) lies within r of the cell promised about: skipping them
-// changes nothing but the work. The state after the jump is the one the walk computes itself,
+// cell ahead of it within r would be accepted too: every cell whose index is cell's + k * step
+// with 0 <= k <= r on each moving axis, and within r of cell's on a still axis (a promise about
+// the Chebyshev ball of radius r makes it; OrthantClearance makes this one, which is often
+// larger). After a promise of r >= 1 about the walk's current cell, the walk jumps to the state
+// it would reach by itself after every event (boundary crossing) before T, the time of the r-th
+// next crossing of the soonest axis. Before T no axis crosses more than r boundaries, and each
+// crossing moves forward, so every cell those events would visit (the current cell, a cell
+// behind it on an axis just crossed, never behind the cell promised about, or beside it on a
+// still axis that lies on a boundary) is among the cells promised: skipping them changes
+// nothing but the work. The state after the jump is the one the walk computes itself,
 // crossing times from the same expression, so the walk goes on exactly as it would have:
 // WalkSegment returns what TraverseSegment with visit = (probe(cell) >= 0) returns.
-// (ClearanceGrid gives such promises.)
 // Cost: as TraverseSegment, but about 3 divisions per axis for a jump over up to r crossings
 // per axis; when T is past the far end, the walk ends there.
 template <int Dim, typename Probe>
