@@ -19,8 +19,12 @@ constexpr double kMaxGridCoordinate = 1 << 30;  // cell indices stay well inside
 // WalkInside samples a segment when at least 1 / kSparseBox of its box's cells are outside (or
 // the box is not counted), and tries a cover when fewer are (or the box is not counted).
 constexpr std::int64_t kSparseBox = 4;
-// The cover halves a segment at most this many times (pieces down to 1 / 2^kCoverDepth of it).
-constexpr int kCoverDepth = 7;
+// The cover halves a segment at most this many times (pieces down to 1 / 2^depth of it). In 2D
+// the walk reads the clearance ahead in its orthant and is quick enough that only a shallow
+// cover pays, and only where it often decides (CoverRecord); measured on the paper's trials
+// (README, Performance, issue 17's sixth round).
+template <int Dim>
+constexpr int kCoverDepth = Dim == 2 ? 3 : 7;
 
 template <int Dim>
 struct SegmentLengths {
@@ -127,9 +131,11 @@ enum class Cover { kInside, kOutside, kUnknown };  // kUnknown: the walk decides
 // converging on the maze) leaves most covers undecided and walks anyway; there the cover is tried
 // only every kCoverRetry-th time, to notice when the candidates change. The record steers only the
 // work: every path returns the walk's own verdict, so values do not depend on it (nor on threads).
+template <int Dim>
 struct CoverRecord {
   static constexpr std::uint32_t kFull = 1u << 16;
-  static constexpr std::uint32_t kWorthIt = kFull / 4;  // decided at least this often
+  // Decided at least this often (see kCoverDepth for 2D's).
+  static constexpr std::uint32_t kWorthIt = Dim == 2 ? kFull / 2 : kFull / 4;
   static constexpr std::uint32_t kCoverRetry = 16;
   std::uint32_t decided = kFull;  // start by trying
   std::uint32_t skipped = 0;
@@ -144,10 +150,11 @@ struct CoverRecord {
 };
 
 // This thread's record for the task marked `owner` (the memo's mark): a new task starts afresh.
-inline CoverRecord& ThreadCoverRecord(std::uint64_t owner) {
-  thread_local CoverRecord record;
+template <int Dim>
+CoverRecord<Dim>& ThreadCoverRecord(std::uint64_t owner) {
+  thread_local CoverRecord<Dim> record;
   thread_local std::uint64_t record_owner = 0;
-  if (record_owner != owner) record = CoverRecord{}, record_owner = owner;
+  if (record_owner != owner) record = CoverRecord<Dim>{}, record_owner = owner;
   return record;
 }
 
@@ -309,7 +316,7 @@ bool GridTrajectoryProblem<Dim>::WalkInside(const Point& u_from, const Point& u_
     Point delta;
     for (int axis = 0; axis < Dim; ++axis) delta[axis] = u_to[axis] - u_from[axis];
     const SegmentCover<Dim> pieces{clearance_, workspace_, u_from, delta};
-    return pieces.Halves(u_from, u_to, 0.0, 1.0, kCoverDepth - 1);
+    return pieces.Halves(u_from, u_to, 0.0, 1.0, kCoverDepth<Dim> - 1);
   };
   // A box too large to count always gets a cover (its walk is long); a sparse one when this
   // thread's record on this task says covers of sparse boxes often decide (a dense, counted
@@ -318,7 +325,7 @@ bool GridTrajectoryProblem<Dim>::WalkInside(const Point& u_from, const Point& u_
   if (outside < 0) {
     verdict = cover();
   } else if (!dense) {
-    CoverRecord& record = ThreadCoverRecord(memo_owner_);
+    CoverRecord<Dim>& record = ThreadCoverRecord<Dim>(memo_owner_);
     if (record.Try()) {
       verdict = cover();
       record.Note(verdict != Cover::kUnknown);
