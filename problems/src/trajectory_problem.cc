@@ -19,12 +19,13 @@ constexpr double kMaxGridCoordinate = 1 << 30;  // cell indices stay well inside
 // WalkInside samples a segment when at least 1 / kSparseBox of its box's cells are outside (or
 // the box is not counted), and tries a cover when fewer are (or the box is not counted).
 constexpr std::int64_t kSparseBox = 4;
-// The cover halves a segment at most this many times (pieces down to 1 / 2^depth of it). In 2D
-// the walk reads the clearance ahead in its orthant and is quick enough that only a shallow
-// cover pays, and only where it often decides (CoverRecord); measured on the paper's trials
-// (README, Performance, issue 17's sixth round).
+// The cover halves a segment at most this many times (pieces down to 1 / 2^depth of it); a
+// sparse box's cover in 2D at most kSparseCoverDepth times: there the walk reads the clearance
+// ahead in its orthant and is quick enough that only a shallow cover pays, and only where it
+// often decides (CoverRecord; measured on the paper's trials, README, issue 17's sixth round).
+constexpr int kCoverDepth = 7;
 template <int Dim>
-constexpr int kCoverDepth = Dim == 2 ? 3 : 7;
+constexpr int kSparseCoverDepth = Dim == 2 ? 3 : kCoverDepth;
 
 template <int Dim>
 struct SegmentLengths {
@@ -134,7 +135,7 @@ enum class Cover { kInside, kOutside, kUnknown };  // kUnknown: the walk decides
 template <int Dim>
 struct CoverRecord {
   static constexpr std::uint32_t kFull = 1u << 16;
-  // Decided at least this often (see kCoverDepth for 2D's).
+  // Decided at least this often (see kSparseCoverDepth for 2D's).
   static constexpr std::uint32_t kWorthIt = Dim == 2 ? kFull / 2 : kFull / 4;
   static constexpr std::uint32_t kCoverRetry = 16;
   std::uint32_t decided = kFull;  // start by trying
@@ -312,22 +313,22 @@ bool GridTrajectoryProblem<Dim>::WalkInside(const Point& u_from, const Point& u_
       if (CellAtParameter<Dim>(u_from, u_to, t, cell) && !workspace_.Contains(cell)) return false;
     }
   }
-  const auto cover = [&] {
+  const auto cover = [&](int depth) {
     Point delta;
     for (int axis = 0; axis < Dim; ++axis) delta[axis] = u_to[axis] - u_from[axis];
     const SegmentCover<Dim> pieces{clearance_, workspace_, u_from, delta};
-    return pieces.Halves(u_from, u_to, 0.0, 1.0, kCoverDepth<Dim> - 1);
+    return pieces.Halves(u_from, u_to, 0.0, 1.0, depth - 1);
   };
   // A box too large to count always gets a cover (its walk is long); a sparse one when this
   // thread's record on this task says covers of sparse boxes often decide (a dense, counted
   // box goes to the walk without the record).
   Cover verdict = Cover::kUnknown;
   if (outside < 0) {
-    verdict = cover();
+    verdict = cover(kCoverDepth);
   } else if (!dense) {
     CoverRecord<Dim>& record = ThreadCoverRecord<Dim>(memo_owner_);
     if (record.Try()) {
-      verdict = cover();
+      verdict = cover(kSparseCoverDepth<Dim>);
       record.Note(verdict != Cover::kUnknown);
     }
   }

@@ -249,11 +249,11 @@ TEST(GridTrajectoryProblem, SegmentVerdictsMatchTheDefinitionOnEveryTask) {
 // each cut point also a sample) against the definition (the reference, which the walk over every
 // cell agrees with here too), 10^5 segments per task around the workspace's edge, where
 // pieces' boxes just miss or just meet outside cells: a cut point (parameter k / 2^j, j <= 7,
-// the 3D cover's depth; 2D's stops at 3) on a corner of an edge cell, or 1e-9, 2^-16 or
-// 1.01 * 2^-16 of a cell off it (the sample margin); a segment through such a corner at any
-// parameter, half of them on a diagonal (through a corner at every step); and ends on corners
-// with an integer run of a multiple of 2^j cells, so that the cut points fall on corners too.
-// Reaches of 6, 16 and 40 cells, so that several halvings are needed.
+// the cover's depth; a sparse box's in 2D stops at 3) on a corner of an edge cell, or 1e-9,
+// 2^-16 or 1.01 * 2^-16 of a cell off it (the sample margin); a segment through such a corner
+// at any parameter, half of them on a diagonal (through a corner at every step); and ends on
+// corners with an integer run of a multiple of 2^j cells, so that the cut points fall on
+// corners too. Reaches of 6, 16 and 40 cells, so that several halvings are needed.
 template <int Dim>
 void ExpectCoverVerdictsMatchTheDefinition(const GridTrajectoryProblem<Dim>& problem,
                                      std::uint64_t seed) {
