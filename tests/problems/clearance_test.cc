@@ -32,6 +32,27 @@ int BruteForceRadius(const CellGrid<Dim>& grid, const Cell<Dim>& cell) {
   return 254;
 }
 
+// The largest r <= 254 such that every cell of the block ahead of `cell` in `orthant` (index
+// cell[a] .. cell[a] + r on each axis, mirrored where the orthant's bit is set) is a member, or
+// -1: by testing blocks of growing size.
+template <int Dim>
+int BruteForceOrthantRadius(const CellGrid<Dim>& grid, unsigned orthant, const Cell<Dim>& cell) {
+  if (!grid.Contains(cell)) return -1;
+  for (int r = 1; r <= 254; ++r) {
+    Cell<Dim> offset{};
+    while (true) {
+      Cell<Dim> n;
+      for (int axis = 0; axis < Dim; ++axis)
+        n[axis] = cell[axis] + ((orthant >> axis) & 1u ? -offset[axis] : offset[axis]);
+      if (!grid.Contains(n)) return r - 1;
+      int axis = 0;
+      while (axis < Dim && ++offset[axis] > r) offset[axis++] = 0;
+      if (axis == Dim) break;
+    }
+  }
+  return 254;
+}
+
 // A grid of unit cells, each one blocked with probability `blocked_share` (draws of `rng`).
 template <int Dim>
 CellGrid<Dim> RandomGrid(const Cell<Dim>& size, double blocked_share, Rng& rng) {
@@ -43,21 +64,36 @@ CellGrid<Dim> RandomGrid(const Cell<Dim>& size, double blocked_share, Rng& rng) 
   return grid;
 }
 
+// Both clearances of every cell against brute force: the ball's radius, and the radius of the
+// block ahead in each orthant, never below the ball's (the block lies in the ball) and often
+// above it.
 template <int Dim>
 void ExpectRadiiMatchBruteForce(const Cell<Dim>& size, double blocked_share, std::uint64_t seed) {
   Rng rng(seed);
   const CellGrid<Dim> grid = RandomGrid<Dim>(size, blocked_share, rng);
   const ClearanceGrid<Dim> clearance(grid);
+  const OrthantClearance<Dim> ahead(grid);
+  std::int64_t larger = 0;
   for (std::int64_t i = 0; i < grid.cell_count(); ++i) {
     const Cell<Dim> cell = grid.CellAt(i);
-    ASSERT_EQ(clearance.Radius(cell), BruteForceRadius<Dim>(grid, cell))
-        << ::testing::PrintToString(cell);
+    const int radius = clearance.Radius(cell);
+    ASSERT_EQ(radius, BruteForceRadius<Dim>(grid, cell)) << ::testing::PrintToString(cell);
+    for (unsigned orthant = 0; orthant < (1u << Dim); ++orthant) {
+      const int radius_ahead = ahead.Radius(orthant, cell);
+      ASSERT_EQ(radius_ahead, BruteForceOrthantRadius<Dim>(grid, orthant, cell))
+          << ::testing::PrintToString(cell) << " orthant " << orthant;
+      ASSERT_GE(radius_ahead, radius);
+      larger += radius_ahead > radius;
+    }
   }
-  Cell<Dim> outside{};
-  outside[0] = -1;
-  EXPECT_EQ(clearance.Radius(outside), -1);
-  outside[0] = size[0];
-  EXPECT_EQ(clearance.Radius(outside), -1);
+  EXPECT_GT(larger, grid.cell_count() / 4);
+  for (const int beyond : {-1, size[Dim - 1]}) {
+    Cell<Dim> outside{};
+    outside[Dim - 1] = beyond;
+    EXPECT_EQ(clearance.Radius(outside), -1);
+    EXPECT_EQ(ahead.Radius(0, outside), -1);
+    EXPECT_EQ(ahead.Radius((1u << Dim) - 1, outside), -1);
+  }
 }
 
 // A grid of unit cells, every one a member.
@@ -77,7 +113,7 @@ TEST(ClearanceGrid, FullGridRadiusIsTheDistanceToTheBorder) {
   EXPECT_EQ(clearance.Radius({5, 0}), -1);
 }
 
-TEST(ClearanceGrid, RandomGridsMatchBruteForce) {
+TEST(ClearanceGrid, RandomGridsMatchBruteForceAroundAndAhead) {
   ExpectRadiiMatchBruteForce<2>({31, 23}, 0.02, 1);
   ExpectRadiiMatchBruteForce<2>({40, 40}, 0.002, 2);
   ExpectRadiiMatchBruteForce<2>({17, 9}, 0.3, 3);
@@ -90,6 +126,10 @@ TEST(ClearanceGrid, RadiusIsCappedAt254) {
   const ClearanceGrid<2> clearance(grid);
   EXPECT_EQ(clearance.Radius({300, 300}), 254);
   EXPECT_EQ(clearance.Radius({3, 300}), 3);
+  const OrthantClearance<2> ahead(grid);
+  EXPECT_EQ(ahead.Radius(0, {300, 300}), 254);
+  EXPECT_EQ(ahead.Radius(0, {3, 500}), 99);  // 600 - 1 - 500 cells ahead on axis 1
+  EXPECT_EQ(ahead.Radius(3, {3, 500}), 3);   // 3 cells behind on axis 0
 }
 
 // BoxInside against testing every cell of the box, on random boxes (in, around and beyond the
@@ -140,70 +180,6 @@ TEST(ClearanceGrid, BoxInsideLeavesBoxesOf65536CellsOrMoreUncounted) {
   EXPECT_FALSE(clearance.BoxInside({0, 0}, {255, 255}));  // 65536: not counted
   EXPECT_FALSE(clearance.BoxInside({0, 0}, {299, 300}));  // beyond the grid
   EXPECT_FALSE(clearance.BoxInside({5, 5}, {4, 9}));      // empty
-}
-
-// The largest r <= 254 such that every cell of the block ahead of `cell` in `orthant` (index
-// cell[a] .. cell[a] + r on each axis, mirrored where the orthant's bit is set) is a member, or
-// -1: by testing blocks of growing size.
-template <int Dim>
-int BruteForceOrthantRadius(const CellGrid<Dim>& grid, unsigned orthant, const Cell<Dim>& cell) {
-  if (!grid.Contains(cell)) return -1;
-  for (int r = 1; r <= 254; ++r) {
-    Cell<Dim> offset{};
-    while (true) {
-      Cell<Dim> n;
-      for (int axis = 0; axis < Dim; ++axis)
-        n[axis] = cell[axis] + ((orthant >> axis) & 1u ? -offset[axis] : offset[axis]);
-      if (!grid.Contains(n)) return r - 1;
-      int axis = 0;
-      while (axis < Dim && ++offset[axis] > r) offset[axis++] = 0;
-      if (axis == Dim) break;
-    }
-  }
-  return 254;
-}
-
-template <int Dim>
-void ExpectOrthantRadiiMatchBruteForce(const Cell<Dim>& size, double blocked_share,
-                                       std::uint64_t seed) {
-  Rng rng(seed);
-  const CellGrid<Dim> grid = RandomGrid<Dim>(size, blocked_share, rng);
-  const ClearanceGrid<Dim> ball(grid);
-  const OrthantClearance<Dim> ahead(grid);
-  int larger = 0;
-  for (std::int64_t i = 0; i < grid.cell_count(); ++i) {
-    const Cell<Dim> cell = grid.CellAt(i);
-    for (unsigned orthant = 0; orthant < (1u << Dim); ++orthant) {
-      const int radius = ahead.Radius(orthant, cell);
-      ASSERT_EQ(radius, BruteForceOrthantRadius<Dim>(grid, orthant, cell))
-          << ::testing::PrintToString(cell) << " orthant " << orthant;
-      // The block ahead lies in the ball of the same radius: never a smaller promise.
-      ASSERT_GE(radius, ball.Radius(cell));
-      larger += radius > ball.Radius(cell);
-    }
-    Cell<Dim> outside = cell;
-    outside[Dim - 1] = -1;
-    EXPECT_EQ(ahead.Radius(0, outside), -1);
-    outside[Dim - 1] = size[Dim - 1];
-    EXPECT_EQ(ahead.Radius((1u << Dim) - 1, outside), -1);
-  }
-  EXPECT_GT(larger, grid.cell_count() / 4);
-}
-
-TEST(OrthantClearance, RandomGridsMatchBruteForce) {
-  ExpectOrthantRadiiMatchBruteForce<2>({31, 23}, 0.02, 41);
-  ExpectOrthantRadiiMatchBruteForce<2>({40, 40}, 0.002, 42);
-  ExpectOrthantRadiiMatchBruteForce<2>({17, 9}, 0.3, 43);
-  ExpectOrthantRadiiMatchBruteForce<3>({13, 11, 9}, 0.01, 44);
-  ExpectOrthantRadiiMatchBruteForce<3>({12, 12, 12}, 0.0005, 45);
-}
-
-TEST(OrthantClearance, RadiusIsCappedAt254) {
-  const CellGrid<2> grid = FullGrid({600, 600});
-  const OrthantClearance<2> ahead(grid);
-  EXPECT_EQ(ahead.Radius(0, {300, 300}), 254);
-  EXPECT_EQ(ahead.Radius(0, {3, 500}), 99);  // 600 - 1 - 500 cells ahead on axis 1
-  EXPECT_EQ(ahead.Radius(3, {3, 500}), 3);   // 3 cells behind on axis 0
 }
 
 // The walk with the promises of the block ahead in the segment's orthant (what WalkInside
