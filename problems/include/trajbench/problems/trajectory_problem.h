@@ -137,7 +137,7 @@ class GridTrajectoryProblem : public TrajectoryProblem {
   CellGrid<Dim> workspace_;
   ClearanceGrid<Dim> clearance_;  // of workspace_, for SegmentInside's jumps
   // The clearance ahead per orthant (larger jumps), in 2D only: at 2^Dim bytes per cell it
-  // would take 94 MB for the 3D task's grid (empty there).
+  // would take 47 MB for the 3D task's grid of 180^3 cells (empty there).
   static constexpr bool kOrthantClearance = Dim == 2;
   OrthantClearance<Dim> orthant_clearance_;
   // 1 / Delta_j where Delta_j is a power of two (then (q + k) * (1 / Delta_j) is exactly
