@@ -116,39 +116,41 @@ ClearanceGrid<Dim>::ClearanceGrid(const CellGrid<Dim>& grid) : size_(grid.size()
 template <int Dim>
 OrthantClearance<Dim>::OrthantClearance(const CellGrid<Dim>& grid)
     : size_(grid.size()), cell_count_(static_cast<std::size_t>(grid.cell_count())) {
-  reach_.assign((std::size_t{1} << Dim) * cell_count_, 0);
+  constexpr unsigned kOrthants = 1u << Dim;
+  reach_.assign(kOrthants * cell_count_, 0);
   std::array<std::int64_t, Dim> stride;  // of each axis in the linear order
   stride[0] = 1;
   for (int axis = 1; axis < Dim; ++axis) stride[axis] = stride[axis - 1] * size_[axis - 1];
-  for (unsigned orthant = 0; orthant < (1u << Dim); ++orthant) {
+  for (unsigned orthant = 0; orthant < kOrthants; ++orthant) {
     std::uint8_t* reach = reach_.data() + orthant * cell_count_;
     // The largest block ahead of c is one cell more than the smallest of those ahead of its
     // 2^Dim - 1 neighbours ahead (c + the orthant's direction on a nonempty subset of axes):
     // those blocks and c make up c's. So cells are visited with their neighbours ahead first,
     // in linear order with the axes ahead reversed.
+    std::array<int, Dim> ahead;                 // the orthant's direction per axis
+    std::array<std::int64_t, kOrthants> shift;  // the linear offset of the neighbour of a subset
+    for (int axis = 0; axis < Dim; ++axis) ahead[axis] = (orthant >> axis) & 1u ? -1 : 1;
+    for (unsigned subset = 0; subset < kOrthants; ++subset) {
+      shift[subset] = 0;
+      for (int axis = 0; axis < Dim; ++axis)
+        if ((subset >> axis) & 1u) shift[subset] += ahead[axis] * stride[axis];
+    }
     Cell<Dim> ordered{};
     for (std::size_t i = 0; i < cell_count_; ++i, Advance<Dim>(ordered, size_, 1)) {
       Cell<Dim> cell;
-      for (int axis = 0; axis < Dim; ++axis)
-        cell[axis] = (orthant >> axis) & 1u ? ordered[axis] : size_[axis] - 1 - ordered[axis];
-      if (!grid.Contains(cell)) continue;  // 0
       std::int64_t linear = 0;
-      for (int axis = 0; axis < Dim; ++axis) linear += cell[axis] * stride[axis];
-      int radius = 254;  // the cap (stored + 1 in a byte)
-      for (unsigned subset = 1; subset < (1u << Dim); ++subset) {
-        std::int64_t neighbour = linear;
-        bool in_box = true;
-        for (int axis = 0; axis < Dim; ++axis) {
-          if (!((subset >> axis) & 1u)) continue;
-          const int ahead = (orthant >> axis) & 1u ? -1 : 1;
-          const int index = cell[axis] + ahead;
-          in_box = in_box && index >= 0 && index < size_[axis];
-          neighbour += ahead * stride[axis];
-        }
-        // c's radius is one more than the least of its neighbours' radii, which is the least of
-        // their stored values (radius + 1); a neighbour outside the box counts as outside, 0.
-        radius = std::min(radius, in_box ? int{reach[neighbour]} : 0);
+      unsigned edge = 0;  // the axes on which the neighbour ahead lies outside the box
+      for (int axis = 0; axis < Dim; ++axis) {
+        cell[axis] = ahead[axis] < 0 ? ordered[axis] : size_[axis] - 1 - ordered[axis];
+        linear += cell[axis] * stride[axis];
+        if (ordered[axis] == 0) edge |= 1u << axis;
       }
+      if (!grid.Contains(cell)) continue;  // 0
+      // c's radius is one more than the least of its neighbours' radii, which is the least of
+      // their stored values (radius + 1); a neighbour outside the box counts as outside, 0.
+      int radius = 254;  // the cap (stored + 1 in a byte)
+      for (unsigned subset = 1; subset < kOrthants; ++subset)
+        radius = std::min(radius, (subset & edge) != 0 ? 0 : int{reach[linear + shift[subset]]});
       reach[linear] = static_cast<std::uint8_t>(radius + 1);
     }
   }

@@ -256,7 +256,7 @@ TEST(GridTrajectoryProblem, SegmentVerdictsMatchTheDefinitionOnEveryTask) {
 // corners too. Reaches of 6, 16 and 40 cells, so that several halvings are needed.
 template <int Dim>
 void ExpectCoverVerdictsMatchTheDefinition(const GridTrajectoryProblem<Dim>& problem,
-                                     std::uint64_t seed) {
+                                           std::uint64_t seed) {
   using Point = std::array<double, Dim>;
   const CellGrid<Dim>& grid = problem.workspace();
   const ClearanceGrid<Dim> clearance(grid);
