@@ -156,9 +156,70 @@ OrthantClearance<Dim>::OrthantClearance(const CellGrid<Dim>& grid)
   }
 }
 
+template <int Dim>
+OutsideBoxes<Dim>::OutsideBoxes(const CellGrid<Dim>& grid) {
+  const Cell<Dim>& size = grid.size();
+  // Whether every cell of lower..upper is outside the set.
+  const auto all_outside = [&grid](const Cell<Dim>& lower, const Cell<Dim>& upper) {
+    for (Cell<Dim> cell = lower;;) {
+      if (grid.Contains(cell)) return false;
+      int axis = 0;
+      for (; axis < Dim; ++axis) {  // the next cell of the box, axis 0 fastest
+        if (++cell[axis] <= upper[axis]) break;
+        cell[axis] = lower[axis];
+      }
+      if (axis == Dim) return true;
+    }
+  };
+  std::vector<bool> covered(static_cast<std::size_t>(grid.cell_count()), false);
+  Cell<Dim> cell{};
+  for (std::int64_t i = 0; i < grid.cell_count(); ++i, Advance<Dim>(cell, size, 1)) {
+    if (covered[static_cast<std::size_t>(i)] || grid.Contains(cell)) continue;
+    // A new box from its first cell in linear order, grown one layer at a time on each axis in
+    // turn while the new layer is outside (cells already covered may be covered again).
+    Box box{cell, cell};
+    for (int axis = 0; axis < Dim; ++axis) {
+      while (box.upper[axis] + 1 < size[axis]) {
+        Cell<Dim> layer_lower = box.lower, layer_upper = box.upper;
+        layer_lower[axis] = layer_upper[axis] = box.upper[axis] + 1;
+        if (!all_outside(layer_lower, layer_upper)) break;
+        ++box.upper[axis];
+      }
+    }
+    if (static_cast<int>(boxes_.size()) == kMostBoxes) {
+      boxes_.clear();
+      return;  // not kept
+    }
+    boxes_.push_back(box);
+    for (Cell<Dim> c = box.lower;;) {
+      covered[static_cast<std::size_t>(grid.LinearIndex(c))] = true;
+      int axis = 0;
+      for (; axis < Dim; ++axis) {
+        if (++c[axis] <= box.upper[axis]) break;
+        c[axis] = box.lower[axis];
+      }
+      if (axis == Dim) break;
+    }
+  }
+  kept_ = true;
+  for (int axis = 0; axis < Dim; ++axis) {
+    lower_at_most_[axis].assign(static_cast<std::size_t>(size[axis]), 0);
+    upper_at_least_[axis].assign(static_cast<std::size_t>(size[axis]), 0);
+    for (int i = 0; i < size[axis]; ++i) {
+      for (std::size_t k = 0; k < boxes_.size(); ++k) {
+        const std::uint64_t bit = std::uint64_t{1} << k;
+        if (boxes_[k].lower[axis] <= i) lower_at_most_[axis][static_cast<std::size_t>(i)] |= bit;
+        if (boxes_[k].upper[axis] >= i) upper_at_least_[axis][static_cast<std::size_t>(i)] |= bit;
+      }
+    }
+  }
+}
+
 template class ClearanceGrid<2>;
 template class ClearanceGrid<3>;
 template class OrthantClearance<2>;
 template class OrthantClearance<3>;
+template class OutsideBoxes<2>;
+template class OutsideBoxes<3>;
 
 }  // namespace trajbench

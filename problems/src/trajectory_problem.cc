@@ -201,6 +201,7 @@ GridTrajectoryProblem<Dim>::GridTrajectoryProblem(std::string name, CellGrid<Dim
       clearance_(workspace_),
       orthant_clearance_(kOrthantClearance ? OrthantClearance<Dim>(workspace_)
                                            : OrthantClearance<Dim>{}),
+      outside_boxes_(workspace_),
       start_(start),
       end_(end),
       start_vector_(start.begin(), start.end()),
@@ -295,6 +296,17 @@ bool GridTrajectoryProblem<Dim>::WalkInside(const Point& u_from, const Point& u_
   // (clamped candidates, as PSO's, have vertices on the edge).
   for (int axis = 0; axis < Dim; ++axis)
     if (lower[axis] < 0 || upper[axis] >= workspace_.size()[axis]) return walk();
+  // Where the cells outside are a few boxes (the maze's rectangles), B is inside exactly when it
+  // meets none of those near the segment: a few divisions per such box, however long the
+  // segment and however closely it passes their corners.
+  if (outside_boxes_.kept()) {
+    Point delta;
+    for (int axis = 0; axis < Dim; ++axis) delta[axis] = u_to[axis] - u_from[axis];
+    return !outside_boxes_.AnyOverlap(lower, upper,
+                                      [&](const Cell<Dim>& low, const Cell<Dim>& high) {
+                                        return SegmentMeetsBox<Dim>(u_from, delta, low, high);
+                                      });
+  }
   // Where many cells of the box are outside, an early refusal: the cells at t = k / 8 (1/2,
   // 1/4 and 3/4 first) are cells the walk itself visits (CellAtParameter), so one of them
   // outside is its verdict. Most segments of uniform candidates that leave the workspace do so

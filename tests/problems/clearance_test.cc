@@ -230,5 +230,97 @@ TEST(OrthantClearance, WalksMatchTheWalkOverEveryCell) {
   ExpectOrthantWalksMatchTheWalkOverEveryCell<3>({20, 18, 16}, 0.0002, 48);
 }
 
+// A grid of unit cells, every one a member except those of `boxes` random boxes of up to a
+// quarter of the grid's side (as the maze's obstacles).
+template <int Dim>
+CellGrid<Dim> BoxesGrid(const Cell<Dim>& size, int boxes, Rng& rng) {
+  typename CellGrid<Dim>::Point ones;
+  ones.fill(1.0);
+  CellGrid<Dim> grid(size, {}, ones);
+  for (std::int64_t i = 0; i < grid.cell_count(); ++i) grid.Set(grid.CellAt(i));
+  for (int k = 0; k < boxes; ++k) {
+    Cell<Dim> lower{}, upper{};
+    for (int axis = 0; axis < Dim; ++axis) {
+      lower[axis] = static_cast<int>(rng.UniformInt(0, size[axis] - 1));
+      upper[axis] = std::min(size[axis] - 1,
+                             lower[axis] + static_cast<int>(rng.UniformInt(0, size[axis] / 4)));
+    }
+    for (std::int64_t i = 0; i < grid.cell_count(); ++i) {
+      const Cell<Dim> cell = grid.CellAt(i);
+      bool in_box = true;
+      for (int axis = 0; axis < Dim; ++axis)
+        in_box = in_box && cell[axis] >= lower[axis] && cell[axis] <= upper[axis];
+      if (in_box) grid.Set(cell, false);
+    }
+  }
+  return grid;
+}
+
+TEST(OutsideBoxes, KeepsOnlyFewBoxes) {
+  const CellGrid<2> full = FullGrid({30, 20});
+  const OutsideBoxes<2> none(full);
+  EXPECT_TRUE(none.kept());
+  EXPECT_EQ(none.box_count(), 0);
+  Rng rng(51);
+  const OutsideBoxes<2> maze(BoxesGrid<2>({80, 60}, 12, rng));
+  EXPECT_TRUE(maze.kept());
+  EXPECT_GE(maze.box_count(), 1);
+  EXPECT_LE(maze.box_count(), OutsideBoxes<2>::kMostBoxes);
+  const OutsideBoxes<2> scattered(RandomGrid<2>({40, 40}, 0.2, rng));  // ~320 single cells
+  EXPECT_FALSE(scattered.kept());
+}
+
+// The verdict of AnyOverlap with SegmentMeetsBox (WalkInside's) against the walk over every cell,
+// on random segments whose span box lies in the grid, over grids of random boxes, many through
+// corners (ends on a quarter-cell lattice, flat pieces among them). Only a cover of exactly the
+// outside cells passes: a box left out or one cell too many shows as a wrong verdict somewhere.
+template <int Dim>
+void ExpectBoxVerdictsMatchTheWalkOverEveryCell(const Cell<Dim>& size, int boxes,
+                                                std::uint64_t seed) {
+  Rng rng(seed);
+  const CellGrid<Dim> grid = BoxesGrid<Dim>(size, boxes, rng);
+  const OutsideBoxes<Dim> outside(grid);
+  ASSERT_TRUE(outside.kept());
+  int inside = 0, tested = 0;
+  for (int i = 0; i < 40000; ++i) {
+    std::array<double, Dim> from{}, to{}, delta{};
+    Cell<Dim> lower{}, upper{};
+    bool in_grid = true;
+    for (int axis = 0; axis < Dim; ++axis) {
+      from[axis] = rng.Uniform(0.0, size[axis]);
+      to[axis] = rng.Uniform(0.0, size[axis]);
+      if (i % 2 == 1) {
+        from[axis] = std::round(from[axis] * 4.0) / 4.0;
+        to[axis] = std::round(to[axis] * 4.0) / 4.0;
+        if (rng.Bernoulli(0.2)) to[axis] = from[axis];
+      }
+      if (i % 4 == 0) to[axis] = from[axis] + (to[axis] - from[axis]) / 8.0;  // short ones
+      delta[axis] = to[axis] - from[axis];
+      lower[axis] = static_cast<int>(std::ceil(std::min(from[axis], to[axis]))) - 1;
+      upper[axis] = static_cast<int>(std::floor(std::max(from[axis], to[axis])));
+      in_grid = in_grid && lower[axis] >= 0 && upper[axis] < size[axis];
+    }
+    if (!in_grid) continue;
+    const bool expected =
+        TraverseSegment<Dim>(from, to, [&](const Cell<Dim>& cell) { return grid.Contains(cell); });
+    const bool meets =
+        outside.AnyOverlap(lower, upper, [&](const Cell<Dim>& low, const Cell<Dim>& high) {
+          return SegmentMeetsBox<Dim>(from, delta, low, high);
+        });
+    ASSERT_EQ(!meets, expected) << ::testing::PrintToString(from) << " -> "
+                                << ::testing::PrintToString(to);
+    inside += expected;
+    ++tested;
+  }
+  EXPECT_GT(inside, tested / 20);  // both verdicts well represented
+  EXPECT_LT(inside, tested - tested / 20);
+}
+
+TEST(OutsideBoxes, VerdictsMatchTheWalkOverEveryCell) {
+  ExpectBoxVerdictsMatchTheWalkOverEveryCell<2>({60, 50}, 10, 52);
+  ExpectBoxVerdictsMatchTheWalkOverEveryCell<2>({40, 40}, 30, 53);
+  ExpectBoxVerdictsMatchTheWalkOverEveryCell<3>({20, 18, 16}, 8, 54);
+}
+
 }  // namespace
 }  // namespace trajbench

@@ -212,6 +212,64 @@ TEST(SegmentCells, FarEndShortOfABoundary3dMatchesBruteForce) {
   FarEndShortOfABoundaryMatchesBruteForce<3>(14, 3000);
 }
 
+// SegmentMeetsBox against the brute-force set: on random segments (real ends, ends on a
+// quarter-cell lattice with axis-aligned pieces, far ends an ulp short of a boundary), every
+// box of cells within the segment's span box meets B exactly when one of its cells is in B.
+template <int Dim>
+void SegmentMeetsBoxMatchesBruteForce(std::uint64_t seed, int count) {
+  Rng rng(seed);
+  int met = 0, missed = 0;
+  for (int i = 0; i < count; ++i) {
+    Point<Dim> from{}, to{}, delta{};
+    for (int axis = 0; axis < Dim; ++axis) {
+      from[axis] = rng.Uniform(-6.0, 6.0);
+      to[axis] = rng.Uniform(-6.0, 6.0);
+      if (i % 3 == 1) {
+        from[axis] = std::round(from[axis] * 4.0) / 4.0;
+        to[axis] = std::round(to[axis] * 4.0) / 4.0;
+        if (rng.Bernoulli(0.2)) to[axis] = from[axis];
+      } else if (i % 3 == 2) {
+        to[axis] = std::nextafter(std::round(to[axis]), from[axis]);
+      }
+      delta[axis] = to[axis] - from[axis];
+    }
+    const std::set<Cell<Dim>> cells = BruteForceCells<Dim>(from, to);
+    Cell<Dim> span_lower{}, span_upper{};  // the span box: ceil(min) - 1 .. floor(max)
+    for (int axis = 0; axis < Dim; ++axis) {
+      span_lower[axis] = static_cast<int>(std::ceil(std::min(from[axis], to[axis]))) - 1;
+      span_upper[axis] = static_cast<int>(std::floor(std::max(from[axis], to[axis])));
+    }
+    ASSERT_TRUE(SegmentMeetsBox<Dim>(from, delta, span_lower, span_upper));
+    for (int box = 0; box < 8; ++box) {
+      Cell<Dim> lower{}, upper{};
+      for (int axis = 0; axis < Dim; ++axis) {
+        const int a = static_cast<int>(rng.UniformInt(span_lower[axis], span_upper[axis]));
+        const int b = static_cast<int>(rng.UniformInt(span_lower[axis], span_upper[axis]));
+        lower[axis] = std::min(a, b);
+        upper[axis] = std::max(a, b);
+      }
+      const bool expected = std::any_of(cells.begin(), cells.end(), [&](const Cell<Dim>& cell) {
+        for (int axis = 0; axis < Dim; ++axis)
+          if (cell[axis] < lower[axis] || cell[axis] > upper[axis]) return false;
+        return true;
+      });
+      ASSERT_EQ(SegmentMeetsBox<Dim>(from, delta, lower, upper), expected)
+          << ::testing::PrintToString(from) << " -> " << ::testing::PrintToString(to) << " box "
+          << ::testing::PrintToString(lower) << " .. " << ::testing::PrintToString(upper);
+      (expected ? met : missed) += 1;
+    }
+  }
+  EXPECT_GT(met, count / 2);  // both answers well represented
+  EXPECT_GT(missed, count / 2);
+}
+
+TEST(SegmentCells, SegmentMeetsBox2dMatchesBruteForce) {
+  SegmentMeetsBoxMatchesBruteForce<2>(15, 4000);
+}
+TEST(SegmentCells, SegmentMeetsBox3dMatchesBruteForce) {
+  SegmentMeetsBoxMatchesBruteForce<3>(16, 2000);
+}
+
 TEST(SegmentCells, StopsAtTheFirstRefusedCell) {
   int visits = 0;
   const bool finished =

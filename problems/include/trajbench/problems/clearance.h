@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
@@ -113,9 +115,65 @@ class OrthantClearance {
   std::vector<std::uint8_t> reach_;
 };
 
+// The cells of a CellGrid's box that are outside its set, as a short list of boxes of cells, and
+// the boxes that overlap a given box of cells. A segment whose span box lies in the grid's box is
+// inside exactly when its cell set B meets none of them (a few divisions decide each), whatever
+// its length and however closely it passes their corners: the maze's rectangles. The boxes come
+// from a greedy cover (each as long as it can be on axis 0, then as wide on axis 1, ...); a set
+// that needs more than kMostBoxes of them is not kept (kept() is false: the delta robot's curved
+// workspace), so that a bit mask holds a query's candidates.
+template <int Dim>
+class OutsideBoxes {
+ public:
+  static constexpr int kMostBoxes = 64;
+
+  OutsideBoxes() = default;
+  explicit OutsideBoxes(const CellGrid<Dim>& grid);
+
+  bool kept() const { return kept_; }
+  int box_count() const { return static_cast<int>(boxes_.size()); }
+
+  // Calls test(low, high) with the part low..high of each box that overlaps the box of cells
+  // lower..upper (which must lie in the grid's box), until one call returns true; returns
+  // whether one did. WalkInside's test is SegmentMeetsBox (segment_cells.h) over the segment's
+  // span box: whether B meets a cell outside.
+  template <typename Test>
+  bool AnyOverlap(const Cell<Dim>& lower, const Cell<Dim>& upper, Test&& test) const {
+    // The boxes that overlap lower..upper: on every axis, a lower end <= upper and an upper end
+    // >= lower (bit k for box k).
+    std::uint64_t candidates = ~std::uint64_t{0};
+    for (int axis = 0; axis < Dim; ++axis) {
+      candidates &= lower_at_most_[axis][static_cast<std::size_t>(upper[axis])] &
+                    upper_at_least_[axis][static_cast<std::size_t>(lower[axis])];
+    }
+    for (; candidates != 0; candidates &= candidates - 1) {
+      const Box& box = boxes_[static_cast<std::size_t>(std::countr_zero(candidates))];
+      Cell<Dim> low, high;
+      for (int axis = 0; axis < Dim; ++axis) {
+        low[axis] = std::max(box.lower[axis], lower[axis]);
+        high[axis] = std::min(box.upper[axis], upper[axis]);
+      }
+      if (test(low, high)) return true;
+    }
+    return false;
+  }
+
+ private:
+  struct Box {
+    Cell<Dim> lower, upper;  // inclusive
+  };
+  std::vector<Box> boxes_;
+  bool kept_ = false;
+  // Per axis and index i: the boxes whose lower end on that axis is <= i, and those whose upper
+  // end is >= i.
+  std::array<std::vector<std::uint64_t>, Dim> lower_at_most_, upper_at_least_;
+};
+
 extern template class ClearanceGrid<2>;
 extern template class ClearanceGrid<3>;
 extern template class OrthantClearance<2>;
 extern template class OrthantClearance<3>;
+extern template class OutsideBoxes<2>;
+extern template class OutsideBoxes<3>;
 
 }  // namespace trajbench

@@ -140,6 +140,7 @@ class GridTrajectoryProblem : public TrajectoryProblem {
   // would take 47 MB for the 3D task's grid of 180^3 cells (empty there).
   static constexpr bool kOrthantClearance = Dim == 2;
   OrthantClearance<Dim> orthant_clearance_;
+  OutsideBoxes<Dim> outside_boxes_;  // of workspace_, when a few boxes make up its outside
   // 1 / Delta_j where Delta_j is a power of two (then (q + k) * (1 / Delta_j) is exactly
   // (q + k) / Delta_j, both the rounding of the same real number), else 0: divide.
   Point grid_scale_{};

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "trajbench/problems/cell_grid.h"
 
@@ -242,6 +243,30 @@ bool CellAtParameter(const std::array<double, Dim>& from, const std::array<doubl
   std::array<double, Dim> p;
   for (int axis = 0; axis < Dim; ++axis) p[axis] = from[axis] + t * (to[axis] - from[axis]);
   return CellHoldingSample<Dim>(p, cell);
+}
+
+// Whether B meets the box of cells lower..upper (per axis) that lies within the segment's span
+// box (the cells c with ceil(min) - 1 <= c <= floor(max) per axis, min and max over the ends),
+// with delta = to - from: the slab test that defines B (the walk returns exactly the cells whose
+// slabs' parameter intervals meet within [0, 1], tests/problems/segment_cells_test.cc), applied
+// to the box at once. On a moving axis a cell's interval runs between the crossing times of its
+// two boundaries, computed as the walk computes them, (b - from) / delta; those times grow with
+// b, so the intervals of the box's cells join into one, between the times of the box's outer
+// boundaries, and a cell of the box is in B exactly when these joint intervals meet within
+// [0, 1]. A still axis needs no test: every cell of the span box on it holds `from`.
+template <int Dim>
+bool SegmentMeetsBox(const std::array<double, Dim>& from, const std::array<double, Dim>& delta,
+                     const Cell<Dim>& lower, const Cell<Dim>& upper) {
+  double enter = 0.0, exit = 1.0;
+  for (int axis = 0; axis < Dim; ++axis) {
+    if (delta[axis] == 0.0) continue;
+    double t_low = (lower[axis] - from[axis]) / delta[axis];
+    double t_high = (upper[axis] + 1.0 - from[axis]) / delta[axis];
+    if (delta[axis] < 0.0) std::swap(t_low, t_high);
+    enter = std::max(enter, t_low);
+    exit = std::min(exit, t_high);
+  }
+  return enter <= exit;
 }
 
 template <int Dim, typename Visit>
