@@ -16,6 +16,21 @@ void Advance(Cell<Dim>& cell, const Cell<Dim>& size, int direction) {
   }
 }
 
+// Calls f(cell) for the cells of the box lower..upper in linear order until it returns false;
+// returns whether every call returned true.
+template <int Dim, typename F>
+bool EveryCell(const Cell<Dim>& lower, const Cell<Dim>& upper, F&& f) {
+  for (Cell<Dim> cell = lower;;) {
+    if (!f(cell)) return false;
+    int axis = 0;
+    for (; axis < Dim; ++axis) {
+      if (++cell[axis] <= upper[axis]) break;
+      cell[axis] = lower[axis];
+    }
+    if (axis == Dim) return true;
+  }
+}
+
 }  // namespace
 
 template <int Dim>
@@ -159,18 +174,7 @@ OrthantClearance<Dim>::OrthantClearance(const CellGrid<Dim>& grid)
 template <int Dim>
 OutsideBoxes<Dim>::OutsideBoxes(const CellGrid<Dim>& grid) {
   const Cell<Dim>& size = grid.size();
-  // Whether every cell of lower..upper is outside the set.
-  const auto all_outside = [&grid](const Cell<Dim>& lower, const Cell<Dim>& upper) {
-    for (Cell<Dim> cell = lower;;) {
-      if (grid.Contains(cell)) return false;
-      int axis = 0;
-      for (; axis < Dim; ++axis) {  // the next cell of the box, axis 0 fastest
-        if (++cell[axis] <= upper[axis]) break;
-        cell[axis] = lower[axis];
-      }
-      if (axis == Dim) return true;
-    }
-  };
+  const auto outside = [&grid](const Cell<Dim>& cell) { return !grid.Contains(cell); };
   std::vector<bool> covered(static_cast<std::size_t>(grid.cell_count()), false);
   Cell<Dim> cell{};
   for (std::int64_t i = 0; i < grid.cell_count(); ++i, Advance<Dim>(cell, size, 1)) {
@@ -182,7 +186,7 @@ OutsideBoxes<Dim>::OutsideBoxes(const CellGrid<Dim>& grid) {
       while (box.upper[axis] + 1 < size[axis]) {
         Cell<Dim> layer_lower = box.lower, layer_upper = box.upper;
         layer_lower[axis] = layer_upper[axis] = box.upper[axis] + 1;
-        if (!all_outside(layer_lower, layer_upper)) break;
+        if (!EveryCell<Dim>(layer_lower, layer_upper, outside)) break;
         ++box.upper[axis];
       }
     }
@@ -191,15 +195,10 @@ OutsideBoxes<Dim>::OutsideBoxes(const CellGrid<Dim>& grid) {
       return;  // not kept
     }
     boxes_.push_back(box);
-    for (Cell<Dim> c = box.lower;;) {
+    EveryCell<Dim>(box.lower, box.upper, [&](const Cell<Dim>& c) {
       covered[static_cast<std::size_t>(grid.LinearIndex(c))] = true;
-      int axis = 0;
-      for (; axis < Dim; ++axis) {
-        if (++c[axis] <= box.upper[axis]) break;
-        c[axis] = box.lower[axis];
-      }
-      if (axis == Dim) break;
-    }
+      return true;
+    });
   }
   kept_ = true;
   for (int axis = 0; axis < Dim; ++axis) {
