@@ -96,8 +96,9 @@ got=0
 
 # Faults: kill -9 a worker, then rank 0, mid-run; --resume on another rank count completes the
 # folder to the single run's results. Slower trials (about 0.1 s each), so that the kill lands
-# mid-run: 12 of them.
-jq '.problems = [.problems[1]] | .budget = 250000 | .trials = 6' "$scratch/spec.json" >"$scratch/slow.json"
+# mid-run: 12 of them. (At 250 000 evaluations they took 0.04 s each and a kill once came too
+# late: a run under ctest -j2 failed so.)
+jq '.problems = [.problems[1]] | .budget = 1000000 | .trials = 6' "$scratch/spec.json" >"$scratch/slow.json"
 "$tb" run -q "$scratch/slow.json" -o "$scratch/slow-single" >/dev/null
 rank_pid() {  # rank_pid MPIRUN_PID RANK: the pid of that rank's process
   local pid
