@@ -228,7 +228,7 @@ template <typename Check>
 void ForEveryTask(std::uint64_t seed, Check&& check) {
   ProblemRegistry registry("problem");
   RegisterBuiltinProblems(registry);
-  for (const std::string name : {"delta2d", "delta3d", "maze2d"}) {
+  for (const std::string name : {"delta2d", "delta3d", "maze2d", "maze3d"}) {
     SCOPED_TRACE(name);
     const auto problem = registry.Create(name, nlohmann::json::object());
     if (const auto* task = dynamic_cast<const GridTrajectoryProblem<2>*>(problem.get())) {
