@@ -200,15 +200,32 @@ OutsideBoxes<Dim>::OutsideBoxes(const CellGrid<Dim>& grid) {
       return true;
     });
   }
+  // A curved edge takes many thin boxes, which a segment along it overlaps by the dozen: the
+  // walk is quicker there (delta2d: 185 of its 274 boxes are at most 2 cells thick; a maze's
+  // rectangles, under a tenth).
+  const auto thin = std::count_if(boxes_.begin(), boxes_.end(), [](const Box& box) {
+    for (int axis = 0; axis < Dim; ++axis)
+      if (box.upper[axis] - box.lower[axis] < kThinBox) return true;
+    return false;
+  });
+  if (thin * 4 > static_cast<std::ptrdiff_t>(boxes_.size())) {
+    boxes_.clear();
+    return;  // not kept
+  }
   kept_ = true;
+  words_ = (boxes_.size() + 63) / 64;
+  size_ = size;
   for (int axis = 0; axis < Dim; ++axis) {
-    lower_at_most_[axis].assign(static_cast<std::size_t>(size[axis]), 0);
-    upper_at_least_[axis].assign(static_cast<std::size_t>(size[axis]), 0);
-    for (int i = 0; i < size[axis]; ++i) {
+    const auto count = static_cast<std::size_t>(size[axis]);
+    lower_at_most_[axis].assign(count * words_, 0);
+    upper_at_least_[axis].assign(count * words_, 0);
+    for (std::size_t i = 0; i < count; ++i) {
       for (std::size_t k = 0; k < boxes_.size(); ++k) {
-        const std::uint64_t bit = std::uint64_t{1} << k;
-        if (boxes_[k].lower[axis] <= i) lower_at_most_[axis][static_cast<std::size_t>(i)] |= bit;
-        if (boxes_[k].upper[axis] >= i) upper_at_least_[axis][static_cast<std::size_t>(i)] |= bit;
+        const std::uint64_t bit = std::uint64_t{1} << (k % 64);
+        const std::size_t at = k / 64 * count + i;
+        const int index = static_cast<int>(i);
+        if (boxes_[k].lower[axis] <= index) lower_at_most_[axis][at] |= bit;
+        if (boxes_[k].upper[axis] >= index) upper_at_least_[axis][at] |= bit;
       }
     }
   }

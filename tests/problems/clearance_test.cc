@@ -230,28 +230,40 @@ TEST(OrthantClearance, WalksMatchTheWalkOverEveryCell) {
   ExpectOrthantWalksMatchTheWalkOverEveryCell<3>({20, 18, 16}, 0.0002, 48);
 }
 
-// A grid of unit cells, every one a member except those of `boxes` random boxes of up to a
-// quarter of the grid's side (as the maze's obstacles).
+// A grid of unit cells, every one a member except those of up to `boxes` random boxes of 3 to
+// max_side cells a side, apart from each other (as the maze's obstacles): a box that would touch
+// one already placed is drawn again, at most 100 times per box.
 template <int Dim>
-CellGrid<Dim> BoxesGrid(const Cell<Dim>& size, int boxes, Rng& rng) {
+CellGrid<Dim> BoxesGrid(const Cell<Dim>& size, int boxes, int max_side, Rng& rng) {
   typename CellGrid<Dim>::Point ones;
   ones.fill(1.0);
   CellGrid<Dim> grid(size, {}, ones);
   for (std::int64_t i = 0; i < grid.cell_count(); ++i) grid.Set(grid.CellAt(i));
-  for (int k = 0; k < boxes; ++k) {
-    Cell<Dim> lower{}, upper{};
+  const auto in = [](const Cell<Dim>& cell, const Cell<Dim>& lower, const Cell<Dim>& upper) {
+    for (int axis = 0; axis < Dim; ++axis)
+      if (cell[axis] < lower[axis] || cell[axis] > upper[axis]) return false;
+    return true;
+  };
+  for (int placed = 0, tries = 0; placed < boxes && tries < 100 * boxes; ++tries) {
+    Cell<Dim> lower{}, upper{}, around_lower{}, around_upper{};
     for (int axis = 0; axis < Dim; ++axis) {
-      lower[axis] = static_cast<int>(rng.UniformInt(0, size[axis] - 1));
-      upper[axis] = std::min(size[axis] - 1,
-                             lower[axis] + static_cast<int>(rng.UniformInt(0, size[axis] / 4)));
+      const int side = static_cast<int>(rng.UniformInt(3, max_side));
+      lower[axis] = static_cast<int>(rng.UniformInt(0, size[axis] - side));
+      upper[axis] = lower[axis] + side - 1;
+      around_lower[axis] = lower[axis] - 1;
+      around_upper[axis] = upper[axis] + 1;
     }
+    bool apart = true;
+    for (std::int64_t i = 0; i < grid.cell_count() && apart; ++i) {
+      const Cell<Dim> cell = grid.CellAt(i);
+      apart = grid.Contains(cell) || !in(cell, around_lower, around_upper);
+    }
+    if (!apart) continue;
     for (std::int64_t i = 0; i < grid.cell_count(); ++i) {
       const Cell<Dim> cell = grid.CellAt(i);
-      bool in_box = true;
-      for (int axis = 0; axis < Dim; ++axis)
-        in_box = in_box && cell[axis] >= lower[axis] && cell[axis] <= upper[axis];
-      if (in_box) grid.Set(cell, false);
+      if (in(cell, lower, upper)) grid.Set(cell, false);
     }
+    ++placed;
   }
   return grid;
 }
@@ -262,12 +274,20 @@ TEST(OutsideBoxes, KeepsOnlyFewBoxes) {
   EXPECT_TRUE(none.kept());
   EXPECT_EQ(none.box_count(), 0);
   Rng rng(51);
-  const OutsideBoxes<2> maze(BoxesGrid<2>({80, 60}, 12, rng));
+  const OutsideBoxes<2> maze(BoxesGrid<2>({80, 60}, 12, 20, rng));
   EXPECT_TRUE(maze.kept());
   EXPECT_GE(maze.box_count(), 1);
   EXPECT_LE(maze.box_count(), OutsideBoxes<2>::kMostBoxes);
   const OutsideBoxes<2> scattered(RandomGrid<2>({40, 40}, 0.2, rng));  // ~320 single cells
   EXPECT_FALSE(scattered.kept());
+  // A disc's outside: most of the cover's boxes are thin steps along the curve.
+  CellGrid<2> disc({60, 60}, {0, 0}, {1, 1});
+  for (std::int64_t i = 0; i < disc.cell_count(); ++i) {
+    const Cell<2> cell = disc.CellAt(i);
+    const double x = cell[0] - 29.5, y = cell[1] - 29.5;
+    disc.Set(cell, x * x + y * y < 27.0 * 27.0);
+  }
+  EXPECT_FALSE(OutsideBoxes<2>(disc).kept());
 }
 
 // The verdict of AnyOverlap with SegmentMeetsBox (WalkInside's) against the walk over every cell,
@@ -275,12 +295,13 @@ TEST(OutsideBoxes, KeepsOnlyFewBoxes) {
 // corners (ends on a quarter-cell lattice, flat pieces among them). Only a cover of exactly the
 // outside cells passes: a box left out or one cell too many shows as a wrong verdict somewhere.
 template <int Dim>
-void ExpectBoxVerdictsMatchTheWalkOverEveryCell(const Cell<Dim>& size, int boxes,
+void ExpectBoxVerdictsMatchTheWalkOverEveryCell(const Cell<Dim>& size, int boxes, int max_side,
                                                 std::uint64_t seed) {
   Rng rng(seed);
-  const CellGrid<Dim> grid = BoxesGrid<Dim>(size, boxes, rng);
+  const CellGrid<Dim> grid = BoxesGrid<Dim>(size, boxes, max_side, rng);
   const OutsideBoxes<Dim> outside(grid);
   ASSERT_TRUE(outside.kept());
+  if (boxes > 64) EXPECT_GT(outside.box_count(), 64);  // masks of two words or more
   int inside = 0, tested = 0;
   for (int i = 0; i < 40000; ++i) {
     std::array<double, Dim> from{}, to{}, delta{};
@@ -317,9 +338,10 @@ void ExpectBoxVerdictsMatchTheWalkOverEveryCell(const Cell<Dim>& size, int boxes
 }
 
 TEST(OutsideBoxes, VerdictsMatchTheWalkOverEveryCell) {
-  ExpectBoxVerdictsMatchTheWalkOverEveryCell<2>({60, 50}, 10, 52);
-  ExpectBoxVerdictsMatchTheWalkOverEveryCell<2>({40, 40}, 30, 53);
-  ExpectBoxVerdictsMatchTheWalkOverEveryCell<3>({20, 18, 16}, 8, 54);
+  ExpectBoxVerdictsMatchTheWalkOverEveryCell<2>({60, 50}, 10, 15, 52);
+  ExpectBoxVerdictsMatchTheWalkOverEveryCell<2>({40, 40}, 30, 10, 53);
+  ExpectBoxVerdictsMatchTheWalkOverEveryCell<3>({20, 18, 16}, 8, 5, 54);
+  ExpectBoxVerdictsMatchTheWalkOverEveryCell<2>({120, 120}, 150, 6, 55);
 }
 
 }  // namespace

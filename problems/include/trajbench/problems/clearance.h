@@ -119,13 +119,15 @@ class OrthantClearance {
 // the boxes that overlap a given box of cells. A segment whose span box lies in the grid's box is
 // inside exactly when its cell set B meets none of them (a few divisions decide each), whatever
 // its length and however closely it passes their corners: the maze's rectangles. The boxes come
-// from a greedy cover (each as long as it can be on axis 0, then as wide on axis 1, ...); a set
-// that needs more than kMostBoxes of them is not kept (kept() is false: the delta robot's curved
-// workspace), so that a bit mask holds a query's candidates.
+// from a greedy cover (each as long as it can be on axis 0, then as wide on axis 1, ...). A set
+// that needs more than kMostBoxes of them (four words of bit mask per query), or whose boxes are
+// more than a quarter thin, is not kept, and the walk decides: kept() is false for the delta
+// robot's curved workspaces.
 template <int Dim>
 class OutsideBoxes {
  public:
-  static constexpr int kMostBoxes = 64;
+  static constexpr int kMostBoxes = 256;
+  static constexpr int kThinBox = 2;  // cells: a box at most this thick on an axis is thin
 
   OutsideBoxes() = default;
   explicit OutsideBoxes(const CellGrid<Dim>& grid);
@@ -139,22 +141,32 @@ class OutsideBoxes {
   // span box: whether B meets a cell outside.
   template <typename Test>
   bool AnyOverlap(const Cell<Dim>& lower, const Cell<Dim>& upper, Test&& test) const {
-    // The boxes that overlap lower..upper: on every axis, a lower end <= upper and an upper end
-    // >= lower (bit k for box k).
-    std::uint64_t candidates = ~std::uint64_t{0};
-    for (int axis = 0; axis < Dim; ++axis) {
-      candidates &= lower_at_most_[axis][static_cast<std::size_t>(upper[axis])] &
-                    upper_at_least_[axis][static_cast<std::size_t>(lower[axis])];
-    }
-    for (; candidates != 0; candidates &= candidates - 1) {
-      const Box& box = boxes_[static_cast<std::size_t>(std::countr_zero(candidates))];
-      Cell<Dim> low, high;
+    // The boxes that overlap lower..upper, word by word (bit k % 64 of word k / 64 for box k):
+    // on every axis, a lower end <= upper and an upper end >= lower.
+    const auto overlapping = [&](std::size_t word) {
+      std::uint64_t candidates = ~std::uint64_t{0};
       for (int axis = 0; axis < Dim; ++axis) {
-        low[axis] = std::max(box.lower[axis], lower[axis]);
-        high[axis] = std::min(box.upper[axis], upper[axis]);
+        const std::size_t row = word * static_cast<std::size_t>(size_[axis]);
+        candidates &= lower_at_most_[axis][row + static_cast<std::size_t>(upper[axis])] &
+                      upper_at_least_[axis][row + static_cast<std::size_t>(lower[axis])];
       }
-      if (test(low, high)) return true;
-    }
+      return candidates;
+    };
+    const auto any_meets = [&](std::size_t word, std::uint64_t candidates) {
+      for (; candidates != 0; candidates &= candidates - 1) {
+        const Box& box = boxes_[64 * word + static_cast<std::size_t>(std::countr_zero(candidates))];
+        Cell<Dim> low, high;
+        for (int axis = 0; axis < Dim; ++axis) {
+          low[axis] = std::max(box.lower[axis], lower[axis]);
+          high[axis] = std::min(box.upper[axis], upper[axis]);
+        }
+        if (test(low, high)) return true;
+      }
+      return false;
+    };
+    if (words_ == 1) return any_meets(0, overlapping(0));  // the common case, kept tight
+    for (std::size_t word = 0; word < words_; ++word)
+      if (any_meets(word, overlapping(word))) return true;
     return false;
   }
 
@@ -164,8 +176,10 @@ class OutsideBoxes {
   };
   std::vector<Box> boxes_;
   bool kept_ = false;
-  // Per axis and index i: the boxes whose lower end on that axis is <= i, and those whose upper
-  // end is >= i.
+  std::size_t words_ = 0;  // of a mask: (boxes + 63) / 64
+  Cell<Dim> size_{};
+  // Per axis, word w and index i (at w * size + i): the boxes whose lower end on that axis is
+  // <= i, and those whose upper end is >= i.
   std::array<std::vector<std::uint64_t>, Dim> lower_at_most_, upper_at_least_;
 };
 
