@@ -299,9 +299,13 @@ bool GridTrajectoryProblem<Dim>::WalkInside(const Point& u_from, const Point& u_
   // Where the cells outside are a few boxes (the maze's rectangles), B is inside exactly when it
   // meets none of those near the segment: a few divisions per such box, however long the
   // segment and however closely it passes their corners.
-  if (outside_boxes_.kept()) {
+  const auto to_minus_from = [&] {
     Point delta;
     for (int axis = 0; axis < Dim; ++axis) delta[axis] = u_to[axis] - u_from[axis];
+    return delta;
+  };
+  if (outside_boxes_.kept()) {
+    const Point delta = to_minus_from();
     return !outside_boxes_.AnyOverlap(lower, upper,
                                       [&](const Cell<Dim>& low, const Cell<Dim>& high) {
                                         return SegmentMeetsBox<Dim>(u_from, delta, low, high);
@@ -326,8 +330,7 @@ bool GridTrajectoryProblem<Dim>::WalkInside(const Point& u_from, const Point& u_
     }
   }
   const auto cover = [&](int depth) {
-    Point delta;
-    for (int axis = 0; axis < Dim; ++axis) delta[axis] = u_to[axis] - u_from[axis];
+    const Point delta = to_minus_from();
     const SegmentCover<Dim> pieces{clearance_, workspace_, u_from, delta};
     return pieces.Halves(u_from, u_to, 0.0, 1.0, depth - 1);
   };

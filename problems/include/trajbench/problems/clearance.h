@@ -164,7 +164,8 @@ class OutsideBoxes {
       }
       return false;
     };
-    if (words_ == 1) return any_meets(0, overlapping(0));  // the common case, kept tight
+    // One word apart: the loop over words cost the paper's maze 6-7 % more instructions.
+    if (words_ == 1) return any_meets(0, overlapping(0));
     for (std::size_t word = 0; word < words_; ++word)
       if (any_meets(word, overlapping(word))) return true;
     return false;
