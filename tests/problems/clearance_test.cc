@@ -301,7 +301,9 @@ void ExpectBoxVerdictsMatchTheWalkOverEveryCell(const Cell<Dim>& size, int boxes
   const CellGrid<Dim> grid = BoxesGrid<Dim>(size, boxes, max_side, rng);
   const OutsideBoxes<Dim> outside(grid);
   ASSERT_TRUE(outside.kept());
-  if (boxes > 64) EXPECT_GT(outside.box_count(), 64);  // masks of two words or more
+  if (boxes > 64) {
+    EXPECT_GT(outside.box_count(), 64);  // masks of two words or more
+  }
   int inside = 0, tested = 0;
   for (int i = 0; i < 40000; ++i) {
     std::array<double, Dim> from{}, to{}, delta{};
