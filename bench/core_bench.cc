@@ -2,6 +2,8 @@
 // bookkeeping (budget, best tracking, trace) is visible next to the cost itself.
 #include <benchmark/benchmark.h>
 
+#include <vector>
+
 #include "trajbench/core/evaluator.h"
 #include "trajbench/core/rng.h"
 #include "trajbench/problems/benchmark_functions.h"
@@ -44,6 +46,22 @@ void BM_SphereBatchThroughEvaluator(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * population.cols());
 }
 BENCHMARK(BM_SphereBatchThroughEvaluator);
+
+// The random stream's own cost: `range(0)` draws from one engine, each made a double in [0, 1)
+// as the algorithms make them, stored (no sum, whose chain of additions would be timed
+// instead). GWO takes 36 per evaluation in 6-D (two per leader per coordinate) from one serial
+// stream whose order is part of every result: a floor under its overhead (README, Performance).
+void BM_RngDraws(benchmark::State& state) {
+  Rng rng(1);
+  std::vector<double> draws(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) {
+    for (double& draw : draws) draw = rng.Uniform();
+    benchmark::DoNotOptimize(draws.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_RngDraws)->Arg(36);
 
 }  // namespace
 }  // namespace trajbench
