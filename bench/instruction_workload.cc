@@ -82,6 +82,9 @@ std::vector<Section> Sections() {
       // cells holds no obstacle for about two in three, which ClearanceGrid::BoxInside accepts
       // without a walk.
       {"eval:maze2d-near", "maze2d", defaults, "", {}, 10000, 64, true},
+      // delta2d's good candidates, which run along the workspace's curved edge: most of their
+      // segments are decided by rows (detail/segment_rows.h), the rest walk.
+      {"eval:delta2d-near", "delta2d", defaults, "", {}, 10000, 64, true},
       {"eval:sphere", "sphere", rastrigin6, "", {}, 500000},
       {"eval:rastrigin", "rastrigin", rastrigin6, "", {}, 100000},
       {"run:ga",

@@ -126,6 +126,27 @@ ClearanceGrid<Dim>::ClearanceGrid(const CellGrid<Dim>& grid) : size_(grid.size()
     }
     stride = layer;
   }
+
+  // The free runs (2D): along each axis, from the grid's far edge back, a set cell's run is
+  // one more than that of the next cell along the axis (0 past the edge), saturating.
+  if constexpr (Dim == 2) {
+    for (int axis = 0; axis < 2; ++axis) {
+      std::vector<std::uint16_t>& run = free_run_[axis];
+      run.assign(static_cast<std::size_t>(count), 0);
+      const int other = 1 - axis;
+      for (int line = 0; line < size_[other]; ++line) {
+        int length = 0;
+        for (int along = size_[axis] - 1; along >= 0; --along) {
+          Cell<2> cell;
+          cell[axis] = along;
+          cell[other] = line;
+          const auto index = static_cast<std::size_t>(grid.LinearIndex(cell));
+          length = distance_[index] == 0 ? 0 : std::min(length + 1, 65535);
+          run[index] = static_cast<std::uint16_t>(length);
+        }
+      }
+    }
+  }
 }
 
 template <int Dim>

@@ -11,6 +11,7 @@
 
 #include "trajbench/core/error.h"
 #include "trajbench/problems/detail/segment_cells.h"
+#include "trajbench/problems/detail/segment_rows.h"
 
 namespace trajbench {
 namespace {
@@ -328,6 +329,14 @@ bool GridTrajectoryProblem<Dim>::WalkInside(const Point& u_from, const Point& u_
       Cell<Dim> cell;
       if (CellAtParameter<Dim>(u_from, u_to, t, cell) && !workspace_.Contains(cell)) return false;
     }
+  }
+  // In 2D, a segment of up to kMostRows rows is decided by its rows of the minor axis, one load
+  // a row (detail/segment_rows.h): a segment along the workspace's curved edge, which the walk
+  // steps along a cell or two at a time. After the samples, which refuse most long segments of
+  // uniform candidates for less.
+  if constexpr (Dim == 2) {
+    const RowVerdict rows = SegmentRows(clearance_, u_from, u_to, lower, upper);
+    if (rows != RowVerdict::kUnknown) return rows == RowVerdict::kInside;
   }
   const auto cover = [&](int depth) {
     const Point delta = to_minus_from();

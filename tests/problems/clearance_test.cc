@@ -224,6 +224,35 @@ void ExpectOrthantWalksMatchTheWalkOverEveryCell(const Cell<Dim>& size, double b
   EXPECT_LT(probes, cells);  // and the promises were used
 }
 
+// A ClearanceGrid's free runs (2D): the first cell outside in a range along either axis is the
+// one a scan of the cells finds, also in ranges longer than the table's saturation (a grid wider
+// than 65535 cells).
+TEST(ClearanceGrid, FreeRunsFindTheFirstCellOutside) {
+  Rng rng(5);
+  auto grid = CellGrid<2>::Covering({0, 0}, {70000, 3}, {1, 1});
+  grid.Fill([](const Cell<2>& c) { return !(c[1] == 1 && (c[0] == 3 || c[0] == 69990)); }, 1);
+  const ClearanceGrid<2> clearance(grid);
+  for (int i = 0; i < 2000; ++i) {
+    const int axis = static_cast<int>(rng.UniformInt(2));
+    const int line = static_cast<int>(rng.UniformInt(grid.size()[1 - axis]));
+    const int extent = grid.size()[axis];
+    int low = static_cast<int>(rng.UniformInt(extent));
+    const int high =
+        i % 4 == 0 ? extent - 1 : std::min(extent - 1, low + static_cast<int>(rng.UniformInt(8)));
+    if (i % 8 == 0) low = 0;
+    int expected = high + 1;
+    for (int c = high; c >= low; --c) {
+      Cell<2> cell;
+      cell[axis] = c;
+      cell[1 - axis] = line;
+      if (!grid.Contains(cell)) expected = c;
+    }
+    EXPECT_EQ(clearance.Runs(axis).FirstOutside(line, low, high), expected)
+        << axis << " " << line << " " << low << " " << high;
+    EXPECT_EQ(clearance.Runs(axis).RangeInside(line, low, high), expected > high);
+  }
+}
+
 TEST(OrthantClearance, WalksMatchTheWalkOverEveryCell) {
   ExpectOrthantWalksMatchTheWalkOverEveryCell<2>({60, 50}, 0.002, 46);
   ExpectOrthantWalksMatchTheWalkOverEveryCell<2>({40, 40}, 0.0005, 47);

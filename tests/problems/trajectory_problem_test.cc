@@ -14,6 +14,7 @@
 #include "trajbench/problems/committed_reference.h"
 #include "trajbench/problems/detail/reference_cost.h"
 #include "trajbench/problems/detail/segment_cells.h"
+#include "trajbench/problems/detail/segment_rows.h"
 #include "trajbench/problems/register.h"
 #include "trajbench/testing/conformance.h"
 
@@ -326,6 +327,91 @@ void ExpectCoverVerdictsMatchTheDefinition(const GridTrajectoryProblem<Dim>& pro
 TEST(GridTrajectoryProblem, CoverVerdictsMatchTheDefinitionOnEveryTask) {
   ForEveryTask(71, [](const auto& task, std::uint64_t seed) {
     ExpectCoverVerdictsMatchTheDefinition(task, seed);
+  });
+}
+
+// The 2D test by rows (SegmentRows, detail/segment_rows.h) against the walk over every cell,
+// 10^5 segments per 2D task at the workspace's edge, in every direction: ends on cell corners
+// with integer runs of up to 40 cells (rows' ends then fall on corners or exactly between them),
+// flat ones among them; ends 1e-9, 2^-17, 2^-16 or 1.01 * 2^-16 of a cell off a corner (the
+// rows' margin); segments through a corner at any parameter; segments along a boundary line.
+// Every verdict the rows give is the walk's, and they give one for most segments.
+template <int Dim>
+void ExpectRowVerdictsMatchTheWalk(const GridTrajectoryProblem<Dim>& problem, std::uint64_t seed) {
+  if constexpr (Dim == 2) {
+    using Point = std::array<double, 2>;
+    const CellGrid<2>& grid = problem.workspace();
+    const ClearanceGrid<2> clearance(grid);
+    const std::vector<Cell<2>> edge = EdgeCells(grid);
+    ASSERT_FALSE(edge.empty());
+    Rng rng(seed);
+    constexpr int kSegments = 100000;
+    int inside = 0, decided = 0, decided_outside = 0;
+    for (int i = 0; i < kSegments; ++i) {
+      const Cell<2>& cell = edge[rng.UniformInt(edge.size())];
+      Point corner{}, run{};
+      const int reach = static_cast<int>(rng.UniformInt(1, kMostRows));
+      for (int axis = 0; axis < 2; ++axis) {
+        corner[axis] = cell[axis] + static_cast<double>(rng.UniformInt(2));
+        run[axis] = static_cast<double>(rng.UniformInt(-reach, reach));
+      }
+      if (i % 3 == 0) run[rng.UniformInt(2)] = static_cast<double>(rng.UniformInt(-3, 3));  // flat
+      Point a = corner, b{};
+      const int kind = i % 5;
+      if (kind == 1) {  // the ends off corners by a hair or about the margin
+        static constexpr double kOffsets[] = {1e-9, kSampleMargin / 2, kSampleMargin,
+                                              1.01 * kSampleMargin};
+        for (int axis = 0; axis < 2; ++axis) {
+          a[axis] += (rng.UniformInt(2) ? 1 : -1) * kOffsets[rng.UniformInt(4)];
+          run[axis] += (rng.UniformInt(2) ? 1 : -1) * kOffsets[rng.UniformInt(4)];
+        }
+      } else if (kind == 2) {  // through the corner at any parameter
+        const double t = rng.Uniform(0.0, 1.0);
+        for (int axis = 0; axis < 2; ++axis) {
+          run[axis] += rng.Uniform(-0.5, 0.5);
+          a[axis] = corner[axis] - t * run[axis];
+        }
+      } else if (kind == 3) {  // along a boundary line, through corners or not
+        run[rng.UniformInt(2)] = 0.0;
+        if (i % 2) a[0] += rng.Uniform(-1.0, 1.0);
+      }
+      for (int axis = 0; axis < 2; ++axis) b[axis] = a[axis] + run[axis];
+      const TestSegment<2> segment(grid, a, b);
+      const auto& [from, to, u_from, u_to] = segment;
+      const bool walked =
+          TraverseSegment<2>(u_from, u_to, [&](const Cell<2>& c) { return grid.Contains(c); });
+      ASSERT_EQ(problem.SegmentInside(from, to), walked)
+          << problem.name() << " segment " << i << " (kind " << kind << ")";
+      inside += walked;
+      // SegmentRows' precondition: the span box lies in the grid.
+      Cell<2> lower, upper;
+      bool in_grid = true;
+      for (int axis = 0; axis < 2; ++axis) {
+        lower[axis] = -FloorToInt(-std::min(u_from[axis], u_to[axis])) - 1;
+        upper[axis] = FloorToInt(std::max(u_from[axis], u_to[axis]));
+        in_grid = in_grid && lower[axis] >= 0 && upper[axis] < grid.size()[axis];
+      }
+      if (!in_grid) continue;
+      const RowVerdict rows = SegmentRows(clearance, u_from, u_to, lower, upper);
+      if (rows == RowVerdict::kUnknown) continue;
+      ASSERT_EQ(rows == RowVerdict::kInside, walked)
+          << problem.name() << " segment " << i << " (kind " << kind << ") ("
+          << ::testing::PrintToString(u_from) << " -> " << ::testing::PrintToString(u_to) << ")";
+      ++decided;
+      decided_outside += !walked;
+    }
+    EXPECT_GT(inside, kSegments / 20);
+    EXPECT_LT(inside, kSegments - kSegments / 20);
+    EXPECT_GT(decided, kSegments / 4);  // (a still minor axis, a span box past the grid or
+                                        // past kMostRows rows go to the walk)
+    EXPECT_GT(decided_outside, kSegments / 10);
+    EXPECT_GT(decided - decided_outside, kSegments / 10);
+  }
+}
+
+TEST(GridTrajectoryProblem, RowVerdictsMatchTheWalkOnEveryTask) {
+  ForEveryTask(97, [](const auto& task, std::uint64_t seed) {
+    ExpectRowVerdictsMatchTheWalk(task, seed);
   });
 }
 

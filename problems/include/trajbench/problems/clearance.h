@@ -21,7 +21,8 @@ namespace trajbench {
 // prefix counts (a summed-area table), so that a segment whose bounding box of cells lies
 // wholly in the set is accepted without a walk. The counts are kept modulo 2^16 (2 bytes per
 // corner point): the count of a box of fewer than 2^16 cells is below 2^16, so it is zero
-// exactly when its residue is, and larger boxes are not counted.
+// exactly when its residue is, and larger boxes are not counted. In 2D it keeps the free runs
+// along each axis too (FreeRuns, 4 bytes per cell), for the rows of detail/segment_rows.h.
 template <int Dim>
 class ClearanceGrid {
  public:
@@ -73,6 +74,34 @@ class ClearanceGrid {
     return outside;
   }
 
+  // In 2D (the tables are empty in 3D), per axis: each cell holds the length of the run of set
+  // cells that starts at it and goes up that axis (0 outside, saturating at 65535), so that a
+  // range of cells along the axis shorter than a run is tested with one load.
+  struct FreeRuns {
+    const std::uint16_t* run;
+    std::size_t along, across;  // index steps along the axis and along the other one
+
+    // The first index from `low` up to `high` (low <= high) along the axis, in the line whose
+    // other coordinate is `line`, whose cell is not in the set; high + 1 when all are.
+    // Precondition: the cells lie in the box.
+    int FirstOutside(int line, int low, int high) const {
+      const std::uint16_t* line_start = run + static_cast<std::size_t>(line) * across;
+      while (true) {
+        const int length = line_start[static_cast<std::size_t>(low) * along];
+        if (length == 0) return low;
+        low += length;
+        if (low > high) return high + 1;
+      }
+    }
+    bool RangeInside(int line, int low, int high) const {
+      return FirstOutside(line, low, high) > high;
+    }
+  };
+  FreeRuns Runs(int axis) const requires(Dim == 2) {
+    const auto width = static_cast<std::size_t>(size_[0]);
+    return {free_run_[axis].data(), axis == 0 ? 1 : width, axis == 0 ? width : 1};
+  }
+
  private:
   Cell<Dim> size_{};
   // Per cell in CellGrid's linear order: 0 outside the set, else the Chebyshev distance to the
@@ -82,6 +111,8 @@ class ClearanceGrid {
   // Per corner point p of the grid, (size[0] + 1) x ... points in the same linear order: the
   // number of cells c < p (on every axis) outside the set, modulo 2^16.
   std::vector<std::uint16_t> prefix_outside_;
+  // 2D only: per axis, per cell in linear order, the run of set cells starting there (above).
+  std::array<std::vector<std::uint16_t>, 2> free_run_;
 };
 
 // How far the set extends ahead of each cell, per orthant: Radius(orthant, cell) is -1 for a cell
@@ -152,7 +183,10 @@ class OutsideBoxes {
       }
       return candidates;
     };
-    const auto any_meets = [&](std::size_t word, std::uint64_t candidates) {
+    // Always inlined, with `test`: the maze's hottest loop (as a call, the compiler's choice once
+    // WalkInside grew, it cost the instruction gate's eval:maze2d 1.18x).
+    const auto any_meets = [&](std::size_t word,
+                               std::uint64_t candidates) __attribute__((always_inline)) {
       for (; candidates != 0; candidates &= candidates - 1) {
         const Box& box = boxes_[64 * word + static_cast<std::size_t>(std::countr_zero(candidates))];
         Cell<Dim> low, high;

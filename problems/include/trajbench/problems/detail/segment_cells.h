@@ -254,9 +254,13 @@ bool CellAtParameter(const std::array<double, Dim>& from, const std::array<doubl
 // b, so the intervals of the box's cells join into one, between the times of the box's outer
 // boundaries, and a cell of the box is in B exactly when these joint intervals meet within
 // [0, 1]. A still axis needs no test: every cell of the span box on it holds `from`.
+// Always inlined: the maze's box test (OutsideBoxes::AnyOverlap) calls it in its hottest loop,
+// where a call, the compiler's choice once SegmentRows calls it too, cost the instruction gate's
+// eval:maze2d 1.23x.
 template <int Dim>
-bool SegmentMeetsBox(const std::array<double, Dim>& from, const std::array<double, Dim>& delta,
-                     const Cell<Dim>& lower, const Cell<Dim>& upper) {
+[[gnu::always_inline]] inline bool SegmentMeetsBox(const std::array<double, Dim>& from,
+                                                   const std::array<double, Dim>& delta,
+                                                   const Cell<Dim>& lower, const Cell<Dim>& upper) {
   double enter = 0.0, exit = 1.0;
   for (int axis = 0; axis < Dim; ++axis) {
     if (delta[axis] == 0.0) continue;
