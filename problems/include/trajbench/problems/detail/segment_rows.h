@@ -19,7 +19,7 @@ inline constexpr int kMostRows = 40;
 // Whether B holds one of the cells outside the set among those from `low` to `high` on the major
 // axis in row `row`, each tested by the slab test that defines B (SegmentMeetsBox; the cells lie
 // in the segment's span box). Not inlined: inlined, its divisions' registers made SegmentRows'
-// loop keep its row count in memory (8 cycles a row instead of about 4).
+// loop keep its row count and its constants in memory.
 [[gnu::noinline]] inline bool RowMeetsOutside(const ClearanceGrid<2>::FreeRuns& runs,
                                               const std::array<double, 2>& from,
                                               const std::array<double, 2>& delta, int major,
