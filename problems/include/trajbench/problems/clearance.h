@@ -81,17 +81,17 @@ class ClearanceGrid {
     const std::uint16_t* run;
     std::size_t along, across;  // index steps along the axis and along the other one
 
-    // The first index from `low` up to `high` (low <= high) along the axis, in the line whose
-    // other coordinate is `line`, whose cell is not in the set; high + 1 when all are.
+    // The first index from `low` up to `high` along the axis, in the line whose other
+    // coordinate is `line`, whose cell is not in the set; high + 1 when all are (or low > high).
     // Precondition: the cells lie in the box.
     int FirstOutside(int line, int low, int high) const {
       const std::uint16_t* line_start = run + static_cast<std::size_t>(line) * across;
-      while (true) {
+      while (low <= high) {
         const int length = line_start[static_cast<std::size_t>(low) * along];
         if (length == 0) return low;
         low += length;
-        if (low > high) return high + 1;
       }
+      return high + 1;
     }
     bool RangeInside(int line, int low, int high) const {
       return FirstOutside(line, low, high) > high;

@@ -25,7 +25,7 @@ inline constexpr int kMostRows = 40;
                                               const std::array<double, 2>& delta, int major,
                                               int row, int low, int high) {
   for (int outside = runs.FirstOutside(row, low, high); outside <= high;
-       outside = outside < high ? runs.FirstOutside(row, outside + 1, high) : high + 1) {
+       outside = runs.FirstOutside(row, outside + 1, high)) {
     Cell<2> cell;
     cell[major] = outside;
     cell[1 - major] = row;
@@ -90,6 +90,8 @@ inline constexpr int kMostRows = 40;
       // grows (by cell 0) where it is not; integer clamps, which compile to no branch.
       const int cell_low = std::max(static_cast<int>(at_low - widen), lower[major]);
       const int cell_high = std::min(static_cast<int>(at_high + widen), upper[major]);
+      // FirstOutside's first load, on the line's offset kept across rows: runs.RangeInside here
+      // cost 3-7 % more instructions and F' delta2d 5-7 % more time.
       if (runs.run[line + static_cast<std::size_t>(cell_low) * runs.along] > cell_high - cell_low)
         continue;
       if (RowMeetsOutside(runs, from, delta, major, row, cell_low, cell_high))
