@@ -45,7 +45,7 @@ find_package(NLopt 2.7 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math distributions
 find_package(Pagmo 2.18 REQUIRED)  # the pagmo2 peers (algorithms/src/pagmo_*.cc)
-# `mpirun -np N trajbench run` (issue #13; harness/src/mpi_runner.cc). On when an MPI is found
+# `mpirun -np N trajbench run` (harness/src/mpi_runner.cc; docs/scale-out.md). On when an MPI is found
 # (Debian: libopenmpi-dev); OFF builds without any MPI header or library.
 find_package(MPI QUIET COMPONENTS CXX)  # the C API, called from C++
 option(TRAJBENCH_MPI "Run experiments across MPI ranks (mpirun); on when MPI is found" ${MPI_CXX_FOUND})

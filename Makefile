@@ -25,7 +25,7 @@ test: build
 # The test suite built with AddressSanitizer and UndefinedBehaviorSanitizer (sanitize-build
 # builds it only, so that .ci/run can time the build and the tests apart). -O1 (what ASan's
 # documentation advises) and -g1 (line tables: reports keep file and line) compile in half the
-# CPU time of RelWithDebInfo's -O2 -g (README, Fuzzing and ThreadSanitizer).
+# CPU time of RelWithDebInfo's -O2 -g (docs/testing-and-fuzzing.md).
 SANITIZE_FLAGS ?= -O1 -g1 -DNDEBUG
 sanitize-build: setup
 	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTRAJBENCH_SANITIZE=ON \
@@ -62,7 +62,7 @@ tsan: setup
 	TSAN_OPTIONS="halt_on_error=1 ignore_noninstrumented_modules=1" \
 	  OMP_TOOL_LIBRARIES=$$(dirname $$(readlink -f $$(command -v $(CLANG_CXX))))/../lib/libarcher.so \
 	  $(TSAN_BUILD)/tests/trajbench_tests --gtest_filter='$(TSAN_TESTS)'
-# Recomputes the committed reference optima (issue #10) at the tasks' default options; commit
+# Recomputes the committed reference optima (docs/references.md) at the tasks' default options; commit
 # the JSON files it writes (the tasks' best_known_value comes from them).
 references: build
 	$(BUILD)/apps/trajbench reference delta2d --time-limit 120 -o problems/references/delta2d.json

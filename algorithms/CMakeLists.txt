@@ -7,8 +7,8 @@ trajbench_library(algorithms
 # dependents' flags); a static library still passes the link on.
 target_link_libraries(trajbench_algorithms PRIVATE Pagmo::pagmo)
 # PSO's inner loop (ParticleSwarm::Step) ran 10 % slower whenever the linker happened to place
-# its closing branch across a 64-byte line, which unrelated changes elsewhere did (README,
-# Performance, fifth round): GNU as keeps every branch of this file within a 32-byte block.
+# its closing branch across a 64-byte line, which unrelated changes elsewhere did
+# (measured with BM_AlgorithmOnSphere; docs/performance.md): GNU as keeps every branch of this file within a 32-byte block.
 # Values do not change (padding only).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set_source_files_properties(src/pso.cc PROPERTIES COMPILE_OPTIONS

@@ -16,7 +16,7 @@ endif()
 
 # The minimal ask/tell client that bench/python_overhead.py uses to measure the protocol's cost.
 trajbench_program(trajbench_external_client SOURCES external_client.cc)
-# The full delta3d reference solve (issue #10), run by hand: trajbench_reference3d [TIME_LIMIT_S].
+# The full delta3d reference solve (docs/references.md), run by hand: trajbench_reference3d [TIME_LIMIT_S].
 trajbench_program(trajbench_reference3d SOURCES reference3d.cc LINK trajbench::reference)
 # The scale-out schedules (dynamic MPI, static shards) simulated on a result folder's trial
 # times, run by hand: trajbench_schedule_sim DIR [--repeat R] [RANKS...] (README, Scale-out).

@@ -87,7 +87,7 @@ void BM_TrajectoryCost(benchmark::State& state) {
   for (int j = 0; j < kCandidates; ++j)
     feasible += problem.IsFeasible({population.col(j).data(), static_cast<std::size_t>(dim)});
   // The walk itself: the verdict memo would answer every segment of these fixed candidates
-  // after the first round (BM_AlgorithmOnTask measures it where it applies).
+  // after its first evaluation (BM_AlgorithmOnTask measures it where it applies).
   const auto evaluate = [&](std::span<const double> x) {
     if (!reference) {
       return problem.space_dimension() == 2

@@ -159,7 +159,7 @@ std::function<double()> Prepare(const Section& section, const Registries& regist
   }
   const int count = section.count;
   // The trajectory tasks without their verdict memo, which would answer every evaluation
-  // after the first round of the fixed candidates: these sections count the walk itself.
+  // after the first pass over the fixed candidates: these sections count the walk itself.
   const auto* grid2 = dynamic_cast<const trajbench::GridTrajectoryProblem<2>*>(problem.get());
   const auto* grid3 = dynamic_cast<const trajbench::GridTrajectoryProblem<3>*>(problem.get());
   return [&problem, &points, count, grid2, grid3] {

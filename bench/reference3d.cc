@@ -1,4 +1,4 @@
-// The full 3D reference solve of delta3d (issue #10), for the lead to run by hand: too slow
+// The full 3D reference solve of delta3d, run by hand (docs/references.md): too slow
 // for the unit tests. Prints a progress line whenever a bound moves, then LB, UB, the relative
 // gap, the time and the UB trajectory.
 //   build/release/bench/trajbench_reference3d [TIME_LIMIT_S] [--threads T] [--x v1,...,v9]

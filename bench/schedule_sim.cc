@@ -1,4 +1,4 @@
-// The scale-out schedules simulated on a real result folder's trial times (issue #13):
+// The scale-out schedules simulated on a real result folder's trial times (docs/scale-out.md):
 //   trajbench_schedule_sim DIR [--repeat R] [--scale-to FOLDER] [RANKS...]
 // For each rank count N (default 8 64 512) the makespan of
 //   - dynamic: `mpirun -np N trajbench run`: rank 0 hands trials out, longest expected first

@@ -5,7 +5,7 @@ trajbench_embed_text(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/paper_specs.cc NAMESPACE
   ENTRIES kPaperSpecJson ${experiments}/paper.json
           kPaperQuickSpecJson ${experiments}/paper-quick.json
           kPagmoPeersSpecJson ${experiments}/pagmo-peers.json)
-# The benchmark suites (issue #18), for `trajbench run --suite NAME`.
+# The benchmark suites (docs/suite.md), for `trajbench run --suite NAME`.
 trajbench_embed_text(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/suite_specs.cc NAMESPACE trajbench::detail
   ENTRIES kSuiteTrajbenchV1Json ${experiments}/suites/trajbench-v1.json)
 

@@ -4,7 +4,7 @@ trajbench_library(problems
           src/reference_cost.cc src/register.cc src/benchmark_functions.cc src/trajectory_problem.cc
   DEPENDS trajbench::core)
 
-# The committed references (issue #10) travel inside the library, so that a task knows its
+# The committed references (docs/references.md) travel inside the library, so that a task knows its
 # best_known_value without a source tree and without depending on reference/. Adding or
 # editing a file in problems/references/ re-runs CMake.
 file(GLOB_RECURSE reference_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/references/*.json)

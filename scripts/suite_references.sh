@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Recomputes the committed references of a suite's instances (issue #18): every instance of the
+# Recomputes the committed references of a suite's instances (docs/suite.md): every instance of the
 # suite file without "awaiting_reference" and with options of its own (the default instances'
 # references are problems/references/TASK.json) gets
 #   trajbench reference NAME --set OPTIONS -o problems/references/SUITE/LABEL.json
@@ -25,7 +25,7 @@ for p in suite["problems"]:
         continue
     sets = [f"{k}=" + (",".join(str(x) for x in v) if isinstance(v, list) else str(v))
             for k, v in p["options"].items()]
-    # the 3D solver's time limit is 10 minutes (issue #10), the 2D one's 60 s
+    # the 3D solver's time limit is 10 minutes, the 2D one's 60 s (docs/references.md)
     limit = 600 if p["name"] in ("delta3d", "maze3d") else 60
     print(p["label"], p["name"], limit, ",".join(sets))
 PY

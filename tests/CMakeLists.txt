@@ -64,7 +64,7 @@ target_include_directories(trajbench_tests PRIVATE ${PROJECT_SOURCE_DIR}/results
 # Tests of a library's private pieces include them by path: "algorithms/src/population.h".
 target_include_directories(trajbench_tests PRIVATE ${PROJECT_SOURCE_DIR})
 
-# The reference optima (issue #10): the solver and the committed references, in a binary of
+# The reference optima: the solver and the committed references, in a binary of
 # their own so that `ctest -R reference` runs them alone (they build the tasks' workspaces).
 add_executable(trajbench_reference_tests
   problems/committed_reference_test.cc
@@ -176,7 +176,7 @@ else()
   set_tests_properties(python PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
-# Scale-out (issue #13; tests/harness/scale_out_test.sh): shards merged, and with MPI mpirun
+# Scale-out (tests/harness/scale_out_test.sh): shards merged, and with MPI mpirun
 # -np 3 and 5 and killed ranks resumed, all against a single run (compare --mode exact).
 add_test(NAME scale_out.shards
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harness/scale_out_test.sh $<TARGET_FILE:trajbench> shards)

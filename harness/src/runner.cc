@@ -290,7 +290,7 @@ nlohmann::json ManifestJson(const ExperimentSpec& spec,
                                  : nlohmann::json(nullptr)},
         {"parameters", parameters},
     };
-    // Issue #10: where a reference is committed for this exact instance, best_known_value is
+    // Where a reference is committed for this exact instance, best_known_value is
     // its UB, and the manifest says where it came from.
     if (const auto reference =
             FindCommittedReference(spec.problems[i].name, spec.problems[i].options)) {

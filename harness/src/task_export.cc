@@ -71,7 +71,7 @@ std::vector<TaskExport> ExportFolderTasks(const ResultFolder& folder, const Regi
                        {"file", fmt::format("trajectory_{}.json", points.size())}});
       points.push_back(record.result.best_point);
     }
-    // Issue #10: the UB trajectory of the reference this folder was judged against (the
+    // The UB trajectory of the reference this folder was judged against (the
     // committed one for this exact instance, when the manifest names the same UB), for the
     // figures' dashed black line.
     nlohmann::json reference_index;

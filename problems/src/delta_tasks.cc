@@ -34,7 +34,7 @@ std::string FormatPoint(const std::array<double, Dim>& p) {
   return fmt::format("({})", fmt::join(p, ", "));
 }
 
-// Issue #18: an instance must be solvable and need a detour, or it is no benchmark. Refuses
+// An instance must be solvable and need a detour, or it is no benchmark. Refuses
 // (InputError naming `field`, before any trial) a task whose free cells (axis neighbours, as a
 // segment may not pass a blocked corner) do not connect the start's cell to the end's, and one
 // whose straight line from start to end touches no blocked cell (its optimum would be that

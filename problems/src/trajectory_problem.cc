@@ -23,7 +23,7 @@ constexpr std::int64_t kSparseBox = 4;
 // The cover halves a segment at most this many times (pieces down to 1 / 2^depth of it); a
 // sparse box's cover in 2D at most kSparseCoverDepth times: there the walk reads the clearance
 // ahead in its orthant and is quick enough that only a shallow cover pays, and only where it
-// often decides (CoverRecord; measured on the paper's trials, README, issue 17's sixth round).
+// often decides (CoverRecord; measured on the paper's trials; docs/performance.md).
 constexpr int kCoverDepth = 7;
 template <int Dim>
 constexpr int kSparseCoverDepth = Dim == 2 ? 3 : kCoverDepth;

@@ -41,7 +41,7 @@ int ExportIoh(const ResultFolder& folder, const std::filesystem::path& out) {
                                   error.message()));
       }
 
-      // Where the problem has a reference bracket (issue #10), the experiment's attributes carry
+      // Where the problem has a reference bracket, the experiment's attributes carry
       // it and each run its gap (best - UB) / |UB|, a run attribute.
       const ProblemReference reference = ReferenceOf(folder, problem);
       nlohmann::json attributes =

@@ -1,6 +1,6 @@
 #pragma once
 
-// Private to results/: the gap to a problem's reference bracket (issue #10) as report.md, the
+// Private to results/: the gap to a problem's reference bracket as report.md, the
 // comparison and report.json show it.
 
 #include <nlohmann/json.hpp>

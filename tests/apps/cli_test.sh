@@ -18,7 +18,7 @@ expect 0 "^sphere" -- list problems
 expect 2 "unknown command 'fly'; valid commands: compare, eval, export, export-ioh, list, merge, reference, report, reproduce, robot, run" -- fly
 expect 2 "robots not in \{problems,algorithms,suites\}" -- list robots
 out=$scratch/out
-# trajbench reference (issue #10): bad input is refused with exit 2.
+# trajbench reference: bad input is refused with exit 2.
 expect 2 "'sphere' is not a trajectory task" -- reference sphere --quiet
 expect 2 "unknown problem 'moon'" -- reference moon --quiet
 expect 2 "unknown option 'sed' for 'maze2d'" -- reference maze2d --set sed=3 --quiet
@@ -155,7 +155,7 @@ expect 0 "free.json  free: [0-9]+ cells" -- export maze2d -o "$out/maze"
 expect 2 "export: 'sphere' is not a trajectory problem" -- export sphere -o "$out/s"
 expect 2 "export: trajectory 0 has 2 values; maze2d needs 14" -- export maze2d -o "$out/maze" --x 1,2
 
-# Strict numbers (issue 11): refused with the value as given, exit 2, nothing written.
+# Strict numbers: refused with the value as given, exit 2, nothing written.
 strict=$scratch/strict
 run_small=(run -q -p sphere:dimension=2 -a random -o "$strict")
 expect 2 "trials = \"0x10\": must be an integer >= 1" -- "${run_small[@]}" --trials 0x10
@@ -194,7 +194,7 @@ sed -i 's/"trial":0/"trial":4294967296/' "$strict/trials.jsonl"
 expect 2 "trials.jsonl:1: trial record field 'trial' = 4294967296: must be an integer" -- report "$strict"
 rm -rf "$out"
 
-# Hardening (issue 11): exit codes 2 (bad input), 3 (cannot read/write), 143 (SIGTERM).
+# Hardening: exit codes 2 (bad input), 3 (cannot read/write), 143 (SIGTERM).
 h=$scratch/hard
 mkdir -p "$h"
 expect 2 "unknown command 'nosuchcommand'; valid commands" -- nosuchcommand --help
@@ -279,7 +279,7 @@ else
   echo "ok: a second concurrent resume is refused; no duplicates"
 fi
 
-# Benchmark suites (issue #18): listed, refused with a reason, run and reported across instances.
+# Benchmark suites: listed, refused with a reason, run and reported across instances.
 expect 0 "^trajbench-v1 \(version 1, 24 instances, hash [0-9a-f]{16}\)" -- list suites
 expect 0 "m2-narrow = maze2d" -- list suites
 expect 2 "no such suite; valid suites: trajbench-v1" -- run --suite trajbench-v9 -o "$scratch/s"

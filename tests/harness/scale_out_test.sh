@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Scale-out (issue #13): shards merged and mpirun runs repeat a single run's results trial for
+# Scale-out: shards merged and mpirun runs repeat a single run's results trial for
 # trial (compare --mode exact), a killed worker or rank 0 is finished by --resume on another
 # rank count, and bad shard specs and merges are refused with exit 2.
 # usage: scale_out_test.sh path/to/trajbench shards|mpi [path/to/mpirun]

@@ -207,7 +207,7 @@ TEST_P(SuiteInstanceTest, HasItsCommittedReference) {
   ASSERT_TRUE(reference.has_value())
       << instance.label << ": no committed reference; run `trajbench reference " << instance.name
       << " --set ... -o problems/references/trajbench-v1/" << instance.label << ".json`";
-  // Issue #18's bar: a certified gap of at most 1e-3 in 2D and 2e-2 in 3D.
+  // The suite's bar: a certified gap of at most 1e-3 in 2D and 2e-2 in 3D.
   const bool three_d = instance.name == "delta3d" || instance.name == "maze3d";
   EXPECT_TRUE(reference->certified) << instance.label;
   EXPECT_LE(reference->gap, three_d ? 2e-2 : 1e-3) << instance.label;

@@ -61,7 +61,7 @@ TEST(ExportFolderTasks, ExportsEachAlgorithmsBestTrialOfEachTrajectoryTask) {
   for (const char* file : {"task.json", "free.json"})
     EXPECT_TRUE(std::filesystem::is_regular_file(exports[0].directory / file)) << file;
 
-  // The maze at its default options has a committed reference (issue #10): its UB trajectory
+  // The maze at its default options has a committed reference: its UB trajectory
   // is exported beside the best ones, and evaluates to the manifest's UB.
   const auto& info = folder.info.problem_info.at("maze/../a b");
   ASSERT_TRUE(info.reference.has_value());

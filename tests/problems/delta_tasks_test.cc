@@ -148,7 +148,7 @@ TEST(DeltaTasks, OptionsReachTheProblem) {
   EXPECT_DOUBLE_EQ(task.weights().p2, 100);
 }
 
-// Issue #18: an instance must need a detour and have one; both are refused before any trial,
+// An instance must need a detour and have one; both are refused before any trial,
 // naming the option.
 TEST(DeltaTasks, RefuseInstancesWithoutADetourOrWithoutAPath) {
   // The obstacle moved out of the way: the straight line is free.

@@ -11,7 +11,7 @@
 
 namespace trajbench {
 
-// Issue #18: a benchmark suite is data, a spec file with a few more fields (format below),
+// A benchmark suite is data, a spec file with a few more fields (format below),
 // embedded in the library like the paper's specs (experiments/suites/*.json) so that an
 // installed `trajbench run --suite trajbench-v1` needs no source tree.
 //

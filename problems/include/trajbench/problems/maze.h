@@ -41,7 +41,7 @@ struct MazeOptions {
   void Bind(OptionList& list);
 };
 
-// maze3d, issue #18: Section 4.3's maze lifted to the joint space of Section 4.2. The domain is
+// maze3d: Section 4.3's maze lifted to the joint space of Section 4.2. The domain is
 // a cube of drive angles (theta1, theta2, theta3), cells of `resolution` deg (eq. (4)), and the
 // obstacles are random boxes of blocked angle cells, as maze2d's rectangles. A trajectory is a
 // polyline with n free vertices in that cube, costed by eqs. (3) and (6) with the paper's

@@ -140,7 +140,7 @@ struct StatisticalComparison {
 // ---------------------------------------------------------------------------------------------
 
 // One problem x algorithm of either folder against the reference bracket of each side's own
-// manifest (problem_info[label].reference, issue #10): the relative gap (f - UB) / |UB| of its
+// manifest (problem_info[label].reference): the relative gap (f - UB) / |UB| of its
 // median and best final value. Listed for the problems that have a bracket in either manifest;
 // NaN on a side without a bracket or without trials of the cell.
 struct CellGap {

@@ -4,7 +4,7 @@
 // anytime analysis: the reference value, where it comes from, and when a trial succeeds.
 //
 // The reference value of a problem is, in this order:
-// 1. the UB of its reference bracket (manifest problem_info[label].reference, issue #10: the
+// 1. the UB of its reference bracket (manifest problem_info[label].reference: the
 //    value of a real trajectory, LB <= F'* <= UB), in the first folder that has one;
 // 2. else its best-known value (problem_info[label].best_known_value), in the first folder that
 //    has one (the test functions' known optima);

@@ -10,7 +10,7 @@
 
 namespace trajbench {
 
-// Issue #18: the report of a benchmark suite's run (trajbench run --suite), over its instances
+// The report of a benchmark suite's run (trajbench run --suite), over its instances
 // as blocks. A layer over Report: the per-instance cells and the anytime analysis are the
 // report's own; this adds what a suite is for, the view across instances and families.
 

@@ -1,6 +1,6 @@
 #pragma once
 
-// The MPI path of `run` (issue #13) behind a narrow interface. Only harness/src/mpi_runner.cc
+// The MPI path of `run` (docs/scale-out.md) behind a narrow interface. Only harness/src/mpi_runner.cc
 // includes <mpi.h>; a build without MPI (TRAJBENCH_MPI=OFF) compiles harness/src/mpi_none.cc
 // instead, where nothing is ever launched. The runner (runner.cc) is the only caller.
 
