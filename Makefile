@@ -12,7 +12,8 @@ TSAN_BUILD ?= build/tsan
 CLANG_CXX ?= clang++-14
 CMAKE_FLAGS ?=
 
-.PHONY: demo test sanitize sanitize-build fuzz tsan bench build setup format clean references
+.PHONY: demo test sanitize sanitize-build fuzz tsan bench build setup format clean references \
+  docs docs-check
 
 # The main job: the paper's three experiments at the quick scale (replaces out/paper-quick).
 demo: build
@@ -62,8 +63,8 @@ tsan: setup
 	TSAN_OPTIONS="halt_on_error=1 ignore_noninstrumented_modules=1" \
 	  OMP_TOOL_LIBRARIES=$$(dirname $$(readlink -f $$(command -v $(CLANG_CXX))))/../lib/libarcher.so \
 	  $(TSAN_BUILD)/tests/trajbench_tests --gtest_filter='$(TSAN_TESTS)'
-# Recomputes the committed reference optima (docs/references.md) at the tasks' default options; commit
-# the JSON files it writes (the tasks' best_known_value comes from them).
+# Recomputes the committed reference optima (docs/references.md) at the tasks' default
+# options; commit the JSON files it writes (the tasks' best_known_value comes from them).
 references: build
 	$(BUILD)/apps/trajbench reference delta2d --time-limit 120 -o problems/references/delta2d.json
 	$(BUILD)/apps/trajbench reference maze2d --time-limit 120 -o problems/references/maze2d.json
@@ -71,6 +72,15 @@ references: build
 	$(BUILD)/apps/trajbench reference maze3d --time-limit 600 --threads 1 -o problems/references/maze3d.json
 	scripts/suite_references.sh $(BUILD)
 	cmake --build $(BUILD) -j $(JOBS)
+
+# The user guide (docs/, mkdocs.yml) as a static site in build/docs; warnings are errors.
+docs: setup
+	mkdocs build --strict --site-dir build/docs
+
+# Every page of build/docs opened in headless Chromium: fails when a page does not load or an
+# image or internal link does not resolve (scripts/docs_check.py).
+docs-check: docs
+	/usr/bin/python3 scripts/docs_check.py build/docs
 
 bench: build
 	$(BUILD)/bench/trajbench_bench

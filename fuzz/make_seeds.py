@@ -1,6 +1,7 @@
 """Writes the fuzz targets' seed inputs, made of the real files: the committed baseline result
-folder (its manifest, its spec, its trial records and their options) and README's spec example;
-for merge and the shard manifests, that folder cut into two shards as `run --shard K/2` writes them.
+folder (its manifest, its spec, its trial records and their options) and the guide's spec
+examples; for merge and the shard manifests, that folder cut into two shards as `run --shard
+K/2` writes them.
 
 usage: make_seeds.py SOURCE_DIR CORPUS_DIR   (CORPUS_DIR/NAME/ for each target; existing
 inputs are kept, so a corpus grows from run to run)
@@ -23,9 +24,11 @@ for line in lines:
     if key not in seen:
         seen.add(key)
         records.append(line)
-readme = (source / "README.md").read_text()
+# The spec examples of the guide (docs/experiments.md and the others) and of README.md.
+pages = [source / "README.md", *sorted((source / "docs").glob("*.md"))]
+guide = "\n".join(page.read_text() for page in pages)
 specs = [json.dumps(manifest["spec"])]
-specs += [block for block in re.findall(r"```json\n(.*?)```", readme, re.S) if '"problems"' in block]
+specs += [block for block in re.findall(r"```json\n(.*?)```", guide, re.S) if '"problems"' in block]
 
 
 def write(target, name, text):

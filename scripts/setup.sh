@@ -16,6 +16,8 @@ packages=(
   libomp-14-dev  # make tsan: LLVM's OpenMP runtime and its ThreadSanitizer annotations (Archer)
   pybind11-dev python3-pybind11 python3-dev python3-numpy  # the Python package (python/)
   libopenmpi-dev openmpi-bin  # mpirun -np N trajbench run (harness/src/mpi_runner.cc; TRAJBENCH_MPI)
+  mkdocs  # make docs: the user guide (docs/, mkdocs.yml), its built-in theme
+  chromium  # make docs-check: every page of the built guide opened headless
 )
 
 missing=()

@@ -128,14 +128,15 @@ add_test(NAME anytime_numpy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results/any
                                     ${PROJECT_SOURCE_DIR})
 set_tests_properties(anytime_numpy PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
-# README shows examples/my-algorithm's files verbatim (tests/install/readme_sync.py).
+# The guide's "Adding an algorithm" shows examples/my-algorithm's files verbatim
+# (tests/install/readme_sync.py).
 if(TRAJBENCH_PLAIN_TREE)
   add_test(NAME readme_example
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/install/readme_sync.py
-                   ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/examples/my-algorithm)
+                   ${PROJECT_SOURCE_DIR}/docs/adding-an-algorithm.md ${PROJECT_SOURCE_DIR}/examples/my-algorithm)
 endif()
 
-# README's walkthrough against the installed package: install into a scratch prefix, build
+# The guide's walkthrough (docs/adding-an-algorithm.md) against the installed package: install into a scratch prefix, build
 # examples/my-algorithm with find_package(trajbench) (plugin, own main, conformance test), run
 # its spec both ways and compare them (tests/install/example_test.sh). Slow (a second CMake
 # project), so it can be skipped.

@@ -1,5 +1,5 @@
 // A (1+1)-evolution strategy with the 1/5 success rule and restarts: the algorithm of
-// README's "Adding an algorithm", built out of tree against the installed trajbench.
+// docs/adding-an-algorithm.md's walkthrough, built out of tree against the installed trajbench.
 #pragma once
 
 #include <cstdint>

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# README's "Adding an algorithm", as a user runs it: install trajbench into a scratch prefix,
-# build examples/my-algorithm against it (plugin, own main, conformance test), run its spec
-# through the installed CLI with the plugin and through the user's main, then check the two
-# folders (trials, report, report.html when matplotlib is there) and compare them exactly.
+# docs/adding-an-algorithm.md's walkthrough, as a user runs it: install trajbench into a
+# scratch prefix, build examples/my-algorithm against it (plugin, own main, conformance
+# test), run its spec through the installed CLI with the plugin and through the user's main,
+# then check the two folders (trials, report, report.html when matplotlib is there) and
+# compare them exactly.
 # usage: example_test.sh BUILD_DIR EXAMPLE_SOURCE_DIR CMAKE FIND_PYTHON
 set -euo pipefail
 build=$(realpath "$1") source=$(realpath "$2") cmake=$3 find_python=$(realpath "$4")

@@ -14,7 +14,7 @@ class TrajectoryProblem;
 // The upper bound is a real trajectory: `x` has exactly the task's n free vertices, its value
 // is what Problem::Evaluate returns for it, and it is feasible by the task's own segment test.
 // The lower bound is a value no feasible trajectory with n free vertices can beat; the
-// argument is written in the header comment of the method that computed it.
+// argument is written in docs/references.md, for each method that computes it.
 struct ReferenceBracket {
   double lower_bound = 0.0;  // certified LB of F' over feasible trajectories (+inf: none exists)
   double upper_bound = std::numeric_limits<double>::infinity();  // F'(x)
