@@ -136,6 +136,21 @@ if(TRAJBENCH_PLAIN_TREE)
                    ${PROJECT_SOURCE_DIR}/docs/adding-an-algorithm.md ${PROJECT_SOURCE_DIR}/examples/my-algorithm)
 endif()
 
+# The examples of README.md and docs/*.md: every sh, bash, console and python block runs with
+# this trajbench first on PATH (output compared where the block shows it), or is marked
+# <!-- not run: REASON --> (tests/docs/run_examples.py).
+if(TRAJBENCH_PLAIN_TREE)
+  set(TRAJBENCH_DOCS_PYTHON "")
+  if(TRAJBENCH_PYTHON_ENABLED)
+    set(TRAJBENCH_DOCS_PYTHON --python ${TRAJBENCH_PYTHON_EXECUTABLE}
+                              --python-path ${PROJECT_BINARY_DIR}/python)
+  endif()
+  add_test(NAME docs_examples
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_examples.py
+                   ${PROJECT_SOURCE_DIR} --bin $<TARGET_FILE_DIR:trajbench> ${TRAJBENCH_DOCS_PYTHON})
+  set_tests_properties(docs_examples PROPERTIES TIMEOUT 300)
+endif()
+
 # The guide's walkthrough (docs/adding-an-algorithm.md) against the installed package: install into a scratch prefix, build
 # examples/my-algorithm with find_package(trajbench) (plugin, own main, conformance test), run
 # its spec both ways and compare them (tests/install/example_test.sh). Slow (a second CMake
