@@ -10,7 +10,7 @@ with neither fails, so no example goes stale unseen.
 - A sh, bash or python block followed directly by a ```text block must print exactly that text.
 
 The built trajbench is first on PATH, and TMPDIR is a scratch folder, fresh for each page.
-usage: run_examples.py SOURCE_DIR --bin DIR [--python PYTHON --python-path DIR] [PAGE...]
+usage: run_examples.py SOURCE_DIR [PAGE...] --bin DIR [--python PYTHON --python-path DIR]
 Prints one line per block and 'N passed, N failed, N skipped'; exit 1 when a block failed."""
 import argparse
 import os
