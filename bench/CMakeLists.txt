@@ -19,7 +19,7 @@ trajbench_program(trajbench_external_client SOURCES external_client.cc)
 # The full delta3d reference solve (docs/references.md), run by hand: trajbench_reference3d [TIME_LIMIT_S].
 trajbench_program(trajbench_reference3d SOURCES reference3d.cc LINK trajbench::reference)
 # The scale-out schedules (dynamic MPI, static shards) simulated on a result folder's trial
-# times, run by hand: trajbench_schedule_sim DIR [--repeat R] [RANKS...] (README, Scale-out).
+# times, run by hand: trajbench_schedule_sim DIR [--repeat R] [RANKS...] (docs/scale-out.md).
 trajbench_program(trajbench_schedule_sim SOURCES schedule_sim.cc LINK trajbench::harness)
 
 # Every program here on the command line: --help, a missing or bad argument (exit 2, a message).

@@ -50,7 +50,7 @@ BENCHMARK(BM_SphereBatchThroughEvaluator);
 // The random stream's own cost: `range(0)` draws from one engine, each made a double in [0, 1)
 // as the algorithms make them, stored (no sum, whose chain of additions would be timed
 // instead). GWO takes 36 per evaluation in 6-D (two per leader per coordinate) from one serial
-// stream whose order is part of every result: a floor under its overhead (README, Performance).
+// stream whose order is part of every result: a floor under its overhead (docs/performance.md).
 void BM_RngDraws(benchmark::State& state) {
   Rng rng(1);
   std::vector<double> draws(static_cast<std::size_t>(state.range(0)));

@@ -1,4 +1,4 @@
-"""The Python path's overhead, printed as figures (README, "Python"):
+"""The Python path's overhead, printed as figures (docs/python.md, "Overhead"):
 
 1. evaluate_batch of 1000 delta2d points from Python against the same batch timed in C++
    (Problem::EvaluateBatch in a C++ loop), one thread, CPU time of the calling thread,

@@ -9,7 +9,7 @@
 // against the lower bound max(longest trial, total / N). --repeat R takes the folder's trials R
 // times over, as R instances (maze seeds) of the same tasks; --scale-to FOLDER scales them to
 // FOLDER's budgets (below). The times are the trials'
-// wall_seconds; messages and start-up are left out (README, Scale-out, has the MPI overhead).
+// wall_seconds; messages and start-up are left out (docs/scale-out.md has the MPI overhead).
 
 #include <fmt/format.h>
 

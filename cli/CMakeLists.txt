@@ -23,8 +23,8 @@ trajbench_library(cli
           ${CMAKE_CURRENT_BINARY_DIR}/figures_script.cc
   DEPENDS trajbench::harness trajbench::reference trajbench::results CLI11::CLI11 ${CMAKE_DL_LIBS})
 target_include_directories(trajbench_cli PRIVATE src)
-# Plugins take trajbench's symbols from the program that loads them (README, Plugins): every
-# executable that links the CLI exports its symbols to the libraries it dlopens.
+# Plugins take trajbench's symbols from the program that loads them (docs/adding-an-algorithm.md,
+# Plugins): every executable that links the CLI exports its symbols to the libraries it dlopens.
 target_link_options(trajbench_cli INTERFACE
                     "$<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:-rdynamic>")
 

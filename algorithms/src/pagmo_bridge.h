@@ -107,7 +107,7 @@ inline pagmo::population FirstPopulation(const std::string& name, int size,
 // is cut inside, and pagmo never runs the selection and variation of a generation that cannot
 // be evaluated. 0: only "each generation costs >= 1" is known, so the count is the remaining
 // budget. (gwo also evaluates its pack once per generation, but its `a` falls from 2 to 0 over
-// `gen`: giving it ceil(...) would change its results, README's pagmo section.)
+// `gen`: giving it ceil(...) would change its results: docs/algorithms.md, pagmo2 peers.)
 inline unsigned GenerationsFor(std::int64_t remaining, std::int64_t per_generation) {
   const std::int64_t count =
       per_generation > 0 ? (remaining + per_generation - 1) / per_generation : remaining;

@@ -58,7 +58,7 @@ std::atomic<std::uint64_t> g_next_memo_owner{1};
 // slot. So the memo changes the work, never a value. A fixed array in thread-local storage
 // (zero = empty, marks start at 1): no allocation, no locking, and the same values for any
 // thread count or schedule. 2^13 slots (320 KiB in 2D, 448 KiB in 3D) hold the live segments
-// of a few thousand individuals; measured on the GA (README, Performance).
+// of a few thousand individuals; measured on the GA (docs/performance.md).
 template <int Dim>
 struct VerdictMemo {
   static constexpr int kSlotBits = 13;

@@ -1,6 +1,6 @@
 // The extension module trajbench._trajbench: problems, registries, the harness and the result
-// folders for Python (python/trajbench/__init__.py is the documented front; see README,
-// "Python"). Python algorithms run inside the C++ harness as PythonAlgorithm below.
+// folders for Python (python/trajbench/__init__.py is the documented front; see
+// docs/python.md). Python algorithms run inside the C++ harness as PythonAlgorithm below.
 #include <fmt/format.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>

@@ -11,7 +11,7 @@ A Python algorithm is a callable taking (problem, budget, rng_seed): either a fu
 minimises by calling `problem` (a TrialProblem: every evaluation counts against the budget and
 the one past it raises BudgetExhausted, which the harness catches), or a class whose instances
 have ask() -> (n, d) array (None when done) and tell(X, values). Python trials run one at a
-time, holding the GIL; C++ trials of the same run go on in parallel. See README, "Python".
+time, holding the GIL; C++ trials of the same run go on in parallel. See docs/python.md.
 """
 import json as _json
 import os as _os
@@ -43,7 +43,7 @@ def problem(name, **options):
 def run(spec, output, algorithms=None, resume=False, quiet=True):
     """Runs an experiment into the result folder `output`, as `trajbench run` does.
 
-    `spec` is a dict in the spec format (README, "Experiments") or the path of a spec file.
+    `spec` is a dict in the spec format (docs/experiments.md) or the path of a spec file.
     `algorithms` maps labels to Python algorithms; the spec may name them in its "algorithms"
     list (as "label" or {"name": "label", ...}); those it does not name are appended. Returns
     {"total", "already_done", "finished", "failed", "stopped"}."""

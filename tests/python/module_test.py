@@ -24,7 +24,7 @@ import scipy_de  # noqa: E402
 
 CLI = os.environ.get("TRAJBENCH_CLI", str(ROOT / "build" / "release" / "apps" / "trajbench"))
 CLIENT = ROOT / "tests" / "algorithms" / "external_client.py"
-# A feasible delta2d trajectory from README (`trajbench eval delta2d --x ...`).
+# A feasible delta2d trajectory from docs/tasks.md (`trajbench eval delta2d --x ...`).
 DELTA2D_X = [-6.501907, 45.315199, 17.219431, 55.795003, 51.779122, 21.221652]
 
 try:

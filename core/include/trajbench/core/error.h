@@ -24,7 +24,7 @@ class IoError : public std::runtime_error {
   explicit IoError(const std::string& message) : std::runtime_error(message) {}
 };
 
-// The process exit codes of the CLI (README, Exit codes).
+// The process exit codes of the CLI (docs/experiments.md, The command line).
 inline constexpr int kExitTrialsFailed = 1;    // some trials failed; they are recorded
 inline constexpr int kExitInputError = 2;      // InputError, or a malformed command line
 inline constexpr int kExitIoError = 3;         // IoError

@@ -26,7 +26,7 @@ Shard ParseShard(const std::string& text);
 // [0, N) (an array with a step, --array=0-9:2, has ids that are not 0..N-1).
 Shard ShardFromSlurm(const std::function<std::optional<std::string>(const char*)>& env);
 
-// The fixed assignment of tasks to shards (README, Scale-out): tasks sorted by expected cost,
+// The fixed assignment of tasks to shards (docs/scale-out.md): tasks sorted by expected cost,
 // longest first (ties keep the given order), each given to the shard with the least expected
 // cost so far (ties: the lowest index). The greedy longest-processing-time rule, so every shard
 // is within one task's cost of the mean. Returns each task's shard, in the given order.

@@ -13,7 +13,7 @@ enum class RowVerdict { kInside, kOutside, kUnknown };  // kUnknown: the walk de
 
 // Rows are tried on segments whose span box has at most kMostRows + 1 rows; longer ones go to
 // the walk, whose jumps skip open space that rows would each load (delta2d's uniform candidates:
-// 152 ns an evaluation with 40, 168 ns with 64; README, Performance).
+// 152 ns an evaluation with 40, 168 ns with 64; docs/performance.md).
 inline constexpr int kMostRows = 40;
 
 // Whether B holds one of the cells outside the set among those from `low` to `high` on the major
