@@ -8,11 +8,13 @@ with neither fails, so no example goes stale unseen.
   command must exit 0.
 - python: the block runs in the interpreter given, with the built package on PYTHONPATH.
 - A sh, bash or python block followed directly by a ```text block must print exactly that text.
+- A yaml or json block (the CI jobs, the specs) must parse (yaml: where PyYAML is installed).
 
 The built trajbench is first on PATH, and TMPDIR is a scratch folder, fresh for each page.
 usage: run_examples.py SOURCE_DIR [PAGE...] --bin DIR [--python PYTHON --python-path DIR]
 Prints one line per block and 'N passed, N failed, N skipped'; exit 1 when a block failed."""
 import argparse
+import json
 import os
 import pathlib
 import re
@@ -20,7 +22,13 @@ import subprocess
 import sys
 import tempfile
 
+try:
+    import yaml
+except ImportError:
+    yaml = None
+
 RUN = ("sh", "bash", "console", "python")
+PARSE = ("yaml", "json")
 MARK = re.compile(r"^<!-- not run: \S.* -->$")
 TIMEOUT = 120
 
@@ -41,7 +49,7 @@ def blocks(text):
             j += 1
         body = "\n".join(lines[i + 1:j])
         i = j + 1
-        if language not in RUN:
+        if language not in RUN + PARSE:
             continue
         before = next((l for l in reversed(lines[:start]) if l.strip()), "")
         expected = None
@@ -83,6 +91,18 @@ def console_steps(body):
     return [(command, "\n".join(out)) for command, out in steps]
 
 
+def parse_error(language, body):
+    """Why the block does not parse, or None."""
+    try:
+        if language == "json":
+            json.loads(body)
+        elif yaml is not None:
+            yaml.safe_load(body)
+    except Exception as error:  # the parsers' own errors name the line
+        return f"does not parse as {language}: {error}"
+    return None
+
+
 def run(command, env, cwd, stdin=None):
     done = subprocess.run(command, input=stdin, capture_output=True, text=True, env=env,
                           cwd=cwd, timeout=TIMEOUT)
@@ -115,7 +135,14 @@ def main():
                     continue
                 problems = []
                 try:
-                    if language in ("sh", "bash"):
+                    if language in PARSE:
+                        error = parse_error(language, body)
+                        if error is None and language == "yaml" and yaml is None:
+                            skipped += 1
+                            continue
+                        if error:
+                            problems.append(error)
+                    elif language in ("sh", "bash"):
                         code, out, err = run(["bash", "-e", "-c", body], env, source)
                         if code != 0:
                             problems.append(f"exit {code}: {err.strip()[-500:]}")
@@ -151,7 +178,7 @@ def main():
                     print(f"{where}: FAILED: " + "\n  ".join(problems))
                 else:
                     passed += 1
-                    print(f"{where}: ran")
+                    print(f"{where}: {'parsed' if language in PARSE else 'ran'}")
     print(f"{passed} passed, {failed} failed, {skipped} skipped")
     return 1 if failed else 0
 
