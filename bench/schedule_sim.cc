@@ -1,4 +1,4 @@
-// The scale-out schedules simulated on a real result folder's trial times (issue #13):
+// The scale-out schedules simulated on a real result folder's trial times (docs/scale-out.md):
 //   trajbench_schedule_sim DIR [--repeat R] [--scale-to FOLDER] [RANKS...]
 // For each rank count N (default 8 64 512) the makespan of
 //   - dynamic: `mpirun -np N trajbench run`: rank 0 hands trials out, longest expected first
@@ -9,7 +9,7 @@
 // against the lower bound max(longest trial, total / N). --repeat R takes the folder's trials R
 // times over, as R instances (maze seeds) of the same tasks; --scale-to FOLDER scales them to
 // FOLDER's budgets (below). The times are the trials'
-// wall_seconds; messages and start-up are left out (README, Scale-out, has the MPI overhead).
+// wall_seconds; messages and start-up are left out (docs/scale-out.md has the MPI overhead).
 
 #include <fmt/format.h>
 

@@ -64,7 +64,7 @@ target_include_directories(trajbench_tests PRIVATE ${PROJECT_SOURCE_DIR}/results
 # Tests of a library's private pieces include them by path: "algorithms/src/population.h".
 target_include_directories(trajbench_tests PRIVATE ${PROJECT_SOURCE_DIR})
 
-# The reference optima (issue #10): the solver and the committed references, in a binary of
+# The reference optima: the solver and the committed references, in a binary of
 # their own so that `ctest -R reference` runs them alone (they build the tasks' workspaces).
 add_executable(trajbench_reference_tests
   problems/committed_reference_test.cc
@@ -128,14 +128,30 @@ add_test(NAME anytime_numpy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results/any
                                     ${PROJECT_SOURCE_DIR})
 set_tests_properties(anytime_numpy PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
-# README shows examples/my-algorithm's files verbatim (tests/install/readme_sync.py).
+# The guide's "Adding an algorithm" shows examples/my-algorithm's files verbatim
+# (tests/install/readme_sync.py).
 if(TRAJBENCH_PLAIN_TREE)
   add_test(NAME readme_example
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/install/readme_sync.py
-                   ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/examples/my-algorithm)
+                   ${PROJECT_SOURCE_DIR}/docs/adding-an-algorithm.md ${PROJECT_SOURCE_DIR}/examples/my-algorithm)
 endif()
 
-# README's walkthrough against the installed package: install into a scratch prefix, build
+# The examples of README.md and docs/*.md: every sh, bash, console and python block runs with
+# this trajbench first on PATH (output compared where the block shows it), or is marked
+# <!-- not run: REASON --> (tests/docs/run_examples.py).
+if(TRAJBENCH_PLAIN_TREE)
+  set(TRAJBENCH_DOCS_PYTHON "")
+  if(TRAJBENCH_PYTHON_ENABLED)
+    set(TRAJBENCH_DOCS_PYTHON --python ${TRAJBENCH_PYTHON_EXECUTABLE}
+                              --python-path ${PROJECT_BINARY_DIR}/python)
+  endif()
+  add_test(NAME docs_examples
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_examples.py
+                   ${PROJECT_SOURCE_DIR} --bin $<TARGET_FILE_DIR:trajbench> ${TRAJBENCH_DOCS_PYTHON})
+  set_tests_properties(docs_examples PROPERTIES TIMEOUT 300)
+endif()
+
+# The guide's walkthrough (docs/adding-an-algorithm.md) against the installed package: install into a scratch prefix, build
 # examples/my-algorithm with find_package(trajbench) (plugin, own main, conformance test), run
 # its spec both ways and compare them (tests/install/example_test.sh). Slow (a second CMake
 # project), so it can be skipped.
@@ -176,7 +192,7 @@ else()
   set_tests_properties(python PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
-# Scale-out (issue #13; tests/harness/scale_out_test.sh): shards merged, and with MPI mpirun
+# Scale-out (tests/harness/scale_out_test.sh): shards merged, and with MPI mpirun
 # -np 3 and 5 and killed ranks resumed, all against a single run (compare --mode exact).
 add_test(NAME scale_out.shards
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harness/scale_out_test.sh $<TARGET_FILE:trajbench> shards)

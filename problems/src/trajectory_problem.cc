@@ -23,7 +23,7 @@ constexpr std::int64_t kSparseBox = 4;
 // The cover halves a segment at most this many times (pieces down to 1 / 2^depth of it); a
 // sparse box's cover in 2D at most kSparseCoverDepth times: there the walk reads the clearance
 // ahead in its orthant and is quick enough that only a shallow cover pays, and only where it
-// often decides (CoverRecord; measured on the paper's trials, README, issue 17's sixth round).
+// often decides (CoverRecord; measured on the paper's trials; docs/performance.md).
 constexpr int kCoverDepth = 7;
 template <int Dim>
 constexpr int kSparseCoverDepth = Dim == 2 ? 3 : kCoverDepth;
@@ -58,7 +58,7 @@ std::atomic<std::uint64_t> g_next_memo_owner{1};
 // slot. So the memo changes the work, never a value. A fixed array in thread-local storage
 // (zero = empty, marks start at 1): no allocation, no locking, and the same values for any
 // thread count or schedule. 2^13 slots (320 KiB in 2D, 448 KiB in 3D) hold the live segments
-// of a few thousand individuals; measured on the GA (README, Performance).
+// of a few thousand individuals; measured on the GA (docs/performance.md).
 template <int Dim>
 struct VerdictMemo {
   static constexpr int kSlotBits = 13;
