@@ -10,7 +10,8 @@ namespace trajbench::cli {
 
 Command AddExportIohCommand(CLI::App& app) {
   auto* command = app.add_subcommand(
-      "export-ioh", "write a result folder in IOHprofiler's format, for IOHanalyzer");
+      "export-ioh",
+      "write a result folder as IOHexperimenter's analyzer logger does, for IOHanalyzer");
   auto dir = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   command->add_option("dir", *dir, "result folder")->required();
@@ -30,9 +31,15 @@ Command AddExportIohCommand(CLI::App& app) {
                   "choose another, or pass --force (nothing was changed)",
                   *out));
             }
-            const int runs = ExportIoh(folder, *out);
+            const IohExportSummary summary = ExportIoh(folder, *out);
             fmt::print("wrote {} runs to {} (load the folder, or a zip of it, in IOHanalyzer)\n",
-                       runs, *out);
+                       summary.runs, *out);
+            if (summary.trials_left_out > 0) {
+              fmt::print(
+                  "left out {} trials without a trace point (IOHanalyzer reads no run without "
+                  "rows): its success rates and ECDFs count fewer trials than trajbench's\n",
+                  summary.trials_left_out);
+            }
             return 0;
           }};
 }

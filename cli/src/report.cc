@@ -30,7 +30,8 @@ Command AddReportCommand(CLI::App& app, const Registries& registries) {
   auto no_anytime = std::make_shared<bool>(false);
   command->add_option("--targets", *targets,
                       "anytime targets: rel:LIST or rel:FROM..TO:COUNT (deltas, target f_ref + "
-                      "delta |f_ref|), abs:LIST (values); default rel:10..1e-4:51");
+                      "delta |f_ref|), abs:LIST (values), bbob (COCO's, rel:100..1e-8:51); "
+                      "default rel:10..1e-4:51");
   command->add_option("--bootstrap", *bootstrap, "anytime: resamples for ERT's interval")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000000));

@@ -95,24 +95,6 @@ std::uint64_t LabelHash(const std::string& problem, const std::string& algorithm
   return hash;
 }
 
-int DimensionOf(const ResultFolder& folder, const std::string& problem,
-                const std::vector<const TrialRecord*>& trials) {
-  const auto& manifest = folder.manifest;
-  if (manifest.is_object() && manifest.contains("problem_info") &&
-      manifest["problem_info"].is_object() && manifest["problem_info"].contains(problem)) {
-    const auto& info = manifest["problem_info"][problem];
-    if (info.is_object() && info.contains("dimension") && info["dimension"].is_number_integer()) {
-      return std::max(1, info["dimension"].get<int>());
-    }
-  }
-  for (const auto* record : trials) {
-    if (!record->result.best_point.empty()) {
-      return static_cast<int>(record->result.best_point.size());
-    }
-  }
-  return 1;
-}
-
 AnytimeCell BuildCell(const std::string& problem, const std::string& algorithm,
                       const std::vector<const TrialRecord*>& trials, const AnytimeProblem& p,
                       const std::vector<double>& deltas, const AnytimeOptions& options) {
@@ -292,6 +274,24 @@ std::string ReferenceText(const AnytimeProblem& p) {
 
 }  // namespace
 
+int DimensionOf(const ResultFolder& folder, const std::string& problem,
+                const std::vector<const TrialRecord*>& trials) {
+  const auto& manifest = folder.manifest;
+  if (manifest.is_object() && manifest.contains("problem_info") &&
+      manifest["problem_info"].is_object() && manifest["problem_info"].contains(problem)) {
+    const auto& info = manifest["problem_info"][problem];
+    if (info.is_object() && info.contains("dimension") && info["dimension"].is_number_integer()) {
+      return std::max(1, info["dimension"].get<int>());
+    }
+  }
+  for (const auto* record : trials) {
+    if (!record->result.best_point.empty()) {
+      return static_cast<int>(record->result.best_point.size());
+    }
+  }
+  return 1;
+}
+
 std::string_view ToString(TargetSpec::Kind kind) {
   return kind == TargetSpec::Kind::kRelative ? "relative" : "absolute";
 }
@@ -314,7 +314,14 @@ TargetSpec DefaultTargets() {
   return spec;
 }
 
+TargetSpec BbobTargets() {
+  TargetSpec spec;
+  for (int i = 0; i <= 50; ++i) spec.values.push_back(std::pow(10.0, 2.0 - 0.2 * i));
+  return spec;
+}
+
 TargetSpec ParseTargets(std::string_view text) {
+  if (text == "bbob") return BbobTargets();
   TargetSpec spec;
   std::string_view body;
   if (text.starts_with("rel:")) {
@@ -323,8 +330,8 @@ TargetSpec ParseTargets(std::string_view text) {
     spec.kind = TargetSpec::Kind::kAbsolute;
   } else {
     throw InputError(fmt::format(
-        "--targets '{}': must start with 'rel:' (relative deltas) or 'abs:' (target values), "
-        "e.g. rel:10..1e-4:51 or abs:170,165",
+        "--targets '{}': must be 'bbob' or start with 'rel:' (relative deltas) or 'abs:' "
+        "(target values), e.g. rel:10..1e-4:51 or abs:170,165",
         text));
   }
   body = text.substr(4);

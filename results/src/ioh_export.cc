@@ -2,9 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "format.h"
 #include "text_files.h"
 #include "trajbench/core/error.h"
+#include "trajbench/results/anytime.h"
 #include "trajbench/results/success.h"
 
 namespace trajbench {
@@ -19,18 +23,43 @@ std::string SafeName(const std::string& name) {
   return safe;
 }
 
+// A .dat value: the shortest text that reads back to the same double. The logger writes
+// "{:.10f}", which would turn a value below 5e-11 into 0 and so move which targets a run
+// reaches; IOHanalyzer reads either form as a number. An infinite value is "None", as the
+// logger writes a missing one.
+std::string DatNumber(double value) {
+  return std::isfinite(value) ? fmt::format("{}", value) : std::string("None");
+}
+
+// An experiment attribute: the logger keeps them as strings (std::map<string, string>).
+std::string AttributeText(double value) { return fmt::format("{}", value); }
+
 }  // namespace
 
-int ExportIoh(const ResultFolder& folder, const std::filesystem::path& out) {
-  int runs = 0;
+IohExportSummary ExportIoh(const ResultFolder& folder, const std::filesystem::path& out) {
+  // Every trace is checked before anything is written: a broken one would become rows that
+  // IOHanalyzer reads without complaint and aligns wrongly.
+  const std::string where = (folder.path / "trials.jsonl").string();
+  for (const auto& record : folder.trials) ValidateTrace(record, where);
+
+  IohExportSummary summary;
   for (const auto& algorithm : folder.algorithms) {
     const auto algorithm_dir = out / SafeName(algorithm);
     for (std::size_t p = 0; p < folder.problems.size(); ++p) {
       const std::string& problem = folder.problems[p];
-      const std::vector<const TrialRecord*> trials = folder.TrialsOf(problem, algorithm);
+      std::vector<const TrialRecord*> trials;
+      for (const TrialRecord* record : folder.TrialsOf(problem, algorithm)) {
+        // The logger writes a run only once it has logged an evaluation; IOHanalyzer's reader
+        // misreads a header with no rows under it.
+        if (record->result.trace.empty()) {
+          ++summary.trials_left_out;
+        } else {
+          trials.push_back(record);
+        }
+      }
       if (trials.empty()) continue;
       const int function_id = static_cast<int>(p) + 1;
-      const std::size_t dimension = trials.front()->result.best_point.size();
+      const int dimension = DimensionOf(folder, problem, trials);
       const std::string data_dir = fmt::format("data_f{}_{}", function_id, SafeName(problem));
       const std::string data_file =
           fmt::format("IOHprofiler_f{}_DIM{}.dat", function_id, dimension);
@@ -41,69 +70,82 @@ int ExportIoh(const ResultFolder& folder, const std::filesystem::path& out) {
                                   error.message()));
       }
 
-      // Where the problem has a reference bracket (issue #10), the experiment's attributes carry
-      // it and each run its gap (best - UB) / |UB|, a run attribute.
+      // Experiment attributes, as the logger writes them: a list of one-key objects whose
+      // values are strings. The reference is the one the report's targets are relative to.
       const ProblemReference reference = ReferenceOf(folder, problem);
-      nlohmann::json attributes =
-          nlohmann::json::array({{{"trajbench_spec_hash", folder.info.spec_hash}}});
-      nlohmann::json run_attributes = nlohmann::json::array({"seed", "trial"});
+      nlohmann::ordered_json attributes = nlohmann::ordered_json::array();
+      const auto add_attribute = [&](const std::string& name, const std::string& value) {
+        attributes.push_back({{name, value}});
+      };
+      add_attribute("trajbench_spec_hash", folder.info.spec_hash);
+      add_attribute("reference_value", AttributeText(reference.value));
+      add_attribute("reference_source", std::string(ToString(reference.source)));
       if (reference.bracket) {
-        attributes.push_back({{"reference_lb", reference.bracket->lb}});
-        attributes.push_back({{"reference_ub", reference.bracket->ub}});
-        attributes.push_back({{"reference_certified", reference.bracket->certified}});
-        run_attributes.push_back("gap");
+        add_attribute("reference_lb", AttributeText(reference.bracket->lb));
+        add_attribute("reference_ub", AttributeText(reference.bracket->ub));
+        add_attribute("reference_certified", reference.bracket->certified ? "true" : "false");
       }
+      // Run attributes in the logger's order (the keys of a std::map: sorted by name).
+      std::vector<std::string> run_attributes = {"seed", "termination", "trial"};
+      if (reference.bracket) run_attributes.push_back("gap");
+      std::sort(run_attributes.begin(), run_attributes.end());
 
-      // One header line per run, then a row per improvement. The last row repeats the best at
-      // the run's final evaluation count, so the run's length is visible.
+      // Per run a header line, then a row per improvement; the last row is at the run's last
+      // evaluation, as the logger writes it, so IOHanalyzer sees the run's full length.
       std::string dat;
-      nlohmann::json run_list = nlohmann::json::array();
+      nlohmann::ordered_json runs = nlohmann::ordered_json::array();
       for (const TrialRecord* record : trials) {
         const RunResult& r = record->result;
-        dat +=
-            "\"function evaluation\" \"current f(x)\" \"best-so-far f(x)\" \"current af(x)+b\" "
-            "\"best af(x)+b\"\n";
+        dat += fmt::format("{} {}\n", kIohColumns[0], kIohColumns[1]);
         for (const auto& point : r.trace) {
-          dat +=
-              fmt::format("{} {:.10g} {:.10g} {:.10g} {:.10g}\n", point.evaluations,
-                          point.best_value, point.best_value, point.best_value, point.best_value);
+          dat += fmt::format("{} {}\n", point.evaluations, DatNumber(point.best_value));
         }
-        if (!r.trace.empty() && r.trace.back().evaluations < r.evaluations) {
-          dat += fmt::format("{} {:.10g} {:.10g} {:.10g} {:.10g}\n", r.evaluations, r.best_value,
-                             r.best_value, r.best_value, r.best_value);
+        if (r.trace.back().evaluations < r.evaluations) {
+          dat += fmt::format("{} {}\n", r.evaluations, DatNumber(r.trace.back().best_value));
         }
-        const std::int64_t best_at = r.trace.empty() ? r.evaluations : r.trace.back().evaluations;
-        run_list.push_back(
-            {{"instance", 1},
-             {"evals", r.evaluations},
-             {"best", {{"evals", best_at}, {"y", r.best_value}, {"x", r.best_point}}},
-             {"seed", record->seed},
-             {"trial", record->trial}});
-        if (reference.bracket) {
-          run_list.back()["gap"] = detail::JsonNumber(reference.GapOf(r.best_value));
+        nlohmann::ordered_json run = {
+            {"instance", 1},
+            {"evals", r.evaluations},
+            {"best",
+             {{"evals", r.trace.back().evaluations},
+              {"y", detail::JsonNumber(r.trace.back().best_value)},
+              {"x", r.best_point}}},
+        };
+        for (const std::string& name : run_attributes) {
+          if (name == "gap") {
+            run[name] = detail::JsonNumber(reference.GapOf(r.best_value));
+          } else if (name == "seed") {
+            run[name] = std::to_string(record->seed);  // JSON readers make numbers doubles
+          } else if (name == "termination") {
+            run[name] = std::string(ToString(r.termination));
+          } else {
+            run[name] = record->trial;
+          }
         }
-        ++runs;
+        runs.push_back(std::move(run));
+        ++summary.runs;
       }
       detail::WriteTextFile(algorithm_dir / data_dir / data_file, dat);
-      const nlohmann::json meta = {
-          {"version", "0.3.3"},
-          {"suite", "trajbench"},
-          {"function_id", function_id},
-          {"function_name", problem},
-          {"maximization", false},
-          {"algorithm", {{"name", algorithm}, {"info", trials.front()->options.dump()}}},
-          {"experiment_attributes", attributes},
-          {"run_attributes", run_attributes},
-          {"scenarios", nlohmann::json::array({{{"dimension", dimension},
-                                                {"path", data_dir + "/" + data_file},
-                                                {"runs", run_list}}})},
-      };
+
+      nlohmann::ordered_json meta;
+      meta["version"] = kIohFormatVersion;
+      meta["suite"] = "trajbench";
+      meta["function_id"] = function_id;
+      meta["function_name"] = problem;
+      meta["maximization"] = false;
+      meta["algorithm"] = {{"name", algorithm}, {"info", trials.front()->options.dump()}};
+      meta["experiment_attributes"] = std::move(attributes);
+      meta["run_attributes"] = run_attributes;
+      meta["attributes"] = {kIohColumns[0], kIohColumns[1]};
+      meta["scenarios"] = nlohmann::ordered_json::array({{{"dimension", dimension},
+                                                          {"path", data_dir + "/" + data_file},
+                                                          {"runs", std::move(runs)}}});
       detail::WriteTextFile(
           algorithm_dir / fmt::format("IOHprofiler_f{}_{}.json", function_id, SafeName(problem)),
           meta.dump(2) + "\n");
     }
   }
-  return runs;
+  return summary;
 }
 
 }  // namespace trajbench

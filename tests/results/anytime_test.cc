@@ -227,10 +227,37 @@ TEST(Targets, ParsesListsAndRanges) {
   EXPECT_DOUBLE_EQ(defaults.values.back(), 1e-4);
 }
 
+// COCO's bbob ECDF targets, cocopp testbedsettings.py: pprldmany_target_values =
+// 10 ** np.arange(2, -8.2, -0.2). Golden values from numpy's rule (arange fills start + i *
+// (second - start)), python3: [math.pow(10, 2 + i * ((2 - 0.2) - 2)) for i in range(51)];
+// they differ from 10^(2 - 0.2 i) by at most a relative 8.3e-15.
+TEST(Targets, BbobIsCocosEcdfTargetRange) {
+  const TargetSpec bbob = ParseTargets("bbob");
+  EXPECT_EQ(bbob.kind, TargetSpec::Kind::kRelative);
+  ASSERT_EQ(bbob.values.size(), 51u);
+  const double step = (2 - 0.2) - 2;
+  for (std::size_t i = 0; i < 51; ++i) {
+    const double numpy = std::pow(10.0, 2 + static_cast<double>(i) * step);
+    EXPECT_NEAR(bbob.values[i], numpy, 1e-14 * numpy) << i;
+  }
+  EXPECT_EQ(bbob.values.front(), 100);
+  EXPECT_EQ(bbob.values[10], 1);
+  EXPECT_EQ(bbob.values[35], 1e-5);
+  EXPECT_EQ(bbob.values.back(), 1e-8);
+  EXPECT_EQ(bbob.values, BbobTargets().values);
+  // On a problem with f_ref = 0 they are COCO's f_opt + delta: the deltas themselves.
+  EXPECT_EQ(AbsoluteTargets(bbob, 0.0), bbob.values);
+  // The same range written out.
+  const TargetSpec range = ParseTargets("rel:100..1e-8:51");
+  for (std::size_t i = 0; i < 51; ++i) {
+    EXPECT_NEAR(range.values[i], bbob.values[i], 1e-13 * bbob.values[i]) << i;
+  }
+}
+
 TEST(Targets, RefusesEmptyNonFiniteAndMalformed) {
   for (const char* text :
        {"rel:", "abs:", "rel:1,inf", "abs:nan", "rel:-1", "rel:0", "1,2", "rel:1,x", "rel:10..1e-4",
-        "rel:10..0:5", "rel:10..1:1", "rel:1..2:2.5"}) {
+        "rel:10..0:5", "rel:10..1:1", "rel:1..2:2.5", "BBOB", "bbob:", "rel:bbob"}) {
     EXPECT_THROW(ParseTargets(text), InputError) << text;
   }
   AnytimeOptions options;

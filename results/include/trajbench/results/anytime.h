@@ -40,12 +40,15 @@ struct TargetSpec {
 };
 std::string_view ToString(TargetSpec::Kind kind);  // "relative", "absolute"
 
-// COCO's default: 51 deltas 10^1, 10^0.9, ..., 10^-4.
+// trajbench's default: 51 relative deltas 10^1, 10^0.9, ..., 10^-4.
 TargetSpec DefaultTargets();
+// COCO's bbob targets of its runtime ECDFs (cocopp's pprldmany_target_values): 51 deltas 10^2,
+// 10^1.8, ..., 10^-8, as relative deltas. Where f_ref is 0 they are COCO's f_opt + delta.
+TargetSpec BbobTargets();
 
-// The --targets syntax: "rel:" or "abs:" followed by either a comma-separated list of numbers
-// ("rel:1,0.1,1e-3", "abs:170,165.5") or a log-spaced range FROM..TO:COUNT ("rel:10..1e-4:51",
-// COUNT >= 2, FROM and TO > 0). InputError naming the text and the rule when it cannot be read.
+// The --targets syntax: "bbob" (BbobTargets), or "rel:" or "abs:" followed by either a
+// comma-separated list of numbers ("rel:1,0.1,1e-3", "abs:170,165.5") or a log-spaced range
+// FROM..TO:COUNT ("rel:10..1e-4:51", COUNT >= 2, FROM and TO > 0). InputError naming the text and the rule when it cannot be read.
 TargetSpec ParseTargets(std::string_view text);
 
 struct AnytimeOptions {
@@ -138,6 +141,10 @@ std::vector<double> TrialAucs(const std::vector<const TrialRecord*>& trials,
 std::vector<double> AbsoluteTargets(const TargetSpec& spec, double reference_value);
 // InputError naming `where` (the trials file), the trial and the field when a trace is broken.
 void ValidateTrace(const TrialRecord& record, const std::string& where);
+// The dimension of `problem`: the manifest's problem_info dimension, else the size of the first
+// non-empty best point of `trials`, else 1.
+int DimensionOf(const ResultFolder& folder, const std::string& problem,
+                const std::vector<const TrialRecord*>& trials);
 
 // The report's sections: Markdown (ERT table per problem, AUC ranking), tidy CSV rows in
 // summary.csv's columns (problem,algorithm,statistic,value; the target or budget in the
