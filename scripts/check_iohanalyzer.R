@@ -42,7 +42,9 @@ fail <- function(...) {
 }
 
 # 1. DataSetList loads the folder: one DataSet per algorithm x problem.
-dsl <- DataSetList(export_dir, verbose = FALSE)
+# (reshape2's dcast calls min() on an empty vector to find its fill value, which warns once per
+# data set; the warnings say nothing about the data.)
+dsl <- suppressWarnings(DataSetList(export_dir, verbose = FALSE))
 meta_files <- scan_index_file(export_dir)
 cat(sprintf("DataSetList: %d data sets from %d meta files; format %s\n", length(dsl),
             length(meta_files), check_format(export_dir)))
@@ -144,12 +146,15 @@ for (ds in dsl) {
     ecdf_strict_max <- max(ecdf_strict_max, abs(strict - cell$ecdf[[j]][[2]]))
     ecdf_n <- ecdf_n + 1
   }
-  # 5. Fixed budget: the median best-so-far over the runs after each budget.
+  # 5. Fixed budget: IOHanalyzer's summary of the best-so-far values after each budget (its
+  # quantiles are R's type 7, numpy's "linear", as trajbench's).
   for (row in cell$fixed_budget) {
-    f <- as.numeric(get_FV_sample(ds, row$evaluations, output = "wide")[1, -(1:2)])
-    f[is.na(f)] <- Inf
-    if (!isTRUE(all.equal(median(f), row$median, tolerance = 1e-14))) {
-      fail(p$label, cell$algorithm, "budget", row$evaluations, "median", median(f))
+    fs <- get_FV_summary(ds, row$evaluations)
+    theirs <- c(fs$median, fs$`25%`, fs$`75%`)
+    ours_fb <- c(row$median, row$q1, row$q3)
+    if (!isTRUE(all.equal(as.numeric(theirs), ours_fb, tolerance = 1e-14))) {
+      fail(p$label, cell$algorithm, "budget", row$evaluations, "median, q1, q3", theirs,
+           "trajbench", ours_fb)
     }
     fb_n <- fb_n + 1
   }
@@ -164,7 +169,7 @@ cat(sprintf(paste0("IOHanalyzer's own ERT (get_ERT): %d finite values, %d differ
 cat(sprintf(paste0("ECDF at report.json's budgets (f <= target): %d points, largest ",
                    "difference %.3g; with IOHanalyzer's f < target: %.3g\n"), ecdf_n, ecdf_max,
             ecdf_strict_max))
-cat(sprintf("fixed-budget medians (get_FV_sample): %d compared\n", fb_n))
+cat(sprintf("fixed budget (get_FV_summary's median, 25%%, 75%%): %d budgets compared\n", fb_n))
 if (failures > 0) {
   cat(failures, "failures\n")
   quit(status = 1)

@@ -4,7 +4,8 @@
 // on merged or imported folders): fixed-target expected running times (ERT), runtime ECDFs and
 // their area on a log budget axis, and fixed-budget quantiles of the best-so-far value, as COCO
 // (Hansen et al., "COCO: performance assessment", 2021) and IOHanalyzer (Wang et al., 2022)
-// define them. README, "Anytime performance", says where the definitions match theirs.
+// define them. docs/coco-ioh.md says where the definitions match theirs and where they differ
+// (IOHanalyzer's ERT counts an unsuccessful trial as the longest trial, not as its own E).
 //
 // Definitions, for a trial with trace [(e_1, f_1), ...] (best-so-far f_i after e_i evaluations)
 // and `evaluations` E in all:
