@@ -330,8 +330,8 @@ TargetSpec ParseTargets(std::string_view text) {
     spec.kind = TargetSpec::Kind::kAbsolute;
   } else {
     throw InputError(fmt::format(
-        "--targets '{}': must be 'bbob' or start with 'rel:' (relative deltas) or 'abs:' "
-        "(target values), e.g. rel:10..1e-4:51 or abs:170,165",
+        "--targets '{}': must start with 'rel:' (relative deltas) or 'abs:' (target values), "
+        "or be 'bbob' (COCO's), e.g. rel:10..1e-4:51 or abs:170,165",
         text));
   }
   body = text.substr(4);

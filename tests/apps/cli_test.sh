@@ -71,7 +71,7 @@ for f in report.md summary.csv report.json convergence.csv; do
 done
 expect 2 "alpha: 0.2 not in" -- report "$scratch/spec-out" --alpha 0.2
 expect 0 "Targets: 51 relative deltas from 100 to 1e-08" -- report "$scratch/spec-out" --out "$scratch/bbob" --targets bbob
-expect 2 "--targets 'coco': must be 'bbob' or start with 'rel:'" -- report "$scratch/spec-out" --targets coco
+expect 2 "--targets 'coco': must start with 'rel:' .* or be 'bbob'" -- report "$scratch/spec-out" --targets coco
 expect 0 "wrote 3 runs to" -- export-ioh "$scratch/spec-out" "$scratch/ioh"
 [[ -f "$scratch/ioh/random/IOHprofiler_f1_sphere.json" ]] || { echo "FAIL: no IOH meta-data"; failures=$((failures + 1)); }
 expect 2 "is not a result folder: it has no manifest.json" -- export-ioh "$scratch" "$scratch/ioh2"
