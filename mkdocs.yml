@@ -33,7 +33,7 @@ nav:
       # contained-trials.md (trial isolation, failures) goes here
       - Python: python.md
       - Performance: performance.md
-      # coco-ioh.md (comparison with COCO and IOHanalyzer) goes here
+      - COCO and IOHanalyzer: coco-ioh.md
   - Formats:
       - The result folder: result-format.md
       - The external protocol: external-protocol.md
