@@ -12,7 +12,8 @@ TSAN_BUILD ?= build/tsan
 CLANG_CXX ?= clang++-14
 CMAKE_FLAGS ?=
 
-.PHONY: demo test sanitize sanitize-build fuzz tsan bench build setup format clean references
+.PHONY: demo test sanitize sanitize-build fuzz tsan bench build setup format clean references \
+        reference-docs
 
 # The main job: the paper's three experiments at the quick scale (replaces out/paper-quick).
 demo: build
@@ -74,6 +75,12 @@ references: build
 
 bench: build
 	$(BUILD)/bench/trajbench_bench
+
+# The generated reference pages (docs/reference/: cli.md, problems.md, algorithms.md, spec.md),
+# rewritten from the built program's --help and `list ... --json`; ctest's
+# docs.reference_is_current fails while a committed page differs from them.
+reference-docs: build
+	/usr/bin/python3 scripts/gen_reference.py --trajbench $(BUILD)/apps/trajbench --out docs/reference
 
 build: setup
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)

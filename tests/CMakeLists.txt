@@ -34,6 +34,7 @@ add_executable(trajbench_tests
   algorithms/pso_test.cc
   algorithms/random_search_test.cc
   algorithms/staged_test.cc
+  harness/catalogue_test.cc
   harness/merge_test.cc
   harness/progress_test.cc
   harness/runner_test.cc
@@ -127,6 +128,16 @@ add_test(NAME anytime_numpy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results/any
                                     $<TARGET_FILE:trajbench> ${PROJECT_SOURCE_DIR}/scripts/find_python.sh
                                     ${PROJECT_SOURCE_DIR})
 set_tests_properties(anytime_numpy PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# The generated reference pages (docs/reference/: cli.md, problems.md, algorithms.md, spec.md)
+# against what this tree's trajbench prints now: fails naming each stale page and the command
+# that refreshes them (make reference-docs). A few runs of the program, so seconds.
+if(TRAJBENCH_PLAIN_TREE)
+  add_test(NAME docs.reference_is_current
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/gen_reference.py
+                   --trajbench $<TARGET_FILE:trajbench> --check ${PROJECT_SOURCE_DIR}/docs/reference)
+  set_tests_properties(docs.reference_is_current PROPERTIES TIMEOUT 60)
+endif()
 
 # README shows examples/my-algorithm's files verbatim (tests/install/readme_sync.py).
 if(TRAJBENCH_PLAIN_TREE)

@@ -1,6 +1,7 @@
 #pragma once
 
-// Numeric flags read by core's strict parsers (trajbench/core/parse.h). CLI11's own conversion
+// Numeric flags read by core's strict parsers (trajbench/core/parse.h), shown in --help as INT
+// or FLOAT (CLI11 would say TEXT, the type it hands the parser). CLI11's own conversion
 // takes hexadecimal ("0x10"), wraps "-1" into an unsigned 2^64 - 1, clamps 2^63 and lets NaN
 // through a range check; these refuse all of that and quote the value as given.
 
@@ -35,12 +36,14 @@ template <typename Int>
 CLI::Option* AddIntegerFlag(CLI::App* command, const std::string& flag, std::optional<Int>& target,
                             const std::string& description, Int min,
                             Int max = std::numeric_limits<Int>::max()) {
-  return command->add_option_function<std::string>(
-      flag,
-      [&target, flag, min, max](const std::string& text) {
-        target = ParseIntegerFlag<Int>(flag, text, min, max);
-      },
-      description);
+  return command
+      ->add_option_function<std::string>(
+          flag,
+          [&target, flag, min, max](const std::string& text) {
+            target = ParseIntegerFlag<Int>(flag, text, min, max);
+          },
+          description)
+      ->type_name("INT");
 }
 
 template <typename Int>
@@ -54,6 +57,7 @@ CLI::Option* AddIntegerFlag(CLI::App* command, const std::string& flag, Int& tar
             target = ParseIntegerFlag<Int>(flag, text, min, max);
           },
           description)
+      ->type_name("INT")
       ->default_str(std::to_string(target));
 }
 
@@ -77,6 +81,7 @@ inline CLI::Option* AddRealFlag(CLI::App* command, const std::string& flag, doub
             target = *value;
           },
           description)
+      ->type_name("FLOAT")
       ->default_str(fmt::format("{}", target));
 }
 

@@ -1,6 +1,8 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "trajbench/core/error.h"
+#include "trajbench/harness/catalogue.h"
 #include "trajbench/harness/suite.h"
 
 namespace trajbench::cli {
@@ -40,22 +42,56 @@ void PrintSuites() {
   }
 }
 
+// The spec file's fields, object by object, then the suite file's own.
+void PrintSpecFields() {
+  const auto print = [](const char* title, const std::vector<SpecObject>& objects) {
+    fmt::print("{}\n", title);
+    for (const SpecObject& object : objects) {
+      fmt::print("{}\n    {}\n", object.path, object.meaning);
+      for (const SpecField& field : object.fields) {
+        fmt::print("    --  {} ({}, {}{}){}{}\n        {}\n", field.name, field.type,
+                   field.fallback == "required" ? "" : "default ", field.fallback,
+                   field.rule.empty() ? "" : ": ", field.rule, field.meaning);
+      }
+    }
+  };
+  print("spec file", SpecObjects());
+  print("\nsuite file (a spec's fields and these)", SuiteObjects());
+}
+
 }  // namespace
 
 Command AddListCommand(CLI::App& app, const Registries& registries) {
-  auto* command =
-      app.add_subcommand("list", "list the registered problems or algorithms, or the suites");
+  auto* command = app.add_subcommand(
+      "list", "list the registered problems or algorithms, the suites, or a spec file's fields");
   auto what = std::make_shared<std::string>();
-  command->add_option("what", *what, "problems, algorithms or suites")
+  auto json = std::make_shared<bool>(false);
+  command->add_option("what", *what, "problems, algorithms, suites or spec-fields")
       ->required()
-      ->check(CLI::IsMember({"problems", "algorithms", "suites"}));
-  return {command, [what, &registries] {
-            if (*what == "suites") {
+      ->check(CLI::IsMember({"problems", "algorithms", "suites", "spec-fields"}));
+  command->add_flag("--json", *json,
+                    "print problems, algorithms or spec-fields as one JSON document (every "
+                    "option with its type, default, rule and description)");
+  return {command, [what, json, &registries] {
+            if (*json) {
+              if (*what == "suites") {
+                throw InputError(
+                    "list suites --json: not available; list problems, algorithms "
+                    "or spec-fields take --json");
+              }
+              const nlohmann::json document =
+                  *what == "problems"     ? CatalogueJson(registries.problems)
+                  : *what == "algorithms" ? CatalogueJson(registries.algorithms)
+                                          : SpecFieldsJson();
+              fmt::print("{}\n", document.dump(2));
+            } else if (*what == "suites") {
               PrintSuites();
             } else if (*what == "problems") {
               PrintEntries(registries.problems);
-            } else {
+            } else if (*what == "algorithms") {
               PrintEntries(registries.algorithms);
+            } else {
+              PrintSpecFields();
             }
             return 0;
           }};

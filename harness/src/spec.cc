@@ -8,6 +8,7 @@
 #include <iterator>
 #include <limits>
 #include <set>
+#include <stdexcept>
 
 #include "trajbench/algorithms/staged.h"
 #include "trajbench/core/error.h"
@@ -128,6 +129,12 @@ void ResolveLabels(std::vector<Spec>& specs, const char* field) {
   }
 }
 
+// The fields SpecObjects lists for the object at `path`.
+std::set<std::string> FieldSet(std::string_view path) {
+  const std::vector<std::string> names = SpecFieldNames(path);
+  return {names.begin(), names.end()};
+}
+
 // "name" or "name:k=v,...".
 template <typename Spec>
 Spec ParseArgument(const std::string& text) {
@@ -222,10 +229,91 @@ void ExperimentSpec::Resolve(const Registries& registries) {
   }
 }
 
+const std::vector<SpecObject>& SpecObjects() {
+  static const std::vector<SpecObject> objects = [] {
+    const ExperimentSpec defaults;
+    const auto text = [](const auto& value) { return nlohmann::json(value).dump(); };
+    std::vector<SpecObject> list = {
+        {"(top level)",
+         "the experiment: problems x algorithms x trials",
+         {{"name", "string", "", text(defaults.name),
+           "the experiment's name, shown in reports and the manifest"},
+          {"seed", "integer",
+           fmt::format("must be in [0, {}]", std::numeric_limits<std::uint64_t>::max()),
+           text(defaults.seed),
+           "master seed; each trial's seed derives from it and the trial's labels"},
+          {"trials", "integer", "must be >= 1", text(defaults.trials),
+           "independent runs of every algorithm on every problem"},
+          {"budget", "integer", "must be >= 1", text(defaults.budget),
+           "evaluations per trial, unless a problem sets its own"},
+          {"budget_from", "string", "must be an algorithm's label", "none: each problem's budget",
+           "that algorithm's own evaluation count on each problem becomes the problem's budget "
+           "for every algorithm (equal budgets)"},
+          {"threads", "integer", "must be " + RangeText(1, kMaxThreads), text(defaults.threads),
+           "at most this many cores busy; never changes a result"},
+          {"problems", "list", "must hold at least one; labels distinct", "required",
+           "the problems: a registry name, or an object (problems[i])"},
+          {"algorithms", "list", "must hold at least one; labels distinct", "required",
+           "the algorithms: a registry name, or an object (algorithms[i])"}}},
+        {"problems[i]",
+         "one problem; a string \"name\" is short for {\"name\": \"name\"}",
+         {{"name", "string", "must be a registered problem", "required",
+           "the registry name (trajbench list problems)"},
+          {"label", "string", "distinct; must not hold ',', '|' or a control character", "the name",
+           "names the problem in results and reports; seeds derive from it"},
+          {"options", "object", "each by the problem's rule for it", "{}",
+           "the problem's options by name; the others keep their defaults"},
+          {"budget", "integer", "must be >= 1", "the experiment's budget",
+           "evaluations per trial on this problem"}}},
+        {"algorithms[i]",
+         "one algorithm; a string \"name\" is short for {\"name\": \"name\"}",
+         {{"name", "string", "must be a registered algorithm", "required",
+           "the registry name (trajbench list algorithms)"},
+          {"label", "string", "distinct; must not hold ',', '|' or a control character", "the name",
+           "names the algorithm in results and reports; seeds derive from it"},
+          {"options", "object", "each by the algorithm's rule for it", "{}",
+           "the algorithm's options by name; the others keep their defaults"},
+          {"staged", "object", "the fields of staged", "not staged",
+           "run the algorithm as staged refinement (paper 4.1)"},
+          {"per_problem", "object", "keys must be problem labels", "{}",
+           "what changes on one problem: {label: per_problem.<label>}"}}},
+        {"algorithms[i].per_problem.<label>",
+         "what an algorithm changes on the problem labelled <label>",
+         {{"options", "object", "each by the algorithm's rule for it", "{}",
+           "merged over the entry's options on this problem"},
+          {"staged", "object", "the fields of staged", "the entry's staging",
+           "replaces the entry's staging on this problem"}}},
+    };
+    SpecObject staged{"staged",
+                      "staged refinement's options (algorithms[i].staged, "
+                      "algorithms[i].per_problem.<label>.staged)",
+                      {}};
+    StagedOptions staged_defaults;
+    OptionList options("staged");
+    staged_defaults.Bind(options);
+    for (const OptionInfo& option : options.Describe()) {
+      staged.fields.push_back({option.name, option.type == "int" ? "integer" : "number",
+                               option.rule, option.value, option.description});
+    }
+    list.push_back(std::move(staged));
+    return list;
+  }();
+  return objects;
+}
+
+std::vector<std::string> SpecFieldNames(std::string_view path) {
+  for (const SpecObject& object : SpecObjects()) {
+    if (object.path != path) continue;
+    std::vector<std::string> names;
+    for (const SpecField& field : object.fields) names.push_back(field.name);
+    return names;
+  }
+  throw std::logic_error(fmt::format("SpecFieldNames: no spec object '{}'", path));
+}
+
 ExperimentSpec SpecFromJson(const nlohmann::json& json, const std::string& source) {
   Reader root(json, source);
-  root.RequireObject(
-      {"name", "seed", "trials", "budget", "budget_from", "threads", "problems", "algorithms"});
+  root.RequireObject(FieldSet("(top level)"));
   ExperimentSpec spec;
   spec.name = root.String("name", spec.name);
   spec.seed = root.Integer<std::uint64_t>("seed", spec.seed, 0);
@@ -237,19 +325,18 @@ ExperimentSpec SpecFromJson(const nlohmann::json& json, const std::string& sourc
     if (!root.Has(list) || !root[list].is_array()) root.Fail(list, "must be a list");
   }
   spec.problems = ReadEntries<ProblemSpec>(
-      root, "problems", source, {"name", "label", "options", "budget"}, [](const Reader& r) {
+      root, "problems", source, FieldSet("problems[i]"), [](const Reader& r) {
         return ProblemSpec{r.String("name", ""), r.String("label", ""), r.Object("options"),
                            r.Integer<std::int64_t>("budget", 0, 1)};
       });
   spec.algorithms = ReadEntries<AlgorithmSpec>(
-      root, "algorithms", source, {"name", "label", "options", "staged", "per_problem"},
-      [](const Reader& r) {
+      root, "algorithms", source, FieldSet("algorithms[i]"), [](const Reader& r) {
         AlgorithmSpec algorithm{r.String("name", ""), r.String("label", ""), r.Object("options")};
         if (r.Has("staged")) algorithm.staged = ReadStaged(r["staged"], r.Sub("staged"));
         const nlohmann::json per_problem = r.Object("per_problem");
         for (const auto& [label, value] : per_problem.items()) {
           Reader o(value, r.Sub("per_problem." + label));
-          o.RequireObject({"options", "staged"});
+          o.RequireObject(FieldSet("algorithms[i].per_problem.<label>"));
           AlgorithmOverride override_{o.Object("options")};
           if (o.Has("staged")) override_.staged = ReadStaged(o["staged"], o.Sub("staged"));
           algorithm.per_problem[label] = override_;

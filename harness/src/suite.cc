@@ -3,8 +3,11 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
+#include <string_view>
 
 #include "trajbench/core/error.h"
 #include "trajbench/core/json.h"
@@ -23,12 +26,20 @@ struct EmbeddedSuite {
 };
 const EmbeddedSuite kEmbeddedSuites[] = {{"trajbench-v1", detail::kSuiteTrajbenchV1Json}};
 
-// The fields a suite adds to a spec's.
-constexpr const char* kSuiteFields[] = {"suite", "version", "instances_hash", "description",
-                                        "scales"};
-constexpr const char* kSpecFields[] = {"name",        "seed",    "trials",   "budget",
-                                       "budget_from", "threads", "problems", "algorithms"};
-constexpr const char* kInstanceFields[] = {"label", "name", "options", "why", "awaiting_reference"};
+// The names of the fields of SuiteObjects' object at `path`.
+std::vector<std::string> SuiteFieldNames(std::string_view path) {
+  for (const SpecObject& object : SuiteObjects()) {
+    if (object.path != path) continue;
+    std::vector<std::string> names;
+    for (const SpecField& field : object.fields) names.push_back(field.name);
+    return names;
+  }
+  throw std::logic_error(fmt::format("SuiteFieldNames: no suite object '{}'", path));
+}
+
+bool Contains(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
 
 [[noreturn]] void Fail(const std::string& source, const std::string& field,
                        const std::string& why) {
@@ -45,6 +56,33 @@ std::string RequireString(const nlohmann::json& object, const char* field,
 
 }  // namespace
 
+const std::vector<SpecObject>& SuiteObjects() {
+  static const std::vector<SpecObject> objects = {
+      {"(top level)",
+       "a suite: a spec's top-level fields (but name) and these",
+       {{"suite", "string", "must not be empty", "required",
+         "the suite's name; its specs are named <suite>@<scale>"},
+        {"version", "integer", "must be in [1, 1000000]", "required",
+         "the suite's version; a changed instance is a new version"},
+        {"instances_hash", "string", "must be the instances' hash", "required",
+         "16 hex digits over every instance's label, name and options: freezes the instances"},
+        {"description", "string", "", "\"\"", "one line, shown by trajbench list suites"},
+        {"scales", "object", "must hold at least one; none may set problems or name", "required",
+         "named JSON merge patches (RFC 7386) of the spec's fields, e.g. {\"quick\": {}}"}}},
+      {"problems[i]",
+       "one instance of a suite (an object; a suite's problems are not names alone)",
+       {{"label", "string", "must not be empty", "required", "names the instance in results"},
+        {"name", "string", "must be a registered problem", "required",
+         "the registry name: the instance's family"},
+        {"options", "object", "each by the problem's rule for it", "{}",
+         "the problem's options by name"},
+        {"why", "string", "must not be empty", "required", "why the instance is in the suite"},
+        {"awaiting_reference", "boolean", "", "false",
+         "no certified reference optimum yet; the report says so"}}},
+  };
+  return objects;
+}
+
 std::string InstancesHash(const std::vector<SuiteInstance>& instances) {
   nlohmann::json list = nlohmann::json::array();
   for (const auto& instance : instances)
@@ -57,14 +95,13 @@ Suite SuiteFromJson(const nlohmann::json& json, const std::string& source) {
   if (!json.is_object()) throw InputError(fmt::format("{}: a suite must be a JSON object", source));
   Suite suite;
   suite.source = source;
+  const std::vector<std::string> suite_fields = SuiteFieldNames("(top level)");
+  const std::vector<std::string> spec_fields = SpecFieldNames("(top level)");
+  const std::vector<std::string> instance_fields = SuiteFieldNames("problems[i]");
   for (const auto& [key, value] : json.items()) {
-    const bool known =
-        std::find(std::begin(kSuiteFields), std::end(kSuiteFields), key) !=
-            std::end(kSuiteFields) ||
-        std::find(std::begin(kSpecFields), std::end(kSpecFields), key) != std::end(kSpecFields);
-    if (!known) {
-      std::vector<std::string> valid(std::begin(kSuiteFields), std::end(kSuiteFields));
-      valid.insert(valid.end(), std::begin(kSpecFields), std::end(kSpecFields));
+    if (!Contains(suite_fields, key) && !Contains(spec_fields, key)) {
+      std::vector<std::string> valid = suite_fields;
+      valid.insert(valid.end(), spec_fields.begin(), spec_fields.end());
       std::sort(valid.begin(), valid.end());
       Fail(source, key, fmt::format("unknown field; valid fields: {}", fmt::join(valid, ", ")));
     }
@@ -83,7 +120,7 @@ Suite SuiteFromJson(const nlohmann::json& json, const std::string& source) {
   if (!json.contains("problems") || !json["problems"].is_array() || json["problems"].empty())
     Fail(source, "problems", "must be a non-empty list");
   suite.spec = nlohmann::json::object();
-  for (const char* field : kSpecFields) {
+  for (const std::string& field : spec_fields) {
     if (json.contains(field)) suite.spec[field] = json[field];
   }
   suite.spec["problems"] = nlohmann::json::array();
@@ -92,10 +129,9 @@ Suite SuiteFromJson(const nlohmann::json& json, const std::string& source) {
     const std::string where = fmt::format("problems[{}].", i);
     if (!entry.is_object()) Fail(source, fmt::format("problems[{}]", i), "must be an object");
     for (const auto& [key, value] : entry.items()) {
-      if (std::find(std::begin(kInstanceFields), std::end(kInstanceFields), key) ==
-          std::end(kInstanceFields))
+      if (!Contains(instance_fields, key))
         Fail(source, where + key,
-             fmt::format("unknown field; valid fields: {}", fmt::join(kInstanceFields, ", ")));
+             fmt::format("unknown field; valid fields: {}", fmt::join(instance_fields, ", ")));
     }
     SuiteInstance instance;
     instance.label = RequireString(entry, "label", source, where);

@@ -288,7 +288,7 @@ void RegisterMaze(ProblemRegistry& registry) {
   registry.Add(MakeEntry<Problem, Maze3dOptions>(
       "maze3d",
       "3D joint-space domain [-50, 50]^3 deg with tens of random boxes (seeded): from (-45, -45, "
-      "-45) to (40, 40, 40) deg, n = 3 (issue 18: the maze of Section 4.3 in 3D)",
+      "-45) to (40, 40, 40) deg, n = 3 (the maze of Section 4.3 in 3D)",
       &MazeProblem<3>::Create));
 }
 

@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "trajbench/core/error.h"
+#include "trajbench/harness/catalogue.h"
 #include "trajbench/harness/runner.h"
 #include "trajbench/harness/spec.h"
 #include "trajbench/problems/export.h"
@@ -322,30 +323,22 @@ py::dict RunToFolder(const std::string& spec_text, const std::string& source,
   return result;
 }
 
+// The catalogue (trajbench/harness/catalogue.h) keyed by name, and each entry's options by name.
 template <typename Product>
 py::dict DescribeRegistry(const Registry<Product>& registry) {
   py::dict out;
-  for (const auto& entry : registry.entries()) {
-    nlohmann::json defaults;
-    try {
-      defaults = entry.resolve_options(nlohmann::json::object());
-    } catch (const InputError&) {  // an option without a usable default (external.command)
-    }
+  for (const nlohmann::json& entry : CatalogueJson(registry)) {
     nlohmann::json options = nlohmann::json::object();
-    for (const OptionInfo& option : entry.describe_options()) {
-      // An option whose entry cannot resolve without a value (external.command): its default
-      // as its text reads, as JSON where it is a number.
-      nlohmann::json fallback = nlohmann::json::parse(option.value, nullptr, false);
-      if (fallback.is_discarded() || !fallback.is_number()) fallback = option.value;
-      options[option.name] = {
-          {"type", option.type},
-          {"default", defaults.contains(option.name) ? defaults[option.name] : fallback},
-          {"description", option.description},
-          {"rule", option.rule},
+    for (const nlohmann::json& option : entry["options"]) {
+      options[option["name"].get<std::string>()] = {
+          {"type", option["type"]},
+          {"default", option["default"]},
+          {"description", option["description"]},
+          {"rule", option["rule"]},
       };
     }
-    out[py::str(entry.name)] =
-        JsonToPython({{"description", entry.description}, {"options", options}});
+    out[py::str(entry["name"].get<std::string>())] =
+        JsonToPython({{"description", entry["description"]}, {"options", options}});
   }
   return out;
 }

@@ -16,7 +16,21 @@ expect 0 "^random" -- list algorithms
 expect 0 "batch \(int, default 100\)" -- list algorithms
 expect 0 "^sphere" -- list problems
 expect 2 "unknown command 'fly'; valid commands: compare, eval, export, export-ioh, list, merge, reference, report, reproduce, robot, run" -- fly
-expect 2 "robots not in \{problems,algorithms,suites\}" -- list robots
+expect 2 "robots not in \{problems,algorithms,suites,spec-fields\}" -- list robots
+# The machine-readable listings the reference pages are generated from (scripts/gen_reference.py).
+expect 0 '"name": "alpha",' -- list algorithms --json
+expect 0 '"default": 0.7,' -- list algorithms --json
+expect 0 '"name": "delta2d",' -- list problems --json
+expect 0 '"path": "algorithms\[i\]\.per_problem\.<label>"' -- list spec-fields --json
+expect 0 '"name": "instances_hash",' -- list spec-fields --json
+expect 0 "^    --  trials \(integer, default 1\): must be >= 1" -- list spec-fields
+expect 2 "list suites --json: not available" -- list suites --json
+for what in problems algorithms spec-fields; do
+  if ! "$bin" list $what --json | /usr/bin/python3 -c 'import json, sys; json.load(sys.stdin)'; then
+    echo "FAIL: list $what --json is not one JSON document"
+    failures=$((failures + 1))
+  fi
+done
 out=$scratch/out
 # trajbench reference (issue #10): bad input is refused with exit 2.
 expect 2 "'sphere' is not a trajectory task" -- reference sphere --quiet

@@ -1,10 +1,16 @@
 #include "trajbench/harness/spec.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "tests/support/test_support.h"
 #include "trajbench/core/error.h"
@@ -208,6 +214,76 @@ TEST(Spec, ParsesCommandLineEntries) {
   EXPECT_EQ(problem.options["dimension"], "3");
   EXPECT_EQ(ParseAlgorithmArgument("random").name, "random");
   EXPECT_THROW(ParseAlgorithmArgument(":batch=3"), InputError);
+}
+
+// The field table (SpecObjects) is what the parser accepts: a spec with every listed field of
+// every object is read, and an unknown field's refusal lists exactly the table's names.
+TEST(Spec, TheFieldTableIsWhatTheParserAccepts) {
+  std::map<std::string, std::vector<std::string>> names;
+  for (const SpecObject& object : SpecObjects()) {
+    for (const SpecField& field : object.fields) {
+      names[object.path].push_back(field.name);
+      EXPECT_FALSE(field.type.empty()) << object.path << "." << field.name;
+      EXPECT_FALSE(field.fallback.empty()) << object.path << "." << field.name;
+      EXPECT_FALSE(field.meaning.empty()) << object.path << "." << field.name;
+    }
+  }
+  EXPECT_EQ(names["(top level)"],
+            (std::vector<std::string>{"name", "seed", "trials", "budget", "budget_from", "threads",
+                                      "problems", "algorithms"}));
+  EXPECT_EQ(names["staged"], (std::vector<std::string>{"stages", "shrink"}));
+  const nlohmann::json every = nlohmann::json::parse(R"({
+    "name": "all", "seed": 3, "trials": 2, "budget": 100, "budget_from": "rs", "threads": 1,
+    "problems": [{"name": "sphere", "label": "s", "options": {"dimension": 2}, "budget": 50}],
+    "algorithms": [{"name": "random", "label": "rs", "options": {}, "staged": {"stages": 2,
+                    "shrink": 10}, "per_problem": {"s": {"options": {"batch": 5},
+                    "staged": {"stages": 1}}}}]})");
+  const auto keys = [](const nlohmann::json& object) {
+    std::vector<std::string> list;
+    for (const auto& [key, value] : object.items()) list.push_back(key);
+    std::sort(list.begin(), list.end());
+    return list;
+  };
+  const auto sorted = [](std::vector<std::string> list) {
+    std::sort(list.begin(), list.end());
+    return list;
+  };
+  EXPECT_EQ(keys(every), sorted(names["(top level)"]));
+  EXPECT_EQ(keys(every["problems"][0]), sorted(names["problems[i]"]));
+  EXPECT_EQ(keys(every["algorithms"][0]), sorted(names["algorithms[i]"]));
+  EXPECT_EQ(keys(every["algorithms"][0]["per_problem"]["s"]),
+            sorted(names["algorithms[i].per_problem.<label>"]));
+  EXPECT_EQ(keys(every["algorithms"][0]["staged"]), sorted(names["staged"]));
+  ExperimentSpec spec = SpecFromJson(every, "all.json");
+  spec.Resolve(Registries::Builtin());
+  EXPECT_EQ(spec.algorithms[0].StagedFor("s"), (nlohmann::json{{"stages", 1}, {"shrink", 100.0}}));
+  for (const char* path : {"problems[i]", "algorithms[i]"}) {
+    nlohmann::json json = every;
+    const char* list = std::string(path) == "problems[i]" ? "problems" : "algorithms";
+    json[list][0]["bogus"] = 1;
+    std::string valid;
+    for (const std::string& name : sorted(names[path])) valid += (valid.empty() ? "" : ", ") + name;
+    EXPECT_EQ(ErrorOf([&] { SpecFromJson(json, "all.json"); }),
+              fmt::format("all.json: {}[0].bogus: unknown field; valid fields: {}", list, valid));
+  }
+}
+
+// The table's defaults are ExperimentSpec's and StagedOptions' own.
+TEST(Spec, TheFieldTableGivesTheDefaultsOfTheCode) {
+  std::map<std::string, std::string> fallback;
+  for (const SpecObject& object : SpecObjects()) {
+    for (const SpecField& field : object.fields)
+      fallback[object.path + "." + field.name] = field.fallback;
+  }
+  const ExperimentSpec defaults;
+  EXPECT_EQ(fallback["(top level).trials"], std::to_string(defaults.trials));
+  EXPECT_EQ(fallback["(top level).budget"], std::to_string(defaults.budget));
+  EXPECT_EQ(fallback["(top level).seed"], std::to_string(defaults.seed));
+  EXPECT_EQ(fallback["(top level).name"], "\"experiment\"");
+  EXPECT_EQ(fallback["(top level).problems"], "required");
+  EXPECT_EQ(fallback["staged.stages"], "4");
+  EXPECT_EQ(fallback["staged.shrink"], "100");
+  EXPECT_THROW(SpecFieldNames("nowhere"), std::logic_error);
 }
 
 }  // namespace

@@ -2,8 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "trajbench/core/error.h"
 #include "trajbench/core/json.h"
@@ -228,6 +232,34 @@ INSTANTIATE_TEST_SUITE_P(TrajbenchV1, SuiteInstanceTest, ::testing::Range(0, 24)
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return label;
                          });
+
+// The suite's field table (SuiteObjects) is what SuiteFromJson accepts: the embedded suite's
+// fields are among it, and a refusal lists exactly the table's names with the spec's.
+TEST(Suite, TheFieldTableIsWhatTheParserAccepts) {
+  std::map<std::string, std::vector<std::string>> names;
+  for (const SpecObject& object : SuiteObjects()) {
+    for (const SpecField& field : object.fields) names[object.path].push_back(field.name);
+  }
+  EXPECT_EQ(names["problems[i]"],
+            (std::vector<std::string>{"label", "name", "options", "why", "awaiting_reference"}));
+  nlohmann::json json = SuiteJson();
+  json["problems"][2]["family"] = "x";
+  EXPECT_EQ(ErrorOf(json),
+            "s.json: problems[2].family: unknown field; valid fields: label, "
+            "name, options, why, awaiting_reference");
+  std::vector<std::string> top = names["(top level)"];
+  for (const std::string& field : SpecFieldNames("(top level)")) top.push_back(field);
+  std::sort(top.begin(), top.end());
+  std::string valid;
+  for (const std::string& name : top) valid += (valid.empty() ? "" : ", ") + name;
+  json = SuiteJson();
+  json["trails"] = 3;
+  EXPECT_EQ(ErrorOf(json), "s.json: trails: unknown field; valid fields: " + valid);
+  const nlohmann::json embedded = SuiteJson();
+  for (const auto& [key, value] : embedded.items()) {
+    EXPECT_NE(std::find(top.begin(), top.end(), key), top.end()) << key;
+  }
+}
 
 }  // namespace
 }  // namespace trajbench

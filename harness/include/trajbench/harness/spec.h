@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "trajbench/harness/registries.h"
@@ -83,6 +84,28 @@ nlohmann::json ToJson(const ExperimentSpec& spec);
 // The hash of what decides a resolved spec's results (everything but `threads` and `name`),
 // as 16 hex digits. A resumed run must match it.
 std::string SpecHash(const ExperimentSpec& spec);
+
+// One field of a JSON object in a spec file. SpecFromJson accepts exactly the fields listed
+// here for each object (any other is refused with the list), and `trajbench list spec-fields`
+// prints this table for the reference, so the parser and the documentation have one owner.
+struct SpecField {
+  std::string name;
+  std::string type;  // as written in JSON: "integer", "string", "object", "list"
+  std::string rule;  // the constraint the parser checks ("must be >= 1"), or empty
+  // The value when the field is absent: JSON ("\"experiment\"", "1", "{}"), or words when it is
+  // no fixed value ("the name"), or "required".
+  std::string fallback;
+  std::string meaning;  // one line
+};
+struct SpecObject {
+  std::string path;     // where the object stands in the file: "(top level)", "problems[i]", ...
+  std::string meaning;  // one line
+  std::vector<SpecField> fields;
+};
+// The spec file's objects, the top level first; the defaults are ExperimentSpec's own.
+const std::vector<SpecObject>& SpecObjects();
+// The names of the fields of the object at `path` of SpecObjects (logic_error when none is).
+std::vector<std::string> SpecFieldNames(std::string_view path);
 
 // "name" or "name:key=value,key=value" as given on the command line.
 ProblemSpec ParseProblemArgument(const std::string& text);

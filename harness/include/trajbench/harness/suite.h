@@ -49,6 +49,11 @@ struct Suite {
   ExperimentSpec Spec(const std::string& scale) const;
 };
 
+// The fields a suite file has beyond a spec's (SpecObjects): its top level's own, and its
+// problems' (the instances). SuiteFromJson accepts exactly these, and `trajbench list
+// spec-fields` prints them.
+const std::vector<SpecObject>& SuiteObjects();
+
 // The hash of the instances' labels, names and options, in order (16 hex digits).
 std::string InstancesHash(const std::vector<SuiteInstance>& instances);
 
