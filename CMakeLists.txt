@@ -45,8 +45,8 @@ find_package(NLopt 2.7 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math distributions
 find_package(Pagmo 2.18 REQUIRED)  # the pagmo2 peers (algorithms/src/pagmo_*.cc)
-# `mpirun -np N trajbench run` (issue #13; harness/src/mpi_runner.cc). On when an MPI is found
-# (Debian: libopenmpi-dev); OFF builds without any MPI header or library.
+# `mpirun -np N trajbench run` (harness/src/mpi_runner.cc, the library trajbench::mpi). On when
+# an MPI is found (Debian: libopenmpi-dev); OFF builds without any MPI header or library.
 find_package(MPI QUIET COMPONENTS CXX)  # the C API, called from C++
 option(TRAJBENCH_MPI "Run experiments across MPI ranks (mpirun); on when MPI is found" ${MPI_CXX_FOUND})
 if(TRAJBENCH_MPI AND NOT MPI_CXX_FOUND)
@@ -104,6 +104,8 @@ endif()
 # The exported package: find_package(trajbench) gives trajbench::core, ::problems, ...
 include(CMakePackageConfigHelpers)
 install(EXPORT trajbenchTargets NAMESPACE trajbench::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trajbench)
+install(EXPORT trajbenchMpiTargets NAMESPACE trajbench::  # trajbench::mpi, on request
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trajbench)
 if(TRAJBENCH_BUILD_TESTS)  # the conformance kit, trajbench::testing
   install(EXPORT trajbenchTestingTargets NAMESPACE trajbench::

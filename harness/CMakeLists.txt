@@ -9,19 +9,26 @@ trajbench_embed_text(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/paper_specs.cc NAMESPACE
 trajbench_embed_text(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/suite_specs.cc NAMESPACE trajbench::detail
   ENTRIES kSuiteTrajbenchV1Json ${experiments}/suites/trajbench-v1.json)
 
-if(TRAJBENCH_MPI)
-  set(mpi_source src/mpi_runner.cc)  # the one file with <mpi.h>
-else()
-  set(mpi_source src/mpi_none.cc)
-endif()
 trajbench_library(harness
-  SOURCES src/catalogue.cc src/merge.cc ${mpi_source} src/paper.cc src/progress.cc src/registries.cc src/runner.cc
-          src/shard.cc src/spec.cc src/suite.cc src/task_export.cc ${CMAKE_CURRENT_BINARY_DIR}/paper_specs.cc
-          ${CMAKE_CURRENT_BINARY_DIR}/suite_specs.cc
+  SOURCES src/catalogue.cc src/merge.cc src/mpi.cc src/paper.cc src/progress.cc src/registries.cc
+          src/runner.cc src/shard.cc src/spec.cc src/suite.cc src/task_export.cc
+          ${CMAKE_CURRENT_BINARY_DIR}/paper_specs.cc ${CMAKE_CURRENT_BINARY_DIR}/suite_specs.cc
   DEPENDS trajbench::core trajbench::problems trajbench::algorithms trajbench::results Threads::Threads)
+
+# trajbench::mpi: EnableMpi() (trajbench/harness/mpi.h) and the MPI runner behind it, the one
+# library that links MPI, so that a consumer of trajbench::harness or ::cli needs no MPI. Its
+# own export set, loaded by find_package(trajbench COMPONENTS mpi), which alone finds MPI.
 if(TRAJBENCH_MPI)
-  target_link_libraries(trajbench_harness PRIVATE MPI::MPI_CXX)
+  add_library(trajbench_mpi STATIC src/mpi_runner.cc)  # the one file with <mpi.h>
+  target_link_libraries(trajbench_mpi PUBLIC trajbench::harness PRIVATE MPI::MPI_CXX)
+else()
+  add_library(trajbench_mpi STATIC src/mpi_off.cc)
+  target_link_libraries(trajbench_mpi PUBLIC trajbench::harness)
 endif()
+add_library(trajbench::mpi ALIAS trajbench_mpi)
+set_target_properties(trajbench_mpi PROPERTIES EXPORT_NAME mpi POSITION_INDEPENDENT_CODE ON)
+trajbench_warnings(trajbench_mpi)
+install(TARGETS trajbench_mpi EXPORT trajbenchMpiTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES ${experiments}/paper.json ${experiments}/paper-quick.json
               ${experiments}/pagmo-peers.json
         DESTINATION ${CMAKE_INSTALL_DATADIR}/trajbench/experiments)

@@ -1,4 +1,5 @@
-// The MPI path of `run`: the one file that includes <mpi.h> (harness/detail/mpi.h has the contract).
+// The MPI path of `run`: the one file that includes <mpi.h> (harness/detail/mpi.h has the
+// contract), the library trajbench::mpi; EnableMpi() installs it.
 //
 // Protocol, on MPI_COMM_WORLD: a worker sends a Reply (tag kReplyTag: a ReplyHeader, then the
 // payload's bytes) to rank 0, first with task.problem = -1 (ready), then one per task; rank 0
@@ -18,6 +19,7 @@
 
 #include "trajbench/core/error.h"
 #include "trajbench/harness/detail/mpi.h"
+#include "trajbench/harness/mpi.h"
 
 namespace trajbench::mpi {
 namespace {
@@ -76,35 +78,27 @@ std::exception_ptr ErrorOf(int status, const std::string& message) {
   }
 }
 
-}  // namespace
-
-bool Built() { return true; }
-
-Session::Session() {
+bool Start() {
   int already = 0;
   MPI_Initialized(&already);
-  if (already || !Launched()) return;
+  if (already || !Launched()) return false;
   Check(MPI_Init(nullptr, nullptr), "MPI_Init");
   g_initialised = true;
   MPI_Comm_rank(MPI_COMM_WORLD, &g_rank);
   MPI_Comm_size(MPI_COMM_WORLD, &g_size);
+  return true;
 }
 
-Session::~Session() {
+void Finish() {
   if (!g_initialised) return;
   g_initialised = false;
   MPI_Finalize();
 }
 
-bool Active() { return g_initialised && g_size > 1; }
-int Rank() { return Active() ? g_rank : 0; }
-int Size() { return Active() ? g_size : 1; }
+int Rank() { return g_rank; }
+int Size() { return g_size; }
 
 void Agree(std::exception_ptr local) {
-  if (!Active()) {
-    if (local) std::rethrow_exception(local);
-    return;
-  }
   int status = TaskReply::kDone;
   std::string message;
   if (local) {
@@ -149,7 +143,6 @@ void Agree(std::exception_ptr local) {
 }
 
 std::string Broadcast(const std::string& text) {
-  if (!Active()) return text;
   std::int64_t size = static_cast<std::int64_t>(text.size());
   Check(MPI_Bcast(&size, 1, MPI_INT64_T, 0, MPI_COMM_WORLD), "MPI_Bcast");
   std::string result = g_rank == 0 ? text : std::string(static_cast<std::size_t>(size), '\0');
@@ -259,4 +252,13 @@ void Serve(const std::function<TaskReply(const WireTask&)>& run) {
   }
 }
 
+constexpr Backend kMpiBackend{Start, Finish, Rank, Size, Agree, Broadcast, Schedule, Serve};
+
+}  // namespace
 }  // namespace trajbench::mpi
+
+namespace trajbench {
+
+void EnableMpi() { mpi::SetBackend(&mpi::kMpiBackend); }
+
+}  // namespace trajbench

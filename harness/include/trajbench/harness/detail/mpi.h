@@ -1,8 +1,10 @@
 #pragma once
 
-// The MPI path of `run` (issue #13) behind a narrow interface. Only harness/src/mpi_runner.cc
-// includes <mpi.h>; a build without MPI (TRAJBENCH_MPI=OFF) compiles harness/src/mpi_none.cc
-// instead, where nothing is ever launched. The runner (runner.cc) is the only caller.
+// The MPI path of `run` behind a narrow interface. Only harness/src/mpi_runner.cc includes
+// <mpi.h>; it is the library trajbench::mpi, which a program installs with EnableMpi()
+// (trajbench/harness/mpi.h), so that trajbench::harness and trajbench::cli need no MPI. These
+// functions (harness/src/mpi.cc) dispatch to the installed Backend; without one nothing is
+// ever launched. The runner (runner.cc) and `run` (cli/src/run.cc) are the only callers.
 
 #include <atomic>
 #include <cstdint>
@@ -13,13 +15,15 @@
 
 namespace trajbench::mpi {
 
-// Whether this build has MPI.
+// Whether this program has MPI (a Backend is installed).
 bool Built();
 
-// Initialises MPI when the build has it and the environment says an MPI launcher started this
-// process (mpirun sets OMPI_COMM_WORLD_SIZE, srun and others PMI_SIZE / PMIX_RANK); otherwise
-// does nothing, so a plain `trajbench run` never touches MPI. Finalizes when destroyed. Every
-// rank must hold one for as long as it runs.
+// Initialises MPI when the program has it and the environment says an MPI launcher started
+// this process (mpirun sets OMPI_COMM_WORLD_SIZE, srun and others PMI_SIZE / PMIX_RANK);
+// otherwise does nothing, so a plain `trajbench run` never touches MPI. Finalizes when
+// destroyed. Every rank must hold one for as long as it runs. A program without MPI that a
+// launcher started as one of several ranks throws InputError: each rank would run every trial
+// into the same folder.
 class Session {
  public:
   Session();
@@ -96,5 +100,24 @@ bool Schedule(const std::vector<WireTask>& tasks, const std::atomic<bool>* stop,
 // A worker: asks rank 0 for tasks and runs each with `run` (which catches its own errors
 // into the reply), until rank 0 says to end.
 void Serve(const std::function<TaskReply(const WireTask&)>& run);
+
+// What trajbench::mpi provides (harness/src/mpi_runner.cc). `start` initialises MPI when a
+// launcher started the process and returns whether it did (then `finish` finalizes it);
+// the others are called only while started with more than one rank, and do what the
+// functions above of the same name say.
+struct Backend {
+  bool (*start)();
+  void (*finish)();
+  int (*rank)();
+  int (*size)();
+  void (*agree)(std::exception_ptr local);
+  std::string (*broadcast)(const std::string& text);
+  bool (*schedule)(const std::vector<WireTask>& tasks, const std::atomic<bool>* stop,
+                   const std::function<void(const WireTask&, const TaskReply&)>& on_reply,
+                   const std::function<void(int busy, int workers)>& on_busy, ScheduleStats* stats);
+  void (*serve)(const std::function<TaskReply(const WireTask&)>& run);
+};
+// Installs `backend` (static storage) for the Sessions to come.
+void SetBackend(const Backend* backend);
 
 }  // namespace trajbench::mpi
