@@ -44,15 +44,25 @@ foreach(file ${python_sources})
                              ${CMAKE_CURRENT_SOURCE_DIR}/trajbench/${file} ${package_dir}/${file})
 endforeach()
 
-# cmake --install --component python puts the package into the interpreter's site-packages (platlib), or under
-# TRAJBENCH_PYTHON_INSTALL_DIR when given (relative to the install prefix).
-if(NOT TRAJBENCH_PYTHON_INSTALL_DIR)
-  execute_process(COMMAND ${Python_EXECUTABLE} -c
-                          "import sysconfig; print(sysconfig.get_path('platlib'))"
-                  OUTPUT_VARIABLE platlib OUTPUT_STRIP_TRAILING_WHITESPACE)
-  set(TRAJBENCH_PYTHON_INSTALL_DIR ${platlib} CACHE PATH
-      "where cmake --install puts the trajbench Python package")
+# cmake --install --component python puts the package under the install prefix, at the path
+# the interpreter's own scheme gives for a prefix: lib/python3.X/dist-packages for Debian's
+# python (on its sys.path for the prefixes /usr/local, the default, and /usr), else
+# lib/python3.X/site-packages; or at TRAJBENCH_PYTHON_INSTALL_DIR when given (relative to the
+# prefix; an absolute path is taken as it is). STRING, not PATH: CMake would make a relative
+# PATH given with -D absolute, against the folder it was run from.
+execute_process(
+  COMMAND ${Python_EXECUTABLE} -c
+          "import os.path as p, sysconfig as s; d = p.relpath(s.get_path('platlib', 'posix_prefix', vars={'platbase': '/', 'base': '/'}), '/'); print(p.join(p.dirname(d), 'dist-packages') if p.basename(s.get_path('platlib')) == 'dist-packages' else d)"
+  OUTPUT_VARIABLE prefix_platlib OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+# A tree configured before the package went under the prefix cached the interpreter's absolute
+# site-packages; that value is replaced (a user's own absolute choice is kept).
+execute_process(COMMAND ${Python_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+                OUTPUT_VARIABLE system_platlib OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(TRAJBENCH_PYTHON_INSTALL_DIR STREQUAL system_platlib)
+  unset(TRAJBENCH_PYTHON_INSTALL_DIR CACHE)
 endif()
+set(TRAJBENCH_PYTHON_INSTALL_DIR ${prefix_platlib} CACHE STRING
+    "where cmake --install --component python puts the trajbench package, relative to the prefix")
 install(TARGETS trajbench_python LIBRARY DESTINATION ${TRAJBENCH_PYTHON_INSTALL_DIR}/trajbench
         COMPONENT python EXCLUDE_FROM_ALL)
 install(FILES trajbench/__init__.py DESTINATION ${TRAJBENCH_PYTHON_INSTALL_DIR}/trajbench

@@ -161,6 +161,16 @@ if(TRAJBENCH_TEST_INSTALL)
                        "TRAJBENCH_EXAMPLE_LAUNCHER=${TRAJBENCH_COMPILER_CACHE}")
 endif()
 
+# cmake --install --component python --prefix P: every file under P, and importable from there
+# (tests/install/python_install_test.sh).
+if(TRAJBENCH_TEST_INSTALL AND TRAJBENCH_PYTHON_ENABLED)
+  add_test(NAME install_python
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/python_install_test.sh
+                   ${PROJECT_BINARY_DIR} ${CMAKE_COMMAND} ${TRAJBENCH_PYTHON_EXECUTABLE}
+                   ${TRAJBENCH_PYTHON_INSTALL_DIR})
+  set_tests_properties(install_python PROPERTIES TIMEOUT 120)
+endif()
+
 # scripts/compare_benchmarks.py on synthetic Google Benchmark JSON files.
 if(TRAJBENCH_PLAIN_TREE)
   add_test(NAME compare_benchmarks
