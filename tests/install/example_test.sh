@@ -23,7 +23,7 @@ fi
 "${CXX:-c++}" -std=c++20 -fsyntax-only -fopenmp -I"$scratch/prefix/include" -I/usr/include/eigen3 \
   "$scratch/all_headers.cc"
 step "the package's targets need no MPI (only trajbench::mpi, on request, does)"
-if grep -l MPI $(find "$scratch/prefix" -name 'trajbenchTargets*.cmake'); then
+if grep -lE '\bMPI\b|libmpi' $(find "$scratch/prefix" -name 'trajbenchTargets*.cmake'); then
   echo "FAIL: the targets above name MPI"; exit 1
 fi
 step "configure and build the example against the install"
