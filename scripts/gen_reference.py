@@ -54,9 +54,14 @@ def generated_note(source):
             " (scripts/gen_reference.py); do not edit this page by hand.")
 
 
+def prose(text):
+    """The program's words as Markdown text: `<label>` is no HTML tag, `*` no emphasis."""
+    return str(text).replace("&", "&amp;").replace("<", "&lt;").replace("*", "\\*")
+
+
 def cell(text):
     """A Markdown table cell: one line, `|` escaped."""
-    return str(text).replace("\n", " ").replace("|", "\\|")
+    return prose(text).replace("\n", " ").replace("|", "\\|")
 
 
 def code(text):
@@ -134,7 +139,7 @@ def catalogue_page(trajbench, kind):
                    f"{len(entry['options'])} |")
     out.append("")
     for entry in entries:
-        out += [f"## {entry['name']}", "", entry["description"], ""]
+        out += [f"## {entry['name']}", "", prose(entry["description"]), ""]
         if not entry["options"]:
             out += ["No options.", ""]
             continue
@@ -159,7 +164,8 @@ def spec_page(trajbench):
     def objects(title, items):
         out.extend([f"## {title}", ""])
         for item in items:
-            out.extend([f"### {item['path']}", "", item["meaning"][0].upper() + item["meaning"][1:] + ".", ""])
+            meaning = item["meaning"][0].upper() + item["meaning"][1:] + "."
+            out.extend([f"### {prose(item['path'])}", "", prose(meaning), ""])
             out.append("| field | type | default | rule | meaning |")
             out.append("| --- | --- | --- | --- | --- |")
             for field in item["fields"]:
