@@ -34,7 +34,9 @@ add_executable(trajbench_tests
   algorithms/pso_test.cc
   algorithms/random_search_test.cc
   algorithms/staged_test.cc
+  harness/catalogue_test.cc
   harness/merge_test.cc
+  harness/mpi_test.cc
   harness/progress_test.cc
   harness/runner_test.cc
   harness/shard_test.cc
@@ -128,6 +130,16 @@ add_test(NAME anytime_numpy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results/any
                                     ${PROJECT_SOURCE_DIR})
 set_tests_properties(anytime_numpy PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
+# The generated reference pages (docs/reference/: cli.md, problems.md, algorithms.md, spec.md)
+# against what this tree's trajbench prints now: fails naming each stale page and the command
+# that refreshes them (make reference-docs). A few runs of the program, so seconds.
+if(TRAJBENCH_PLAIN_TREE)
+  add_test(NAME docs.reference_is_current
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/gen_reference.py
+                   --trajbench $<TARGET_FILE:trajbench> --check ${PROJECT_SOURCE_DIR}/docs/reference)
+  set_tests_properties(docs.reference_is_current PROPERTIES TIMEOUT 60)
+endif()
+
 # The guide's "Adding an algorithm" shows examples/my-algorithm's files verbatim
 # (tests/install/readme_sync.py).
 if(TRAJBENCH_PLAIN_TREE)
@@ -163,6 +175,16 @@ if(TRAJBENCH_TEST_INSTALL)
                    ${PROJECT_SOURCE_DIR}/scripts/find_python.sh)
   set_tests_properties(install_example PROPERTIES TIMEOUT 900 RUN_SERIAL ON ENVIRONMENT
                        "TRAJBENCH_EXAMPLE_LAUNCHER=${TRAJBENCH_COMPILER_CACHE}")
+endif()
+
+# cmake --install --component python --prefix P: every file under P, and importable from there
+# (tests/install/python_install_test.sh).
+if(TRAJBENCH_TEST_INSTALL AND TRAJBENCH_PYTHON_ENABLED)
+  add_test(NAME install_python
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/python_install_test.sh
+                   ${PROJECT_BINARY_DIR} ${CMAKE_COMMAND} ${TRAJBENCH_PYTHON_EXECUTABLE}
+                   ${TRAJBENCH_PYTHON_INSTALL_DIR})
+  set_tests_properties(install_python PROPERTIES TIMEOUT 120)
 endif()
 
 # scripts/compare_benchmarks.py on synthetic Google Benchmark JSON files.
