@@ -3,14 +3,17 @@ console or python either runs here or is preceded by a line `<!-- not run: REASO
 with neither fails, so no example goes stale unseen.
 
 - sh, bash: the block runs in bash (-e) from the source tree; it must exit 0.
-- console: each line `$ COMMAND` runs in bash from the source tree, and the lines after it, up
+- console: each line `$ COMMAND` runs in bash in the page's working folder, and the lines after it, up
   to the next `$ `, are its expected output (a line `...` stands for any number of lines); a
   command must exit 0.
 - python: the block runs in the interpreter given, with the built package on PYTHONPATH.
 - A sh, bash or python block followed directly by a ```text block must print exactly that text.
 - A yaml or json block (the CI jobs, the specs) must parse (yaml: where PyYAML is installed).
 
-The built trajbench is first on PATH, and TMPDIR is a scratch folder, fresh for each page.
+Blocks run in a working folder fresh for each page, which links the source tree's top-level
+entries (so `experiments/...` and `build/...` resolve) but holds what the examples write (`-o r`
+never lands in the source tree). The built trajbench is first on PATH, and TMPDIR is a scratch
+folder, fresh for each page.
 usage: run_examples.py SOURCE_DIR [PAGE...] --bin DIR [--python PYTHON --python-path DIR]
 Prints one line per block and 'N passed, N failed, N skipped'; exit 1 when a block failed."""
 import argparse
@@ -124,7 +127,14 @@ def main():
     for page in pages:
         name = page.relative_to(source)
         with tempfile.TemporaryDirectory() as scratch:
-            env = dict(os.environ, TMPDIR=scratch,
+            work = pathlib.Path(scratch) / "work"
+            work.mkdir()
+            for entry in source.iterdir():
+                if entry.name not in ("out", ".git"):
+                    (work / entry.name).symlink_to(entry)
+            tmp = pathlib.Path(scratch) / "tmp"
+            tmp.mkdir()
+            env = dict(os.environ, TMPDIR=str(tmp),
                        PATH=f"{pathlib.Path(args.bin).resolve()}{os.pathsep}{os.environ['PATH']}")
             if args.python_path:
                 env["PYTHONPATH"] = args.python_path
@@ -143,7 +153,7 @@ def main():
                         if error:
                             problems.append(error)
                     elif language in ("sh", "bash"):
-                        code, out, err = run(["bash", "-e", "-c", body], env, source)
+                        code, out, err = run(["bash", "-e", "-c", body], env, work)
                         if code != 0:
                             problems.append(f"exit {code}: {err.strip()[-500:]}")
                         elif expected is not None and not matches(expected, out):
@@ -153,7 +163,7 @@ def main():
                             print(f"{where}: skipped: no Python package built")
                             skipped += 1
                             continue
-                        code, out, err = run([args.python, "-"], env, source, stdin=body)
+                        code, out, err = run([args.python, "-"], env, work, stdin=body)
                         if code != 0:
                             problems.append(f"exit {code}: {err.strip()[-500:]}")
                         elif expected is not None and not matches(expected, out):
@@ -163,7 +173,7 @@ def main():
                         if not steps:
                             problems.append("a console block without a '$ ' command line")
                         for command, want in steps:
-                            code, out, err = run(["bash", "-c", command], env, source)
+                            code, out, err = run(["bash", "-c", command], env, work)
                             if code != 0:
                                 problems.append(f"$ {command}: exit {code}: {err.strip()[-500:]}")
                                 break
