@@ -16,7 +16,7 @@ else()
 endif()
 trajbench_library(harness
   SOURCES src/merge.cc ${mpi_source} src/paper.cc src/progress.cc src/registries.cc src/runner.cc
-          src/shard.cc src/spec.cc src/suite.cc src/task_export.cc ${CMAKE_CURRENT_BINARY_DIR}/paper_specs.cc
+          src/shard.cc src/spec.cc src/suite.cc src/task_export.cc src/trial_process.cc ${CMAKE_CURRENT_BINARY_DIR}/paper_specs.cc
           ${CMAKE_CURRENT_BINARY_DIR}/suite_specs.cc
   DEPENDS trajbench::core trajbench::problems trajbench::algorithms trajbench::results Threads::Threads)
 if(TRAJBENCH_MPI)

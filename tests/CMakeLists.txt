@@ -89,7 +89,7 @@ gtest_discover_tests(trajbench_tests DISCOVERY_TIMEOUT 60)
 
 # Plugins for the loader's tests (tests/cli/plugins): one that works and one per refusal.
 include(${PROJECT_SOURCE_DIR}/cmake/TrajbenchPlugin.cmake)
-foreach(plugin good duplicate throws no_symbol other_version other_abi)
+foreach(plugin good duplicate throws no_symbol other_version other_abi misbehave)
   trajbench_add_plugin(test_plugin_${plugin} SOURCES cli/plugins/${plugin}.cc)
   set_target_properties(test_plugin_${plugin} PROPERTIES LIBRARY_OUTPUT_DIRECTORY
                                                          ${CMAKE_CURRENT_BINARY_DIR}/plugins)
@@ -115,6 +115,12 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TA
 # --plugin through the command line: refusals, the manifest, --resume, report, compare.
 add_test(NAME cli_plugins COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/plugin_test.sh
                                   $<TARGET_FILE:trajbench> ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+
+# Contained trials: a misbehaving plugin next to a healthy algorithm, interrupts, isolation's
+# results (tests/apps/contain_test.sh).
+add_test(NAME cli_contain COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/contain_test.sh
+                                  $<TARGET_FILE:trajbench> ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+set_tests_properties(cli_contain PROPERTIES TIMEOUT 300)
 
 # report --figures (tests/apps/figures_test.sh); skipped (77) without a matplotlib interpreter.
 add_test(NAME figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/figures_test.sh

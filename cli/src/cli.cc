@@ -14,12 +14,51 @@
 #include <new>
 #include <string_view>
 
+#include <unistd.h>
+
 #include "commands.h"
 #include "plugin_loader.h"
 #include "trajbench/core/error.h"
 #include "trajbench/core/version.h"
 
+extern char** environ;
+
 namespace trajbench {
+namespace {
+
+// The worker program of isolated trials: this program itself, by the kernel's name for it (the
+// path it was started by may be relative to another directory or found on PATH), with the same
+// plugins, and an environment without TRAJBENCH_PLUGINS (their paths are on its command line).
+IsolationControl IsolationFor(const Registries& builtin, const Registries& loaded,
+                              const std::vector<PluginRecord>& plugins) {
+  IsolationControl isolation;
+  std::error_code error;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    isolation.worker_command.push_back(self.string());
+    for (const auto& plugin : plugins) {
+      isolation.worker_command.push_back("--plugin");
+      isolation.worker_command.push_back(plugin.path);
+    }
+    isolation.worker_command.push_back("trial-worker");
+  }
+  for (char** entry = environ; entry && *entry; ++entry) {
+    if (!std::string_view(*entry).starts_with("TRAJBENCH_PLUGINS=")) {
+      isolation.worker_environment.emplace_back(*entry);
+    }
+  }
+  // What --isolate auto contains: everything the plugins added, and the external clients.
+  for (const auto& entry : loaded.algorithms.entries()) {
+    if (!builtin.algorithms.Find(entry.name)) isolation.contained_algorithms.insert(entry.name);
+  }
+  for (const auto& entry : loaded.problems.entries()) {
+    if (!builtin.problems.Find(entry.name)) isolation.contained_problems.insert(entry.name);
+  }
+  isolation.contained_algorithms.insert("external");
+  return isolation;
+}
+
+}  // namespace
 
 int RunCli(int argc, char** argv, const Registries& given) {
   // Plugins are loaded, and their errors reported, before any command is parsed or run.
@@ -59,10 +98,14 @@ int RunCli(int argc, char** argv, const Registries& given) {
       cli::AddReportCommand(app, registries),
       cli::AddReproduceCommand(app, registries),
       cli::AddRobotCommand(app),
-      cli::AddRunCommand(app, registries, plugins),
+      cli::AddRunCommand(app, registries, plugins, IsolationFor(given, registries, plugins)),
+      cli::AddTrialWorkerCommand(app, registries),
   };
-  std::vector<std::string> names;
-  for (const auto& command : commands) names.push_back(command.app->get_name());
+  std::vector<std::string> names, shown_names;  // shown: all but the hidden trial-worker
+  for (const auto& command : commands) {
+    names.push_back(command.app->get_name());
+    if (!command.app->get_group().empty()) shown_names.push_back(command.app->get_name());
+  }
   // Up to the command only the main flags may stand, and the first word must be a command:
   // both are refused here, before CLI11, which would print the main help for
   // `nosuchcommand --help` and exit 0, and report a missing command for `--bogus`.
@@ -74,7 +117,7 @@ int RunCli(int argc, char** argv, const Registries& given) {
                          "--help, --version and --plugin PATH\n", argument);
     } else if (!argument.starts_with('-')) {
       fmt::print(stderr, "error: unknown command '{}'; valid commands: {}\n", argument,
-                 fmt::join(names, ", "));
+                 fmt::join(shown_names, ", "));
     } else {
       continue;
     }

@@ -26,8 +26,12 @@ struct Command {
 };
 
 Command AddListCommand(CLI::App& app, const Registries& registries);
+// `isolation` holds the worker program and what --isolate auto contains; the command sets the
+// mode and the time limit from its flags.
 Command AddRunCommand(CLI::App& app, const Registries& registries,
-                      const std::vector<PluginRecord>& plugins);
+                      const std::vector<PluginRecord>& plugins, const IsolationControl& isolation);
+// The hidden `trial-worker` command that serves isolated trials (ServeTrialWorker on fd 3).
+Command AddTrialWorkerCommand(CLI::App& app, const Registries& registries);
 Command AddReproduceCommand(CLI::App& app, const Registries& registries);
 Command AddCompareCommand(CLI::App& app);
 Command AddMergeCommand(CLI::App& app);

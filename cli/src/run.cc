@@ -97,8 +97,14 @@ Shard ParseShardFlag(const std::string& text) {
 
 }  // namespace
 
+Command AddTrialWorkerCommand(CLI::App& app, const Registries& registries) {
+  auto* command = app.add_subcommand("trial-worker", "serves isolated trials to a run (internal)");
+  command->group("");  // not in --help: started by `run` only
+  return {command, [&registries] { return ServeTrialWorker(registries, 3); }};
+}
+
 Command AddRunCommand(CLI::App& app, const Registries& registries,
-                      const std::vector<PluginRecord>& plugins) {
+                      const std::vector<PluginRecord>& plugins, const IsolationControl& isolation) {
   auto* command = app.add_subcommand(
       "run", "run problems x algorithms x trials into a result folder, then print a summary");
   auto flags = std::make_shared<SpecFlags>();
@@ -106,6 +112,8 @@ Command AddRunCommand(CLI::App& app, const Registries& registries,
   auto resume = std::make_shared<bool>(false);
   auto quiet = std::make_shared<bool>(false);
   auto shard = std::make_shared<std::string>();
+  auto isolate = std::make_shared<std::string>();
+  auto trial_timeout = std::make_shared<double>(0.0);
   flags->AddTo(command);
   command->add_option("-o,--output", *output, "result folder (created if missing)")->required();
   command->add_flag("--resume", *resume, "finish the trials missing from the result folder");
@@ -113,6 +121,13 @@ Command AddRunCommand(CLI::App& app, const Registries& registries,
   command->add_option("--shard", *shard,
                       "run only shard K of N (K/N, 0 <= K < N; 'auto': from Slurm's "
                       "SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT); merge the folders after");
+  command->add_option("--isolate", *isolate,
+                      "run trials in worker processes, so that a crash, hang or exit() fails "
+                      "only its trial: auto (plugins' and external's trials), always, never "
+                      "(default: the spec's, else auto)");
+  AddRealFlag(command, "--trial-timeout", *trial_timeout,
+              "wall-clock limit of one isolated trial in seconds (0: none; default: the spec's)",
+              0.0, false, 1e9);
   return {
       command, [=, &registries, &plugins] {
         // Under mpirun every rank runs this; rank 0 alone prints (the workers end quietly
@@ -125,8 +140,24 @@ Command AddRunCommand(CLI::App& app, const Registries& registries,
                            .plugins = plugins};
         std::exception_ptr error;
         try {
+          // The folder's path goes into JSON (reports, merges), which holds UTF-8 only.
+          if (!IsValidUtf8(*output)) {
+            throw InputError("-o: the result folder's path is not valid UTF-8; choose a path "
+                             "of UTF-8 characters");
+          }
           spec = flags->Build();
           if (!shard->empty()) control.shard = ParseShardFlag(*shard);
+          control.isolation = isolation;
+          control.isolation.mode = IsolationFromString(
+              !isolate->empty() ? *isolate : (spec.isolate.empty() ? "auto" : spec.isolate));
+          control.isolation.trial_timeout =
+              command->count("--trial-timeout") ? *trial_timeout : spec.trial_timeout;
+          if (control.isolation.mode == Isolation::kNever && control.isolation.trial_timeout > 0) {
+            throw InputError(fmt::format(
+                "--trial-timeout {}: a time limit needs isolated trials; it is refused with "
+                "--isolate never",
+                control.isolation.trial_timeout));
+          }
         } catch (...) {
           error = std::current_exception();
         }
@@ -152,16 +183,39 @@ Command AddRunCommand(CLI::App& app, const Registries& registries,
                      outcome.mpi_overhead_mean_ms, outcome.mpi_serialise_median_ms,
                      outcome.mpi_handle_median_ms);
         }
+        if (outcome.worker_starts > 0 && !*quiet) {
+          fmt::print(stderr,
+                     "isolation: {} trials in worker processes ({} started); overhead per "
+                     "trial: median {:.3f} ms, mean {:.3f} ms\n",
+                     outcome.isolated, outcome.worker_starts,
+                     outcome.isolation_overhead_median_ms, outcome.isolation_overhead_mean_ms);
+        }
         if (outcome.stopped) {
           fmt::print(stderr, "{}: {} of {} trials are in {}; run again with --resume to finish\n",
                      InterruptedReason(), outcome.already_done + outcome.finished, outcome.total,
                      *output);
           return InterruptedExitCode();
         }
+        if (outcome.total == 0) {
+          // A shard with no trial of its own (more shards than trials): a valid, empty folder
+          // that `merge` takes with the others.
+          fmt::print("0 trials in {} ({} has none of the spec's trials)\n", *output,
+                     control.shard ? fmt::format("shard {}/{}", control.shard->index,
+                                                 control.shard->count)
+                                   : std::string("this run"));
+          return control.stop->load() ? InterruptedExitCode() : 0;
+        }
         fmt::print("{}", FormatTerminalTable(BuildReport(LoadResultFolder(*output))));
         fmt::print("\n{} trials in {} ({} run now, {} already there{})\n", outcome.total, *output,
                    outcome.finished, outcome.already_done,
                    outcome.failed ? fmt::format(", {} failed", outcome.failed) : "");
+        // An interrupt during the summary: every trial is in the folder, but the process was
+        // asked to stop, and its exit code says so.
+        if (control.stop->load()) {
+          fmt::print(stderr, "{} during the summary; every trial is in {}\n",
+                     InterruptedReason(), *output);
+          return InterruptedExitCode();
+        }
         return outcome.failed ? 1 : 0;
       }};
 }

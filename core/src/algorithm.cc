@@ -45,6 +45,9 @@ RunResult Algorithm::Run(const Problem& problem, const RunSettings& settings, Rn
   } catch (const std::exception& error) {
     result.termination = Termination::kFailed;
     result.message = error.what();
+  } catch (...) {  // `throw 42`: still this trial's failure, not the end of the run
+    result.termination = Termination::kFailed;
+    result.message = "the algorithm threw an exception that is not a std::exception";
   }
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

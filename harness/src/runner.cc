@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
 #include <chrono>
 #include <cstring>
 #include <ctime>
@@ -25,6 +28,8 @@
 #include "trajbench/core/version.h"
 #include "trajbench/harness/detail/mpi.h"
 #include "trajbench/harness/detail/progress.h"
+#include "trajbench/core/detail/enum_names.h"
+#include "trial_process.h"
 #include "trajbench/problems/committed_reference.h"
 
 namespace trajbench {
@@ -144,9 +149,8 @@ std::vector<std::unique_ptr<Problem>> PrepareRun(ExperimentSpec& spec, const Reg
   return problems;
 }
 
-TrialRecord RunTrial(const ExperimentSpec& spec, const Problem& problem,
-                     const Registries& registries, const Task& task, int threads,
-                     const std::atomic<bool>* stop) {
+// A trial's record before it runs: its labels, options and seed.
+TrialRecord NewRecord(const ExperimentSpec& spec, const Task& task) {
   const ProblemSpec& p = spec.problems[task.problem];
   const AlgorithmSpec& a = spec.algorithms[task.algorithm];
   TrialRecord record;
@@ -159,13 +163,185 @@ TrialRecord RunTrial(const ExperimentSpec& spec, const Problem& problem,
     record.options["staged"] = staged;
   record.trial = task.trial;
   record.seed = DeriveSeed(spec.seed, p.label, a.label, static_cast<std::uint64_t>(task.trial));
+  return record;
+}
+
+TrialRecord RunTrial(const ExperimentSpec& spec, const Problem& problem,
+                     const Registries& registries, const Task& task, int threads,
+                     const std::atomic<bool>* stop) {
+  const ProblemSpec& p = spec.problems[task.problem];
+  TrialRecord record = NewRecord(spec, task);
   Rng rng(record.seed);
-  const auto algorithm = CreateAlgorithm(registries, a, p.label);
+  const auto algorithm = CreateAlgorithm(registries, spec.algorithms[task.algorithm], p.label);
   record.result =
       algorithm->Run(problem, {.budget = spec.BudgetFor(p), .threads = threads, .stop = stop}, rng);
   record.feasible =
       !record.result.best_point.empty() && problem.IsFeasible(record.result.best_point);
   return record;
+}
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// What the isolated trials of one run cost, gathered over its trial slots.
+struct IsolationStats {
+  std::mutex mutex;
+  int isolated = 0;
+  int worker_starts = 0;
+  std::vector<double> overhead_seconds;
+};
+
+// A message from a worker on one line: newlines inside it would end the line early.
+std::string OneLine(std::string text) {
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  return text;
+}
+
+// One trial slot's worker process, started on the first isolated trial and again after one
+// that died. The protocol, one line each way: the runner sends "spec HASH JSON" once, the
+// worker answers "ready"; then for each trial "trial P A T THREADS", answered by "begin" once
+// the problem is built and "record SECONDS JSON" at its end ("error MESSAGE" for a fault of
+// the worker itself, which ends the run).
+class IsolatedSlot {
+ public:
+  IsolatedSlot(const IsolationControl& control, const std::string& spec_line)
+      : control_(control), spec_line_(spec_line) {}
+
+  // The trial's record (failed with the reason when its process died or ran out of time), or
+  // nothing when `stop` ended it: an interrupted trial is never a result.
+  std::optional<TrialRecord> Run(const ExperimentSpec& spec, const Task& task, int threads,
+                                 const std::atomic<bool>* stop, IsolationStats& stats) {
+    using Status = detail::LineChannel::Status;
+    std::string line;
+    if (!process_) {
+      process_.emplace(control_.worker_command, control_.worker_environment);
+      {
+        std::lock_guard lock(stats.mutex);
+        ++stats.worker_starts;
+      }
+      const bool sent = process_->channel().Send(spec_line_);
+      const Status status = sent ? process_->channel().Receive(line, std::nullopt, stop)
+                                 : Status::kClosed;
+      if (status == Status::kStopped) {
+        process_.reset();
+        return std::nullopt;
+      }
+      if (status != Status::kLine || line != "ready") {
+        const std::string why = status == Status::kLine && line.starts_with("error ")
+                                    ? line.substr(6)
+                                    : "it " + process_->Reap();
+        process_.reset();
+        throw std::runtime_error(fmt::format("the trial worker ({}) did not start: {}",
+                                             fmt::join(control_.worker_command, " "), why));
+      }
+    }
+    {
+      std::lock_guard lock(stats.mutex);
+      ++stats.isolated;
+    }
+    detail::LineChannel& channel = process_->channel();
+    const auto sent = Clock::now();
+    auto began = sent;
+    const auto failed = [&](const std::string& reason) {
+      TrialRecord record = NewRecord(spec, task);
+      record.feasible = false;
+      record.result.termination = Termination::kFailed;
+      record.result.best_value = std::numeric_limits<double>::infinity();
+      record.result.wall_seconds = SecondsSince(began);
+      record.result.message = "isolated trial: " + reason;
+      return record;
+    };
+    Status status = Status::kClosed;
+    if (channel.Send(fmt::format("trial {} {} {} {}", task.problem, task.algorithm, task.trial,
+                                 threads))) {
+      status = channel.Receive(line, std::nullopt, stop);
+      if (status == Status::kLine && line == "begin") {
+        began = Clock::now();
+        std::optional<Clock::time_point> deadline;
+        if (control_.trial_timeout > 0) {
+          deadline = began + std::chrono::duration_cast<Clock::duration>(
+                                 std::chrono::duration<double>(control_.trial_timeout));
+        }
+        status = channel.Receive(line, deadline, stop);
+      }
+    }
+    switch (status) {
+      case Status::kStopped:
+        process_.reset();  // killed with its group at once
+        return std::nullopt;
+      case Status::kTimedOut: {
+        process_.reset();
+        return failed(fmt::format("the time limit of {} s was exceeded; its process was killed",
+                                  control_.trial_timeout));
+      }
+      case Status::kClosed: {
+        const std::string how = process_->Reap();
+        process_.reset();
+        return failed(fmt::format("its process {} before the trial ended", how));
+      }
+      case Status::kLine:
+        break;
+    }
+    if (line.starts_with("error ")) {
+      process_.reset();
+      throw std::runtime_error("trial worker: " + line.substr(6));
+    }
+    const auto space = line.find(' ', 7);
+    if (!line.starts_with("record ") || space == std::string::npos) {
+      process_.reset();
+      throw std::runtime_error(fmt::format("trial worker: unexpected reply \"{}\"",
+                                           line.substr(0, 80)));
+    }
+    const double trial_seconds = std::strtod(line.c_str() + 7, nullptr);
+    TrialRecord record =
+        TrialRecordFromJson(ParseJson(std::string_view(line).substr(space + 1), "a trial worker's record"));
+    std::lock_guard lock(stats.mutex);
+    stats.overhead_seconds.push_back(SecondsSince(sent) - trial_seconds);
+    return record;
+  }
+
+ private:
+  const IsolationControl& control_;
+  const std::string& spec_line_;
+  std::optional<detail::WorkerProcess> process_;
+};
+
+bool ShouldIsolate(const IsolationControl& control, const ExperimentSpec& spec, const Task& task) {
+  switch (control.mode) {
+    case Isolation::kAlways:
+      return true;
+    case Isolation::kNever:
+      return false;
+    case Isolation::kAuto:
+      return control.contained_algorithms.count(spec.algorithms[task.algorithm].name) > 0 ||
+             control.contained_problems.count(spec.problems[task.problem].name) > 0;
+  }
+  return false;
+}
+
+// A budget below an algorithm's own evaluation count (GWO's schedule, the GA's generations)
+// ends every run before its schedule does: GWO's `a` never decays to 0. Legitimate (an
+// anytime study), but rarely meant, so said once per algorithm and problem.
+void WarnOfCutSchedules(const ExperimentSpec& spec,
+                        const std::vector<std::unique_ptr<Problem>>& problems,
+                        const Registries& registries, std::FILE* out) {
+  for (const auto& algorithm : spec.algorithms) {
+    for (std::size_t p = 0; p < spec.problems.size(); ++p) {
+      const auto created = CreateAlgorithm(registries, algorithm, spec.problems[p].label);
+      const auto own = created->EvaluationsPerRun(problems[p]->dimension());
+      const std::int64_t budget = spec.BudgetFor(spec.problems[p]);
+      if (!own || *own <= budget) continue;
+      fmt::print(out,
+                 "warning: {} on {}: its schedule takes {} evaluations, the budget of {} ends it "
+                 "at {:.1f}% of that (set --budget {} or the algorithm's own counts to run it "
+                 "whole)\n",
+                 algorithm.label, spec.problems[p].label, *own, budget,
+                 100.0 * static_cast<double>(budget) / static_cast<double>(*own), *own);
+    }
+  }
 }
 
 // A trial's expected cost: budget x dimension (evaluations, each linear in the dimension).
@@ -192,20 +368,34 @@ std::vector<std::size_t> LongestFirst(const ExperimentSpec& spec,
 
 // Runs `tasks` on at most spec.threads cores: W trials at once, each evaluating its batches
 // with spec.threads / W threads, so trial-level and population-level parallelism never
-// oversubscribe. `sink` is called (serialised) with each finished trial; stopped ones are
-// dropped. Returns whether the stop flag ended the run.
+// oversubscribe. Trials that `isolation` isolates run in each slot's worker process. `sink` is
+// called (serialised) with each finished trial; stopped ones are dropped. Returns whether the
+// stop flag ended the run.
 bool RunTasks(const ExperimentSpec& spec, const std::vector<std::unique_ptr<Problem>>& problems,
               const Registries& registries, const std::vector<Task>& tasks,
-              const std::atomic<bool>* stop, const std::function<void(TrialRecord)>& sink) {
+              const std::atomic<bool>* stop, const std::function<void(TrialRecord)>& sink,
+              const IsolationControl& isolation = {}, IsolationStats* stats = nullptr) {
   if (tasks.empty()) return false;
   const std::vector<std::size_t> order = LongestFirst(spec, problems, tasks);
   const int workers = std::min<int>(spec.threads, static_cast<int>(tasks.size()));
   const int threads_per_trial = std::max(1, spec.threads / workers);
+  bool any_isolated = false;
+  for (const Task& task : tasks) any_isolated = any_isolated || ShouldIsolate(isolation, spec, task);
+  if (any_isolated && isolation.worker_command.empty()) {
+    throw InputError("isolated trials need a worker program (IsolationControl::worker_command)");
+  }
+  const std::string spec_line =
+      any_isolated ? fmt::format("spec {} {}", SpecHash(spec), ToJson(spec).dump()) : "";
+  IsolationStats unused_stats;
+  IsolationStats& isolation_stats = stats ? *stats : unused_stats;
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stopped{false};
   std::mutex sink_mutex;
   std::exception_ptr error;
   const auto work = [&] {
+    // Destroyed (its worker killed and reaped) before this thread ends, as the worker's
+    // parent-death signal requires.
+    std::optional<IsolatedSlot> slot;
     for (std::size_t n = next++; n < tasks.size(); n = next++) {
       if ((stop && stop->load()) || stopped.load()) {
         stopped = true;
@@ -213,14 +403,20 @@ bool RunTasks(const ExperimentSpec& spec, const std::vector<std::unique_ptr<Prob
       }
       const Task& task = tasks[order[n]];
       try {
-        TrialRecord record =
-            RunTrial(spec, *problems[task.problem], registries, task, threads_per_trial, stop);
-        if (record.result.termination == Termination::kStopped) {
+        std::optional<TrialRecord> record;
+        if (ShouldIsolate(isolation, spec, task)) {
+          if (!slot) slot.emplace(isolation, spec_line);
+          record = slot->Run(spec, task, threads_per_trial, stop, isolation_stats);
+        } else {
+          record =
+              RunTrial(spec, *problems[task.problem], registries, task, threads_per_trial, stop);
+        }
+        if (!record || record->result.termination == Termination::kStopped) {
           stopped = true;
           return;
         }
         std::lock_guard lock(sink_mutex);
-        sink(std::move(record));
+        sink(std::move(*record));
       } catch (...) {  // a broken invariant or an I/O error: stop everything and rethrow
         std::lock_guard lock(sink_mutex);
         if (!error) error = std::current_exception();
@@ -412,7 +608,74 @@ RunOutcome ServeAsWorker(ExperimentSpec spec, const Registries& registries,
   return outcome;
 }
 
+constexpr auto kIsolationNames = detail::EnumNames<Isolation>("auto", "always", "never");
+
 }  // namespace
+
+std::string_view ToString(Isolation isolation) { return kIsolationNames.NameOf(isolation); }
+
+Isolation IsolationFromString(std::string_view text) {
+  if (const auto isolation = kIsolationNames.ValueOf(text)) return *isolation;
+  throw InputError(
+      fmt::format("isolate = '{}': must be one of {}", text, kIsolationNames.NameList()));
+}
+
+int ServeTrialWorker(const Registries& registries, int fd) {
+  using Status = detail::LineChannel::Status;
+  detail::LineChannel channel(fd);
+  std::string line;
+  if (channel.Receive(line) != Status::kLine || !line.starts_with("spec ")) return kExitInternalError;
+  ExperimentSpec spec;
+  try {
+    const auto space = line.find(' ', 5);
+    if (space == std::string::npos) throw std::runtime_error("a spec line without its hash");
+    const std::string hash = line.substr(5, space - 5);
+    spec = SpecFromJson(ParseJson(std::string_view(line).substr(space + 1), "the runner's spec"),
+                        "the runner's spec");
+    spec.Resolve(registries);
+    if (SpecHash(spec) != hash) {
+      throw std::runtime_error(fmt::format(
+          "spec hash {} here, {} in the runner: the worker program must have the runner's "
+          "algorithms and plugins",
+          SpecHash(spec), hash));
+    }
+  } catch (const std::exception& e) {
+    channel.Send("error " + OneLine(e.what()));
+    return kExitInternalError;
+  }
+  if (!channel.Send("ready")) return kExitInternalError;
+  std::vector<std::unique_ptr<Problem>> problems(spec.problems.size());
+  while (channel.Receive(line) == Status::kLine) {
+    std::size_t problem = 0, algorithm = 0;
+    int trial = 0, threads = 0;
+    if (std::sscanf(line.c_str(), "trial %zu %zu %d %d", &problem, &algorithm, &trial,
+                    &threads) != 4 ||
+        problem >= spec.problems.size() || algorithm >= spec.algorithms.size() || trial < 0 ||
+        trial >= spec.trials || threads < 1) {
+      channel.Send(fmt::format("error request \"{}\" is not a trial of the spec",
+                               line.substr(0, 80)));
+      return kExitInternalError;
+    }
+    try {
+      if (!problems[problem]) {
+        const ProblemSpec& p = spec.problems[problem];
+        problems[problem] = registries.problems.Create(p.name, p.options);
+      }
+      if (!channel.Send("begin")) return kExitInternalError;
+      const auto start = Clock::now();
+      const TrialRecord record = RunTrial(spec, *problems[problem], registries,
+                                          {problem, algorithm, trial}, threads, nullptr);
+      const double seconds = SecondsSince(start);
+      if (!channel.Send(fmt::format("record {} {}", seconds, ToJson(record).dump()))) {
+        return kExitInternalError;
+      }
+    } catch (const std::exception& e) {
+      channel.Send("error " + OneLine(e.what()));
+      return kExitInternalError;
+    }
+  }
+  return 0;
+}
 
 std::unique_ptr<Algorithm> CreateAlgorithm(const Registries& registries, const AlgorithmSpec& spec,
                                            const std::string& problem) {
@@ -437,6 +700,7 @@ RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registri
       // A first look without the lock, so a refused run leaves no lock file behind; the
       // writer looks again once it holds the lock.
       std::error_code ignored;
+      RefuseIfLocked(dir);  // in use is said first: its contents may be half written
       RefuseFolderState(dir, std::filesystem::exists(manifest_path, ignored),
                         std::filesystem::exists(trials_path, ignored) &&
                             std::filesystem::file_size(trials_path, ignored) > 0,
@@ -507,6 +771,7 @@ RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registri
   }
   mpi::Agree(error);
 
+  if (control.progress && !tasks.empty()) WarnOfCutSchedules(spec, problems, registries, control.progress);
   ProgressDisplay progress(outcome.total, outcome.already_done, control.progress, !control.quiet);
   const auto sink = [&](TrialRecord record) {
     writer->Append(record);
@@ -515,7 +780,19 @@ RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registri
     progress.Advance();
   };
   if (!distributed) {
-    outcome.stopped = RunTasks(spec, problems, registries, tasks, control.stop, sink);
+    IsolationStats stats;
+    outcome.stopped =
+        RunTasks(spec, problems, registries, tasks, control.stop, sink, control.isolation, &stats);
+    outcome.isolated = stats.isolated;
+    outcome.worker_starts = stats.worker_starts;
+    if (!stats.overhead_seconds.empty()) {
+      std::vector<double> x = stats.overhead_seconds;
+      std::sort(x.begin(), x.end());
+      outcome.isolation_overhead_median_ms = 1e3 * x[x.size() / 2];
+      double sum = 0;
+      for (const double v : x) sum += v;
+      outcome.isolation_overhead_mean_ms = 1e3 * sum / static_cast<double>(x.size());
+    }
   } else {
     std::vector<mpi::WireTask> wire;
     for (const std::size_t i : LongestFirst(spec, problems, tasks)) {

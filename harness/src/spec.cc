@@ -121,6 +121,16 @@ void ResolveLabels(std::vector<Spec>& specs, const char* field) {
                       "such as a newline",
                       field, i, nlohmann::json(specs[i].label).dump()));
     }
+    // Every output writes a label whole: JSON needs UTF-8, and export-ioh puts labels in file
+    // names (at most 255 bytes with the rest of the name).
+    if (!IsValidUtf8(specs[i].label)) {
+      throw InputError(fmt::format("{}[{}]: label is not valid UTF-8", field, i));
+    }
+    if (specs[i].label.size() > kMaxLabelBytes) {
+      throw InputError(fmt::format("{}[{}]: label '{}...' has {} bytes: must have at most {}",
+                                   field, i, specs[i].label.substr(0, 20), specs[i].label.size(),
+                                   kMaxLabelBytes));
+    }
     if (!labels.insert(specs[i].label).second) {
       throw InputError(fmt::format("{}[{}]: label '{}' is used twice; give each a distinct label",
                                    field, i, specs[i].label));
@@ -224,8 +234,8 @@ void ExperimentSpec::Resolve(const Registries& registries) {
 
 ExperimentSpec SpecFromJson(const nlohmann::json& json, const std::string& source) {
   Reader root(json, source);
-  root.RequireObject(
-      {"name", "seed", "trials", "budget", "budget_from", "threads", "problems", "algorithms"});
+  root.RequireObject({"name", "seed", "trials", "budget", "budget_from", "threads", "isolate",
+                      "trial_timeout", "problems", "algorithms"});
   ExperimentSpec spec;
   spec.name = root.String("name", spec.name);
   spec.seed = root.Integer<std::uint64_t>("seed", spec.seed, 0);
@@ -233,6 +243,21 @@ ExperimentSpec SpecFromJson(const nlohmann::json& json, const std::string& sourc
   spec.budget = root.Integer<std::int64_t>("budget", spec.budget, 1);
   spec.threads = root.Integer<int>("threads", spec.threads, 1, kMaxThreads);
   spec.budget_from = root.String("budget_from", "");
+  spec.isolate = root.String("isolate", "");
+  if (!spec.isolate.empty() && spec.isolate != "auto" && spec.isolate != "always" &&
+      spec.isolate != "never") {
+    root.Fail("isolate", fmt::format("\"{}\": must be one of auto, always, never", spec.isolate));
+  }
+  if (root.Has("trial_timeout")) {
+    const nlohmann::json& value = root["trial_timeout"];
+    // A JSON number only ("30" is refused, as every number of a spec is).
+    if (!value.is_number() || !(value.get<double>() >= 0.0) || value.get<double>() > 1e9) {
+      root.Fail("trial_timeout",
+                fmt::format("{} must be a number of seconds in [0, 1e9] (0: no limit)",
+                            JsonExcerpt(value)));
+    }
+    spec.trial_timeout = value.get<double>();
+  }
   for (const char* list : {"problems", "algorithms"}) {
     if (!root.Has(list) || !root[list].is_array()) root.Fail(list, "must be a list");
   }
@@ -259,10 +284,33 @@ ExperimentSpec SpecFromJson(const nlohmann::json& json, const std::string& sourc
   return spec;
 }
 
-ExperimentSpec LoadSpec(const std::filesystem::path& path) {
+bool IsValidUtf8(std::string_view text) {
+  try {
+    (void)nlohmann::json(std::string(text)).dump();  // the writer's own check (type_error 316)
+    return true;
+  } catch (const nlohmann::json::type_error&) {
+    return false;
+  }
+}
+
+std::string ReadSpecFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("cannot read spec file {}", path));
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::error_code error;
+  if (!in || std::filesystem::is_directory(path, error)) {
+    throw InputError(fmt::format("cannot read spec file {}", path));
+  }
+  std::string text(kMaxSpecFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxSpecFileBytes) {
+    throw InputError(fmt::format("{}: more than {} MiB: not a spec file (nothing was run)",
+                                 path.string(), kMaxSpecFileBytes >> 20));
+  }
+  return text;
+}
+
+ExperimentSpec LoadSpec(const std::filesystem::path& path) {
+  const std::string text = ReadSpecFile(path);
   ExperimentSpec spec = SpecFromJson(ParseJson(text, path.string()), path.string());
   spec.source = path.string();
   return spec;
@@ -295,12 +343,17 @@ nlohmann::json ToJson(const ExperimentSpec& spec) {
                          {"threads", spec.threads}, {"problems", problems},
                          {"algorithms", algorithms}};
   if (!spec.budget_from.empty()) json["budget_from"] = spec.budget_from;
+  // Only when given, so that the manifests of folders that never set them read as before.
+  if (!spec.isolate.empty()) json["isolate"] = spec.isolate;
+  if (spec.trial_timeout > 0) json["trial_timeout"] = spec.trial_timeout;
   return json;
 }
 
 std::string SpecHash(const ExperimentSpec& spec) {
   nlohmann::json json = ToJson(spec);
   json.erase("threads");  // never changes a result
+  json.erase("isolate");
+  json.erase("trial_timeout");
   json.erase("name");
   return fmt::format("{:016x}", StableHash(json.dump()));
 }

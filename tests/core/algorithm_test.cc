@@ -79,6 +79,28 @@ TEST(Algorithm, RunRecordsAFailureWithItsMessage) {
   EXPECT_NE(result.message.find("diverged"), std::string::npos);
 }
 
+// Not a std::exception: still the trial's failure, not std::terminate.
+class ThrowsAnInt : public Algorithm {
+ public:
+  std::string_view name() const override { return "throws-an-int"; }
+
+ protected:
+  Termination Search(SearchContext& context) override {
+    context.evaluator.Evaluate(std::vector<double>(context.bounds.dimension(), 0.0));
+    throw 42;
+  }
+};
+
+TEST(Algorithm, RunRecordsAnExceptionOfAnyTypeAsAFailure) {
+  QuadraticProblem problem;
+  Rng rng(1);
+  ThrowsAnInt algorithm;
+  const RunResult result = algorithm.Run(problem, {.budget = 100}, rng);
+  EXPECT_EQ(result.termination, Termination::kFailed);
+  EXPECT_EQ(result.message, "the algorithm threw an exception that is not a std::exception");
+  EXPECT_EQ(result.evaluations, 1);  // what it did before is kept
+}
+
 TEST(Algorithm, RunRefusesABadBudget) {
   QuadraticProblem problem;
   Rng rng(1);

@@ -80,8 +80,8 @@ TEST(Spec, ErrorsNameTheFileAndTheField) {
   EXPECT_EQ(ErrorOf([&] { parse(R"({"trials": 0, "problems": [], "algorithms": []})"); }),
             "bad.json.trials: 0 must be an integer >= 1");
   EXPECT_EQ(ErrorOf([&] { parse(R"({"trails": 3, "problems": [], "algorithms": []})"); }),
-            "bad.json.trails: unknown field; valid fields: algorithms, budget, budget_from, name, "
-            "problems, seed, threads, trials");
+            "bad.json.trails: unknown field; valid fields: algorithms, budget, budget_from, isolate, "
+            "name, problems, seed, threads, trial_timeout, trials");
   EXPECT_EQ(ErrorOf([&] { parse(R"({"problems": [{"label": "x"}], "algorithms": []})"); }),
             "bad.json: problems[0].name: is required");
   EXPECT_EQ(ErrorOf([&] {
@@ -193,6 +193,20 @@ TEST(Spec, ResolveRefusesLabelsThatBreakCsvOrMarkdown) {
       "");
 }
 
+TEST(Spec, ResolveRefusesLabelsNoOutputCanWrite) {
+  const auto resolve = [](const std::string& label) {
+    ExperimentSpec spec;
+    spec.problems = {{"sphere", label}};
+    spec.algorithms = {{"random"}};
+    spec.Resolve(Registries::Builtin());
+  };
+  EXPECT_EQ(ErrorOf([&] { resolve(std::string(100, 'a')); }), "");
+  EXPECT_EQ(ErrorOf([&] { resolve(std::string(101, 'a')); }),
+            "problems[0]: label 'aaaaaaaaaaaaaaaaaaaa...' has 101 bytes: must have at most 100");
+  EXPECT_EQ(ErrorOf([&] { resolve("caf\xe9"); }), "problems[0]: label is not valid UTF-8");
+  EXPECT_EQ(ErrorOf([&] { resolve("café"); }), "");
+}
+
 TEST(Spec, ANumberBeyondDoubleIsBadInput) {
   const auto path = std::filesystem::temp_directory_path() /
                     ("trajbench_spec_1e400_" + std::to_string(::getpid()) + ".json");
@@ -200,6 +214,34 @@ TEST(Spec, ANumberBeyondDoubleIsBadInput) {
       << R"({"problems": ["sphere"], "algorithms": [{"name": "ga", "options": {"alpha": 1e400}}]})";
   EXPECT_NE(ErrorOf([&] { LoadSpec(path); }).find("not valid JSON"), std::string::npos);
   std::filesystem::remove(path);
+}
+
+TEST(Spec, IsolationFieldsAreReadButNotHashed) {
+  nlohmann::json json = ParseJson(kSpec, "spec");
+  const std::string hash = SpecHash(SpecFromJson(json, "spec"));
+  json["isolate"] = "always";
+  json["trial_timeout"] = 2.5;
+  const ExperimentSpec spec = SpecFromJson(json, "spec");
+  EXPECT_EQ(spec.isolate, "always");
+  EXPECT_EQ(spec.trial_timeout, 2.5);
+  EXPECT_EQ(SpecHash(spec), hash);  // neither changes a result
+  EXPECT_EQ(ToJson(spec)["isolate"], "always");
+  EXPECT_FALSE(ToJson(SpecFromJson(ParseJson(kSpec, "spec"), "spec")).contains("isolate"));
+  json["isolate"] = "sometimes";
+  EXPECT_NE(ErrorOf([&] { SpecFromJson(json, "s.json"); })
+                .find("s.json.isolate: \"sometimes\": must be one of auto, always, never"),
+            std::string::npos);
+  json["isolate"] = "auto";
+  json["trial_timeout"] = "30";
+  EXPECT_NE(ErrorOf([&] { SpecFromJson(json, "s.json"); })
+                .find("s.json.trial_timeout: \"30\" must be a number of seconds"),
+            std::string::npos);
+}
+
+TEST(Spec, ASpecFileIsReadNoFurtherThanItsLimit) {
+  // /dev/zero never ends: the limit, not the file, ends the read.
+  EXPECT_NE(ErrorOf([] { LoadSpec("/dev/zero"); }).find("/dev/zero: more than 16 MiB"),
+            std::string::npos);
 }
 
 TEST(Spec, ParsesCommandLineEntries) {

@@ -5,7 +5,9 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "trajbench/core/algorithm.h"
@@ -24,6 +26,34 @@ struct PluginRecord {
   std::string sha256;  // of the file, as `sha256sum` prints it
 };
 
+// Which trials run in a child process of their own (docs/contained-trials.md).
+enum class Isolation {
+  kAuto,    // the trials of plugin algorithms and problems and of `external`
+  kAlways,  // every trial
+  kNever,   // none: every trial runs in this process
+};
+std::string_view ToString(Isolation isolation);
+// Throws InputError naming the text and the valid values.
+Isolation IsolationFromString(std::string_view text);
+
+// How isolated trials run. A crash, abort, exception of any kind, exit() or time-out in an
+// isolated trial becomes that trial's failed record, with the reason, and the run goes on; its
+// results are bit-identical to the same trial run in-process.
+struct IsolationControl {
+  Isolation mode = Isolation::kNever;
+  // The wall-clock limit of one isolated trial, in seconds (from the moment its problem is
+  // ready in the worker); 0: none.
+  double trial_timeout = 0.0;
+  // The program and arguments that serve trials over file descriptor 3 (ServeTrialWorker),
+  // argv[0] an absolute path: `trajbench --plugin P... trial-worker`. Needed unless kNever.
+  std::vector<std::string> worker_command;
+  // The environment of the workers ("NAME=value"); the runner's own when empty.
+  std::vector<std::string> worker_environment;
+  // The registry names whose trials kAuto isolates (what the plugins added, and `external`).
+  std::set<std::string> contained_algorithms;
+  std::set<std::string> contained_problems;
+};
+
 struct RunControl {
   bool resume = false;  // finish the trials missing from the folder
   bool quiet = false;   // no progress display
@@ -38,6 +68,7 @@ struct RunControl {
   // Written into a new folder's manifest as "plugins" (absent when empty); a resume with other
   // plugins than the folder's is noted on `progress`.
   std::vector<PluginRecord> plugins;
+  IsolationControl isolation;
 };
 
 struct RunOutcome {
@@ -54,6 +85,12 @@ struct RunOutcome {
   double mpi_overhead_median_ms = 0.0, mpi_overhead_mean_ms = 0.0;
   double mpi_serialise_median_ms = 0.0;  // of the overhead, the worker's serialising
   double mpi_handle_median_ms = 0.0;     // rank 0's parsing and writing of a record
+  // Isolated trials: how many ran in worker processes, how many workers were started (one per
+  // trial slot, and one more after each that died), and the cost per trial beyond the trial
+  // itself (the request, the record's serialising and parsing, the round trip), in ms.
+  int isolated = 0;
+  int worker_starts = 0;
+  double isolation_overhead_median_ms = 0.0, isolation_overhead_mean_ms = 0.0;
 };
 
 // Runs `spec` into the result folder `dir`: manifest.json first, then one line of trials.jsonl
@@ -68,6 +105,12 @@ struct RunOutcome {
 // and runs its trials with spec.threads threads. Errors are agreed on by all ranks (detail/mpi.h).
 RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registries,
                                  const std::filesystem::path& dir, const RunControl& control = {});
+
+// The worker side of isolated trials: reads the resolved spec and then trial requests on the
+// stream socket `fd`, runs each trial in this process with `registries` (building and keeping
+// each problem on first use) and writes its record back, until the socket closes. Returns the
+// process exit code (0 at the end of the requests, 70 on a broken channel).
+int ServeTrialWorker(const Registries& registries, int fd);
 
 // The same in memory, records sorted by (problem, algorithm, trial) in the spec's order.
 std::vector<TrialRecord> RunExperiment(ExperimentSpec spec, const Registries& registries);

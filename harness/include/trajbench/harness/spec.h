@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "trajbench/harness/registries.h"
@@ -60,6 +61,11 @@ struct ExperimentSpec {
   int threads = 1;  // at most this many cores busy, 1 to kMaxThreads
   std::vector<ProblemSpec> problems;
   std::vector<AlgorithmSpec> algorithms;
+  // How trials are contained (docs/contained-trials.md): "auto", "always", "never", or empty
+  // (not given: the command line decides, auto by default); and the wall-clock limit of one
+  // isolated trial in seconds, 0 for none. Neither changes a result, so neither is hashed.
+  std::string isolate;
+  double trial_timeout = 0.0;
   // The file LoadSpec read it from, or empty; the runner names it in Resolve's errors
   // ("spec.json: algorithms[0] (es11): ..."). Not part of the spec's hash or its JSON.
   std::string source;
@@ -74,10 +80,22 @@ struct ExperimentSpec {
   }
 };
 
+// The longest label of a problem or algorithm, in bytes.
+inline constexpr std::size_t kMaxLabelBytes = 100;
+// Whether `text` is valid UTF-8, as JSON needs every string to be.
+bool IsValidUtf8(std::string_view text);
+
 // Reads a spec from JSON; `source` (a file name) prefixes every error, with the field:
 // "paper.json: problems[1].budget: must be an integer >= 1".
 ExperimentSpec SpecFromJson(const nlohmann::json& json, const std::string& source);
 ExperimentSpec LoadSpec(const std::filesystem::path& path);
+
+// The most a spec or suite file may hold: the largest real one is a few kB, so anything near
+// this is not a spec (a device such as /dev/zero, a data file given by mistake).
+inline constexpr std::size_t kMaxSpecFileBytes = std::size_t{16} << 20;
+// The text of a spec or suite file; InputError naming `path` when it cannot be read or holds
+// more than kMaxSpecFileBytes (read no further than that).
+std::string ReadSpecFile(const std::filesystem::path& path);
 nlohmann::json ToJson(const ExperimentSpec& spec);
 
 // The hash of what decides a resolved spec's results (everything but `threads` and `name`),

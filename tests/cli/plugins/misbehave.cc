@@ -1,0 +1,95 @@
+// A plugin whose algorithm misbehaves on purpose, one way per value of its option `how`, for the
+// tests of contained trials (tests/apps/contain_test.sh). It samples the box uniformly for
+// `after` evaluations, then does what `how` says.
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "trajbench/cli/plugin.h"
+#include "trajbench/core/registry.h"
+
+namespace {
+
+struct MisbehaveOptions {
+  std::string how = "nothing";
+  int after = 5;
+
+  void Bind(trajbench::OptionList& list) {
+    list.Add("how", &how,
+             "segfault, abort, throw42, exit0, stack (overflow), loop (endless), dimension "
+             "(a 1-element point), outside (a point outside the box), nan (a NaN coordinate) "
+             "or nothing (behave)",
+             trajbench::Rule::OneOf({"segfault", "abort", "throw42", "exit0", "stack", "loop",
+                                     "dimension", "outside", "nan", "nothing"}));
+    list.Add("after", &after, "good evaluations before misbehaving",
+             trajbench::Rule::Between(0, 1e6));
+  }
+};
+
+// Deep enough to overflow any stack; the volatile buffer keeps the frames from being folded.
+int Recurse(int depth) {
+  volatile char frame[4096];
+  frame[0] = static_cast<char>(depth);
+  return Recurse(depth + 1) + frame[0];
+}
+
+class Misbehave : public trajbench::Algorithm {
+ public:
+  explicit Misbehave(const MisbehaveOptions& options) : options_(options) {}
+  std::string_view name() const override { return "misbehave"; }
+
+ protected:
+  trajbench::Termination Search(trajbench::SearchContext& context) override {
+    const auto& bounds = context.bounds;
+    std::vector<double> x(bounds.dimension());
+    for (int n = 0; n < options_.after; ++n) {
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        x[i] = context.rng.Uniform(bounds.lower[i], bounds.upper[i]);
+      }
+      context.evaluator.Evaluate(x);
+    }
+    const std::string& how = options_.how;
+    if (how == "segfault") {
+      volatile int* nowhere = nullptr;
+      *nowhere = 1;
+    } else if (how == "abort") {
+      std::abort();
+    } else if (how == "throw42") {
+      throw 42;
+    } else if (how == "exit0") {
+      std::exit(0);
+    } else if (how == "stack") {
+      volatile int sink = Recurse(0);
+      (void)sink;
+    } else if (how == "loop") {
+      for (volatile std::uint64_t spin = 0;; spin = spin + 1) {
+      }
+    } else if (how == "dimension") {
+      const std::vector<double> short_point(1, 0.0);
+      context.evaluator.Evaluate(short_point);
+    } else if (how == "outside") {
+      x.assign(x.size(), 1e9);
+      context.evaluator.Evaluate(x);
+    } else if (how == "nan") {
+      x[0] = std::numeric_limits<double>::quiet_NaN();
+      context.evaluator.Evaluate(x);
+    }
+    return trajbench::Termination::kIterationLimit;
+  }
+
+ private:
+  MisbehaveOptions options_;
+};
+
+void Register(trajbench::Registries& registries) {
+  registries.algorithms.Add(trajbench::MakeEntry<trajbench::Algorithm, MisbehaveOptions>(
+      "misbehave", "misbehaves on purpose (tests of contained trials)",
+      [](const MisbehaveOptions& options) { return std::make_unique<Misbehave>(options); }));
+}
+
+}  // namespace
+
+TRAJBENCH_PLUGIN("test-misbehave", Register)
