@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -32,6 +34,8 @@ constexpr int kProtocolVersion = 1;
 constexpr std::size_t kMaxLineBytes = std::size_t{256} << 20;
 // How long a client may take to exit after its stdin closes before it is killed.
 constexpr auto kExitGrace = std::chrono::milliseconds(2000);
+// How often a wait for the client looks at the run's stop flag.
+constexpr long long kStopPollMs = 20;
 
 // The failure of one run, with the reason that goes into the trial record.
 struct ProtocolError : std::runtime_error {
@@ -44,7 +48,7 @@ struct ProtocolError : std::runtime_error {
 // reaps it: no zombie, no stray descendant.
 class ClientProcess {
  public:
-  explicit ClientProcess(const std::string& command) {
+  explicit ClientProcess(const std::string& command) : command_(command) {
     int to_child[2];
     int from_child[2];
     if (::pipe2(to_child, O_CLOEXEC) != 0) throw ProtocolError(SystemError("pipe"));
@@ -62,6 +66,9 @@ class ClientProcess {
       // The child: only async-signal-safe calls until exec. Its own process group, so that
       // the shell's descendants are killed with it.
       ::setpgid(0, 0);
+      // Killed with the thread that started it: a trial worker killed for its time limit or
+      // an interrupt takes its client along.
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
       ::dup2(to_child[0], STDIN_FILENO);
       ::dup2(from_child[1], STDOUT_FILENO);
       ::signal(SIGPIPE, SIG_DFL);
@@ -75,7 +82,11 @@ class ClientProcess {
     read_fd_ = from_child[0];
   }
 
-  ~ClientProcess() { Finish(); }
+  // Unwinding (an interrupt, a protocol error): the client is killed at once, without the
+  // grace a finished client gets to exit.
+  ~ClientProcess() {
+    Finish(std::uncaught_exceptions() > 0 ? std::chrono::milliseconds(0) : kExitGrace);
+  }
   ClientProcess(const ClientProcess&) = delete;
   ClientProcess& operator=(const ClientProcess&) = delete;
 
@@ -112,8 +123,10 @@ class ClientProcess {
     }
   }
 
-  // Reads one line (without its newline), waiting at most `timeout` seconds in all.
-  std::string ReceiveLine(double timeout) {
+  // Reads one line (without its newline), waiting at most `timeout` seconds in all; throws
+  // StopRequested as soon as `evaluator`'s stop flag is set (an interrupted trial is never
+  // recorded, so it must not wait out the client's timeout and fail).
+  std::string ReceiveLine(double timeout, const Evaluator& evaluator) {
     const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                              std::chrono::duration<double>(timeout));
     while (true) {
@@ -133,9 +146,10 @@ class ClientProcess {
       if (left.count() <= 0) {
         throw ProtocolError(fmt::format("no reply within the timeout of {} s", timeout));
       }
+      if (evaluator.stop_requested()) throw StopRequested{};
       pollfd poll_fd{read_fd_, POLLIN, 0};
-      const int ready =
-          ::poll(&poll_fd, 1, static_cast<int>(std::min<long long>(left.count() + 1, 1 << 30)));
+      const int ready = ::poll(&poll_fd, 1,
+                               static_cast<int>(std::min<long long>(left.count() + 1, kStopPollMs)));
       if (ready < 0 && errno == EINTR) continue;
       if (ready < 0) throw ProtocolError(SystemError("poll"));
       if (ready == 0) continue;  // the deadline check above reports it
@@ -152,13 +166,13 @@ class ClientProcess {
   }
 
   // Closes the pipes and reaps the client (killing its group after the grace period).
-  void Finish() {
+  void Finish(std::chrono::milliseconds grace = kExitGrace) {
     if (write_fd_ >= 0) ::close(write_fd_);
     if (read_fd_ >= 0) ::close(read_fd_);
     write_fd_ = read_fd_ = -1;
     if (pid_ <= 0) return;
     if (!reaped_) {
-      const auto deadline = Clock::now() + kExitGrace;
+      const auto deadline = Clock::now() + grace;
       while (!TryReap() && Clock::now() < deadline) {
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
       }
@@ -191,6 +205,13 @@ class ClientProcess {
       return fmt::format("{} and was killed by signal {} ({})", what, WTERMSIG(status_),
                          strsignal(WTERMSIG(status_)));
     }
+    if (WEXITSTATUS(status_) == 127 || WEXITSTATUS(status_) == 126) {
+      // The shell's codes for a command it could not find or not execute.
+      return fmt::format("{} and exited with status {} before the run ended: /bin/sh could not "
+                         "{} the command \"{}\"",
+                         what, WEXITSTATUS(status_),
+                         WEXITSTATUS(status_) == 127 ? "find" : "execute", command_);
+    }
     return fmt::format("{} and exited with status {} before the run ended", what,
                        WEXITSTATUS(status_));
   }
@@ -199,6 +220,7 @@ class ClientProcess {
     return fmt::format("{}: {}", what, std::strerror(errno));
   }
 
+  std::string command_;
   pid_t pid_ = -1;
   int write_fd_ = -1;
   int read_fd_ = -1;
@@ -305,13 +327,10 @@ void CheckPoints(const std::vector<double>& coordinates, std::int64_t number, co
                     count, remaining));
   }
   for (std::int64_t j = 0; j < count; ++j) {
-    for (int i = 0; i < dimension; ++i) {
-      const double value = coordinates[static_cast<std::size_t>(j * dimension + i)];
-      if (!(value >= bounds.lower[i] && value <= bounds.upper[i])) {
-        throw ProtocolError(
-            fmt::format("message {}: point {} coordinate {} = {} is outside the bounds [{}, {}]",
-                        number, j, i, value, bounds.lower[i], bounds.upper[i]));
-      }
+    const std::span<const double> point(coordinates.data() + j * dimension,
+                                        static_cast<std::size_t>(dimension));
+    if (const auto breach = PointContractBreach(point, bounds)) {
+      throw ProtocolError(fmt::format("message {}: point {} {}", number, j, *breach));
     }
   }
 }
@@ -361,7 +380,7 @@ Termination ExternalAlgorithm::Search(SearchContext& context) {
   std::vector<double> coordinates;
   Eigen::VectorXd values;
   for (std::int64_t number = 1;; ++number) {
-    const std::string line = client.ReceiveLine(options_.timeout);
+    const std::string line = client.ReceiveLine(options_.timeout, evaluator);
     if (!ReadAskFast(line, dimension, coordinates)) {
       const nlohmann::json message = ParseMessage(line, number);
       const std::string& type = message["type"].get_ref<const std::string&>();

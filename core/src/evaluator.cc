@@ -1,5 +1,7 @@
 #include "trajbench/core/evaluator.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -18,6 +20,37 @@ Evaluator::Evaluator(const Problem& problem, std::int64_t budget, int threads, O
       observer_(observer),
       stop_(stop),
       best_value_(kInfinity) {}
+
+std::optional<std::string> PointContractBreach(std::span<const double> x, const Bounds& bounds) {
+  const std::size_t dimension = bounds.lower.size();
+  if (x.size() != dimension) {
+    return fmt::format("has {} coordinate{}, the problem has {}", x.size(),
+                       x.size() == 1 ? "" : "s", dimension);
+  }
+  for (std::size_t i = 0; i < dimension; ++i) {
+    // One comparison pair per coordinate on the usual path; NaN fails both.
+    if (x[i] >= bounds.lower[i] && x[i] <= bounds.upper[i]) [[likely]] continue;
+    if (!std::isfinite(x[i])) return fmt::format("coordinate {} = {} is not a finite number", i, x[i]);
+    return fmt::format("coordinate {} = {} is outside the bounds [{}, {}]", i, x[i],
+                       bounds.lower[i], bounds.upper[i]);
+  }
+  return std::nullopt;
+}
+
+void Evaluator::CheckPoint(std::span<const double> x, std::int64_t column) const {
+  const Bounds& bounds = problem_.bounds();
+  bool inside = x.size() == bounds.lower.size();
+  for (std::size_t i = 0; inside && i < x.size(); ++i) {
+    inside = x[i] >= bounds.lower[i] && x[i] <= bounds.upper[i];
+  }
+  if (inside) [[likely]] return;
+  const auto breach = PointContractBreach(x, bounds);
+  throw ContractViolation(
+      column < 0
+          ? fmt::format("evaluation {}: the point {}", used_ + 1, *breach)
+          : fmt::format("evaluation {} (point {} of a batch): the point {}", used_ + 1 + column,
+                        column, *breach));
+}
 
 void Evaluator::LimitTo(std::int64_t evaluations) {
   limit_ = std::min(budget_, used_ + std::max<std::int64_t>(evaluations, 0));
@@ -41,6 +74,7 @@ void Evaluator::LimitTo(std::int64_t evaluations) {
 double Evaluator::Evaluate(std::span<const double> x) {
   CheckStop();
   if (exhausted()) throw BudgetExhausted{};
+  CheckPoint(x);
   double value = problem_.Evaluate(x);
   if (std::isnan(value)) value = kInfinity;
   Record(x, value);
@@ -52,6 +86,10 @@ void Evaluator::EvaluateBatch(const Eigen::Ref<const Eigen::MatrixXd>& populatio
   CheckStop();
   const Eigen::Index count = population.cols();
   const Eigen::Index fit = std::min<Eigen::Index>(count, remaining());
+  // Every point of the part that runs, before any: a batch with a bad point evaluates none.
+  for (Eigen::Index i = 0; i < fit; ++i) {
+    CheckPoint(std::span<const double>(population.col(i).data(), population.rows()), i);
+  }
   if (fit > 0) {
     problem_.EvaluateBatch(population.leftCols(fit), values.head(fit), threads_);
   }

@@ -98,5 +98,57 @@ TEST(Evaluator, StopFlagEndsTheRunBeforeTheNextEvaluation) {
   EXPECT_EQ(evaluator.used(), 1);
 }
 
+// The contract every algorithm is held to, in one wording: a point of the wrong size, with a
+// NaN or an infinity, or outside the box is refused before it is evaluated.
+TEST(Evaluator, RefusesPointsOutsideTheContractNamingTheEvaluation) {
+  LinearProblem problem;
+  Evaluator evaluator(problem, 10);
+  evaluator.Evaluate(std::vector<double>{1.0});
+  const auto message = [&](std::vector<double> x) {
+    try {
+      evaluator.Evaluate(x);
+    } catch (const ContractViolation& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message({1.0, 2.0}), "evaluation 2: the point has 2 coordinates, the problem has 1");
+  EXPECT_EQ(message({}), "evaluation 2: the point has 0 coordinates, the problem has 1");
+  EXPECT_EQ(message({std::nan("")}), "evaluation 2: the point coordinate 0 = nan is not a finite number");
+  EXPECT_EQ(message({-std::numeric_limits<double>::infinity()}),
+            "evaluation 2: the point coordinate 0 = -inf is not a finite number");
+  EXPECT_EQ(message({10.5}), "evaluation 2: the point coordinate 0 = 10.5 is outside the bounds [-10, 10]");
+  EXPECT_EQ(message({10.0}), "accepted");  // the bounds belong to the box
+  EXPECT_EQ(evaluator.used(), 2);          // nothing refused was counted
+  EXPECT_EQ(evaluator.best_value(), 1.0);
+}
+
+TEST(Evaluator, ABatchWithABadPointEvaluatesNoneOfIt) {
+  LinearProblem problem;
+  Evaluator evaluator(problem, 10);
+  Eigen::MatrixXd population(1, 3);
+  population << 1, 20, -3;
+  Eigen::VectorXd values(3);
+  try {
+    evaluator.EvaluateBatch(population, values);
+    FAIL() << "accepted";
+  } catch (const ContractViolation& e) {
+    EXPECT_STREQ(e.what(),
+                 "evaluation 2 (point 1 of a batch): the point coordinate 0 = 20 is outside the "
+                 "bounds [-10, 10]");
+  }
+  EXPECT_EQ(evaluator.used(), 0);
+  EXPECT_FALSE(evaluator.has_best());
+}
+
+TEST(PointContractBreach, IsNothingForAPointOfTheBox) {
+  const Bounds box{{-1, 0}, {1, 2}};
+  EXPECT_FALSE(PointContractBreach(std::vector<double>{-1, 2}, box));
+  EXPECT_EQ(PointContractBreach(std::vector<double>{0}, box).value_or(""),
+            "has 1 coordinate, the problem has 2");
+  EXPECT_EQ(PointContractBreach(std::vector<double>{0, -0.5}, box).value_or(""),
+            "coordinate 1 = -0.5 is outside the bounds [0, 2]");
+}
+
 }  // namespace
 }  // namespace trajbench

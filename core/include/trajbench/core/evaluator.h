@@ -2,7 +2,10 @@
 
 #include <atomic>
 #include <cstdint>
+#include <optional>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -34,9 +37,23 @@ struct BudgetExhausted {};
 // Thrown by Evaluator when the run's stop flag is set (Ctrl-C): the run ends as kStopped.
 struct StopRequested {};
 
+// Thrown by Evaluator for a point that breaks the contract every algorithm is held to: as many
+// coordinates as the problem's dimension, each a finite number within the problem's box.
+// Algorithm::Run records it as the trial's failure, with the message.
+struct ContractViolation : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// What is wrong with `x` as a point of `bounds`' box, or nothing: "has 1 coordinate, the
+// problem has 6", "coordinate 2 = nan is not a finite number", "coordinate 0 = 1e+09 is outside
+// the bounds [-5.12, 5.12]". The one wording of every check of a point (the evaluator's, the
+// external protocol's).
+std::optional<std::string> PointContractBreach(std::span<const double> x, const Bounds& bounds);
+
 // Every evaluation of a run goes through here: it enforces the evaluation budget as a hard
-// cap, keeps the best point so far and the convergence trace, and runs batches in parallel.
-// NaN costs count as +infinity, so they never become the best.
+// cap and the point contract (PointContractBreach: throws ContractViolation, evaluating
+// nothing), keeps the best point so far and the convergence trace, and runs batches in
+// parallel. NaN costs count as +infinity, so they never become the best.
 class Evaluator {
  public:
   // `stop`, when given, is polled before each evaluation or batch: once it is true the
@@ -51,8 +68,11 @@ class Evaluator {
   // Evaluations left before the current limit (the budget, or a tighter stage limit).
   std::int64_t remaining() const { return limit_ - used_; }
   bool exhausted() const { return used_ >= limit_; }
+  // Whether the run's stop flag is set: code that waits (for an external client) polls it.
+  bool stop_requested() const { return stop_ && stop_->load(std::memory_order_relaxed); }
 
-  // Evaluates one point; throws BudgetExhausted when none is left.
+  // Evaluates one point; throws BudgetExhausted when none is left, ContractViolation for a
+  // point outside the contract.
   double Evaluate(std::span<const double> x);
 
   // Evaluates the columns of `population` into `values`. If fewer evaluations are left than
@@ -73,6 +93,9 @@ class Evaluator {
 
  private:
   void Record(std::span<const double> x, double value);
+  // Throws ContractViolation naming the evaluation (and the batch's column) when `x` is not a
+  // point of the problem's box.
+  void CheckPoint(std::span<const double> x, std::int64_t column = -1) const;
   void CheckStop() const {
     if (stop_ && stop_->load(std::memory_order_relaxed)) throw StopRequested{};
   }
