@@ -588,7 +588,7 @@ h1 { font-size: 1.6em; margin-bottom: 0.2em; } h2 { border-bottom: 1px solid #dd
 table { border-collapse: collapse; font-size: 0.88em; margin: 0.8em 0; }
 th, td { padding: 0.25em 0.6em; border-bottom: 1px solid #e5e5e5; text-align: right; }
 th { background: #f6f6f6; } td:first-child, th:first-child { text-align: left; }
-tr.best td { font-weight: 600; } .swatch { display: inline-block; width: 0.8em; height: 0.8em;
+tr.best td { font-weight: 600; } .failed { color: #b00; } .swatch { display: inline-block; width: 0.8em; height: 0.8em;
        border-radius: 2px; margin-right: 0.4em; vertical-align: baseline; }
 nav a { margin-right: 1em; } code { background: #f3f3f3; padding: 0 0.2em; }
 details { margin: 0.5em 0; }
@@ -624,6 +624,8 @@ def cell_table(problem, colours):
     rows = ["<tr>" + "".join(f"<th>{h}</th>" for h in head) + "</tr>"]
     for c in problem["cells"]:
         name = html.escape(c["algorithm"])
+        if c.get("failed"):  # report.json of an older trajbench has no count
+            name += f' <span class="failed">&#9888; {c["failed"]} failed</span>'
         swatch = f'<span class="swatch" style="background:{colours.get(c["algorithm"], "#000")}">' \
                  "</span>"
         cells = [swatch + name, number(c["n"]), number(c["mean"]), number(c["stddev"], 3),
@@ -636,6 +638,20 @@ def cell_table(problem, colours):
         css = ' class="best"' if c["versus_best"] == "best" else ""
         rows.append(f"<tr{css}>" + "".join(f"<td>{x}</td>" for x in cells) + "</tr>")
     return "<table>\n" + "\n".join(rows) + "\n</table>"
+
+
+def failures_html(problem):
+    """The failed trials of each cell that has some, with their first messages."""
+    parts = []
+    for c in problem["cells"]:
+        if not c.get("failed"):
+            continue
+        items = "".join(f"<li><code>{html.escape(m)}</code></li>"
+                        for m in c.get("failure_messages", []))
+        parts.append(f'<p class="failed"><strong>Failed trials: {c["failed"]} of {c["n"]} of '
+                     f'{html.escape(c["algorithm"])}</strong> (in the statistics with their best '
+                     f'value before failing, +inf without one). First messages:</p><ul>{items}</ul>')
+    return "\n".join(parts)
 
 
 def comparison_table(problem):
@@ -745,6 +761,7 @@ def write_page(out, manifest, report, figures, exports, colours):
         parts.append(f"<p>{reference_html(problem)}; "
                      f"lowest median: {html.escape(problem['best_algorithm'])}.</p>")
         parts.append(cell_table(problem, colours))
+        parts.append(failures_html(problem))
         parts.append(comparison_table(problem))
         parts.append(figure_html(out, got.get("convergence"), CAPTIONS["convergence"]))
         parts.append(figure_html(out, got.get("final"), CAPTIONS["final"]))

@@ -245,6 +245,10 @@ nlohmann::json ParseOptionText(const std::string& text) {
     if (eq != std::string::npos) {
       flush();
       pending_name = Trim(piece.substr(0, eq));
+      // "population=5,population=6" is a mistake, not an override: the last would win silently.
+      if (out.contains(pending_name)) {
+        throw InputError(fmt::format("option '{}' given twice in '{}'", pending_name, text));
+      }
       pending_value = piece.substr(eq + 1);
       if (pending_name.empty()) throw InputError("option without a name in '" + text + "'");
     } else if (!pending_name.empty()) {

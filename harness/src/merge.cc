@@ -44,6 +44,15 @@ MergeOutcome MergeResultFolders(const std::filesystem::path& out,
         fmt::format("merge: {} already holds results; choose a new folder (nothing was changed)",
                     out.string()));
   }
+  // Anything else in OUT would end up beside the merged results as if it belonged to them.
+  if (std::filesystem::exists(out, ignored) &&
+      (!std::filesystem::is_directory(out, ignored) ||
+       std::filesystem::directory_iterator(out, ignored) != std::filesystem::directory_iterator())) {
+    throw InputError(fmt::format(
+        "merge: {} exists and is not an empty folder; write the merge into a new or empty "
+        "folder (nothing was changed)",
+        out.string()));
+  }
 
   MergeOutcome outcome;
   std::vector<ResultFolder> folders;

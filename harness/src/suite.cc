@@ -176,18 +176,13 @@ Suite LoadSuite(const std::string& name_or_path) {
   }
   std::ifstream in(name_or_path);
   if (!in) throw IoError(fmt::format("{}: cannot read the suite file", name_or_path));
-  std::stringstream text;
-  text << in.rdbuf();
-  return SuiteFromJson(ParseJson(text.str(), name_or_path), name_or_path);
+  in.close();
+  return SuiteFromJson(ParseJson(ReadSpecFile(name_or_path), name_or_path), name_or_path);
 }
 
 bool IsSuiteFile(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) return false;
-  std::stringstream text;
-  text << in.rdbuf();
   try {
-    const nlohmann::json json = ParseJson(text.str(), path.string());
+    const nlohmann::json json = ParseJson(ReadSpecFile(path), path.string());
     return json.is_object() && json.contains("suite");
   } catch (const InputError&) {
     return false;

@@ -237,11 +237,20 @@ StatisticalComparison CompareStatistical(const ResultFolder& base, const ResultF
       std::vector<double> base_values, new_values;
       int base_feasible = 0, new_feasible = 0, base_success = 0, new_success = 0;
       for (const auto* record : b->second) {
+        cell.base_failed += record->result.termination == Termination::kFailed ? 1 : 0;
         base_values.push_back(record->result.best_value);
         base_feasible += record->feasible ? 1 : 0;
         base_success += success.Succeeds(record->result.best_value) ? 1 : 0;
       }
       for (const auto* record : n->second) {
+        if (record->result.termination == Termination::kFailed) {
+          ++cell.new_failed;
+          auto& messages = cell.new_failure_messages;
+          if (messages.size() < 3 && std::find(messages.begin(), messages.end(),
+                                               record->result.message) == messages.end()) {
+            messages.push_back(record->result.message);
+          }
+        }
         new_values.push_back(record->result.best_value);
         new_feasible += record->feasible ? 1 : 0;
         new_success += success.Succeeds(record->result.best_value) ? 1 : 0;
@@ -482,6 +491,16 @@ std::string FormatStatistical(const Comparison& c) {
                     Number(cell.base_values.median), Number(cell.new_values.median),
                     Percent(cell.median_change), cell.effect.a12, Probability(cell.worse_p_holm),
                     RateText(cell.feasibility), RateText(cell.success), auc, VerdictText(cell, o));
+  }
+  for (const auto& cell : s.cells) {
+    if (cell.base_failed == 0 && cell.new_failed == 0) continue;
+    out += fmt::format("\n**Failed trials** in {} / {}: {} of {} in base, {} of {} in new (in the "
+                       "values at their best before failing, +inf without a point)",
+                       cell.problem, cell.algorithm, cell.base_failed, cell.base_values.n,
+                       cell.new_failed, cell.new_values.n);
+    out += cell.new_failure_messages.empty()
+               ? ".\n"
+               : fmt::format("; new's first: `{}`.\n", fmt::join(cell.new_failure_messages, "`, `"));
   }
   if (!s.only_in_base.empty()) {
     out += fmt::format("\nOnly in base (not compared): {}.\n", fmt::join(s.only_in_base, ", "));

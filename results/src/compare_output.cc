@@ -167,7 +167,10 @@ nlohmann::json ToJson(const Comparison& c) {
                      {"quality_improvement", cell.quality_improvement},
                      {"feasibility", ToJson(cell.feasibility)},
                      {"success", ToJson(cell.success)},
-                     {"anytime", anytime}});
+                     {"anytime", anytime},
+                     {"base_failed", cell.base_failed},
+                     {"new_failed", cell.new_failed},
+                     {"new_failure_messages", cell.new_failure_messages}});
   }
   out["statistical"] = {{"cells", cells},
                         {"only_in_base", s.only_in_base},

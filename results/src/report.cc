@@ -24,6 +24,15 @@ using detail::Probability;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
+// A message inside a Markdown code span: on one line, its backticks as quotes.
+std::string MarkdownCode(std::string text) {
+  for (char& c : text) {
+    if (c == '`') c = '\'';
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return text;
+}
+
 std::vector<double> BestValues(const std::vector<const TrialRecord*>& trials) {
   std::vector<double> values;
   for (const auto* record : trials) values.push_back(record->result.best_value);
@@ -44,6 +53,15 @@ ProblemReport BuildProblem(const ResultFolder& folder, const std::string& label,
     cell.values = Describe(samples.back());
     double evaluations = 0, seconds = 0;
     for (const auto* record : trials) {
+      if (record->result.termination == Termination::kFailed) {
+        ++cell.failed;
+        const std::string& message = record->result.message;
+        if (cell.failure_messages.size() < kFailureMessagesShown &&
+            std::find(cell.failure_messages.begin(), cell.failure_messages.end(), message) ==
+                cell.failure_messages.end()) {
+          cell.failure_messages.push_back(message);
+        }
+      }
       cell.feasible += record->feasible ? 1 : 0;
       evaluations += static_cast<double>(record->result.evaluations);
       seconds += record->result.wall_seconds;
@@ -189,7 +207,20 @@ Report BuildReport(const ResultFolder& folder, const ReportOptions& options) {
     if (!problem.cells.empty()) report.problems.push_back(std::move(problem));
   }
   BuildAcross(report);
-  if (options.anytime) report.anytime = BuildAnytime(folder, *options.anytime);
+  if (options.anytime) {
+    // A folder whose every trial failed before its first improvement has no trace at all: the
+    // report then says so instead of refusing the folder, so that its failures can be read.
+    const bool all_failed_without_trace =
+        std::all_of(folder.trials.begin(), folder.trials.end(), [](const TrialRecord& r) {
+          return r.result.termination == Termination::kFailed && r.result.trace.empty();
+        });
+    if (all_failed_without_trace) {
+      report.anytime_note =
+          "No anytime analysis: every trial failed before its first evaluation (no trace).";
+    } else {
+      report.anytime = BuildAnytime(folder, *options.anytime);
+    }
+  }
   return report;
 }
 
@@ -231,10 +262,21 @@ std::string FormatMarkdown(const Report& report) {
       out += fmt::format(
           "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.0f}% | {:.0f}% | {:.0f} | "
           "{:.3f} | {} |\n",
-          cell.algorithm, v.n, bold(v.mean, min_mean), Number(v.stddev), bold(v.median, min_median),
+          cell.failed ? fmt::format("{} ⚠ {} failed", cell.algorithm, cell.failed)
+                      : cell.algorithm,
+          v.n, bold(v.mean, min_mean), Number(v.stddev), bold(v.median, min_median),
           Number(v.q1), Number(v.q3), bold(v.min, min_best), Number(v.max),
           100 * cell.feasibility_rate, 100 * cell.success_rate, cell.mean_evaluations,
           cell.mean_seconds, mark);
+    }
+    for (const auto& cell : problem.cells) {
+      if (cell.failed == 0) continue;
+      out += fmt::format("\n**Failed trials: {} of {} of {}** (in the statistics with their best "
+                         "value before failing, +inf without one). First messages:\n",
+                         cell.failed, cell.values.n, cell.algorithm);
+      for (const auto& message : cell.failure_messages) {
+        out += fmt::format("- `{}`\n", MarkdownCode(message));
+      }
     }
     if (!problem.comparisons.empty()) {
       out += "\n| A | B | U | p | p (Holm) | A12 | effect |\n|---|---|---:|---:|---:|---:|---|\n";
@@ -295,7 +337,17 @@ std::string FormatMarkdown(const Report& report) {
       "(2000).\n"
       "- feasible: trials whose best point meets the problem's constraints; success: trials "
       "within the tolerance of the reference value.\n";
+  if (std::any_of(report.problems.begin(), report.problems.end(), [](const ProblemReport& p) {
+        return std::any_of(p.cells.begin(), p.cells.end(),
+                           [](const CellReport& c) { return c.failed > 0; });
+      })) {
+    out +=
+        "- ⚠ k failed: k of the cell's trials ended as failed; they are included in every "
+        "statistic with the best value they reached before failing (+inf, the worst, when they "
+        "evaluated no point).\n";
+  }
   if (report.anytime) out += FormatAnytimeMarkdown(*report.anytime);
+  if (!report.anytime_note.empty()) out += "\n" + report.anytime_note + "\n";
   return out + detail::FormatReferenceGapsMarkdown(report);
 }
 
@@ -324,6 +376,7 @@ std::string FormatCsv(const Report& report) {
                            statistic, CsvNumber(value));
       };
       row("n", cell.values.n);
+      row("failed", cell.failed);
       for (const auto& [statistic, field] : detail::kDescriptiveFields)
         row(statistic, cell.values.*field);
       for (const auto& [statistic, field] : kCellRates) row(statistic, cell.*field);
@@ -349,6 +402,8 @@ nlohmann::json ToJson(const Report& report) {
       json.update({{"algorithm", cell.algorithm},
                    {"feasible", cell.feasible},
                    {"successes", cell.successes},
+                   {"failed", cell.failed},
+                   {"failure_messages", cell.failure_messages},
                    {"versus_best", std::string(ToString(cell.versus_best))}});
       cells.push_back(std::move(json));
     }
@@ -397,7 +452,8 @@ nlohmann::json ToJson(const Report& report) {
           {"problems", problems},
           {"across", across},
           {"across_note", report.across_note},
-          {"anytime", report.anytime ? ToJson(*report.anytime) : nlohmann::json(nullptr)}};
+          {"anytime", report.anytime ? ToJson(*report.anytime) : nlohmann::json(nullptr)},
+          {"anytime_note", report.anytime_note}};
 }
 
 std::string FormatTerminalTable(const Report& report) {
@@ -423,6 +479,14 @@ std::string FormatTerminalTable(const Report& report) {
           c.versus_best == VersusBest::kBest    ? "best"
           : c.versus_best == VersusBest::kWorse ? "worse"
                                                 : "~");
+    }
+  }
+  for (const auto& problem : report.problems) {
+    for (const auto& c : problem.cells) {
+      if (c.failed == 0) continue;
+      out += fmt::format("failed: {} trials of {} on {} (in the statistics, +inf without a point); "
+                         "first: {}\n",
+                         c.failed, c.algorithm, problem.label, c.failure_messages.front());
     }
   }
   if (!report.partial.empty()) out += fmt::format("warning: {}\n", report.partial);

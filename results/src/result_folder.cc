@@ -362,6 +362,29 @@ std::string DescribeMissing(const ResultFolder& folder, std::size_t max_cells) {
   return text;
 }
 
+namespace {
+
+[[noreturn]] void ThrowInUse(const std::filesystem::path& dir, const std::filesystem::path& lock,
+                             const std::string& holder) {
+  throw IoError(fmt::format("{} is in use by another trajbench run ({}; lock {}); wait for it "
+                            "to finish or choose another folder (nothing was changed)",
+                            dir.string(), holder, lock.string()));
+}
+
+}  // namespace
+
+void RefuseIfLocked(const std::filesystem::path& dir) {
+  const auto lock_path = dir / ResultWriter::kLockFile;
+  const int fd = ::open(lock_path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return;  // no lock file, or none readable: the writer reports what is wrong
+  if (::flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK) {
+    const std::string holder = LockHolder(fd);
+    ::close(fd);
+    ThrowInUse(dir, lock_path, holder);
+  }
+  ::close(fd);  // releases the shared lock
+}
+
 ResultWriter::ResultWriter(const std::filesystem::path& dir) : dir_(dir) {
   std::error_code error;
   std::filesystem::create_directories(dir, error);
@@ -379,12 +402,7 @@ ResultWriter::ResultWriter(const std::filesystem::path& dir) : dir_(dir) {
     const std::string holder = LockHolder(lock_fd_);
     ::close(lock_fd_);
     lock_fd_ = -1;
-    if (code == EWOULDBLOCK) {
-      throw IoError(
-          fmt::format("{} is in use by another trajbench run ({}; lock {}); wait for it "
-                      "to finish or choose another folder (nothing was changed)",
-                      dir.string(), holder, lock_path.string()));
-    }
+    if (code == EWOULDBLOCK) ThrowInUse(dir, lock_path, holder);
     throw IoError(fmt::format("cannot lock {}: {}", lock_path.string(), std::strerror(code)));
   }
   // Ours now: say who holds it, for the message another run prints.

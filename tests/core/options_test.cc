@@ -150,5 +150,14 @@ TEST(ParseOptionText, SplitsPairsKeepingListValuesWhole) {
   EXPECT_THROW(ParseOptionText("=3"), InputError);
 }
 
+TEST(ParseOptionText, RefusesAnOptionGivenTwice) {
+  try {
+    ParseOptionText("population=5,population=6");
+    FAIL() << "the last one was taken";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "option 'population' given twice in 'population=5,population=6'");
+  }
+}
+
 }  // namespace
 }  // namespace trajbench

@@ -217,6 +217,31 @@ TEST(Merge, RefusesAnOutputThatHoldsResultsOrIsAnInput) {
   }
   EXPECT_THROW(MergeResultFolders(scratch.path / "out", {scratch.path / "none"}, false),
                InputError);
+  // Any other file in OUT, too.
+  std::filesystem::create_directories(scratch.path / "busy");
+  std::ofstream(scratch.path / "busy" / "notes.txt") << "mine\n";
+  EXPECT_NE(MergeError(scratch.path / "busy", shards).find("is not an empty folder"),
+            std::string::npos);
+  std::filesystem::create_directories(scratch.path / "empty");
+  EXPECT_TRUE(MergeResultFolders(scratch.path / "empty", shards, false).written);
+}
+
+// More shards than trials: a shard with none is a valid, empty folder that merges.
+TEST(Merge, AnEmptyShardIsAValidFolderThatMerges) {
+  ScratchDir scratch;
+  ExperimentSpec spec = SmallSpec();
+  spec.problems.resize(1);
+  spec.trials = 2;
+  const auto shards = RunShards(scratch.path, 3, spec);
+  std::size_t empty = 0;
+  for (const auto& shard : shards) {
+    const ResultFolder folder = LoadResultFolder(shard);
+    empty += folder.trials.empty() ? 1 : 0;
+  }
+  EXPECT_EQ(empty, 1u);
+  const MergeOutcome outcome = MergeResultFolders(scratch.path / "out", shards, false);
+  EXPECT_TRUE(outcome.written);
+  EXPECT_EQ(outcome.trials, 2);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "tests/support/test_support.h"
 #include "trajbench/core/error.h"
@@ -148,7 +149,8 @@ TEST(FormatCsv, IsTidyLongForm) {
   EXPECT_EQ(csv.rfind("problem,algorithm,statistic,value\n", 0), 0u);
   EXPECT_NE(csv.find("p1,bad,mean,2.045\n"), std::string::npos);
   EXPECT_NE(csv.find("p1,bad,feasibility_rate,0.5\n"), std::string::npos);
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 4 * 12);
+  EXPECT_NE(csv.find("p1,bad,failed,0\n"), std::string::npos);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 4 * 13);
 }
 
 TEST(ReportJson, CarriesCellsComparisonsAndRanks) {
@@ -200,7 +202,7 @@ TEST(FormatCsv, AddsTheBracketAndTheGapsWhereThereIsAReference) {
   EXPECT_NE(csv.find("p1,good,reference_ub,1\n"), std::string::npos);
   EXPECT_NE(csv.find("p1,bad,gap_best,1\n"), std::string::npos);
   EXPECT_EQ(csv.find("p2,good,gap_median"), std::string::npos);
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 4 * 12 + 2 * 4);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 4 * 13 + 2 * 4);
 }
 
 TEST(FormatMarkdown, EndsWithTheGapToTheCertifiedOptimum) {
@@ -223,6 +225,82 @@ TEST(FormatConvergenceCsv, GivesQuartilesOfBestSoFarAtLogSpacedCounts) {
   EXPECT_NE(csv.find("p1,good,100,10,2.045,"), std::string::npos);
   EXPECT_NE(csv.find("p1,good,1000,10,1.045,"), std::string::npos);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 2 * 4);
+}
+
+// Two of "bad"'s trials on p1 failed: one after some evaluations, one with no point at all.
+ResultFolder FolderWithFailures() {
+  ResultFolder folder = Folder();
+  for (auto& record : folder.trials) {
+    if (record.problem != "p1" || record.algorithm != "bad" || record.trial > 2) continue;
+    record.result.termination = Termination::kFailed;
+    record.result.message = record.trial == 0 ? "isolated trial: its process was killed by signal "
+                                                "11 (SIGSEGV: Segmentation fault)"
+                                              : "evaluation 6: the point has 1 coordinate";
+    if (record.trial == 2) {  // the same message again: shown once
+      record.result.message = "evaluation 6: the point has 1 coordinate";
+    }
+    if (record.trial == 0) {
+      record.result.best_value = std::numeric_limits<double>::infinity();
+      record.result.best_point.clear();
+      record.result.trace.clear();
+      record.result.evaluations = 0;
+    }
+  }
+  return folder;
+}
+
+TEST(BuildReport, CountsEachCellsFailedTrialsWithTheirFirstMessages) {
+  const Report report = BuildReport(FolderWithFailures());
+  const CellReport& bad = report.problems[0].cells[0];
+  ASSERT_EQ(bad.algorithm, "bad");
+  EXPECT_EQ(bad.failed, 3);
+  EXPECT_EQ(bad.failure_messages,
+            (std::vector<std::string>{
+                "isolated trial: its process was killed by signal 11 (SIGSEGV: Segmentation fault)",
+                "evaluation 6: the point has 1 coordinate"}));
+  EXPECT_EQ(bad.values.n, 10);  // failed trials stay in the statistics ...
+  EXPECT_EQ(bad.values.max, std::numeric_limits<double>::infinity());  // ... at +inf without a point
+  EXPECT_EQ(report.problems[0].cells[1].failed, 0);
+  EXPECT_EQ(report.problems[1].cells[0].failed, 0);
+}
+
+TEST(FormatMarkdown, MarksAFailedCellAndSaysHowItsTrialsCount) {
+  const std::string md = FormatMarkdown(BuildReport(FolderWithFailures()));
+  EXPECT_NE(md.find("| bad ⚠ 3 failed | 10 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("**Failed trials: 3 of 10 of bad**"), std::string::npos) << md;
+  EXPECT_NE(md.find("- `evaluation 6: the point has 1 coordinate`"), std::string::npos) << md;
+  EXPECT_NE(md.find("they are included in every statistic"), std::string::npos) << md;
+  EXPECT_EQ(FormatMarkdown(BuildReport(Folder())).find("⚠"), std::string::npos);
+}
+
+TEST(FailedTrials, AreInTheCsvTheJsonAndTheTerminalTable) {
+  ReportOptions quality_only;
+  quality_only.anytime.reset();
+  const Report report = BuildReport(FolderWithFailures(), quality_only);
+  EXPECT_NE(FormatCsv(report).find("p1,bad,failed,3\n"), std::string::npos);
+  const auto json = ToJson(report);
+  EXPECT_EQ(json["problems"][0]["cells"][0]["failed"], 3);
+  EXPECT_EQ(json["problems"][0]["cells"][0]["failure_messages"].size(), 2u);
+  EXPECT_EQ(json["problems"][0]["cells"][1]["failed"], 0);
+  EXPECT_NE(FormatTerminalTable(report).find(
+                "failed: 3 trials of bad on p1 (in the statistics, +inf without a point); first: "
+                "isolated trial: its process was killed by signal 11"),
+            std::string::npos)
+      << FormatTerminalTable(report);
+}
+
+TEST(BuildReport, AFolderWhoseEveryTrialFailedWithoutATraceIsReported) {
+  ResultFolder folder = Folder();
+  for (auto& record : folder.trials) {
+    record.result.termination = Termination::kFailed;
+    record.result.message = "external client: closed its stdout";
+    record.result.trace.clear();
+  }
+  const Report report = BuildReport(folder);
+  EXPECT_FALSE(report.anytime);
+  EXPECT_NE(report.anytime_note.find("No anytime analysis"), std::string::npos);
+  EXPECT_NE(FormatMarkdown(report).find("No anytime analysis"), std::string::npos);
+  EXPECT_EQ(report.problems[0].cells[0].failed, 10);
 }
 
 }  // namespace

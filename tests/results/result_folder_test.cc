@@ -256,6 +256,26 @@ TEST(ResultWriter, TheLockNamesItsHolderAndIsReleasedAtTheEnd) {
   EXPECT_NO_THROW(ResultWriter again(dir.path / "run"));
 }
 
+TEST(RefuseIfLocked, NamesTheHolderAndTakesNoLock) {
+  ScratchDir dir;
+  EXPECT_NO_THROW(RefuseIfLocked(dir.path / "none"));  // no folder: nothing to say
+  EXPECT_FALSE(std::filesystem::exists(dir.path / "none"));
+  {
+    ResultWriter holder(dir.path / "run");
+    try {
+      RefuseIfLocked(dir.path / "run");
+      FAIL() << "a locked folder passed";
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find("is in use by another trajbench run (pid " +
+                                           std::to_string(::getpid())),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_NO_THROW(RefuseIfLocked(dir.path / "run"));
+  EXPECT_NO_THROW(ResultWriter again(dir.path / "run"));  // the look left no lock behind
+}
+
 TEST(ResultWriter, AppendsWholeLinesAfterCuttingAPartialOne) {
   ScratchDir dir;
   Write(dir.path, ManifestJson(), FullFolder());

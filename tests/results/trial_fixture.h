@@ -17,6 +17,7 @@ inline TrialRecord MakeTrial(const std::string& problem, const std::string& algo
   record.trial = trial;
   record.feasible = feasible;
   record.result.best_value = value;
+  record.result.termination = Termination::kBudgetExhausted;  // a finished trial, not a failed one
   return record;
 }
 

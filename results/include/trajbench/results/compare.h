@@ -126,6 +126,10 @@ struct CellComparison {
   AnytimeComparison anytime;
   double reference_value = 0;  // what success is measured against (see CompareFolders)
   CellVerdict verdict = CellVerdict::kUnchanged;
+  // Trials that ended as failed on each side (in the values above at their best before failing,
+  // +inf without a point, as the report counts them), and NEW's first distinct messages.
+  int base_failed = 0, new_failed = 0;
+  std::vector<std::string> new_failure_messages;
 };
 
 struct StatisticalComparison {

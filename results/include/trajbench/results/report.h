@@ -41,7 +41,13 @@ struct CellReport {
   // reference bracket; NaN when the problem has none.
   double gap_median = 0, gap_best = 0;
   VersusBest versus_best = VersusBest::kNotSignificant;
+  // Trials that ended as failed (a crash, a time-out, a broken point contract, an exception).
+  // They stay in every statistic above with the best value they reached before failing (+inf,
+  // the worst, when they evaluated no point), so a failing algorithm is never flattered.
+  int failed = 0;
+  std::vector<std::string> failure_messages;  // the first distinct ones (kFailureMessagesShown)
 };
+inline constexpr std::size_t kFailureMessagesShown = 3;
 
 // A two-sided Mann-Whitney test between two algorithms on one problem.
 struct PairComparison {
@@ -80,6 +86,7 @@ struct Report {
   std::optional<AcrossProblemsReport> across;  // when there are >= 2 problems and algorithms
   std::string across_note;                     // why `across` is missing, when it is
   std::optional<AnytimeReport> anytime;        // when options.anytime is set
+  std::string anytime_note;  // why `anytime` is missing although asked for (every trial failed)
 };
 
 // Throws InputError when the folder has no finished trial.

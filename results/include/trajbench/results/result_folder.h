@@ -108,6 +108,11 @@ std::string HostName();
 // "N of M trials; missing: P / A trials 3-9, ..." for a partial folder, "" for a complete one.
 std::string DescribeMissing(const ResultFolder& folder, std::size_t max_cells = 8);
 
+// Throws the IoError that ResultWriter throws when another process holds DIR's lock; takes no
+// lock and creates nothing. A run looks first, so that a folder in use is reported as in use
+// (naming the holder) before anything is said about its contents.
+void RefuseIfLocked(const std::filesystem::path& dir);
+
 // The one writer of a result folder. Creating it creates the folder if needed and takes an
 // exclusive lock (flock on DIR/trajbench.lock, which records the holder's pid, host and start
 // time) held until it is destroyed; a folder locked by another process is an IoError naming
