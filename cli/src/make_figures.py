@@ -837,6 +837,7 @@ def plot_ert(label, problem, colours):
     """ERT against the target's delta (or value), with the bootstrap interval as a band."""
     fig, ax = plt.subplots(figsize=(7, 4.2))
     relative = all(e["delta"] is not None for e in problem["cells"][0]["ert"])
+    reached = False  # a log axis needs one finite ERT
     for cell in problem["cells"]:
         xs = [e["delta"] if relative else e["target"] for e in cell["ert"]]
         inf = float("inf")
@@ -844,13 +845,20 @@ def plot_ert(label, problem, colours):
         low = np.array([inf if e["ci_low"] is None else e["ci_low"] for e in cell["ert"]])
         high = np.array([inf if e["ci_high"] is None else e["ci_high"] for e in cell["ert"]])
         colour = colours.get(cell["algorithm"])
+        reached = reached or bool(np.isfinite(ert).any())
         ax.plot(xs, np.where(np.isfinite(ert), ert, np.nan), marker="o", markersize=3,
                 linewidth=1.5, color=colour, label=cell["algorithm"])
         ax.fill_between(xs, np.where(np.isfinite(low), low, np.nan),
                         np.where(np.isfinite(high), high, np.nan), color=colour, alpha=0.18,
                         linewidth=0)
     ax.set_xscale("log" if relative else "linear")
-    ax.set_yscale("log")
+    if reached:
+        ax.set_yscale("log")
+    else:
+        ax.set_ylim(0, 1)
+        ax.set_yticks([])
+        ax.text(0.5, 0.5, "no trial reached any target", transform=ax.transAxes, ha="center",
+                va="center")
     ax.invert_xaxis()
     ax.set_xlabel("target delta: f_ref + delta |f_ref| (log scale, harder to the right)"
                   if relative else "target value (harder to the right)")

@@ -37,13 +37,26 @@ std::optional<std::string> PointContractBreach(std::span<const double> x, const 
   return std::nullopt;
 }
 
+namespace {
+
+// The usual path of every evaluation's check, inlined into both callers: plain pointers and an
+// early exit (a NaN compares false both ways, so it counts as outside).
+[[gnu::always_inline]] inline bool InsideBox(const double* x, const double* lower,
+                                             const double* upper, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(x[i] >= lower[i] && x[i] <= upper[i])) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 void Evaluator::CheckPoint(std::span<const double> x, std::int64_t column) const {
   const Bounds& bounds = problem_.bounds();
-  bool inside = x.size() == bounds.lower.size();
-  for (std::size_t i = 0; inside && i < x.size(); ++i) {
-    inside = x[i] >= bounds.lower[i] && x[i] <= bounds.upper[i];
+  if (x.size() == bounds.lower.size() &&
+      InsideBox(x.data(), bounds.lower.data(), bounds.upper.data(), x.size())) {
+    return;
   }
-  if (inside) [[likely]] return;
   const auto breach = PointContractBreach(x, bounds);
   throw ContractViolation(
       column < 0
@@ -74,7 +87,11 @@ void Evaluator::LimitTo(std::int64_t evaluations) {
 double Evaluator::Evaluate(std::span<const double> x) {
   CheckStop();
   if (exhausted()) throw BudgetExhausted{};
-  CheckPoint(x);
+  const Bounds& bounds = problem_.bounds();
+  if (x.size() != bounds.lower.size() ||
+      !InsideBox(x.data(), bounds.lower.data(), bounds.upper.data(), x.size())) [[unlikely]] {
+    CheckPoint(x);  // throws, naming what is wrong
+  }
   double value = problem_.Evaluate(x);
   if (std::isnan(value)) value = kInfinity;
   Record(x, value);
@@ -87,8 +104,15 @@ void Evaluator::EvaluateBatch(const Eigen::Ref<const Eigen::MatrixXd>& populatio
   const Eigen::Index count = population.cols();
   const Eigen::Index fit = std::min<Eigen::Index>(count, remaining());
   // Every point of the part that runs, before any: a batch with a bad point evaluates none.
+  const Bounds& bounds = problem_.bounds();
+  const auto rows = static_cast<std::size_t>(population.rows());
+  const double* lower = bounds.lower.data();
+  const double* upper = bounds.upper.data();
   for (Eigen::Index i = 0; i < fit; ++i) {
-    CheckPoint(std::span<const double>(population.col(i).data(), population.rows()), i);
+    const double* x = population.col(i).data();
+    if (rows != bounds.lower.size() || !InsideBox(x, lower, upper, rows)) [[unlikely]] {
+      CheckPoint(std::span<const double>(x, rows), i);  // throws, naming what is wrong
+    }
   }
   if (fit > 0) {
     problem_.EvaluateBatch(population.leftCols(fit), values.head(fit), threads_);

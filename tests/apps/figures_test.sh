@@ -183,6 +183,14 @@ else
   echo "note: no python3 without matplotlib on PATH; the script's own message is not checked"
 fi
 
+# A folder where no trial reached any target: the figures are drawn all the same (the ERT
+# axis has no value to put on a log scale).
+"$bin" run -q -p rastrigin:dimension=10 -a random --trials 3 --budget 20 -o "$scratch/unreached" \
+  >/dev/null || fail "trajbench run (unreached)"
+out=$(TRAJBENCH_PYTHON=$python "$bin" report "$scratch/unreached" --figures 2>&1) ||
+  fail "report --figures with no target reached: $out"
+[[ -s $scratch/unreached/report.html ]] || fail "no report.html with no target reached"
+
 if [[ $failures -ne 0 ]]; then
   echo "$failures figure check(s) failed"
   exit 1

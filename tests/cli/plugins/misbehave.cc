@@ -65,7 +65,8 @@ class Misbehave : public trajbench::Algorithm {
       volatile int sink = Recurse(0);
       (void)sink;
     } else if (how == "loop") {
-      for (volatile std::uint64_t spin = 0;; spin = spin + 1) {
+      for (;;) {
+        asm volatile("" ::: "memory");  // a side effect: an empty endless loop would be UB
       }
     } else if (how == "dimension") {
       const std::vector<double> short_point(1, 0.0);
