@@ -106,6 +106,12 @@ expect 0 "warning: gwo on sphere: its schedule takes [0-9]+ evaluations, the bud
 expect 2 "option 'population' given twice" -- run -q -p sphere -a pso:population=5,population=6 \
   -o "$scratch/twice"
 
+# Plugins from TRAJBENCH_PLUGINS reach the workers too (on their command line, not twice).
+expect_command=("$bin")
+TRAJBENCH_PLUGINS=$plugin expect 0 "2 trials in" -- run -q -p sphere -a misbehave --isolate always \
+  --trials 2 --budget 50 -o "$scratch/env"
+expect_command=("$bin" --plugin "$plugin")
+
 # Isolation changes no result: the same records with and without it, every trial isolated.
 for mode in always never; do
   expect 0 "6 trials in" -- run -q -p rastrigin:dimension=4 -a misbehave -a pso --trials 3 \
