@@ -55,7 +55,10 @@ RunResult Algorithm::Run(const Problem& problem, const RunSettings& settings, Rn
   result.best_point = evaluator.best_point();
   result.best_value = evaluator.best_value();
   result.trace = evaluator.trace();
-  if (!evaluator.has_best() && result.termination != Termination::kFailed) {
+  // A run stopped from outside before its first evaluation stays stopped: an interrupted
+  // trial is never a result (the harness drops it, and --resume runs it again).
+  if (!evaluator.has_best() && result.termination != Termination::kFailed &&
+      result.termination != Termination::kStopped) {
     result.termination = Termination::kFailed;
     result.message = "the algorithm evaluated no point";
   }

@@ -153,6 +153,26 @@ expect 1 "4 trials in .* \([0-9] run now, [0-9] already there, 2 failed\)" -- ru
 check "resumed: the loop's trials failed by the limit" \
   failed_with "$scratch/stopped-TERM" misbehave 2 "time limit of 0.5 s"
 
+# An external client is stopped at once by an interrupt, in a worker or in-process, and its
+# trial is not recorded (it would otherwise wait out the client's timeout and fail).
+for mode in auto never; do
+  out=$scratch/client-$mode
+  "$bin" run -q -p sphere -a "external:command=sleep 60 # $scratch/,timeout=30" --isolate $mode \
+    --budget 50 -o "$out" >/dev/null 2>&1 &
+  pid=$!
+  for _ in $(seq 100); do [[ -s $out/manifest.json ]] && break; sleep 0.05; done
+  sleep 0.5
+  start=$(date +%s%N)
+  kill -TERM $pid
+  wait $pid
+  rc=$?
+  took_ms=$(( ($(date +%s%N) - start) / 1000000 ))
+  check "external, isolate $mode: SIGTERM exits 143 (got $rc)" test $rc -eq 143
+  check "external, isolate $mode: stopped within 2 s (took $took_ms ms)" test $took_ms -lt 2000
+  check "external, isolate $mode: nothing recorded" test ! -s "$out/trials.jsonl"
+  check "external, isolate $mode: no client left behind" no_process_left
+done
+
 # A folder another run is writing: "in use" (exit 3, naming the holder) before anything about
 # its contents, with or without --resume.
 busy=(run -q -p sphere:dimension=3 -a misbehave:how=loop --trials 1 --budget 200 -o "$scratch/busy")

@@ -101,6 +101,16 @@ TEST(Algorithm, RunRecordsAnExceptionOfAnyTypeAsAFailure) {
   EXPECT_EQ(result.evaluations, 1);  // what it did before is kept
 }
 
+TEST(Algorithm, ARunStoppedBeforeItsFirstEvaluationIsStoppedNotFailed) {
+  QuadraticProblem problem;
+  Rng rng(1);
+  ThrowsAnInt algorithm;
+  const std::atomic<bool> stop{true};
+  const RunResult result = algorithm.Run(problem, {.budget = 100, .stop = &stop}, rng);
+  EXPECT_EQ(result.termination, Termination::kStopped);
+  EXPECT_EQ(result.evaluations, 0);
+}
+
 TEST(Algorithm, RunRefusesABadBudget) {
   QuadraticProblem problem;
   Rng rng(1);
