@@ -11,7 +11,7 @@ trajbench_embed_text(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/suite_specs.cc NAMESPACE
 
 trajbench_library(harness
   SOURCES src/catalogue.cc src/merge.cc src/mpi.cc src/paper.cc src/progress.cc src/registries.cc
-          src/runner.cc src/shard.cc src/spec.cc src/suite.cc src/task_export.cc
+          src/runner.cc src/shard.cc src/spec.cc src/suite.cc src/task_export.cc src/trial_process.cc
           ${CMAKE_CURRENT_BINARY_DIR}/paper_specs.cc ${CMAKE_CURRENT_BINARY_DIR}/suite_specs.cc
   DEPENDS trajbench::core trajbench::problems trajbench::algorithms trajbench::results Threads::Threads)
 

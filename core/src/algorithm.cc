@@ -45,6 +45,9 @@ RunResult Algorithm::Run(const Problem& problem, const RunSettings& settings, Rn
   } catch (const std::exception& error) {
     result.termination = Termination::kFailed;
     result.message = error.what();
+  } catch (...) {  // `throw 42`: still this trial's failure, not the end of the run
+    result.termination = Termination::kFailed;
+    result.message = "the algorithm threw an exception that is not a std::exception";
   }
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -52,7 +55,10 @@ RunResult Algorithm::Run(const Problem& problem, const RunSettings& settings, Rn
   result.best_point = evaluator.best_point();
   result.best_value = evaluator.best_value();
   result.trace = evaluator.trace();
-  if (!evaluator.has_best() && result.termination != Termination::kFailed) {
+  // A run stopped from outside before its first evaluation stays stopped: an interrupted
+  // trial is never a result (the harness drops it, and --resume runs it again).
+  if (!evaluator.has_best() && result.termination != Termination::kFailed &&
+      result.termination != Termination::kStopped) {
     result.termination = Termination::kFailed;
     result.message = "the algorithm evaluated no point";
   }

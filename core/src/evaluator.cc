@@ -1,5 +1,7 @@
 #include "trajbench/core/evaluator.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -18,6 +20,50 @@ Evaluator::Evaluator(const Problem& problem, std::int64_t budget, int threads, O
       observer_(observer),
       stop_(stop),
       best_value_(kInfinity) {}
+
+std::optional<std::string> PointContractBreach(std::span<const double> x, const Bounds& bounds) {
+  const std::size_t dimension = bounds.lower.size();
+  if (x.size() != dimension) {
+    return fmt::format("has {} coordinate{}, the problem has {}", x.size(),
+                       x.size() == 1 ? "" : "s", dimension);
+  }
+  for (std::size_t i = 0; i < dimension; ++i) {
+    // One comparison pair per coordinate on the usual path; NaN fails both.
+    if (x[i] >= bounds.lower[i] && x[i] <= bounds.upper[i]) [[likely]] continue;
+    if (!std::isfinite(x[i])) return fmt::format("coordinate {} = {} is not a finite number", i, x[i]);
+    return fmt::format("coordinate {} = {} is outside the bounds [{}, {}]", i, x[i],
+                       bounds.lower[i], bounds.upper[i]);
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+// The usual path of every evaluation's check, inlined into both callers: plain pointers and an
+// early exit (a NaN compares false both ways, so it counts as outside).
+[[gnu::always_inline]] inline bool InsideBox(const double* x, const double* lower,
+                                             const double* upper, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(x[i] >= lower[i] && x[i] <= upper[i])) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+void Evaluator::CheckPoint(std::span<const double> x, std::int64_t column) const {
+  const Bounds& bounds = problem_.bounds();
+  if (x.size() == bounds.lower.size() &&
+      InsideBox(x.data(), bounds.lower.data(), bounds.upper.data(), x.size())) {
+    return;
+  }
+  const auto breach = PointContractBreach(x, bounds);
+  throw ContractViolation(
+      column < 0
+          ? fmt::format("evaluation {}: the point {}", used_ + 1, *breach)
+          : fmt::format("evaluation {} (point {} of a batch): the point {}", used_ + 1 + column,
+                        column, *breach));
+}
 
 void Evaluator::LimitTo(std::int64_t evaluations) {
   limit_ = std::min(budget_, used_ + std::max<std::int64_t>(evaluations, 0));
@@ -41,6 +87,11 @@ void Evaluator::LimitTo(std::int64_t evaluations) {
 double Evaluator::Evaluate(std::span<const double> x) {
   CheckStop();
   if (exhausted()) throw BudgetExhausted{};
+  const Bounds& bounds = problem_.bounds();
+  if (x.size() != bounds.lower.size() ||
+      !InsideBox(x.data(), bounds.lower.data(), bounds.upper.data(), x.size())) [[unlikely]] {
+    CheckPoint(x);  // throws, naming what is wrong
+  }
   double value = problem_.Evaluate(x);
   if (std::isnan(value)) value = kInfinity;
   Record(x, value);
@@ -52,6 +103,17 @@ void Evaluator::EvaluateBatch(const Eigen::Ref<const Eigen::MatrixXd>& populatio
   CheckStop();
   const Eigen::Index count = population.cols();
   const Eigen::Index fit = std::min<Eigen::Index>(count, remaining());
+  // Every point of the part that runs, before any: a batch with a bad point evaluates none.
+  const Bounds& bounds = problem_.bounds();
+  const auto rows = static_cast<std::size_t>(population.rows());
+  const double* lower = bounds.lower.data();
+  const double* upper = bounds.upper.data();
+  for (Eigen::Index i = 0; i < fit; ++i) {
+    const double* x = population.col(i).data();
+    if (rows != bounds.lower.size() || !InsideBox(x, lower, upper, rows)) [[unlikely]] {
+      CheckPoint(std::span<const double>(x, rows), i);  // throws, naming what is wrong
+    }
+  }
   if (fit > 0) {
     problem_.EvaluateBatch(population.leftCols(fit), values.head(fit), threads_);
   }

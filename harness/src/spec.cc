@@ -122,6 +122,16 @@ void ResolveLabels(std::vector<Spec>& specs, const char* field) {
                       "such as a newline",
                       field, i, nlohmann::json(specs[i].label).dump()));
     }
+    // Every output writes a label whole: JSON needs UTF-8, and export-ioh puts labels in file
+    // names (at most 255 bytes with the rest of the name).
+    if (!IsValidUtf8(specs[i].label)) {
+      throw InputError(fmt::format("{}[{}]: label is not valid UTF-8", field, i));
+    }
+    if (specs[i].label.size() > kMaxLabelBytes) {
+      throw InputError(fmt::format("{}[{}]: label '{}...' has {} bytes: must have at most {}",
+                                   field, i, specs[i].label.substr(0, 20), specs[i].label.size(),
+                                   kMaxLabelBytes));
+    }
     if (!labels.insert(specs[i].label).second) {
       throw InputError(fmt::format("{}[{}]: label '{}' is used twice; give each a distinct label",
                                    field, i, specs[i].label));
@@ -251,6 +261,12 @@ const std::vector<SpecObject>& SpecObjects() {
            "for every algorithm (equal budgets)"},
           {"threads", "integer", "must be " + RangeText(1, kMaxThreads), text(defaults.threads),
            "at most this many cores busy; never changes a result"},
+          {"isolate", "string", "must be one of auto, always, never", "auto",
+           "where trials run: auto isolates plugin and external algorithms in worker processes, "
+           "always every algorithm, never none; never changes a result"},
+          {"trial_timeout", "number", "must be in [0, 1e9]", "0: no limit",
+           "wall-clock seconds an isolated trial may take before it is stopped and recorded "
+           "failed"},
           {"problems", "list", "must hold at least one; labels distinct", "required",
            "the problems: a registry name, or an object (problems[i])"},
           {"algorithms", "list", "must hold at least one; labels distinct", "required",
@@ -321,6 +337,21 @@ ExperimentSpec SpecFromJson(const nlohmann::json& json, const std::string& sourc
   spec.budget = root.Integer<std::int64_t>("budget", spec.budget, 1);
   spec.threads = root.Integer<int>("threads", spec.threads, 1, kMaxThreads);
   spec.budget_from = root.String("budget_from", "");
+  spec.isolate = root.String("isolate", "");
+  if (!spec.isolate.empty() && spec.isolate != "auto" && spec.isolate != "always" &&
+      spec.isolate != "never") {
+    root.Fail("isolate", fmt::format("\"{}\": must be one of auto, always, never", spec.isolate));
+  }
+  if (root.Has("trial_timeout")) {
+    const nlohmann::json& value = root["trial_timeout"];
+    // A JSON number only ("30" is refused, as every number of a spec is).
+    if (!value.is_number() || !(value.get<double>() >= 0.0) || value.get<double>() > 1e9) {
+      root.Fail("trial_timeout",
+                fmt::format("{} must be a number of seconds in [0, 1e9] (0: no limit)",
+                            JsonExcerpt(value)));
+    }
+    spec.trial_timeout = value.get<double>();
+  }
   for (const char* list : {"problems", "algorithms"}) {
     if (!root.Has(list) || !root[list].is_array()) root.Fail(list, "must be a list");
   }
@@ -346,10 +377,33 @@ ExperimentSpec SpecFromJson(const nlohmann::json& json, const std::string& sourc
   return spec;
 }
 
-ExperimentSpec LoadSpec(const std::filesystem::path& path) {
+bool IsValidUtf8(std::string_view text) {
+  try {
+    (void)nlohmann::json(std::string(text)).dump();  // the writer's own check (type_error 316)
+    return true;
+  } catch (const nlohmann::json::type_error&) {
+    return false;
+  }
+}
+
+std::string ReadSpecFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("cannot read spec file {}", path));
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::error_code error;
+  if (!in || std::filesystem::is_directory(path, error)) {
+    throw InputError(fmt::format("cannot read spec file {}", path));
+  }
+  std::string text(kMaxSpecFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxSpecFileBytes) {
+    throw InputError(fmt::format("{}: more than {} MiB: not a spec file (nothing was run)",
+                                 path.string(), kMaxSpecFileBytes >> 20));
+  }
+  return text;
+}
+
+ExperimentSpec LoadSpec(const std::filesystem::path& path) {
+  const std::string text = ReadSpecFile(path);
   ExperimentSpec spec = SpecFromJson(ParseJson(text, path.string()), path.string());
   spec.source = path.string();
   return spec;
@@ -382,12 +436,17 @@ nlohmann::json ToJson(const ExperimentSpec& spec) {
                          {"threads", spec.threads}, {"problems", problems},
                          {"algorithms", algorithms}};
   if (!spec.budget_from.empty()) json["budget_from"] = spec.budget_from;
+  // Only when given, so that the manifests of folders that never set them read as before.
+  if (!spec.isolate.empty()) json["isolate"] = spec.isolate;
+  if (spec.trial_timeout > 0) json["trial_timeout"] = spec.trial_timeout;
   return json;
 }
 
 std::string SpecHash(const ExperimentSpec& spec) {
   nlohmann::json json = ToJson(spec);
   json.erase("threads");  // never changes a result
+  json.erase("isolate");
+  json.erase("trial_timeout");
   json.erase("name");
   return fmt::format("{:016x}", StableHash(json.dump()));
 }
