@@ -30,7 +30,7 @@ nav:
       - Adding an algorithm: adding-an-algorithm.md
       - Regression tracking: regression-tracking.md
       - Scale-out: scale-out.md
-      # contained-trials.md (trial isolation, failures) goes here
+      - Contained trials: contained-trials.md
       - Python: python.md
       - Performance: performance.md
       - COCO and IOHanalyzer: coco-ioh.md
