@@ -45,6 +45,7 @@ find_package(NLopt 2.7 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math distributions
 find_package(Pagmo 2.18 REQUIRED)  # the pagmo2 peers (algorithms/src/pagmo_*.cc)
+find_package(ZLIB REQUIRED)  # gzip'd trials.jsonl of the archive (results/src/trial_record.cc)
 # `mpirun -np N trajbench run` (issue #13; harness/src/mpi_runner.cc). On when an MPI is found
 # (Debian: libopenmpi-dev); OFF builds without any MPI header or library.
 find_package(MPI QUIET COMPONENTS CXX)  # the C API, called from C++

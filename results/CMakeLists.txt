@@ -5,3 +5,5 @@ trajbench_library(results
   DEPENDS trajbench::core)
 # Boost.Math distributions (normal, chi-squared, F, hypergeometric) in statistics.cc only.
 target_link_libraries(trajbench_results PRIVATE Boost::headers)
+# zlib: a folder's trials.jsonl.gz (the archive) read directly.
+target_link_libraries(trajbench_results PRIVATE ZLIB::ZLIB)

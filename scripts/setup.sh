@@ -15,6 +15,7 @@ packages=(
   clang-14 libfuzzer-14-dev libclang-rt-14-dev  # make fuzz: libFuzzer targets with ASan and UBSan
   libomp-14-dev  # make tsan: LLVM's OpenMP runtime and its ThreadSanitizer annotations (Archer)
   pybind11-dev python3-pybind11 python3-dev python3-numpy  # the Python package (python/)
+  zlib1g-dev  # the archive's gzip'd trials.jsonl, read directly (results/src/trial_record.cc)
   libopenmpi-dev openmpi-bin  # mpirun -np N trajbench run (harness/src/mpi_runner.cc; TRAJBENCH_MPI)
 )
 

@@ -33,6 +33,7 @@ add_executable(trajbench_tests
   algorithms/population_test.cc
   algorithms/pso_test.cc
   algorithms/random_search_test.cc
+  algorithms/restart_test.cc
   algorithms/staged_test.cc
   harness/merge_test.cc
   harness/progress_test.cc

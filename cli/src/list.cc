@@ -17,7 +17,18 @@ void PrintEntries(const Registry<Product>& registry) {
   }
 }
 
-// Each embedded suite: its name, version, scales and instances with the reason for each.
+// "CMA-ES = pagmo-cmaes {"population": 13} restart {"population_factor": 2}": one algorithm
+// of a scale as `-a` would add it.
+std::string DescribeAlgorithm(const AlgorithmSpec& algorithm) {
+  std::string text = fmt::format("{} = {}", algorithm.label, algorithm.name);
+  if (!algorithm.options.empty()) text += " " + algorithm.options.dump();
+  if (!algorithm.staged.is_null()) text += " staged " + algorithm.staged.dump();
+  if (!algorithm.restart.is_null()) text += " restart " + algorithm.restart.dump();
+  return text;
+}
+
+// Each embedded suite: its name, version, scales with their algorithms, and instances with the
+// reason for each.
 void PrintSuites() {
   for (const auto& name : SuiteNames()) {
     const Suite suite = LoadSuite(name);
@@ -30,6 +41,18 @@ void PrintSuites() {
     fmt::print("{} (version {}, {} instances, hash {})\n    {}\n    scales: {}\n", suite.name,
                suite.version, suite.instances.size(), suite.instances_hash, suite.description,
                scales);
+    for (const auto& [scale, patch] : suite.scales) {
+      const ExperimentSpec spec = suite.Spec(scale);
+      fmt::print("    scale {}: {} trials, budget {}; algorithms (-a LABEL):\n", scale, spec.trials,
+                 spec.budget);
+      for (const auto& algorithm : spec.algorithms)
+        fmt::print("    --  {}\n", DescribeAlgorithm(algorithm));
+      const nlohmann::json& added = suite.added_restart.at(scale);
+      fmt::print("        an algorithm added with -a runs {}\n",
+                 added.is_null() ? std::string("as given")
+                                 : "with restart " + added.dump() + " (until its budget is spent)");
+    }
+    fmt::print("    instances:\n");
     for (const auto& instance : suite.instances) {
       fmt::print("    --  {} = {}{}{}{}\n        {}\n", instance.label, instance.name,
                  instance.options.empty() ? "" : ":",

@@ -30,12 +30,13 @@ struct SpecFlags {
         ->check(CLI::ExistingFile);
     command->add_option("--suite", suite,
                         "a benchmark suite, by name (trajbench list suites) or file; -a then "
-                        "picks its algorithms by label");
+                        "picks its algorithms by label or adds any other");
     command->add_option("--scale", scale, "the suite's scale: quick or full")
         ->capture_default_str();
     command->add_option("--problems,-p", problems, "problems, as name or name:key=value,...");
     command->add_option("--algorithms,-a", algorithms,
-                        "algorithms, as name or name:key=value,... (with --suite: labels)");
+                        "algorithms, as name, name:key=value,... or label=name:key=value,... "
+                        "(with --suite also the suite's labels)");
     AddIntegerFlag<int>(command, "--trials", trials, "trials per problem and algorithm", 1);
     AddIntegerFlag<std::uint64_t>(command, "--seed", seed, "master seed", 0);
     AddIntegerFlag<std::int64_t>(command, "--budget", budget, "evaluations per trial", 1);
@@ -43,14 +44,14 @@ struct SpecFlags {
                         fmt::format("cores to use, at most {}", kMaxThreads), 1, kMaxThreads);
   }
 
-  ExperimentSpec Build() const {
+  ExperimentSpec Build(const Registries& registries) const {
     ExperimentSpec spec;
-    if (!suite.empty()) return BuildSuite();
+    if (!suite.empty()) return BuildSuite(registries);
     if (!spec_file.empty() && IsSuiteFile(spec_file)) {  // a suite file given as the spec
       SpecFlags as_suite = *this;
       as_suite.suite = spec_file;
       as_suite.spec_file.clear();
-      return as_suite.BuildSuite();
+      return as_suite.BuildSuite(registries);
     }
     if (!spec_file.empty()) spec = LoadSpec(spec_file);
     if (!problems.empty()) {
@@ -71,13 +72,17 @@ struct SpecFlags {
     return spec;
   }
 
-  // --suite: the suite's spec at --scale; its instances are fixed, -a picks algorithms by label.
-  ExperimentSpec BuildSuite() const {
+  // --suite: the suite's spec at --scale; its instances are fixed, -a picks its algorithms by
+  // label and adds any other (SelectAlgorithms).
+  ExperimentSpec BuildSuite(const Registries& registries) const {
     if (!spec_file.empty()) throw InputError("--suite: give a suite or a spec file, not both");
     if (!problems.empty())
       throw InputError("--suite: a suite's instances are fixed; -p is not taken with it");
-    ExperimentSpec spec = LoadSuite(suite).Spec(scale);
-    if (!algorithms.empty()) SelectAlgorithms(spec, algorithms);
+    const Suite loaded = LoadSuite(suite);
+    ExperimentSpec spec = loaded.Spec(scale);
+    if (!algorithms.empty()) {
+      SelectAlgorithms(spec, algorithms, registries, loaded.added_restart.at(scale));
+    }
     if (trials) spec.trials = *trials;
     if (seed) spec.seed = *seed;
     if (budget) spec.budget = *budget;
@@ -125,7 +130,7 @@ Command AddRunCommand(CLI::App& app, const Registries& registries,
                            .plugins = plugins};
         std::exception_ptr error;
         try {
-          spec = flags->Build();
+          spec = flags->Build(registries);
           if (!shard->empty()) control.shard = ParseShardFlag(*shard);
         } catch (...) {
           error = std::current_exception();

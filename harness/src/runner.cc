@@ -12,12 +12,14 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <set>
 #include <thread>
 #include <tuple>
 
+#include "trajbench/algorithms/restart.h"
 #include "trajbench/algorithms/staged.h"
 #include "trajbench/core/error.h"
 #include "trajbench/core/json.h"
@@ -157,12 +159,14 @@ TrialRecord RunTrial(const ExperimentSpec& spec, const Problem& problem,
   record.options = a.OptionsFor(p.label);
   if (const auto staged = a.StagedFor(p.label); !staged.is_null())
     record.options["staged"] = staged;
+  if (!a.restart.is_null()) record.options["restart"] = a.restart;
   record.trial = task.trial;
   record.seed = DeriveSeed(spec.seed, p.label, a.label, static_cast<std::uint64_t>(task.trial));
   Rng rng(record.seed);
   const auto algorithm = CreateAlgorithm(registries, a, p.label);
   record.result =
       algorithm->Run(problem, {.budget = spec.BudgetFor(p), .threads = threads, .stop = stop}, rng);
+  record.restarts = RestartsOf(*algorithm);
   record.feasible =
       !record.result.best_point.empty() && problem.IsFeasible(record.result.best_point);
   return record;
@@ -416,11 +420,29 @@ RunOutcome ServeAsWorker(ExperimentSpec spec, const Registries& registries,
 
 std::unique_ptr<Algorithm> CreateAlgorithm(const Registries& registries, const AlgorithmSpec& spec,
                                            const std::string& problem) {
-  auto algorithm = registries.algorithms.Create(spec.name, spec.OptionsFor(problem));
-  if (const auto staged = spec.StagedFor(problem); !staged.is_null()) {
-    return MakeStaged(std::move(algorithm), StagedOptionsFromJson(staged));
-  }
-  return algorithm;
+  const nlohmann::json staged = spec.StagedFor(problem);
+  const auto create = [&registries, name = spec.name, staged](const nlohmann::json& options) {
+    auto algorithm = registries.algorithms.Create(name, options);
+    if (!staged.is_null()) {
+      return MakeStaged(std::move(algorithm), StagedOptionsFromJson(staged));
+    }
+    return algorithm;
+  };
+  const nlohmann::json options = spec.OptionsFor(problem);
+  if (spec.restart.is_null()) return create(options);
+  const RestartOptions restart = RestartOptionsFromJson(spec.restart);
+  // The factory outlives this call (the wrapper builds each restart's run when it starts).
+  return MakeRestarting(
+      [create, options, restart](int k, std::int64_t remaining) {
+        nlohmann::json grown = options;
+        if (k > 0 && restart.population_factor != 1.0) {
+          const auto base = options.at("population").get<std::int64_t>();
+          grown["population"] =
+              RestartPopulation(base, restart.population_factor, k, std::max(base, remaining));
+        }
+        return create(grown);
+      },
+      restart);
 }
 
 RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registries,
@@ -566,6 +588,33 @@ std::vector<TrialRecord> RunExperiment(ExperimentSpec spec, const Registries& re
   };
   std::sort(records.begin(), records.end(),
             [&](const TrialRecord& x, const TrialRecord& y) { return rank(x) < rank(y); });
+  return records;
+}
+
+std::vector<TrialRecord> RunTrials(ExperimentSpec spec, const Registries& registries,
+                                   const std::vector<TrialKey>& keys) {
+  const auto problems = PrepareRun(spec, registries);
+  std::vector<Task> tasks;
+  for (const auto& [problem, algorithm, trial] : keys) {
+    const auto p = std::find_if(spec.problems.begin(), spec.problems.end(),
+                                [&](const ProblemSpec& s) { return s.label == problem; });
+    const auto a = std::find_if(spec.algorithms.begin(), spec.algorithms.end(),
+                                [&](const AlgorithmSpec& s) { return s.label == algorithm; });
+    if (p == spec.problems.end() || a == spec.algorithms.end() || trial < 0 ||
+        trial >= spec.trials) {
+      throw InputError(fmt::format("trial ({}, {}, {}) is not in the spec", problem, algorithm,
+                                   trial));
+    }
+    tasks.push_back({static_cast<std::size_t>(p - spec.problems.begin()),
+                     static_cast<std::size_t>(a - spec.algorithms.begin()), trial});
+  }
+  std::map<TrialKey, TrialRecord> done;
+  RunTasks(spec, problems, registries, tasks, nullptr, [&](TrialRecord record) {
+    TrialKey key{record.problem, record.algorithm, record.trial};
+    done.emplace(std::move(key), std::move(record));
+  });
+  std::vector<TrialRecord> records;
+  for (const auto& key : keys) records.push_back(done.at(key));
   return records;
 }
 

@@ -9,6 +9,7 @@
 #include <limits>
 #include <set>
 
+#include "trajbench/algorithms/restart.h"
 #include "trajbench/algorithms/staged.h"
 #include "trajbench/core/error.h"
 #include "trajbench/core/json.h"
@@ -139,6 +140,14 @@ Spec ParseArgument(const std::string& text) {
   return spec;
 }
 
+nlohmann::json ReadRestart(const nlohmann::json& json, const std::string& where) {
+  try {
+    return ToJson(RestartOptionsFromJson(json));
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", where, e.what()));
+  }
+}
+
 }  // namespace
 
 nlohmann::json AlgorithmSpec::OptionsFor(const std::string& problem) const {
@@ -201,6 +210,9 @@ void ExperimentSpec::Resolve(const Registries& registries) {
     }
     in_entry("algorithms", i, algorithm.label, [&] {
       if (!algorithm.staged.is_null()) algorithm.staged = ReadStaged(algorithm.staged, "staged");
+      if (!algorithm.restart.is_null()) {
+        algorithm.restart = ReadRestart(algorithm.restart, "restart");
+      }
       for (auto& [label, override_] : algorithm.per_problem) {
         if (!override_.staged.is_null()) {
           override_.staged = ReadStaged(override_.staged, "per_problem." + label + ".staged");
@@ -218,6 +230,18 @@ void ExperimentSpec::Resolve(const Registries& registries) {
         override_.options = changed;
       }
       algorithm.options = resolved;
+      // A growing population needs one to grow, in every problem's options.
+      if (!algorithm.restart.is_null() && algorithm.restart["population_factor"] != 1.0) {
+        for (const auto& problem : problems) {
+          const nlohmann::json on_problem = algorithm.OptionsFor(problem.label);
+          if (!on_problem.contains("population") || !on_problem["population"].is_number_integer()) {
+            throw InputError(fmt::format(
+                "restart.population_factor = {}: '{}' has no integer option `population` to "
+                "grow; use 1",
+                algorithm.restart["population_factor"].dump(), algorithm.name));
+          }
+        }
+      }
     });
   }
 }
@@ -242,10 +266,11 @@ ExperimentSpec SpecFromJson(const nlohmann::json& json, const std::string& sourc
                            r.Integer<std::int64_t>("budget", 0, 1)};
       });
   spec.algorithms = ReadEntries<AlgorithmSpec>(
-      root, "algorithms", source, {"name", "label", "options", "staged", "per_problem"},
-      [](const Reader& r) {
+      root, "algorithms", source,
+      {"name", "label", "options", "staged", "restart", "per_problem"}, [](const Reader& r) {
         AlgorithmSpec algorithm{r.String("name", ""), r.String("label", ""), r.Object("options")};
         if (r.Has("staged")) algorithm.staged = ReadStaged(r["staged"], r.Sub("staged"));
+        if (r.Has("restart")) algorithm.restart = ReadRestart(r["restart"], r.Sub("restart"));
         const nlohmann::json per_problem = r.Object("per_problem");
         for (const auto& [label, value] : per_problem.items()) {
           Reader o(value, r.Sub("per_problem." + label));
@@ -280,6 +305,7 @@ nlohmann::json ToJson(const ExperimentSpec& spec) {
   for (const auto& a : spec.algorithms) {
     nlohmann::json entry = {{"name", a.name}, {"label", a.label}, {"options", a.options}};
     if (!a.staged.is_null()) entry["staged"] = a.staged;
+    if (!a.restart.is_null()) entry["restart"] = a.restart;
     if (!a.per_problem.empty()) {
       nlohmann::json per_problem = nlohmann::json::object();
       for (const auto& [label, o] : a.per_problem) {
@@ -309,7 +335,19 @@ ProblemSpec ParseProblemArgument(const std::string& text) {
   return ParseArgument<ProblemSpec>(text);
 }
 AlgorithmSpec ParseAlgorithmArgument(const std::string& text) {
-  return ParseArgument<AlgorithmSpec>(text);
+  const auto equals = text.find('=');
+  const auto colon = text.find(':');
+  if (equals == std::string::npos || (colon != std::string::npos && colon < equals)) {
+    return ParseArgument<AlgorithmSpec>(text);
+  }
+  const std::string label = text.substr(0, equals);
+  if (label.empty()) {
+    throw InputError(fmt::format("'{}': expected label=name or label=name:k=v,... (an empty label)",
+                                 text));
+  }
+  AlgorithmSpec spec = ParseArgument<AlgorithmSpec>(text.substr(equals + 1));
+  spec.label = label;
+  return spec;
 }
 
 }  // namespace trajbench

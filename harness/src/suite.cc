@@ -4,8 +4,10 @@
 #include <fmt/ranges.h>
 
 #include <fstream>
+#include <set>
 #include <sstream>
 
+#include "trajbench/algorithms/restart.h"
 #include "trajbench/core/error.h"
 #include "trajbench/core/json.h"
 #include "trajbench/core/rng.h"
@@ -130,10 +132,27 @@ Suite SuiteFromJson(const nlohmann::json& json, const std::string& source) {
         Fail(source, fmt::format("scales.{}.{}", scale, fixed),
              "a scale may not change the suite's instances or name");
     }
-    suite.scales[scale] = patch;
+    nlohmann::json spec_patch = patch;
+    suite.added_restart[scale] = nullptr;
+    if (spec_patch.contains("restart")) {
+      suite.added_restart[scale] = spec_patch["restart"];
+      spec_patch.erase("restart");
+    }
+    suite.scales[scale] = spec_patch;
   }
-  // Every scale must give a valid spec (its fields as `trajbench run` reads them).
-  for (const auto& [scale, patch] : suite.scales) suite.Spec(scale);
+  // Every scale must give a valid spec (its fields as `trajbench run` reads them), and a valid
+  // restart policy for the algorithms added to it.
+  for (const auto& [scale, patch] : suite.scales) {
+    suite.Spec(scale);
+    const nlohmann::json& restart = suite.added_restart[scale];
+    if (!restart.is_null()) {
+      try {
+        suite.added_restart[scale] = ToJson(RestartOptionsFromJson(restart));
+      } catch (const InputError& e) {
+        Fail(source, fmt::format("scales.{}.restart", scale), e.what());
+      }
+    }
+  }
   return suite;
 }
 
@@ -204,18 +223,50 @@ std::string SuiteOfSpecName(const std::string& spec_name) {
   return "";
 }
 
-void SelectAlgorithms(ExperimentSpec& spec, const std::vector<std::string>& labels) {
+void SelectAlgorithms(ExperimentSpec& spec, const std::vector<std::string>& arguments,
+                      const Registries& registries, const nlohmann::json& restart) {
+  std::vector<std::string> own;
+  for (const auto& a : spec.algorithms) own.push_back(a.label);
+  const auto is_own = [&](const std::string& label) {
+    return std::find(own.begin(), own.end(), label) != own.end();
+  };
   std::vector<AlgorithmSpec> kept;
-  for (const auto& label : labels) {
-    const auto it = std::find_if(spec.algorithms.begin(), spec.algorithms.end(),
-                                 [&](const AlgorithmSpec& a) { return a.label == label; });
-    if (it == spec.algorithms.end()) {
-      std::vector<std::string> valid;
-      for (const auto& a : spec.algorithms) valid.push_back(a.label);
-      throw InputError(fmt::format("-a {}: not an algorithm of {}; valid labels: {}", label,
-                                   spec.name, fmt::join(valid, ", ")));
+  std::set<std::string> labels;
+  for (const auto& argument : arguments) {
+    AlgorithmSpec chosen;
+    const bool bare = argument.find_first_of("=:") == std::string::npos;
+    if (bare && is_own(argument)) {
+      chosen = *std::find_if(spec.algorithms.begin(), spec.algorithms.end(),
+                             [&](const AlgorithmSpec& a) { return a.label == argument; });
+    } else {
+      if (bare && !registries.algorithms.Find(argument)) {
+        std::vector<std::string> names;
+        for (const auto& entry : registries.algorithms.entries()) names.push_back(entry.name);
+        throw InputError(fmt::format(
+            "-a {}: neither an algorithm of {} (its labels: {}) nor a registered algorithm "
+            "(names: {})",
+            argument, spec.name, fmt::join(own, ", "), fmt::join(names, ", ")));
+      }
+      try {
+        chosen = ParseAlgorithmArgument(argument);
+      } catch (const InputError& e) {
+        throw InputError(fmt::format("-a {}: {}", argument, e.what()));
+      }
+      if (chosen.label.empty()) chosen.label = chosen.name;
+      if (is_own(chosen.label)) {
+        throw InputError(fmt::format(
+            "-a {}: '{}' is the label of {}'s own algorithm; give yours another, e.g. "
+            "-a 'mine={}'",
+            argument, chosen.label, spec.name, argument));
+      }
+      chosen.restart = restart;
     }
-    kept.push_back(*it);
+    if (!labels.insert(chosen.label).second) {
+      throw InputError(fmt::format("-a {}: the label '{}' is used twice; give each a distinct "
+                                   "label, as -a 'LABEL=name:k=v,...'",
+                                   argument, chosen.label));
+    }
+    kept.push_back(std::move(chosen));
   }
   spec.algorithms = std::move(kept);
 }

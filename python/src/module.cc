@@ -21,6 +21,7 @@
 #include "trajbench/core/error.h"
 #include "trajbench/harness/runner.h"
 #include "trajbench/harness/spec.h"
+#include "trajbench/harness/suite.h"
 #include "trajbench/problems/export.h"
 #include "trajbench/problems/trajectory_problem.h"
 #include "trajbench/results/report.h"
@@ -480,6 +481,20 @@ PYBIND11_MODULE(_trajbench, m) {
       "Every registered algorithm: description and options with defaults and rules.");
   m.def("_run", &RunToFolder, py::arg("spec"), py::arg("source"), py::arg("output"),
         py::arg("algorithms"), py::arg("resume"), py::arg("quiet"));
+  // A suite's scale as a spec (JSON text) with the suite's algorithms of `labels` only, and the
+  // restart policy of the algorithms added to it (JSON text, "null" for none).
+  m.def("_suite_spec", [](const std::string& suite, const std::string& scale,
+                          const std::vector<std::string>& labels) {
+    const Suite loaded = LoadSuite(suite);
+    ExperimentSpec spec = loaded.Spec(scale);
+    const nlohmann::json& restart = loaded.added_restart.at(scale);
+    if (labels.empty()) {
+      spec.algorithms.clear();
+    } else {
+      SelectAlgorithms(spec, labels, Registries::Builtin(), restart);
+    }
+    return py::make_tuple(ToJson(spec).dump(), restart.dump());
+  });
   m.def("_load", [](const std::string& dir) {
     const ResultFolder folder = LoadResultFolder(dir);
     nlohmann::json records = nlohmann::json::array();

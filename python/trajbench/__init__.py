@@ -40,14 +40,38 @@ def problem(name, **options):
     return Problem(name, options)
 
 
-def run(spec, output, algorithms=None, resume=False, quiet=True):
+def run(spec=None, output=None, algorithms=None, resume=False, quiet=True, suite=None,
+        scale="quick", include=None):
     """Runs an experiment into the result folder `output`, as `trajbench run` does.
 
     `spec` is a dict in the spec format (README, "Experiments") or the path of a spec file.
     `algorithms` maps labels to Python algorithms; the spec may name them in its "algorithms"
-    list (as "label" or {"name": "label", ...}); those it does not name are appended. Returns
-    {"total", "already_done", "finished", "failed", "stopped"}."""
+    list (as "label" or {"name": "label", ...}); those it does not name are appended.
+
+    With `suite` (a suite's name or file) instead of a spec, the run is the suite's at `scale`
+    (`trajbench run --suite SUITE --scale SCALE`): its instances, trials, budget and seed; the
+    Python algorithms run with the restart policy the scale gives an added algorithm, and
+    `include` lists the suite's own algorithms to run beside them, by label (none by default).
+    Returns {"total", "already_done", "finished", "failed", "stopped"}."""
     algorithms = dict(algorithms or {})
+    if output is None:
+        raise InputError("trajbench.run: give the result folder, output=...")
+    if suite is not None:
+        if spec is not None:
+            raise InputError("trajbench.run: give a spec or a suite, not both")
+        text, restart = _trajbench._suite_spec(str(suite), str(scale), list(include or []))
+        spec = _json.loads(text)
+        restart = _json.loads(restart)
+        source = f"{suite}@{scale}"
+        for label in algorithms:
+            entry = {"name": label, "label": label}
+            if restart is not None:
+                entry["restart"] = restart
+            spec["algorithms"].append(entry)
+        return _trajbench._run(_json.dumps(spec), source, str(output), algorithms, bool(resume),
+                               bool(quiet))
+    if spec is None:
+        raise InputError("trajbench.run: give a spec (a dict or a file) or a suite")
     if isinstance(spec, (str, _os.PathLike)):
         source = str(spec)
         with open(spec) as handle:

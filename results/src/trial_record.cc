@@ -1,10 +1,12 @@
 #include "trajbench/results/trial_record.h"
 
 #include <fmt/format.h>
+#include <zlib.h>
 
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 #include "format.h"
@@ -44,7 +46,7 @@ nlohmann::json ToJson(const TrialRecord& record) {
   nlohmann::json trace = nlohmann::json::array();
   for (const auto& point : r.trace)
     trace.push_back({point.evaluations, JsonNumber(point.best_value)});
-  return {
+  nlohmann::json json = {
       {"problem", record.problem},
       {"problem_name", record.problem_name},
       {"algorithm", record.algorithm},
@@ -61,6 +63,9 @@ nlohmann::json ToJson(const TrialRecord& record) {
       {"message", r.message},
       {"trace", trace},
   };
+  // Only for a restarting run, so that other records read as they always did.
+  if (record.restarts) json["restarts"] = *record.restarts;
+  return json;
 }
 
 TrialRecord TrialRecordFromJson(const nlohmann::json& json) {
@@ -82,6 +87,14 @@ TrialRecord TrialRecordFromJson(const nlohmann::json& json) {
     r.wall_seconds = Field(json, "wall_seconds").get<double>();
     r.termination = TerminationFromString(Field(json, "termination").get<std::string>());
     r.message = json.value("message", "");
+    if (json.contains("restarts")) {
+      const auto restarts = JsonInteger<int>(json["restarts"]);
+      if (!restarts || *restarts < 0) {
+        throw InputError(fmt::format("trial record field 'restarts' = {}: must be an integer >= 0",
+                                     JsonExcerpt(json["restarts"])));
+      }
+      record.restarts = *restarts;
+    }
     for (const auto& point : Field(json, "trace")) {
       // A count that is not an integer in range (1e102) is refused, not converted (UB).
       const auto evaluations = JsonInteger<std::int64_t>(point.at(0));
@@ -97,14 +110,49 @@ TrialRecord TrialRecordFromJson(const nlohmann::json& json) {
   return record;
 }
 
+namespace {
+
+// The whole of a gzip file, decompressed; IoError when it cannot be read or is corrupt.
+std::string ReadGzipFile(const std::filesystem::path& path) {
+  gzFile file = gzopen(path.c_str(), "rb");
+  if (!file) throw IoError(fmt::format("cannot read {}", path.string()));
+  std::string text;
+  std::vector<char> buffer(1 << 20);
+  for (;;) {
+    const int n = gzread(file, buffer.data(), static_cast<unsigned>(buffer.size()));
+    if (n < 0) {
+      int code = 0;
+      const std::string why = gzerror(file, &code);
+      gzclose(file);
+      throw IoError(fmt::format("{}: corrupt gzip data ({})", path.string(), why));
+    }
+    if (n == 0) break;
+    text.append(buffer.data(), static_cast<std::size_t>(n));
+  }
+  gzclose(file);
+  return text;
+}
+
+}  // namespace
+
 TrialFile ReadTrialFile(const std::filesystem::path& path) {
   TrialFile file;
   std::error_code error;
-  if (!std::filesystem::exists(path, error)) return file;
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path, error)) {
-    throw IoError(fmt::format("cannot read {}", path.string()));
+  std::unique_ptr<std::istream> stream;
+  std::filesystem::path source = path;
+  if (!std::filesystem::exists(path, error)) {
+    // An archived folder keeps its trials gzip'd beside where trials.jsonl would be.
+    source = std::filesystem::path(path.string() + ".gz");
+    if (!std::filesystem::exists(source, error)) return file;
+    stream = std::make_unique<std::istringstream>(ReadGzipFile(source));
+  } else {
+    auto in = std::make_unique<std::ifstream>(path, std::ios::binary);
+    if (!*in || std::filesystem::is_directory(path, error)) {
+      throw IoError(fmt::format("cannot read {}", path.string()));
+    }
+    stream = std::move(in);
   }
+  std::istream& in = *stream;
   std::string line;
   std::uintmax_t offset = 0;
   int number = 0;
@@ -119,12 +167,12 @@ TrialFile ReadTrialFile(const std::filesystem::path& path) {
       file.valid_bytes = offset;
       continue;
     }
-    const nlohmann::json json = ParseJson(line, fmt::format("{}:{}", path.string(), number));
+    const nlohmann::json json = ParseJson(line, fmt::format("{}:{}", source.string(), number));
     try {
       file.records.push_back(TrialRecordFromJson(json));
       file.lines.push_back(number);
     } catch (const std::exception& e) {
-      throw InputError(fmt::format("{}:{}: {}", path.string(), number, e.what()));
+      throw InputError(fmt::format("{}:{}: {}", source.string(), number, e.what()));
     }
     file.valid_bytes = offset;
   }

@@ -210,5 +210,51 @@ TEST(Spec, ParsesCommandLineEntries) {
   EXPECT_THROW(ParseAlgorithmArgument(":batch=3"), InputError);
 }
 
+TEST(Spec, AnAlgorithmArgumentMayBeLabelled) {
+  // The label is what precedes a '=' that comes before every ':'; an option's '=' follows the
+  // name's ':', so the two never meet.
+  const AlgorithmSpec labelled = ParseAlgorithmArgument("mine=external:command=./client -k=2");
+  EXPECT_EQ(labelled.label, "mine");
+  EXPECT_EQ(labelled.name, "external");
+  EXPECT_EQ(labelled.options["command"], "./client -k=2");
+  const AlgorithmSpec plain = ParseAlgorithmArgument("external:command=./client");
+  EXPECT_EQ(plain.label, "");
+  EXPECT_EQ(plain.options["command"], "./client");
+  const AlgorithmSpec bare = ParseAlgorithmArgument("big=pso");
+  EXPECT_EQ(bare.label, "big");
+  EXPECT_EQ(bare.name, "pso");
+  EXPECT_TRUE(bare.options.empty());
+  EXPECT_THROW(ParseAlgorithmArgument("=pso"), InputError);
+  EXPECT_THROW(ParseAlgorithmArgument("mine="), InputError);
+}
+
+TEST(Spec, ARestartEntryIsResolvedAndCheckedAgainstThePopulation) {
+  ExperimentSpec spec = SpecFromJson(
+      nlohmann::json::parse(R"({"problems": ["sphere"], "algorithms": [
+        {"name": "pagmo-cmaes", "label": "ipop", "restart": {"population_factor": 2}},
+        {"name": "crs2", "restart": {}}]})"),
+      "s.json");
+  spec.Resolve(Registries::Builtin());
+  EXPECT_EQ(spec.algorithms[0].restart, (nlohmann::json{{"population_factor", 2.0}}));
+  EXPECT_EQ(spec.algorithms[1].restart, (nlohmann::json{{"population_factor", 1.0}}));
+  EXPECT_EQ(ToJson(spec)["algorithms"][0]["restart"]["population_factor"], 2.0);
+  EXPECT_FALSE(ToJson(spec)["algorithms"][0].contains("staged"));
+
+  ExperimentSpec bad = SpecFromJson(
+      nlohmann::json::parse(R"({"problems": ["sphere"], "algorithms": [
+        {"name": "random", "restart": {"population_factor": 2}}]})"),
+      "s.json");
+  EXPECT_NE(ErrorOf([&] { bad.Resolve(Registries::Builtin()); })
+                .find("restart.population_factor = 2.0: 'random' has no integer option "
+                      "`population` to grow"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([&] {
+              SpecFromJson(nlohmann::json::parse(R"({"problems": ["sphere"], "algorithms": [
+                {"name": "crs2", "restart": {"population_factor": 0}}]})"),
+                           "s.json");
+            }).find("s.json: algorithms[0].restart: restart.population_factor = 0"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace trajbench

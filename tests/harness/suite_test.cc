@@ -7,6 +7,7 @@
 
 #include "trajbench/core/error.h"
 #include "trajbench/core/json.h"
+#include "trajbench/harness/runner.h"
 #include "trajbench/problems/committed_reference.h"
 #include "trajbench/problems/trajectory_problem.h"
 
@@ -137,19 +138,94 @@ TEST(Suite, ScalesGiveSpecsOfTheSameInstances) {
   EXPECT_EQ(SuiteOfSpecName("paper-quick"), "");
 }
 
-TEST(Suite, SelectsAlgorithmsByLabel) {
-  ExperimentSpec spec = LoadSuite("trajbench-v1").Spec("quick");
-  SelectAlgorithms(spec, {"PSO", "GA"});
-  ASSERT_EQ(spec.algorithms.size(), 2u);
+std::string SelectError(ExperimentSpec spec, const std::vector<std::string>& arguments) {
+  try {
+    SelectAlgorithms(spec, arguments, Registries::Builtin(), nullptr);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Suite, SelectsAlgorithmsByLabelOrAddsAnyOther) {
+  const Suite suite = LoadSuite("trajbench-v1");
+  ExperimentSpec spec = suite.Spec("quick");
+  const nlohmann::json restart = suite.added_restart.at("quick");
+  EXPECT_EQ(restart, (nlohmann::json{{"population_factor", 1.0}}));
+  SelectAlgorithms(spec,
+                   {"PSO", "GA", "crs2", "mine=external:command=./client --x=1",
+                    "theirs=external:command=./other", "small=pagmo-de:population=10"},
+                   Registries::Builtin(), restart);
+  ASSERT_EQ(spec.algorithms.size(), 6u);
   EXPECT_EQ(spec.algorithms[0].label, "PSO");
   EXPECT_EQ(spec.algorithms[1].name, "ga");
-  try {
-    SelectAlgorithms(spec, {"ga"});
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "-a ga: not an algorithm of trajbench-v1@quick; valid labels: PSO, GA");
+  EXPECT_EQ(spec.algorithms[1].options["population"], 100);  // the scale's own entry
+  EXPECT_TRUE(spec.algorithms[1].restart.is_null());
+  EXPECT_EQ(spec.algorithms[2].label, "crs2");  // a name alone: its own label, defaults
+  EXPECT_EQ(spec.algorithms[2].restart, restart);
+  EXPECT_EQ(spec.algorithms[3].label, "mine");
+  EXPECT_EQ(spec.algorithms[3].name, "external");
+  EXPECT_EQ(spec.algorithms[3].options["command"], "./client --x=1");
+  EXPECT_EQ(spec.algorithms[4].options["command"], "./other");
+  EXPECT_EQ(spec.algorithms[5].options["population"], 10);
+  EXPECT_EQ(spec.algorithms[5].restart, restart);
+  // The scale's trials, budget and instances are kept.
+  EXPECT_EQ(spec.trials, 10);
+  EXPECT_EQ(spec.budget, 20000);
+  EXPECT_EQ(spec.problems.size(), 24u);
+
+  const ExperimentSpec quick = suite.Spec("quick");
+  EXPECT_EQ(SelectError(quick, {"compass"}),
+            "-a compass: neither an algorithm of trajbench-v1@quick (its labels: GA, PSO, GWO, "
+            "CRS2, ISRES, ESCH, CMA-ES, DE, SaDE) nor a registered algorithm (names: " +
+                [] {
+                  std::string names;
+                  for (const auto& entry : Registries::Builtin().algorithms.entries())
+                    names += (names.empty() ? "" : ", ") + entry.name;
+                  return names;
+                }() +
+                ")");
+  EXPECT_EQ(SelectError(quick, {"GA", "GA"}),
+            "-a GA: the label 'GA' is used twice; give each a distinct label, as -a "
+            "'LABEL=name:k=v,...'");
+  EXPECT_EQ(SelectError(quick, {"x=external:command=a", "x=external:command=b"}),
+            "-a x=external:command=b: the label 'x' is used twice; give each a distinct label, "
+            "as -a 'LABEL=name:k=v,...'");
+  EXPECT_EQ(SelectError(quick, {"CRS2=crs2:population=50"}),
+            "-a CRS2=crs2:population=50: 'CRS2' is the label of trajbench-v1@quick's own "
+            "algorithm; give yours another, e.g. -a 'mine=CRS2=crs2:population=50'");
+  EXPECT_EQ(SelectError(quick, {"=crs2"}),
+            "-a =crs2: '=crs2': expected label=name or label=name:k=v,... (an empty label)");
+}
+
+TEST(Suite, AnAlgorithmRunAloneHasTheTrialsOfTheFullSuiteRun) {
+  // Trial seeds depend on the labels only (DeriveSeed), so a suite algorithm chosen alone, or
+  // beside an added one, runs the very trials of the whole suite's run.
+  const Suite suite = LoadSuite("trajbench-v1");
+  ExperimentSpec all = suite.Spec("quick");
+  ExperimentSpec alone = suite.Spec("quick");
+  SelectAlgorithms(alone, {"mine=random", "CRS2"}, Registries::Builtin(),
+                   suite.added_restart.at("quick"));
+  for (auto* spec : {&all, &alone}) {
+    spec->trials = 1;
+    spec->budget = 300;
+    spec->problems.resize(2);
+    spec->threads = 1;
   }
+  const auto full = RunExperiment(all, Registries::Builtin());
+  const auto chosen = RunExperiment(alone, Registries::Builtin());
+  int compared = 0;
+  for (const auto& record : chosen) {
+    if (record.algorithm != "CRS2") continue;
+    for (const auto& other : full) {
+      if (other.algorithm != "CRS2" || other.problem != record.problem) continue;
+      EXPECT_EQ(other.seed, record.seed);
+      EXPECT_EQ(other.result.trace, record.result.trace);
+      EXPECT_EQ(other.result.best_point, record.result.best_point);
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 2);
 }
 
 TEST(Suite, LoadsAFileOrRefusesAnUnknownName) {

@@ -72,6 +72,11 @@ RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registri
 // The same in memory, records sorted by (problem, algorithm, trial) in the spec's order.
 std::vector<TrialRecord> RunExperiment(ExperimentSpec spec, const Registries& registries);
 
+// The trials `keys` (problem label, algorithm label, trial) of `spec` in memory, on
+// spec.threads cores, in the order of `keys`; InputError for a key not in the spec.
+std::vector<TrialRecord> RunTrials(ExperimentSpec spec, const Registries& registries,
+                                   const std::vector<TrialKey>& keys);
+
 // The algorithm of `spec` as it runs on the problem labelled `problem`: its options there,
 // wrapped in staged refinement when the spec asks for it.
 std::unique_ptr<Algorithm> CreateAlgorithm(const Registries& registries, const AlgorithmSpec& spec,

@@ -33,6 +33,9 @@ struct AlgorithmSpec {
   // Staged refinement's options (trajbench/algorithms/staged.h: {"stages": K, "shrink": r},
   // every one given once resolved), or null: not staged.
   nlohmann::json staged;
+  // Restarts until the budget is spent (trajbench/algorithms/restart.h:
+  // {"population_factor": f}, every option given once resolved), or null: no restarts.
+  nlohmann::json restart;
   std::map<std::string, AlgorithmOverride> per_problem;  // by problem label
 
   // The options and staging (null: none) that apply on the problem labelled `problem`.
@@ -86,6 +89,9 @@ std::string SpecHash(const ExperimentSpec& spec);
 
 // "name" or "name:key=value,key=value" as given on the command line.
 ProblemSpec ParseProblemArgument(const std::string& text);
+// The same, optionally labelled: "label=name" or "label=name:key=value,...". The label is what
+// comes before a '=' that precedes every ':' (an option's '=' always follows the name's ':'),
+// so `mine=external:command=./client` is the external client labelled "mine".
 AlgorithmSpec ParseAlgorithmArgument(const std::string& text);
 
 }  // namespace trajbench

@@ -21,6 +21,10 @@ namespace trajbench {
 //    "algorithms": [... as in a spec ...],
 //    "scales": {"quick": {JSON merge patch of the spec}, "full": {...}}}
 //
+// A scale's patch may also hold "restart": the restart policy of the algorithms a user adds to
+// the scale's own with `-a` (so that every algorithm spends its budget, as the scale's own that
+// can stop early do by their entry's "restart").
+//
 // Every other top-level field is the spec's own. A scale is an RFC 7386 merge patch over the
 // spec's fields (trials, budget, algorithms, ...): the suite's instances never change with it.
 // The instances are frozen by `instances_hash`: the hash of every problem's label, name and
@@ -43,6 +47,9 @@ struct Suite {
   std::vector<SuiteInstance> instances;
   nlohmann::json spec;                           // the spec's fields, the scales' base
   std::map<std::string, nlohmann::json> scales;  // by name: a merge patch of `spec`
+  // By scale: the restart policy (trajbench/algorithms/restart.h) of an algorithm that `-a`
+  // adds to the scale's own, its field "restart" (null: none). Not part of the scale's spec.
+  std::map<std::string, nlohmann::json> added_restart;
   std::string source;                            // the file, for messages
 
   // The spec of one scale, named "<suite>@<scale>"; InputError for an unknown scale.
@@ -69,8 +76,13 @@ bool IsSuiteFile(const std::filesystem::path& path);
 // "trajbench-v1@quick" -> the suite's name, or "" when `spec_name` is no suite's spec.
 std::string SuiteOfSpecName(const std::string& spec_name);
 
-// Keeps of `spec`'s algorithms those whose label is in `labels` (in the given order); a label
-// the spec lacks is refused with the valid ones.
-void SelectAlgorithms(ExperimentSpec& spec, const std::vector<std::string>& labels);
+// The algorithms of a suite's run, from `-a`'s arguments in order: the scale's own by label
+// ("CRS2"), or any algorithm of `registries` as name, name:k=v,... or label=name:k=v,...
+// (ParseAlgorithmArgument), which runs with the scale's trials and budget and `restart` (null:
+// no restarts). A bare word that is neither a label of the scale nor an algorithm's name, a
+// label given twice, and an added algorithm that takes a label of the scale's own are refused
+// with the valid choices (InputError).
+void SelectAlgorithms(ExperimentSpec& spec, const std::vector<std::string>& arguments,
+                      const Registries& registries, const nlohmann::json& restart);
 
 }  // namespace trajbench

@@ -26,6 +26,9 @@ struct TrialRecord {
   std::uint64_t seed = 0;
   bool feasible = true;  // the best point meets the problem's constraints
   RunResult result;
+  // How many times a restart wrapper (trajbench/algorithms/restart.h) started the algorithm
+  // again within the trial; none when it ran unwrapped.
+  std::optional<int> restarts;
 };
 
 nlohmann::json ToJson(const TrialRecord& record);
