@@ -12,7 +12,7 @@ TSAN_BUILD ?= build/tsan
 CLANG_CXX ?= clang++-14
 CMAKE_FLAGS ?=
 
-.PHONY: demo test sanitize sanitize-build fuzz tsan bench build setup format clean references
+.PHONY: demo test sanitize sanitize-build fuzz tsan bench build setup format clean references archive
 
 # The main job: the paper's three experiments at the quick scale (replaces out/paper-quick).
 demo: build
@@ -71,6 +71,12 @@ references: build
 	$(BUILD)/apps/trajbench reference maze3d --time-limit 600 --threads 1 -o problems/references/maze3d.json
 	scripts/suite_references.sh $(BUILD)
 	cmake --build $(BUILD) -j $(JOBS)
+
+# The suite's archive (docs/where-it-stands.md): every algorithm of trajbench-v1 at the quick and
+# the full scale, rerun and packed into experiments/archive/; commit what it writes. A change
+# that alters results must refresh it in the same commit (the ctest archive_check fails until).
+archive: build
+	nice -n 5 bash scripts/make_archive.sh $(BUILD)
 
 bench: build
 	$(BUILD)/bench/trajbench_bench

@@ -17,7 +17,7 @@ file(COPY_FILE ${CMAKE_CURRENT_BINARY_DIR}/figures_script.cc.new
      ${CMAKE_CURRENT_BINARY_DIR}/figures_script.cc ONLY_IF_DIFFERENT)
 
 trajbench_library(cli
-  SOURCES src/cli.cc src/compare.cc src/eval.cc src/export.cc src/export_ioh.cc src/figures.cc
+  SOURCES src/archive.cc src/cli.cc src/compare.cc src/eval.cc src/export.cc src/export_ioh.cc src/figures.cc
           src/interrupt.cc src/list.cc src/merge.cc src/plugin_loader.cc src/reference.cc src/report.cc
           src/reproduce.cc src/robot.cc src/run.cc src/sha256.cc
           ${CMAKE_CURRENT_BINARY_DIR}/figures_script.cc

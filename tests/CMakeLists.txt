@@ -192,3 +192,37 @@ if(TRAJBENCH_MPI AND NOT TRAJBENCH_SANITIZE AND NOT TRAJBENCH_TSAN)
   # mpirun -np 5 on a 2-core machine: alone, so that the kill tests' timing holds.
   set_tests_properties(scale_out.mpi PROPERTIES LABELS "scale_out;mpi" TIMEOUT 180 RUN_SERIAL ON)
 endif()
+
+# The suite's archive (harness/archive.h): trials re-run and required bit-identical to the
+# archived ones, every (instance, algorithm) cell of the quick scale once and one cell per
+# algorithm of the full scale. A change that alters results fails it until the archive is
+# refreshed in the same commit (make archive; docs/where-it-stands.md).
+if(TRAJBENCH_PLAIN_TREE)
+  foreach(scale quick full)
+    if(EXISTS ${PROJECT_SOURCE_DIR}/experiments/archive/trajbench-v1@${scale}/archive.json)
+      set(every_cell "")
+      if(scale STREQUAL "quick")
+        set(every_cell --every-cell)
+      endif()
+      add_test(NAME archive_check.${scale}
+               COMMAND $<TARGET_FILE:trajbench> archive check
+                       ${PROJECT_SOURCE_DIR}/experiments/archive/trajbench-v1@${scale} ${every_cell})
+      set_tests_properties(archive_check.${scale} PROPERTIES TIMEOUT 120 LABELS archive)
+    endif()
+  endforeach()
+endif()
+
+# A user's algorithms on the suite reported among the archived ones (tests/apps/archive_test.sh):
+# examples/my-algorithm's es11 plugin, two external clients, and the refusals.
+trajbench_add_plugin(test_plugin_es11 SOURCES ${PROJECT_SOURCE_DIR}/examples/my-algorithm/plugin.cc
+                                              ${PROJECT_SOURCE_DIR}/examples/my-algorithm/es11.cc)
+set_target_properties(test_plugin_es11 PROPERTIES LIBRARY_OUTPUT_DIRECTORY
+                                                  ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+add_dependencies(trajbench_tests test_plugin_es11)
+if(TRAJBENCH_BUILD_BENCHMARKS)  # bench/ builds the external client
+  add_test(NAME archive_report
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/archive_test.sh $<TARGET_FILE:trajbench>
+                   ${CMAKE_CURRENT_BINARY_DIR}/plugins/test_plugin_es11.so
+                   $<TARGET_FILE:trajbench_external_client> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(archive_report PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS archive)
+endif()

@@ -49,6 +49,7 @@ int RunCli(int argc, char** argv, const Registries& given) {
                  "load a plugin (a shared library built with trajbench_add_plugin) before the "
                  "command; repeatable; TRAJBENCH_PLUGINS adds a :-separated list");
   std::vector<cli::Command> commands = {
+      cli::AddArchiveCommand(app, registries),
       cli::AddCompareCommand(app),
       cli::AddEvalCommand(app, registries),
       cli::AddExportCommand(app, registries),

@@ -25,6 +25,7 @@ struct Command {
   Action action;
 };
 
+Command AddArchiveCommand(CLI::App& app, const Registries& registries);
 Command AddListCommand(CLI::App& app, const Registries& registries);
 Command AddRunCommand(CLI::App& app, const Registries& registries,
                       const std::vector<PluginRecord>& plugins);

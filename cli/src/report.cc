@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "figures.h"
 #include "flags.h"
+#include "trajbench/harness/archive.h"
 #include "trajbench/harness/suite.h"
 #include "trajbench/results/suite_report.h"
 
@@ -19,7 +20,14 @@ Command AddReportCommand(CLI::App& app, const Registries& registries) {
   auto stl = std::make_shared<bool>(false);
   auto options = std::make_shared<ReportOptions>();
   command->add_option("dir", *dir, "result folder")->required();
-  command->add_option("--out", *out, "where to write the report files (default: the folder)");
+  command->add_option("--out", *out,
+                      "where to write the report files (default: the folder; with --archive, "
+                      "its subfolder vs-ARCHIVE)");
+  auto archive = std::make_shared<std::string>();
+  command->add_option("--archive", *archive,
+                      "report the folder's algorithms among an archive's (SUITE@SCALE, e.g. "
+                      "trajbench-v1@full, or an archive folder): the folder must be a run of "
+                      "the same suite and scale (trajbench run --suite ... -a ...)");
   AddRealFlag(command, "--tolerance", options->success.relative,
               "success: relative distance to the reference value", 0.0, false);
   command->add_option("--alpha", options->alpha, "significance level (0.05 or 0.10)")
@@ -47,14 +55,27 @@ Command AddReportCommand(CLI::App& app, const Registries& registries) {
               if (!targets->empty()) options->anytime->targets = ParseTargets(*targets);
               options->anytime->bootstrap_samples = *bootstrap;
             }
-            const ResultFolder folder = LoadResultFolder(*dir);
+            ResultFolder folder = LoadResultFolder(*dir);
+            std::vector<std::string> yours;
+            std::string target = out->empty() ? *dir : *out;
+            if (!archive->empty()) {
+              // The user's trials beside the archived ones; the folder itself is only read.
+              const Archive loaded = LoadArchive(*archive);
+              yours = folder.algorithms;
+              folder = CombineWithArchive(folder, loaded);
+              if (out->empty()) {
+                target = (std::filesystem::path(*dir) /
+                          fmt::format("vs-{}@{}", loaded.pins.suite, loaded.pins.scale))
+                             .string();
+              }
+            }
             const Report report = BuildReport(folder, *options);
             fmt::print("{}", FormatMarkdown(report));
-            const std::string target = out->empty() ? *dir : *out;
             auto written = WriteReportFiles(report, folder, target);
             // A suite's run (trajbench run --suite) also gets the view across its instances.
             if (!SuiteOfSpecName(folder.info.spec_name).empty()) {
-              const SuiteReport suite = BuildSuiteReport(report, folder);
+              SuiteReport suite = BuildSuiteReport(report, folder);
+              suite.marked = yours;
               fmt::print("\n{}", FormatSuiteMarkdown(suite));
               for (auto& path : WriteSuiteReportFiles(suite, target)) written.push_back(path);
             }

@@ -95,6 +95,13 @@ SuiteGroup BuildGroup(const Report& report, const std::vector<std::string>& algo
   return group;
 }
 
+// An algorithm's label as the tables show it: the user's marked.
+std::string Shown(const SuiteReport& suite, const std::string& algorithm) {
+  return std::find(suite.marked.begin(), suite.marked.end(), algorithm) != suite.marked.end()
+             ? algorithm + " (yours)"
+             : algorithm;
+}
+
 std::string Number(double value, const char* format = "{:.3g}") {
   if (std::isnan(value)) return "-";
   return fmt::format(fmt::runtime(format), value);
@@ -105,7 +112,8 @@ void FormatGroupTable(std::string& out, const SuiteReport& suite, const SuiteGro
   out += "| --- | --- | --- | --- | --- |\n";
   for (std::size_t a = 0; a < suite.algorithms.size(); ++a) {
     out += fmt::format(
-        "| {} | {:.2f} | {} | {} | {} |\n", suite.algorithms[a], group.friedman.mean_ranks[a],
+        "| {} | {:.2f} | {} | {} | {} |\n", Shown(suite, suite.algorithms[a]),
+        group.friedman.mean_ranks[a],
         Number(group.mean_auc[a], "{:.3f}"), Number(group.median_gap[a], "{:.2e}"),
         group.referenced > 0 ? fmt::format("{} of {}", group.solved[a], group.referenced)
                              : std::string("-"));
@@ -214,7 +222,7 @@ std::string FormatSuiteMarkdown(const SuiteReport& suite) {
         fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", row.label, row.family, row.dimension,
                     row.reference ? fmt::format("{:.6f}", row.reference->ub) : "none yet",
                     row.reference ? fmt::format("{:.1e}", row.reference->gap) : "-",
-                    row.best_algorithm, Number(row.best_gap_median, "{:.2e}"));
+                    Shown(suite, row.best_algorithm), Number(row.best_gap_median, "{:.2e}"));
   }
   out += "\n## Over all instances\n\n";
   FormatGroupTable(out, suite, suite.overall);
@@ -224,7 +232,8 @@ std::string FormatSuiteMarkdown(const SuiteReport& suite) {
         "folder best where it has none; each instance weighted equally):\n\n";
     out += "| rank | algorithm | instances | AUC |\n| --- | --- | --- | --- |\n";
     for (const auto& ecdf : suite.aggregated)
-      out += fmt::format("| {} | {} | {} | {:.3f} |\n", ecdf.rank, ecdf.algorithm, ecdf.problems,
+      out += fmt::format("| {} | {} | {} | {:.3f} |\n", ecdf.rank, Shown(suite, ecdf.algorithm),
+                         ecdf.problems,
                          ecdf.auc);
   }
   out += "\n## By family\n";
@@ -265,6 +274,7 @@ nlohmann::json ToJson(const SuiteReport& suite) {
                                        {"problems", ecdf.problems},
                                        {"auc", ecdf.auc}});
   if (!suite.note.empty()) json["note"] = suite.note;
+  if (!suite.marked.empty()) json["yours"] = suite.marked;
   return json;
 }
 

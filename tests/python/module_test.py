@@ -367,6 +367,40 @@ class External(Scratch):
                 self.assertIn("exited with status 3", record["message"])
 
 
+ARCHIVE_QUICK = ROOT / "experiments" / "archive" / "trajbench-v1@quick"
+
+
+class Suite(Scratch):
+    @unittest.skipUnless((ARCHIVE_QUICK / "archive.json").exists(), "no quick archive")
+    def test_a_python_algorithm_on_the_suite_is_reported_among_the_archived_ones(self):
+        out = self.scratch / "mine"
+        outcome = trajbench.run(suite="trajbench-v1", scale="quick", output=out,
+                                algorithms={"py-random": random_search.RandomSearch})
+        self.assertEqual(outcome["total"], 240)
+        self.assertEqual(outcome["failed"], 0)
+        manifest = trajbench.manifest(out)
+        self.assertEqual(manifest["spec"]["name"], "trajbench-v1@quick")
+        self.assertEqual([a["label"] for a in manifest["spec"]["algorithms"]], ["py-random"])
+        self.assertEqual(manifest["spec"]["algorithms"][0]["restart"], {"population_factor": 1.0})
+        records = trajbench.load(out)
+        self.assertTrue(all(r["evaluations"] == 20000 for r in records))
+        before = {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()}
+        reported = cli("report", str(out), "--archive", "trajbench-v1@quick", "--no-anytime")
+        self.assertEqual(reported.returncode, 0, reported.stderr)
+        suite_md = (out / "vs-trajbench-v1@quick" / "suite.md").read_text()
+        self.assertIn("| py-random (yours) |", suite_md)
+        for label in ["GA", "PSO", "GWO", "CRS2", "ISRES", "ESCH", "CMA-ES", "DE", "SaDE"]:
+            self.assertIn(f"| {label} |", suite_md)
+        after = {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()}
+        self.assertEqual(before, after)  # the folder itself is only read
+        # The suite's own algorithms can run beside, by label; a label twice is refused.
+        with self.assertRaises(trajbench.InputError):
+            trajbench.run(suite="trajbench-v1", output=self.scratch / "twice",
+                          algorithms={"py-random": random_search.RandomSearch},
+                          include=["CRS2", "CRS2"])
+        self.assertFalse((self.scratch / "twice").exists())
+
+
 class Install(Scratch):
     @unittest.skipUnless(os.environ.get("TRAJBENCH_BUILD_DIR"), "TRAJBENCH_BUILD_DIR not set")
     def test_cmake_install_puts_an_importable_package_in_site_packages(self):

@@ -54,6 +54,9 @@ struct SuiteReport {
   // else its best-known value, else the folder's best), as in Report::anytime; empty without it.
   std::vector<AggregatedEcdf> aggregated;
   std::string note;  // why something is missing
+  // Algorithms to mark as the user's in every table ("es11 (yours)"): a report against an
+  // archive (trajbench report DIR --archive) marks the folder's own among the archived ones.
+  std::vector<std::string> marked;
 };
 
 // Throws InputError when fewer than two algorithms ran on every instance.
