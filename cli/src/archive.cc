@@ -16,16 +16,18 @@ Command AddArchiveCommand(CLI::App& app, const Registries& registries) {
   command->require_subcommand(1);
 
   auto* pack = command->add_subcommand(
-      "pack", "write a complete suite run as an archive (manifest.json, trials.jsonl.gz, "
-              "archive.json with its pins)");
+      "pack",
+      "write a complete suite run as an archive (manifest.json, trials.jsonl.gz, "
+      "archive.json with its pins)");
   auto run_dir = std::make_shared<std::string>();
   auto dest = std::make_shared<std::string>();
   pack->add_option("run", *run_dir, "the result folder of trajbench run --suite")->required();
   pack->add_option("-o,--output", *dest, "the archive folder (replaced)")->required();
 
   auto* check = command->add_subcommand(
-      "check", "re-run a sample of an archive's trials and require them bit-identical (exit 1 "
-               "when one differs)");
+      "check",
+      "re-run a sample of an archive's trials and require them bit-identical (exit 1 "
+      "when one differs)");
   auto name = std::make_shared<std::string>();
   auto every_cell = std::make_shared<bool>(false);
   auto threads = std::make_shared<int>(2);

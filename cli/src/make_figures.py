@@ -720,6 +720,86 @@ def export_links(out, export_dir):
     return f"<p>Exports (cell sets as JSON, {stl}the best trajectories): {links}</p>"
 
 
+SUITE_LEGEND = [
+    ("mean rank", "the rank (1 = best) by median final value on each instance, averaged over "
+                  "the instances (Friedman)"),
+    ("mean trial AUC", "per instance, the mean over its trials of each trial's area under its "
+                       "ECDF of targets against log evaluations (0 to 1), averaged over the "
+                       "instances; not the aggregated ECDF's AUC below"),
+    ("median gap", "over the instances with a reference, the median of the cell's median "
+                   "(f - UB) / UB"),
+    ("success rate", "over those instances, the mean share of trials within the tolerance of "
+                     "the UB"),
+    ("solved", "on how many of those instances the best of the trials is within the "
+               "tolerance (one trial is enough)"),
+]
+
+
+def suite_group_table(suite, group, colours):
+    """One ranking table of suite.json (overall or a family's), best mean rank first."""
+    yours = set(suite.get("yours", []))
+    rows = ["<tr><th>algorithm</th><th>mean rank</th><th>mean trial AUC</th>"
+            "<th>median gap</th><th>success rate</th><th>solved</th></tr>"]
+    entries = sorted(group["algorithms"], key=lambda a: a["mean_rank"])
+    for a in entries:
+        name = html.escape(a["algorithm"]) + (" <b>(yours)</b>" if a["algorithm"] in yours else "")
+        rate = a.get("success_rate")
+        rows.append(
+            f'<tr><td><span class="swatch" style="background:{colours.get(a["algorithm"], "#000")}">'
+            f"</span>{name}</td><td>{a['mean_rank']:.2f}</td><td>{number(a['mean_auc'], 3)}</td>"
+            f"<td>{gap_text(a['median_gap'])}</td>"
+            f"<td>{'-' if rate is None else f'{100 * rate:.0f}%'}</td>"
+            f"<td>{a['solved']} of {group['referenced']}</td></tr>")
+    stats = ""
+    if group.get("tested"):
+        f = group["friedman"]
+        stats = (f"<p>Friedman over {len(group['instances'])} instances: chi&sup2; = "
+                 f"{f['chi_square']:.4g}, p = {f['p_value']:.3g}; Nemenyi critical difference "
+                 f"{number(f['critical_difference'], 3)} at alpha = {suite['alpha']:g}.</p>")
+    return "<table>\n" + "\n".join(rows) + "\n</table>\n" + stats
+
+
+def suite_html(out, suite, figures, colours):
+    """The suite's section, first on a suite's page: the ranking over all instances with what
+    each column is, the aggregated ECDF, the critical-difference diagram, then each family."""
+    parts = ['<h2 id="suite">The suite</h2>',
+             f"<p>{len(suite['instances'])} instances of {html.escape(suite['spec_name'])}, "
+             f"{len(suite['algorithms'])} algorithms; the tolerance of success rates and "
+             f"&ldquo;solved&rdquo; is {suite.get('tolerance', 0):g} (relative to the "
+             "instance's reference UB).</p>",
+             suite_group_table(suite, suite["overall"], colours),
+             "<ul>" + "".join(f"<li><b>{html.escape(k)}</b>: {html.escape(v)}.</li>"
+                              for k, v in SUITE_LEGEND) + "</ul>"]
+    parts.append(anytime_html(out, figures.get("", {})))
+    parts.append(figure_html(out, figures.get("", {}).get("cd"), CAPTIONS["cd"]))
+    for group in suite.get("families", []):
+        parts.append(f"<h3>{html.escape(group['family'])} ({len(group['instances'])} "
+                     f"instances)</h3>")
+        parts.append(suite_group_table(suite, group, colours))
+    return "\n".join(p for p in parts if p)
+
+
+def suite_instance_table(suite, label):
+    """Per instance: the median gap, the success rate and the ERT at three named targets."""
+    rows = ["<tr><th>algorithm</th><th>median gap</th><th>success rate</th>"
+            "<th>ERT to UB (1 + 1e-1)</th><th>ERT to UB (1 + 1e-2)</th>"
+            "<th>ERT to UB (1 + 1e-3)</th></tr>"]
+    yours = set(suite.get("yours", []))
+    for cell in suite.get("cells", []):
+        if cell["instance"] != label:
+            continue
+        erts = [cell["ert"].get(k) for k in ("0.1", "0.01", "0.001")]
+        shown = ["-" if e is None else ("&infin;" if e == "inf" else f"{e:.3g}") for e in erts]
+        name = html.escape(cell["algorithm"]) + (" (yours)" if cell["algorithm"] in yours else "")
+        rows.append(f"<tr><td>{name}</td><td>{gap_text(cell['gap_median'])}</td>"
+                    f"<td>{100 * cell['success_rate']:.0f}%</td>"
+                    + "".join(f"<td>{x}</td>" for x in shown) + "</tr>")
+    return ("<p>Success rate: the share of trials within the tolerance of the UB; ERT: the "
+            "evaluations all trials spent until they reached the target (or in all), over the "
+            "trials that reached it (&infin;: none did).</p><table>\n" + "\n".join(rows)
+            + "\n</table>")
+
+
 def write_page(out, manifest, report, figures, exports, colours):
     """report.html: the tables of report.json and the figures, one self-contained page."""
     spec = manifest.get("spec", {})
@@ -736,8 +816,14 @@ def write_page(out, manifest, report, figures, exports, colours):
              f"at alpha = {report['options']['alpha']:g} after Holm's adjustment.</p>"]
     nav = [f'<a href="#{html.escape(slug(p["label"]))}">{html.escape(p["label"])}</a>'
            for p in report["problems"]]
-    nav.append('<a href="#across">across problems</a>')
+    suite = read_json(out / "suite.json") if (out / "suite.json").is_file() else None
+    if suite is not None:
+        nav.insert(0, '<a href="#suite">the suite</a>')
+    else:
+        nav.append('<a href="#across">across problems</a>')
     parts.append("<nav>" + "".join(nav) + "</nav>")
+    if suite is not None:  # a suite's run leads with the suite: the ranking, then the instances
+        parts.append(suite_html(out, suite, figures, colours))
     for problem in report["problems"]:
         label = problem["label"]
         got = figures.get(label, {})
@@ -745,6 +831,8 @@ def write_page(out, manifest, report, figures, exports, colours):
         parts.append(f"<p>{reference_html(problem)}; "
                      f"lowest median: {html.escape(problem['best_algorithm'])}.</p>")
         parts.append(cell_table(problem, colours))
+        if suite is not None:
+            parts.append(suite_instance_table(suite, label))
         parts.append(comparison_table(problem))
         parts.append(figure_html(out, got.get("convergence"), CAPTIONS["convergence"]))
         parts.append(figure_html(out, got.get("final"), CAPTIONS["final"]))
@@ -753,13 +841,14 @@ def write_page(out, manifest, report, figures, exports, colours):
         parts.append(figure_html(out, got.get("workspace"), CAPTIONS["workspace"]))
         parts.append(anytime_html(out, got))
         parts.append(export_links(out, exports.get(label)))
-    parts.append('<h2 id="across">Across problems</h2>')
-    if report.get("across"):
-        parts.append(across_table(report["across"], colours))
-        parts.append(figure_html(out, figures.get("", {}).get("cd"), CAPTIONS["cd"]))
-    else:
-        parts.append(f"<p>{html.escape(report.get('across_note') or 'Not computed.')}</p>")
-    parts.append(anytime_html(out, figures.get("", {})))
+    if suite is None:
+        parts.append('<h2 id="across">Across problems</h2>')
+        if report.get("across"):
+            parts.append(across_table(report["across"], colours))
+            parts.append(figure_html(out, figures.get("", {}).get("cd"), CAPTIONS["cd"]))
+        else:
+            parts.append(f"<p>{html.escape(report.get('across_note') or 'Not computed.')}</p>")
+        parts.append(anytime_html(out, figures.get("", {})))
     parts.append("<p class=\"meta\">Made by figures/make_figures.py from manifest.json, "
                  "trials.jsonl, report.json, convergence.csv and export/; rerun it to restyle."
                  "</p></body></html>")

@@ -51,7 +51,8 @@ void WriteGzip(const std::filesystem::path& path, const std::string& text) {
   if (!file) throw IoError(fmt::format("cannot write {}", path.string()));
   std::size_t offset = 0;
   while (offset < text.size()) {
-    const unsigned chunk = static_cast<unsigned>(std::min<std::size_t>(text.size() - offset, 1 << 24));
+    const unsigned chunk =
+        static_cast<unsigned>(std::min<std::size_t>(text.size() - offset, 1 << 24));
     if (gzwrite(file, text.data() + offset, chunk) != static_cast<int>(chunk)) {
       gzclose(file);
       throw IoError(fmt::format("cannot write {}", path.string()));
@@ -64,11 +65,11 @@ void WriteGzip(const std::filesystem::path& path, const std::string& text) {
 // The reference the library holds now for the problem of spec entry `problem`, as the manifest
 // would record it.
 std::optional<ReferenceInfo> CommittedReferenceOf(const nlohmann::json& problem) {
-  const auto reference = FindCommittedReference(problem.at("name").get<std::string>(),
-                                                problem.at("options"));
+  const auto reference =
+      FindCommittedReference(problem.at("name").get<std::string>(), problem.at("options"));
   if (!reference) return std::nullopt;
-  return ReferenceInfo{reference->lb,           reference->ub,           reference->gap,
-                       reference->certified,    reference->upper_method, reference->lower_method,
+  return ReferenceInfo{reference->lb,        reference->ub,           reference->gap,
+                       reference->certified, reference->upper_method, reference->lower_method,
                        reference->source};
 }
 
@@ -81,7 +82,8 @@ std::string ScaleName(const std::string& spec_name) {
 nlohmann::json Instances(const ResultFolder& folder) {
   nlohmann::json list = nlohmann::json::array();
   for (const auto& p : folder.manifest.at("spec").at("problems")) {
-    list.push_back({{"label", p.at("label")}, {"name", p.at("name")}, {"options", p.at("options")}});
+    list.push_back(
+        {{"label", p.at("label")}, {"name", p.at("name")}, {"options", p.at("options")}});
   }
   return list;
 }
@@ -143,9 +145,10 @@ std::filesystem::path FindArchive(const std::string& name) {
   }
   std::vector<std::string> looked;
   for (const auto& root : roots) looked.push_back(root.string());
-  throw InputError(fmt::format("--archive {}: no such archive in {} (names are SUITE@SCALE, e.g. "
-                               "trajbench-v1@full; or give an archive folder's path)",
-                               name, fmt::join(looked, ", ")));
+  throw InputError(
+      fmt::format("--archive {}: no such archive in {} (names are SUITE@SCALE, e.g. "
+                  "trajbench-v1@full; or give an archive folder's path)",
+                  name, fmt::join(looked, ", ")));
 }
 
 void PackArchive(const std::filesystem::path& run, const std::filesystem::path& dest) {
@@ -156,8 +159,8 @@ void PackArchive(const std::filesystem::path& run, const std::filesystem::path& 
                                  run.string(), folder.info.spec_name));
   }
   if (!folder.complete()) {
-    throw InputError(fmt::format("{}: not complete ({}); finish it with run --resume",
-                                 run.string(), DescribeMissing(folder)));
+    throw InputError(fmt::format("{}: not complete ({}); finish it with run --resume", run.string(),
+                                 DescribeMissing(folder)));
   }
   const Suite suite = LoadSuite(suite_name);
   ArchivePins pins;
@@ -244,8 +247,8 @@ Archive LoadArchive(const std::string& name) {
     }
   }
   if (!folder.complete()) {
-    throw InputError(fmt::format("{}: the archive is not complete ({})", where,
-                                 DescribeMissing(folder)));
+    throw InputError(
+        fmt::format("{}: the archive is not complete ({})", where, DescribeMissing(folder)));
   }
   return archive;
 }
@@ -288,10 +291,9 @@ std::string ComparabilityProblem(const ResultFolder& mine, const Archive& archiv
       const auto& a = mine.info.problem_info.at(label).reference;
       const auto& b = theirs.info.problem_info.at(label).reference;
       if (a.has_value() != b.has_value() || (a && ReferenceHash(*a) != ReferenceHash(*b))) {
-        differences.push_back(fmt::format(
-            "the reference of {} is {}, the archive's {}", label,
-            a ? fmt::format("UB {}", a->ub) : std::string("none"),
-            b ? fmt::format("UB {}", b->ub) : std::string("none")));
+        differences.push_back(fmt::format("the reference of {} is {}, the archive's {}", label,
+                                          a ? fmt::format("UB {}", a->ub) : std::string("none"),
+                                          b ? fmt::format("UB {}", b->ub) : std::string("none")));
         break;
       }
     }
@@ -379,9 +381,8 @@ ArchiveCheck CheckArchiveTrials(const Archive& archive, const Registries& regist
       if (!then.contains(field)) fields.push_back(field);
     }
     check.differences.push_back(fmt::format(
-        "{} / {} trial {}: {} differ (best {} archived, {} now)", record.problem,
-        record.algorithm, record.trial, fmt::join(fields, ", "),
-        then.value("best_value", nlohmann::json()).dump(),
+        "{} / {} trial {}: {} differ (best {} archived, {} now)", record.problem, record.algorithm,
+        record.trial, fmt::join(fields, ", "), then.value("best_value", nlohmann::json()).dump(),
         now.value("best_value", nlohmann::json()).dump()));
   }
   return check;

@@ -602,8 +602,8 @@ std::vector<TrialRecord> RunTrials(ExperimentSpec spec, const Registries& regist
                                 [&](const AlgorithmSpec& s) { return s.label == algorithm; });
     if (p == spec.problems.end() || a == spec.algorithms.end() || trial < 0 ||
         trial >= spec.trials) {
-      throw InputError(fmt::format("trial ({}, {}, {}) is not in the spec", problem, algorithm,
-                                   trial));
+      throw InputError(
+          fmt::format("trial ({}, {}, {}) is not in the spec", problem, algorithm, trial));
     }
     tasks.push_back({static_cast<std::size_t>(p - spec.problems.begin()),
                      static_cast<std::size_t>(a - spec.algorithms.begin()), trial});

@@ -266,8 +266,8 @@ ExperimentSpec SpecFromJson(const nlohmann::json& json, const std::string& sourc
                            r.Integer<std::int64_t>("budget", 0, 1)};
       });
   spec.algorithms = ReadEntries<AlgorithmSpec>(
-      root, "algorithms", source,
-      {"name", "label", "options", "staged", "restart", "per_problem"}, [](const Reader& r) {
+      root, "algorithms", source, {"name", "label", "options", "staged", "restart", "per_problem"},
+      [](const Reader& r) {
         AlgorithmSpec algorithm{r.String("name", ""), r.String("label", ""), r.Object("options")};
         if (r.Has("staged")) algorithm.staged = ReadStaged(r["staged"], r.Sub("staged"));
         if (r.Has("restart")) algorithm.restart = ReadRestart(r["restart"], r.Sub("restart"));
@@ -342,8 +342,8 @@ AlgorithmSpec ParseAlgorithmArgument(const std::string& text) {
   }
   const std::string label = text.substr(0, equals);
   if (label.empty()) {
-    throw InputError(fmt::format("'{}': expected label=name or label=name:k=v,... (an empty label)",
-                                 text));
+    throw InputError(
+        fmt::format("'{}': expected label=name or label=name:k=v,... (an empty label)", text));
   }
   AlgorithmSpec spec = ParseArgument<AlgorithmSpec>(text.substr(equals + 1));
   spec.label = label;

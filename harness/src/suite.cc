@@ -254,17 +254,18 @@ void SelectAlgorithms(ExperimentSpec& spec, const std::vector<std::string>& argu
       }
       if (chosen.label.empty()) chosen.label = chosen.name;
       if (is_own(chosen.label)) {
-        throw InputError(fmt::format(
-            "-a {}: '{}' is the label of {}'s own algorithm; give yours another, e.g. "
-            "-a 'mine={}'",
-            argument, chosen.label, spec.name, argument));
+        throw InputError(
+            fmt::format("-a {}: '{}' is the label of {}'s own algorithm; give yours another, e.g. "
+                        "-a 'mine={}'",
+                        argument, chosen.label, spec.name, argument));
       }
       chosen.restart = restart;
     }
     if (!labels.insert(chosen.label).second) {
-      throw InputError(fmt::format("-a {}: the label '{}' is used twice; give each a distinct "
-                                   "label, as -a 'LABEL=name:k=v,...'",
-                                   argument, chosen.label));
+      throw InputError(
+          fmt::format("-a {}: the label '{}' is used twice; give each a distinct "
+                      "label, as -a 'LABEL=name:k=v,...'",
+                      argument, chosen.label));
     }
     kept.push_back(std::move(chosen));
   }

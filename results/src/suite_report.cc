@@ -76,6 +76,7 @@ SuiteGroup BuildGroup(const Report& report, const std::vector<std::string>& algo
     int auc_count = 0;
     std::vector<double> gaps;
     int solved = 0;
+    double success_sum = 0;
     for (std::size_t index : members) {
       const ProblemReport& problem = report.problems[index];
       const CellReport* cell = FindCell(problem, algorithm);
@@ -86,11 +87,13 @@ SuiteGroup BuildGroup(const Report& report, const std::vector<std::string>& algo
       if (problem.reference) {
         gaps.push_back(cell->gap_median);
         if (cell->gap_best <= report.options.success.relative) ++solved;
+        success_sum += cell->success_rate;
       }
     }
     group.mean_auc.push_back(auc_count > 0 ? auc_sum / auc_count : kNaN);
     group.median_gap.push_back(Median(gaps));
     group.solved.push_back(solved);
+    group.success_rate.push_back(group.referenced > 0 ? success_sum / group.referenced : kNaN);
   }
   return group;
 }
@@ -107,16 +110,35 @@ std::string Number(double value, const char* format = "{:.3g}") {
   return fmt::format(fmt::runtime(format), value);
 }
 
+// What each column of the ranking tables is, one line each.
+std::string GroupLegend(const SuiteReport& suite) {
+  return fmt::format(
+      "- mean rank: the algorithm's rank (1 = best) by median final value on each instance, "
+      "averaged over the instances (Friedman).\n"
+      "- mean trial AUC: per instance, the mean over its trials of each trial's area under its "
+      "ECDF of targets reached against log evaluations (0 to 1, larger is better), averaged "
+      "over the instances.\n"
+      "- median gap: over the instances with a reference, the median of the cell's median "
+      "(f - UB) / UB.\n"
+      "- success rate: over those instances, the mean share of trials whose final value is "
+      "within {:g} (relative) of the UB.\n"
+      "- solved: on how many of those instances the best of the trials is within {:g} of the "
+      "UB (one lucky trial is enough; the success rate counts them all).\n",
+      suite.tolerance, suite.tolerance);
+}
+
 void FormatGroupTable(std::string& out, const SuiteReport& suite, const SuiteGroup& group) {
-  out += "| algorithm | mean rank | mean AUC | median gap | solved |\n";
-  out += "| --- | --- | --- | --- | --- |\n";
+  out += "| algorithm | mean rank | mean trial AUC | median gap | success rate | solved |\n";
+  out += "| --- | --- | --- | --- | --- | --- |\n";
   for (std::size_t a = 0; a < suite.algorithms.size(); ++a) {
-    out += fmt::format(
-        "| {} | {:.2f} | {} | {} | {} |\n", Shown(suite, suite.algorithms[a]),
-        group.friedman.mean_ranks[a],
-        Number(group.mean_auc[a], "{:.3f}"), Number(group.median_gap[a], "{:.2e}"),
-        group.referenced > 0 ? fmt::format("{} of {}", group.solved[a], group.referenced)
-                             : std::string("-"));
+    out += fmt::format("| {} | {:.2f} | {} | {} | {} | {} |\n", Shown(suite, suite.algorithms[a]),
+                       group.friedman.mean_ranks[a], Number(group.mean_auc[a], "{:.3f}"),
+                       Number(group.median_gap[a], "{:.2e}"),
+                       group.referenced > 0 ? fmt::format("{:.0f} %", 100 * group.success_rate[a])
+                                            : std::string("-"),
+                       group.referenced > 0
+                           ? fmt::format("{} of {}", group.solved[a], group.referenced)
+                           : std::string("-"));
   }
   if (group.tested) {
     out += fmt::format(
@@ -151,6 +173,7 @@ nlohmann::json GroupJson(const SuiteReport& suite, const SuiteGroup& group) {
                                   {"mean_rank", group.friedman.mean_ranks[a]},
                                   {"mean_auc", finite(group.mean_auc[a])},
                                   {"median_gap", finite(group.median_gap[a])},
+                                  {"success_rate", finite(group.success_rate[a])},
                                   {"solved", group.solved[a]}});
   }
   return json;
@@ -196,6 +219,30 @@ SuiteReport BuildSuiteReport(const Report& report, const ResultFolder& folder) {
     if (!by_family.contains(row.family)) family_order.push_back(row.family);
     by_family[row.family].push_back(i);
   }
+  suite.tolerance = report.options.success.relative;
+  for (const ProblemReport& problem : report.problems) {
+    for (const auto& algorithm : suite.algorithms) {
+      const CellReport* cell = FindCell(problem, algorithm);
+      SuiteCellRow row{problem.label,
+                       algorithm,
+                       problem.reference ? cell->gap_median : kNaN,
+                       cell->success_rate,
+                       {}};
+      const AnytimeCell* any = FindAnytimeCell(report, problem.label, algorithm);
+      for (const double delta : kNamedDeltas) {
+        double ert = kNaN;
+        if (any) {
+          for (const auto& target : any->ert) {
+            if (std::isfinite(target.delta) &&
+                std::abs(std::log10(target.delta) - std::log10(delta)) < 1e-9)
+              ert = target.ert;
+          }
+        }
+        row.ert.push_back(ert);
+      }
+      suite.cells.push_back(std::move(row));
+    }
+  }
   suite.overall = BuildGroup(report, suite.algorithms, all, "all");
   for (const auto& family : family_order)
     suite.families.push_back(BuildGroup(report, suite.algorithms, by_family[family], family));
@@ -226,21 +273,38 @@ std::string FormatSuiteMarkdown(const SuiteReport& suite) {
   }
   out += "\n## Over all instances\n\n";
   FormatGroupTable(out, suite, suite.overall);
+  out += "\n" + GroupLegend(suite);
   if (!suite.aggregated.empty()) {
     out +=
         "\nAggregated ECDF (targets relative to each instance's reference UB, or its "
-        "folder best where it has none; each instance weighted equally):\n\n";
-    out += "| rank | algorithm | instances | AUC |\n| --- | --- | --- | --- |\n";
+        "folder best where it has none; each instance weighted equally). Its AUC is the area "
+        "under that one curve against log(evaluations / dimension), normalised to 0 to 1: not "
+        "the mean trial AUC above, which is per instance at its own budget scale.\n\n";
+    out += "| rank | algorithm | instances | aggregated ECDF AUC |\n| --- | --- | --- | --- |\n";
     for (const auto& ecdf : suite.aggregated)
       out += fmt::format("| {} | {} | {} | {:.3f} |\n", ecdf.rank, Shown(suite, ecdf.algorithm),
-                         ecdf.problems,
-                         ecdf.auc);
+                         ecdf.problems, ecdf.auc);
   }
   out += "\n## By family\n";
   for (const auto& group : suite.families) {
     out += fmt::format("\n### {} ({} instances: {})\n\n", group.family, group.instances.size(),
                        fmt::join(group.instances, ", "));
     FormatGroupTable(out, suite, group);
+  }
+  out += fmt::format(
+      "\n## Per instance\n\nmedian gap: (median f - UB) / UB; success: the share of trials "
+      "within {:g} of the UB; ERT at UB (1 + delta): the evaluations all trials spent until "
+      "they reached that target (or in all, when they did not), divided by the trials that "
+      "reached it (inf: none did).\n\n",
+      suite.tolerance);
+  out += "| instance | algorithm | median gap | success | ERT 1e-1 | ERT 1e-2 | ERT 1e-3 |\n";
+  out += "| --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const auto& row : suite.cells) {
+    std::string erts;
+    for (const double ert : row.ert)
+      erts += " " + (std::isinf(ert) ? std::string("inf") : Number(ert, "{:.3g}")) + " |";
+    out += fmt::format("| {} | {} | {} | {:.0f} % |{}\n", row.instance, Shown(suite, row.algorithm),
+                       Number(row.gap_median, "{:.2e}"), 100 * row.success_rate, erts);
   }
   if (!suite.note.empty()) out += fmt::format("\nNote: {}\n", suite.note);
   return out;
@@ -275,6 +339,24 @@ nlohmann::json ToJson(const SuiteReport& suite) {
                                        {"auc", ecdf.auc}});
   if (!suite.note.empty()) json["note"] = suite.note;
   if (!suite.marked.empty()) json["yours"] = suite.marked;
+  json["tolerance"] = suite.tolerance;
+  json["cells"] = nlohmann::json::array();
+  for (const auto& row : suite.cells) {
+    nlohmann::json ert = nlohmann::json::object();
+    for (std::size_t k = 0; k < row.ert.size(); ++k) {
+      const double value = row.ert[k];
+      ert[fmt::format("{:g}", kNamedDeltas[k])] = std::isnan(value)   ? nlohmann::json()
+                                                  : std::isinf(value) ? nlohmann::json("inf")
+                                                                      : nlohmann::json(value);
+    }
+    json["cells"].push_back(
+        {{"instance", row.instance},
+         {"algorithm", row.algorithm},
+         {"gap_median",
+          std::isfinite(row.gap_median) ? nlohmann::json(row.gap_median) : nlohmann::json()},
+         {"success_rate", row.success_rate},
+         {"ert", ert}});
+  }
   return json;
 }
 

@@ -43,9 +43,7 @@ const TestFunctionProblem kSphere(TestFunction::kSphere, 3);
 TEST(Restart, RestartsUntilTheBudgetIsSpentInOneTrace) {
   std::vector<std::int64_t> starts;
   auto restarting = MakeRestarting(
-      [&](int, std::int64_t) {
-        return std::make_unique<StopsEarly>(150, 10, nullptr, &starts);
-      },
+      [&](int, std::int64_t) { return std::make_unique<StopsEarly>(150, 10, nullptr, &starts); },
       {});
   Rng rng(7);
   const RunResult result = restarting->Run(kSphere, {.budget = 1000}, rng);
@@ -103,7 +101,7 @@ TEST(Restart, GrowsThePopulationByItsFactorUpToWhatIsLeft) {
   EXPECT_EQ(RestartPopulation(13, 2, 0, 1000), 13);
   EXPECT_EQ(RestartPopulation(13, 2, 3, 1000), 104);
   EXPECT_EQ(RestartPopulation(13, 1.5, 1, 1000), 19);
-  EXPECT_EQ(RestartPopulation(13, 2, 10, 1000), 1000);   // 13312 > what is left
+  EXPECT_EQ(RestartPopulation(13, 2, 10, 1000), 1000);    // 13312 > what is left
   EXPECT_EQ(RestartPopulation(13, 2, 5000, 1000), 1000);  // 2^5000 overflows to inf
 
   std::vector<std::int64_t> populations;

@@ -15,7 +15,7 @@ expect 0 "list the registered" -- list --help
 expect 0 "^random" -- list algorithms
 expect 0 "batch \(int, default 100\)" -- list algorithms
 expect 0 "^sphere" -- list problems
-expect 2 "unknown command 'fly'; valid commands: compare, eval, export, export-ioh, list, merge, reference, report, reproduce, robot, run" -- fly
+expect 2 "unknown command 'fly'; valid commands: archive, compare, eval, export, export-ioh, list, merge, reference, report, reproduce, robot, run" -- fly
 expect 2 "robots not in \{problems,algorithms,suites\}" -- list robots
 out=$scratch/out
 # trajbench reference (issue #10): bad input is refused with exit 2.
@@ -284,7 +284,7 @@ expect 0 "^trajbench-v1 \(version 1, 24 instances, hash [0-9a-f]{16}\)" -- list 
 expect 0 "m2-narrow = maze2d" -- list suites
 expect 2 "no such suite; valid suites: trajbench-v1" -- run --suite trajbench-v9 -o "$scratch/s"
 expect 2 "no scale 'huge'; valid scales: full, quick" -- run --suite trajbench-v1 --scale huge -o "$scratch/s"
-expect 2 "-a ga: not an algorithm of trajbench-v1@quick; valid labels: GA, PSO" -- run --suite trajbench-v1 -a ga -o "$scratch/s"
+expect 2 "-a nosuch: neither an algorithm of trajbench-v1@quick \(its labels: GA, PSO" -- run --suite trajbench-v1 -a nosuch -o "$scratch/s"
 expect 2 "a suite's instances are fixed" -- run --suite trajbench-v1 -p sphere -o "$scratch/s"
 source_dir=$(cd "$(dirname "$0")/../.." && pwd)
 expect 2 "trajbench-v1.json \(scale huge\)|no scale 'huge'" -- run "$source_dir/experiments/suites/trajbench-v1.json" --scale huge -o "$scratch/s"

@@ -229,21 +229,21 @@ TEST(Spec, AnAlgorithmArgumentMayBeLabelled) {
 }
 
 TEST(Spec, ARestartEntryIsResolvedAndCheckedAgainstThePopulation) {
-  ExperimentSpec spec = SpecFromJson(
-      nlohmann::json::parse(R"({"problems": ["sphere"], "algorithms": [
+  ExperimentSpec spec =
+      SpecFromJson(nlohmann::json::parse(R"({"problems": ["sphere"], "algorithms": [
         {"name": "pagmo-cmaes", "label": "ipop", "restart": {"population_factor": 2}},
         {"name": "crs2", "restart": {}}]})"),
-      "s.json");
+                   "s.json");
   spec.Resolve(Registries::Builtin());
   EXPECT_EQ(spec.algorithms[0].restart, (nlohmann::json{{"population_factor", 2.0}}));
   EXPECT_EQ(spec.algorithms[1].restart, (nlohmann::json{{"population_factor", 1.0}}));
   EXPECT_EQ(ToJson(spec)["algorithms"][0]["restart"]["population_factor"], 2.0);
   EXPECT_FALSE(ToJson(spec)["algorithms"][0].contains("staged"));
 
-  ExperimentSpec bad = SpecFromJson(
-      nlohmann::json::parse(R"({"problems": ["sphere"], "algorithms": [
+  ExperimentSpec bad =
+      SpecFromJson(nlohmann::json::parse(R"({"problems": ["sphere"], "algorithms": [
         {"name": "random", "restart": {"population_factor": 2}}]})"),
-      "s.json");
+                   "s.json");
   EXPECT_NE(ErrorOf([&] { bad.Resolve(Registries::Builtin()); })
                 .find("restart.population_factor = 2.0: 'random' has no integer option "
                       "`population` to grow"),

@@ -167,7 +167,7 @@ TEST(Suite, SelectsAlgorithmsByLabelOrAddsAnyOther) {
   EXPECT_EQ(spec.algorithms[3].name, "external");
   EXPECT_EQ(spec.algorithms[3].options["command"], "./client --x=1");
   EXPECT_EQ(spec.algorithms[4].options["command"], "./other");
-  EXPECT_EQ(spec.algorithms[5].options["population"], 10);
+  EXPECT_EQ(spec.algorithms[5].options["population"], "10");  // as typed; Resolve converts
   EXPECT_EQ(spec.algorithms[5].restart, restart);
   // The scale's trials, budget and instances are kept.
   EXPECT_EQ(spec.trials, 10);
@@ -175,16 +175,17 @@ TEST(Suite, SelectsAlgorithmsByLabelOrAddsAnyOther) {
   EXPECT_EQ(spec.problems.size(), 24u);
 
   const ExperimentSpec quick = suite.Spec("quick");
-  EXPECT_EQ(SelectError(quick, {"compass"}),
-            "-a compass: neither an algorithm of trajbench-v1@quick (its labels: GA, PSO, GWO, "
-            "CRS2, ISRES, ESCH, CMA-ES, DE, SaDE) nor a registered algorithm (names: " +
-                [] {
-                  std::string names;
-                  for (const auto& entry : Registries::Builtin().algorithms.entries())
-                    names += (names.empty() ? "" : ", ") + entry.name;
-                  return names;
-                }() +
-                ")");
+  EXPECT_EQ(
+      SelectError(quick, {"compass"}),
+      "-a compass: neither an algorithm of trajbench-v1@quick (its labels: GA, PSO, GWO, "
+      "CRS2, ISRES, ESCH, CMA-ES, DE, SaDE) nor a registered algorithm (names: " +
+          [] {
+            std::string names;
+            for (const auto& entry : Registries::Builtin().algorithms.entries())
+              names += (names.empty() ? "" : ", ") + entry.name;
+            return names;
+          }() +
+          ")");
   EXPECT_EQ(SelectError(quick, {"GA", "GA"}),
             "-a GA: the label 'GA' is used twice; give each a distinct label, as -a "
             "'LABEL=name:k=v,...'");

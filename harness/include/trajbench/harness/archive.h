@@ -24,9 +24,9 @@ namespace trajbench {
 
 // archive.json.
 struct ArchivePins {
-  std::string suite, scale;     // "trajbench-v1", "full"
+  std::string suite, scale;  // "trajbench-v1", "full"
   int suite_version = 0;
-  std::string instances_hash;   // the suite's (suite.h): the instances the archive ran
+  std::string instances_hash;  // the suite's (suite.h): the instances the archive ran
   // Per instance label: the hash of its committed reference (ReferenceHash), or "" for an
   // instance without one.
   std::map<std::string, std::string> references;

@@ -50,7 +50,7 @@ struct Suite {
   // By scale: the restart policy (trajbench/algorithms/restart.h) of an algorithm that `-a`
   // adds to the scale's own, its field "restart" (null: none). Not part of the scale's spec.
   std::map<std::string, nlohmann::json> added_restart;
-  std::string source;                            // the file, for messages
+  std::string source;  // the file, for messages
 
   // The spec of one scale, named "<suite>@<scale>"; InputError for an unknown scale.
   ExperimentSpec Spec(const std::string& scale) const;

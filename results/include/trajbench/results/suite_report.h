@@ -36,18 +36,35 @@ struct SuiteGroup {
   // Per algorithm (SuiteReport::algorithms order): the mean over the instances of the cell's
   // mean trial AUC (NaN without the anytime analysis); the median over the instances with a
   // reference of the cell's median gap (NaN when none has one); how many of those instances it
-  // solved (its best trial within the report's tolerance of the UB).
+  // solved (its best trial within the report's tolerance of the UB); the mean over those
+  // instances of its success rate (the share of its trials within the tolerance).
   std::vector<double> mean_auc;
   std::vector<double> median_gap;
   std::vector<int> solved;
+  std::vector<double> success_rate;
   int referenced = 0;  // instances with a reference
 };
+
+// One algorithm on one instance, for the per-instance table: beside the gaps, what COCO and
+// IOHanalyzer users look at first.
+struct SuiteCellRow {
+  std::string instance, algorithm;
+  double gap_median = 0;    // (median f - UB) / UB; NaN without a reference
+  double success_rate = 0;  // trials whose final value is within the report's tolerance
+  // ERT (evaluations / successes, +inf with none) at the named targets UB (1 + delta) for
+  // kNamedDeltas; NaN where the anytime analysis lacks that target.
+  std::vector<double> ert;
+};
+// The targets the per-instance table names: 10 %, 1 % and 0.1 % above the reference.
+inline constexpr double kNamedDeltas[] = {1e-1, 1e-2, 1e-3};
 
 struct SuiteReport {
   std::string spec_name;                // "trajbench-v1@quick"
   double alpha = 0.05;                  // of the Nemenyi critical differences
   std::vector<std::string> algorithms;  // those that ran on every instance, in the spec's order
   std::vector<SuiteInstanceRow> instances;
+  std::vector<SuiteCellRow> cells;  // per instance, per algorithm
+  double tolerance = 0;             // of success rates and "solved"
   SuiteGroup overall;
   std::vector<SuiteGroup> families;  // in the order of first appearance
   // The anytime analysis' aggregated ECDF (targets relative to each instance's reference UB,

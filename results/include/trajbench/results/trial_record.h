@@ -17,10 +17,10 @@ inline constexpr int kResultSchemaVersion = 1;
 
 // One finished trial: one line of trials.jsonl.
 struct TrialRecord {
-  std::string problem;         // the problem's label in the experiment
-  std::string problem_name;    // its registry name
-  std::string algorithm;       // the algorithm's label
-  std::string algorithm_name;  // its registry name
+  std::string problem;                                // the problem's label in the experiment
+  std::string problem_name;                           // its registry name
+  std::string algorithm;                              // the algorithm's label
+  std::string algorithm_name;                         // its registry name
   nlohmann::json options = nlohmann::json::object();  // the algorithm's resolved options
   int trial = 0;
   std::uint64_t seed = 0;
