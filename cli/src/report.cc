@@ -58,6 +58,13 @@ Command AddReportCommand(CLI::App& app, const Registries& registries) {
             ResultFolder folder = LoadResultFolder(*dir);
             std::vector<std::string> yours;
             std::string target = out->empty() ? *dir : *out;
+            if (!archive->empty() && *figures) {
+              // The figures script reads a result folder from disk, and the combined folder
+              // exists only in memory.
+              throw InputError(
+                  "--figures with --archive: the figures are drawn from a folder on disk; "
+                  "report the archive beside yours without --figures (suite.md, suite.json)");
+            }
             if (!archive->empty()) {
               // The user's trials beside the archived ones; the folder itself is only read.
               const Archive loaded = LoadArchive(*archive);

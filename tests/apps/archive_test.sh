@@ -64,6 +64,7 @@ expect 0 "24 trials in" -- run -q --suite trajbench-v1 --scale full -a random --
 expect 2 "the suite and scale are trajbench-v1@full, the archive's trajbench-v1@quick" -- \
   report "$scratch/full" --archive trajbench-v1@quick
 expect 2 "the label 'CRS2' is an archived algorithm's" -- report "$archive" --archive trajbench-v1@quick
+expect 2 "--figures with --archive" -- report "$scratch/es11" --archive trajbench-v1@quick --figures
 expect 2 "--archive trajbench-v1@huge: no such archive" -- report "$scratch/es11" --archive trajbench-v1@huge
 # An archive whose pins no longer match the installed suite or references.
 cp -r "$archive" "$scratch/stale"
