@@ -14,6 +14,7 @@ same bytes.
 
 import argparse
 import csv
+import gzip
 import html
 import json
 import math
@@ -70,10 +71,18 @@ def read_json(path):
         return json.load(f)
 
 
+def trials_path(result_dir):
+    """trials.jsonl, or the gzip'd trials.jsonl.gz of an archived folder."""
+    plain = result_dir / "trials.jsonl"
+    packed = result_dir / "trials.jsonl.gz"
+    return packed if not plain.is_file() and packed.is_file() else plain
+
+
 def read_trials(path):
     """The trial records of trials.jsonl, skipping a last line cut short by a killed run."""
     trials = []
-    with open(path, encoding="utf-8") as f:
+    opener = gzip.open if path.suffix == ".gz" else open
+    with opener(path, "rt", encoding="utf-8") as f:
         for line in f:
             if line.endswith("\n") and line.strip():
                 trials.append(json.loads(line))
@@ -965,7 +974,7 @@ def anytime_html(out, got):
 def make_all(result_dir, out, formats):
     """Every figure and the page; returns the paths written."""
     manifest = read_json(result_dir / "manifest.json")
-    trials = read_trials(result_dir / "trials.jsonl")
+    trials = read_trials(trials_path(result_dir))
     report = read_json(out / "report.json")
     series = read_convergence(out / "convergence.csv")
     algorithms = [a["label"] for a in manifest["spec"]["algorithms"]]
@@ -1028,7 +1037,7 @@ def main():
     args = parser.parse_args()
     out = args.out or args.result_dir
     formats = [f for f in args.formats.split(",") if f]
-    for needed in [args.result_dir / "manifest.json", args.result_dir / "trials.jsonl",
+    for needed in [args.result_dir / "manifest.json", trials_path(args.result_dir),
                    out / "report.json", out / "convergence.csv"]:
         if not needed.is_file():
             sys.exit(f"make_figures.py: {needed} is missing; run `trajbench report "
