@@ -13,7 +13,7 @@ CLANG_CXX ?= clang++-14
 CMAKE_FLAGS ?=
 
 .PHONY: demo test sanitize sanitize-build fuzz tsan bench build setup format clean references \
-  docs docs-check reference-docs
+  docs docs-check reference-docs archive
 
 # The main job: the paper's three experiments at the quick scale (replaces out/paper-quick).
 demo: build
@@ -81,6 +81,12 @@ docs: setup
 # image or internal link does not resolve (scripts/docs_check.py).
 docs-check: docs
 	/usr/bin/python3 scripts/docs_check.py build/docs
+
+# The suite's archive (docs/where-it-stands.md): every algorithm of trajbench-v1 at the quick and
+# the full scale, rerun and packed into experiments/archive/; commit what it writes. A change
+# that alters results must refresh it in the same commit (the ctest archive_check fails until).
+archive: build
+	nice -n 5 bash scripts/make_archive.sh $(BUILD)
 
 bench: build
 	$(BUILD)/bench/trajbench_bench

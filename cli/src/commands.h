@@ -25,6 +25,7 @@ struct Command {
   Action action;
 };
 
+Command AddArchiveCommand(CLI::App& app, const Registries& registries);
 Command AddListCommand(CLI::App& app, const Registries& registries);
 // `isolation` holds the worker program and what --isolate auto contains; the command sets the
 // mode and the time limit from its flags.

@@ -10,6 +10,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "trajbench/algorithms/restart.h"
 #include "trajbench/algorithms/staged.h"
 #include "trajbench/core/error.h"
 #include "trajbench/core/json.h"
@@ -156,6 +157,14 @@ Spec ParseArgument(const std::string& text) {
   return spec;
 }
 
+nlohmann::json ReadRestart(const nlohmann::json& json, const std::string& where) {
+  try {
+    return ToJson(RestartOptionsFromJson(json));
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", where, e.what()));
+  }
+}
+
 }  // namespace
 
 nlohmann::json AlgorithmSpec::OptionsFor(const std::string& problem) const {
@@ -218,6 +227,9 @@ void ExperimentSpec::Resolve(const Registries& registries) {
     }
     in_entry("algorithms", i, algorithm.label, [&] {
       if (!algorithm.staged.is_null()) algorithm.staged = ReadStaged(algorithm.staged, "staged");
+      if (!algorithm.restart.is_null()) {
+        algorithm.restart = ReadRestart(algorithm.restart, "restart");
+      }
       for (auto& [label, override_] : algorithm.per_problem) {
         if (!override_.staged.is_null()) {
           override_.staged = ReadStaged(override_.staged, "per_problem." + label + ".staged");
@@ -235,6 +247,18 @@ void ExperimentSpec::Resolve(const Registries& registries) {
         override_.options = changed;
       }
       algorithm.options = resolved;
+      // A growing population needs one to grow, in every problem's options.
+      if (!algorithm.restart.is_null() && algorithm.restart["population_factor"] != 1.0) {
+        for (const auto& problem : problems) {
+          const nlohmann::json on_problem = algorithm.OptionsFor(problem.label);
+          if (!on_problem.contains("population") || !on_problem["population"].is_number_integer()) {
+            throw InputError(fmt::format(
+                "restart.population_factor = {}: '{}' has no integer option `population` to "
+                "grow; use 1",
+                algorithm.restart["population_factor"].dump(), algorithm.name));
+          }
+        }
+      }
     });
   }
 }
@@ -291,6 +315,8 @@ const std::vector<SpecObject>& SpecObjects() {
            "the algorithm's options by name; the others keep their defaults"},
           {"staged", "object", "the fields of staged", "not staged",
            "run the algorithm as staged refinement (paper 4.1)"},
+          {"restart", "object", "the fields of restart", "no restarts",
+           "start the algorithm again on the evaluations left whenever it ends before the budget"},
           {"per_problem", "object", "keys must be problem labels", "{}",
            "what changes on one problem: {label: per_problem.<label>}"}}},
         {"algorithms[i].per_problem.<label>",
@@ -312,6 +338,15 @@ const std::vector<SpecObject>& SpecObjects() {
                                option.rule, option.value, option.description});
     }
     list.push_back(std::move(staged));
+    SpecObject restart{"restart", "restarts until the budget is spent (algorithms[i].restart)", {}};
+    RestartOptions restart_defaults;
+    OptionList restart_options("restart");
+    restart_defaults.Bind(restart_options);
+    for (const OptionInfo& option : restart_options.Describe()) {
+      restart.fields.push_back({option.name, option.type == "int" ? "integer" : "number",
+                                option.rule, option.value, option.description});
+    }
+    list.push_back(std::move(restart));
     return list;
   }();
   return objects;
@@ -364,6 +399,7 @@ ExperimentSpec SpecFromJson(const nlohmann::json& json, const std::string& sourc
       root, "algorithms", source, FieldSet("algorithms[i]"), [](const Reader& r) {
         AlgorithmSpec algorithm{r.String("name", ""), r.String("label", ""), r.Object("options")};
         if (r.Has("staged")) algorithm.staged = ReadStaged(r["staged"], r.Sub("staged"));
+        if (r.Has("restart")) algorithm.restart = ReadRestart(r["restart"], r.Sub("restart"));
         const nlohmann::json per_problem = r.Object("per_problem");
         for (const auto& [label, value] : per_problem.items()) {
           Reader o(value, r.Sub("per_problem." + label));
@@ -421,6 +457,7 @@ nlohmann::json ToJson(const ExperimentSpec& spec) {
   for (const auto& a : spec.algorithms) {
     nlohmann::json entry = {{"name", a.name}, {"label", a.label}, {"options", a.options}};
     if (!a.staged.is_null()) entry["staged"] = a.staged;
+    if (!a.restart.is_null()) entry["restart"] = a.restart;
     if (!a.per_problem.empty()) {
       nlohmann::json per_problem = nlohmann::json::object();
       for (const auto& [label, o] : a.per_problem) {
@@ -455,7 +492,19 @@ ProblemSpec ParseProblemArgument(const std::string& text) {
   return ParseArgument<ProblemSpec>(text);
 }
 AlgorithmSpec ParseAlgorithmArgument(const std::string& text) {
-  return ParseArgument<AlgorithmSpec>(text);
+  const auto equals = text.find('=');
+  const auto colon = text.find(':');
+  if (equals == std::string::npos || (colon != std::string::npos && colon < equals)) {
+    return ParseArgument<AlgorithmSpec>(text);
+  }
+  const std::string label = text.substr(0, equals);
+  if (label.empty()) {
+    throw InputError(
+        fmt::format("'{}': expected label=name or label=name:k=v,... (an empty label)", text));
+  }
+  AlgorithmSpec spec = ParseArgument<AlgorithmSpec>(text.substr(equals + 1));
+  spec.label = label;
+  return spec;
 }
 
 }  // namespace trajbench

@@ -272,13 +272,14 @@ TEST(Spec, TheFieldTableIsWhatTheParserAccepts) {
   }
   EXPECT_EQ(names["(top level)"],
             (std::vector<std::string>{"name", "seed", "trials", "budget", "budget_from", "threads",
-                                      "problems", "algorithms"}));
+                                      "isolate", "trial_timeout", "problems", "algorithms"}));
   EXPECT_EQ(names["staged"], (std::vector<std::string>{"stages", "shrink"}));
   const nlohmann::json every = nlohmann::json::parse(R"({
     "name": "all", "seed": 3, "trials": 2, "budget": 100, "budget_from": "rs", "threads": 1,
+    "isolate": "never", "trial_timeout": 0,
     "problems": [{"name": "sphere", "label": "s", "options": {"dimension": 2}, "budget": 50}],
     "algorithms": [{"name": "random", "label": "rs", "options": {}, "staged": {"stages": 2,
-                    "shrink": 10}, "per_problem": {"s": {"options": {"batch": 5},
+                    "shrink": 10}, "restart": {"population_factor": 1}, "per_problem": {"s": {"options": {"batch": 5},
                     "staged": {"stages": 1}}}}]})");
   const auto keys = [](const nlohmann::json& object) {
     std::vector<std::string> list;
@@ -296,6 +297,7 @@ TEST(Spec, TheFieldTableIsWhatTheParserAccepts) {
   EXPECT_EQ(keys(every["algorithms"][0]["per_problem"]["s"]),
             sorted(names["algorithms[i].per_problem.<label>"]));
   EXPECT_EQ(keys(every["algorithms"][0]["staged"]), sorted(names["staged"]));
+  EXPECT_EQ(keys(every["algorithms"][0]["restart"]), sorted(names["restart"]));
   ExperimentSpec spec = SpecFromJson(every, "all.json");
   spec.Resolve(Registries::Builtin());
   EXPECT_EQ(spec.algorithms[0].StagedFor("s"), (nlohmann::json{{"stages", 1}, {"shrink", 100.0}}));
@@ -326,6 +328,52 @@ TEST(Spec, TheFieldTableGivesTheDefaultsOfTheCode) {
   EXPECT_EQ(fallback["staged.stages"], "4");
   EXPECT_EQ(fallback["staged.shrink"], "100");
   EXPECT_THROW(SpecFieldNames("nowhere"), std::logic_error);
+}
+
+TEST(Spec, AnAlgorithmArgumentMayBeLabelled) {
+  // The label is what precedes a '=' that comes before every ':'; an option's '=' follows the
+  // name's ':', so the two never meet.
+  const AlgorithmSpec labelled = ParseAlgorithmArgument("mine=external:command=./client -k=2");
+  EXPECT_EQ(labelled.label, "mine");
+  EXPECT_EQ(labelled.name, "external");
+  EXPECT_EQ(labelled.options["command"], "./client -k=2");
+  const AlgorithmSpec plain = ParseAlgorithmArgument("external:command=./client");
+  EXPECT_EQ(plain.label, "");
+  EXPECT_EQ(plain.options["command"], "./client");
+  const AlgorithmSpec bare = ParseAlgorithmArgument("big=pso");
+  EXPECT_EQ(bare.label, "big");
+  EXPECT_EQ(bare.name, "pso");
+  EXPECT_TRUE(bare.options.empty());
+  EXPECT_THROW(ParseAlgorithmArgument("=pso"), InputError);
+  EXPECT_THROW(ParseAlgorithmArgument("mine="), InputError);
+}
+
+TEST(Spec, ARestartEntryIsResolvedAndCheckedAgainstThePopulation) {
+  ExperimentSpec spec =
+      SpecFromJson(nlohmann::json::parse(R"({"problems": ["sphere"], "algorithms": [
+        {"name": "pagmo-cmaes", "label": "ipop", "restart": {"population_factor": 2}},
+        {"name": "crs2", "restart": {}}]})"),
+                   "s.json");
+  spec.Resolve(Registries::Builtin());
+  EXPECT_EQ(spec.algorithms[0].restart, (nlohmann::json{{"population_factor", 2.0}}));
+  EXPECT_EQ(spec.algorithms[1].restart, (nlohmann::json{{"population_factor", 1.0}}));
+  EXPECT_EQ(ToJson(spec)["algorithms"][0]["restart"]["population_factor"], 2.0);
+  EXPECT_FALSE(ToJson(spec)["algorithms"][0].contains("staged"));
+
+  ExperimentSpec bad =
+      SpecFromJson(nlohmann::json::parse(R"({"problems": ["sphere"], "algorithms": [
+        {"name": "random", "restart": {"population_factor": 2}}]})"),
+                   "s.json");
+  EXPECT_NE(ErrorOf([&] { bad.Resolve(Registries::Builtin()); })
+                .find("restart.population_factor = 2.0: 'random' has no integer option "
+                      "`population` to grow"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([&] {
+              SpecFromJson(nlohmann::json::parse(R"({"problems": ["sphere"], "algorithms": [
+                {"name": "crs2", "restart": {"population_factor": 0}}]})"),
+                           "s.json");
+            }).find("s.json: algorithms[0].restart: restart.population_factor = 0"),
+            std::string::npos);
 }
 
 }  // namespace

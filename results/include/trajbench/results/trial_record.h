@@ -17,15 +17,18 @@ inline constexpr int kResultSchemaVersion = 1;
 
 // One finished trial: one line of trials.jsonl.
 struct TrialRecord {
-  std::string problem;         // the problem's label in the experiment
-  std::string problem_name;    // its registry name
-  std::string algorithm;       // the algorithm's label
-  std::string algorithm_name;  // its registry name
+  std::string problem;                                // the problem's label in the experiment
+  std::string problem_name;                           // its registry name
+  std::string algorithm;                              // the algorithm's label
+  std::string algorithm_name;                         // its registry name
   nlohmann::json options = nlohmann::json::object();  // the algorithm's resolved options
   int trial = 0;
   std::uint64_t seed = 0;
   bool feasible = true;  // the best point meets the problem's constraints
   RunResult result;
+  // How many times a restart wrapper (trajbench/algorithms/restart.h) started the algorithm
+  // again within the trial; none when it ran unwrapped.
+  std::optional<int> restarts;
 };
 
 nlohmann::json ToJson(const TrialRecord& record);
