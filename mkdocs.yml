@@ -24,7 +24,7 @@ nav:
       - Running experiments: experiments.md
       - Reports and statistics: reports.md
       - The suite: suite.md
-      # where-it-stands.md (a user's algorithm against the archived suite runs) goes here
+      - Where does my algorithm stand?: where-it-stands.md
       - Reference optima: references.md
       - Algorithms: algorithms.md
       - Adding an algorithm: adding-an-algorithm.md

@@ -285,12 +285,15 @@ void SelectAlgorithms(ExperimentSpec& spec, const std::vector<std::string>& argu
       } catch (const InputError& e) {
         throw InputError(fmt::format("-a {}: {}", argument, e.what()));
       }
+      // What follows an explicit label: the suggestion relabels that, not the whole argument.
+      const std::string unlabelled =
+          chosen.label.empty() ? argument : argument.substr(chosen.label.size() + 1);
       if (chosen.label.empty()) chosen.label = chosen.name;
       if (is_own(chosen.label)) {
         throw InputError(
             fmt::format("-a {}: '{}' is the label of {}'s own algorithm; give yours another, e.g. "
                         "-a 'mine={}'",
-                        argument, chosen.label, spec.name, argument));
+                        argument, chosen.label, spec.name, unlabelled));
       }
       chosen.restart = restart;
     }
