@@ -198,7 +198,7 @@ TEST(Suite, SelectsAlgorithmsByLabelOrAddsAnyOther) {
             "as -a 'LABEL=name:k=v,...'");
   EXPECT_EQ(SelectError(quick, {"CRS2=crs2:population=50"}),
             "-a CRS2=crs2:population=50: 'CRS2' is the label of trajbench-v1@quick's own "
-            "algorithm; give yours another, e.g. -a 'mine=CRS2=crs2:population=50'");
+            "algorithm; give yours another, e.g. -a 'mine=crs2:population=50'");
   EXPECT_EQ(SelectError(quick, {"=crs2"}),
             "-a =crs2: '=crs2': expected label=name or label=name:k=v,... (an empty label)");
 }
