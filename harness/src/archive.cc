@@ -330,14 +330,20 @@ std::vector<ArchiveCell> ArchiveSample(const Archive& archive, bool every_cell) 
   const int trials = folder.info.trials;
   std::vector<ArchiveCell> cells;
   const int problems = static_cast<int>(folder.problems.size());
-  for (int a = 0; a < static_cast<int>(folder.algorithms.size()); ++a) {
-    if (every_cell) {
+  const int algorithms = static_cast<int>(folder.algorithms.size());
+  if (every_cell) {
+    for (int a = 0; a < algorithms; ++a) {
       for (int p = 0; p < problems; ++p)
         cells.push_back({folder.problems[p], folder.algorithms[a], (p + a) % trials});
-    } else {
-      const int p = (a * 7) % problems;
-      cells.push_back({folder.problems[p], folder.algorithms[a], (p + a) % trials});
     }
+    return cells;
+  }
+  // Every instance and every algorithm at least once: instance p with algorithm p mod A, and
+  // where there are more algorithms than instances, the rest on instances in turn.
+  for (int i = 0; i < std::max(problems, algorithms); ++i) {
+    const int p = i % problems;
+    const int a = i % algorithms;
+    cells.push_back({folder.problems[p], folder.algorithms[a], (p + a) % trials});
   }
   return cells;
 }

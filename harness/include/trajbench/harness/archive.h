@@ -84,7 +84,8 @@ struct ArchiveCheck {
 ArchiveCheck CheckArchiveTrials(const Archive& archive, const Registries& registries,
                                 const std::vector<ArchiveCell>& cells, int threads);
 // The sample CI re-runs: trial (p + a) % trials of every (instance p, algorithm a) cell when
-// `every_cell`, else one cell per algorithm a, instance (a * 7) % instances.
+// `every_cell`, else max(instances, algorithms) cells that hold every instance and every
+// algorithm at least once (cell i: instance i mod P, algorithm i mod A).
 std::vector<ArchiveCell> ArchiveSample(const Archive& archive, bool every_cell);
 
 }  // namespace trajbench
