@@ -238,8 +238,8 @@ if(TRAJBENCH_MPI AND NOT TRAJBENCH_SANITIZE AND NOT TRAJBENCH_TSAN)
 endif()
 
 # The suite's archive (harness/archive.h): trials re-run and required bit-identical to the
-# archived ones, every (instance, algorithm) cell of the quick scale once and one cell per
-# algorithm of the full scale. A change that alters results fails it until the archive is
+# archived ones, every (instance, algorithm) cell of the quick scale once, and 24 trials of the
+# full scale that hold every instance and every algorithm. A change that alters results fails it until the archive is
 # refreshed in the same commit (make archive; docs/where-it-stands.md).
 if(TRAJBENCH_PLAIN_TREE)
   foreach(scale quick full)
