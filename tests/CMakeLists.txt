@@ -122,7 +122,8 @@ add_test(NAME cli_plugins COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/plugin_t
 # Contained trials: a misbehaving plugin next to a healthy algorithm, interrupts, isolation's
 # results (tests/apps/contain_test.sh).
 add_test(NAME cli_contain COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/contain_test.sh
-                                  $<TARGET_FILE:trajbench> ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+                                  $<TARGET_FILE:trajbench> ${CMAKE_CURRENT_BINARY_DIR}/plugins
+                                  ${TRAJBENCH_TREE_KIND})
 set_tests_properties(cli_contain PROPERTIES TIMEOUT 300)
 
 # report --figures (tests/apps/figures_test.sh); skipped (77) without a matplotlib interpreter.

@@ -5,9 +5,9 @@
 # identical to a run without the bad one; the bad one's trials failed with the reason; no
 # process left behind. Then: isolation changes no result; an interrupted isolated trial is not
 # recorded and --resume reruns it; a killed run leaves no worker.
-# usage: contain_test.sh path/to/trajbench DIR_OF_TEST_PLUGINS
+# usage: contain_test.sh path/to/trajbench DIR_OF_TEST_PLUGINS [sanitized]
 set -u
-bin=$1 plugins=$2
+bin=$1 plugins=$2 tree=${3:-}
 failures=0
 scratch=$(mktemp -d)
 trap 'pkill -KILL -f -- "$scratch/" 2>/dev/null; rm -rf "$scratch"' EXIT
@@ -55,11 +55,17 @@ EOF
 common=(run -q -p sphere:dimension=3 --trials 3 --budget 200 --trial-timeout 1)
 expect 0 "3 trials in" -- "${common[@]}" -a random -o "$scratch/healthy"
 healthy=$(records "$scratch/healthy" random)
-for case in "segfault:killed by signal 11 \(SIGSEGV" \
+# Under AddressSanitizer its own handler takes a SIGSEGV (a stack overflow too): the worker
+# then exits with status 1 or aborts, which is still that trial's failure, by another reason.
+crash="killed by signal 11 \(SIGSEGV"
+if [[ $tree == sanitized ]]; then
+  crash="isolated trial: its process (was killed by signal|exited with status) .*before the trial ended"
+fi
+for case in "segfault:$crash" \
             "abort:killed by signal 6 \(SIGABRT" \
             "throw42:threw an exception that is not a std::exception" \
             "exit0:its process exited with status 0 before the trial ended" \
-            "stack:killed by signal 11 \(SIGSEGV" \
+            "stack:$crash" \
             "loop:the time limit of 1 s was exceeded; its process was killed" \
             "dimension:evaluation 6: the point has 1 coordinate, the problem has 3" \
             "outside:evaluation 6: the point coordinate 0 = 1000000000 is outside the bounds \[-5.12, 5.12\]" \
