@@ -872,7 +872,11 @@ std::vector<TrialRecord> RunTrials(ExperimentSpec spec, const Registries& regist
                                    const std::vector<TrialKey>& keys) {
   const auto problems = PrepareRun(spec, registries);
   std::vector<Task> tasks;
-  for (const auto& [problem, algorithm, trial] : keys) {
+  for (const TrialKey& key : keys) {
+    // Named references, not a structured binding: clang 14 (the fuzz build) cannot capture one.
+    const std::string& problem = std::get<0>(key);
+    const std::string& algorithm = std::get<1>(key);
+    const int trial = std::get<2>(key);
     const auto p = std::find_if(spec.problems.begin(), spec.problems.end(),
                                 [&](const ProblemSpec& s) { return s.label == problem; });
     const auto a = std::find_if(spec.algorithms.begin(), spec.algorithms.end(),
