@@ -80,12 +80,7 @@ class Restarting final : public Algorithm {
 void RestartOptions::Validate() const { ValidateOptions("restart", *this); }
 
 RestartOptions RestartOptionsFromJson(const nlohmann::json& options) {
-  RestartOptions restart;
-  OptionList list("restart");
-  restart.Bind(list);
-  list.SetAll(options);
-  list.Validate();
-  return restart;
+  return OptionsFromJson<RestartOptions>("restart", options);
 }
 
 nlohmann::json ToJson(const RestartOptions& options) {

@@ -107,12 +107,7 @@ class StagedRefinement final : public Algorithm {
 void StagedOptions::Validate() const { ValidateOptions("staged", *this); }
 
 StagedOptions StagedOptionsFromJson(const nlohmann::json& options) {
-  StagedOptions staged;
-  OptionList list("staged");
-  staged.Bind(list);
-  list.SetAll(options);
-  list.Validate();
-  return staged;
+  return OptionsFromJson<StagedOptions>("staged", options);
 }
 
 nlohmann::json ToJson(const StagedOptions& options) {

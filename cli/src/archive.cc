@@ -34,7 +34,8 @@ Command AddArchiveCommand(CLI::App& app, const Registries& registries) {
   check->add_option("archive", *name, "SUITE@SCALE (trajbench-v1@quick) or an archive folder")
       ->required();
   check->add_flag("--every-cell", *every_cell,
-                  "one trial of every (instance, algorithm) cell; default: one per algorithm");
+                  "one trial of every (instance, algorithm) cell; default: a sample holding every "
+                  "instance and every algorithm");
   AddIntegerFlag<int>(check, "--threads", *threads, "cores to use", 1, kMaxThreads);
 
   return {command, [=, &registries] {

@@ -39,11 +39,15 @@ std::optional<std::string> PointContractBreach(std::span<const double> x, const 
 
 namespace {
 
-// The usual path of every evaluation's check, inlined into both callers: plain pointers and an
-// early exit (a NaN compares false both ways, so it counts as outside).
-[[gnu::always_inline]] inline bool InsideBox(const double* x, const double* lower,
-                                             const double* upper, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) {
+// The usual path of every evaluation's check, inlined into both callers: the size, then one
+// comparison pair per coordinate with an early exit (a NaN compares false both ways, so it
+// counts as outside).
+[[gnu::always_inline]] inline bool InContract(const double* x, std::size_t size,
+                                              const Bounds& bounds) {
+  if (size != bounds.lower.size()) return false;
+  const double* lower = bounds.lower.data();
+  const double* upper = bounds.upper.data();
+  for (std::size_t i = 0; i < size; ++i) {
     if (!(x[i] >= lower[i] && x[i] <= upper[i])) return false;
   }
   return true;
@@ -51,18 +55,13 @@ namespace {
 
 }  // namespace
 
-void Evaluator::CheckPoint(std::span<const double> x, std::int64_t column) const {
-  const Bounds& bounds = problem_.bounds();
-  if (x.size() == bounds.lower.size() &&
-      InsideBox(x.data(), bounds.lower.data(), bounds.upper.data(), x.size())) {
-    return;
-  }
-  const auto breach = PointContractBreach(x, bounds);
+void Evaluator::ThrowContractViolation(std::span<const double> x, std::int64_t column) const {
+  const std::string breach = PointContractBreach(x, problem_.bounds()).value();
   throw ContractViolation(
       column < 0
-          ? fmt::format("evaluation {}: the point {}", used_ + 1, *breach)
+          ? fmt::format("evaluation {}: the point {}", used_ + 1, breach)
           : fmt::format("evaluation {} (point {} of a batch): the point {}", used_ + 1 + column,
-                        column, *breach));
+                        column, breach));
 }
 
 void Evaluator::LimitTo(std::int64_t evaluations) {
@@ -87,10 +86,8 @@ void Evaluator::LimitTo(std::int64_t evaluations) {
 double Evaluator::Evaluate(std::span<const double> x) {
   CheckStop();
   if (exhausted()) throw BudgetExhausted{};
-  const Bounds& bounds = problem_.bounds();
-  if (x.size() != bounds.lower.size() ||
-      !InsideBox(x.data(), bounds.lower.data(), bounds.upper.data(), x.size())) [[unlikely]] {
-    CheckPoint(x);  // throws, naming what is wrong
+  if (!InContract(x.data(), x.size(), problem_.bounds())) [[unlikely]] {
+    ThrowContractViolation(x);
   }
   double value = problem_.Evaluate(x);
   if (std::isnan(value)) value = kInfinity;
@@ -106,12 +103,10 @@ void Evaluator::EvaluateBatch(const Eigen::Ref<const Eigen::MatrixXd>& populatio
   // Every point of the part that runs, before any: a batch with a bad point evaluates none.
   const Bounds& bounds = problem_.bounds();
   const auto rows = static_cast<std::size_t>(population.rows());
-  const double* lower = bounds.lower.data();
-  const double* upper = bounds.upper.data();
   for (Eigen::Index i = 0; i < fit; ++i) {
     const double* x = population.col(i).data();
-    if (rows != bounds.lower.size() || !InsideBox(x, lower, upper, rows)) [[unlikely]] {
-      CheckPoint(std::span<const double>(x, rows), i);  // throws, naming what is wrong
+    if (!InContract(x, rows, bounds)) [[unlikely]] {
+      ThrowContractViolation(std::span<const double>(x, rows), i);
     }
   }
   if (fit > 0) {

@@ -123,14 +123,7 @@ ArchivePins ArchivePinsFromJson(const nlohmann::json& json, const std::string& w
 }
 
 std::string ReferenceHash(const ReferenceInfo& r) {
-  const nlohmann::json json = {{"lb", r.lb},
-                               {"ub", r.ub},
-                               {"gap", r.gap},
-                               {"certified", r.certified},
-                               {"upper_method", r.upper_method},
-                               {"lower_method", r.lower_method},
-                               {"source", r.source}};
-  return fmt::format("{:016x}", StableHash(json.dump()));
+  return fmt::format("{:016x}", StableHash(ToJson(r).dump()));
 }
 
 std::filesystem::path FindArchive(const std::string& name) {

@@ -263,6 +263,25 @@ void ExperimentSpec::Resolve(const Registries& registries) {
   }
 }
 
+namespace {
+
+// The spec object of an options struct (staged, restart): its fields are the struct's own
+// options, with their rules, defaults and descriptions, so the table cannot drift from them.
+template <typename Options>
+SpecObject OptionsObject(std::string path, std::string meaning) {
+  SpecObject object{path, std::move(meaning), {}};
+  Options defaults;
+  OptionList options(path);
+  defaults.Bind(options);
+  for (const OptionInfo& option : options.Describe()) {
+    object.fields.push_back({option.name, option.type == "int" ? "integer" : "number",
+                             option.rule, option.value, option.description});
+  }
+  return object;
+}
+
+}  // namespace
+
 const std::vector<SpecObject>& SpecObjects() {
   static const std::vector<SpecObject> objects = [] {
     const ExperimentSpec defaults;
@@ -326,27 +345,12 @@ const std::vector<SpecObject>& SpecObjects() {
           {"staged", "object", "the fields of staged", "the entry's staging",
            "replaces the entry's staging on this problem"}}},
     };
-    SpecObject staged{"staged",
-                      "staged refinement's options (algorithms[i].staged, "
-                      "algorithms[i].per_problem.<label>.staged)",
-                      {}};
-    StagedOptions staged_defaults;
-    OptionList options("staged");
-    staged_defaults.Bind(options);
-    for (const OptionInfo& option : options.Describe()) {
-      staged.fields.push_back({option.name, option.type == "int" ? "integer" : "number",
-                               option.rule, option.value, option.description});
-    }
-    list.push_back(std::move(staged));
-    SpecObject restart{"restart", "restarts until the budget is spent (algorithms[i].restart)", {}};
-    RestartOptions restart_defaults;
-    OptionList restart_options("restart");
-    restart_defaults.Bind(restart_options);
-    for (const OptionInfo& option : restart_options.Describe()) {
-      restart.fields.push_back({option.name, option.type == "int" ? "integer" : "number",
-                                option.rule, option.value, option.description});
-    }
-    list.push_back(std::move(restart));
+    list.push_back(OptionsObject<StagedOptions>(
+        "staged",
+        "staged refinement's options (algorithms[i].staged, "
+        "algorithms[i].per_problem.<label>.staged)"));
+    list.push_back(OptionsObject<RestartOptions>(
+        "restart", "restarts until the budget is spent (algorithms[i].restart)"));
     return list;
   }();
   return objects;

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-namespace trajbench::detail {
+namespace trajbench {
 
 nlohmann::json ToJson(const ReferenceInfo& r) {
   return {{"lb", r.lb},
@@ -15,6 +15,8 @@ nlohmann::json ToJson(const ReferenceInfo& r) {
           {"lower_method", r.lower_method},
           {"source", r.source}};
 }
+
+namespace detail {
 
 std::string DescribeBracket(const ReferenceInfo& r) {
   return fmt::format("LB = {:.9g}, UB = {:.9g}, gap (UB - LB) / UB = {:.2g}, {} (`{}`)", r.lb, r.ub,
@@ -55,4 +57,5 @@ std::string FormatReferenceGapsMarkdown(const Report& report) {
   return out;
 }
 
-}  // namespace trajbench::detail
+}  // namespace detail
+}  // namespace trajbench

@@ -10,10 +10,6 @@
 
 namespace trajbench::detail {
 
-// The bracket as report.json and compare --json write it: lb, ub, gap, certified, upper_method,
-// lower_method, source.
-nlohmann::json ToJson(const ReferenceInfo& reference);
-
 // "LB = ..., UB = ..., gap (UB - LB) / UB = ..., certified (source)": one line for Markdown.
 std::string DescribeBracket(const ReferenceInfo& reference);
 

@@ -421,7 +421,7 @@ nlohmann::json ToJson(const Report& report) {
     problems.push_back({{"label", problem.label},
                         {"reference_value", JsonNumber(problem.reference_value)},
                         {"reference_source", std::string(ToString(problem.reference_source))},
-                        {"reference", problem.reference ? detail::ToJson(*problem.reference)
+                        {"reference", problem.reference ? ToJson(*problem.reference)
                                                         : nlohmann::json(nullptr)},
                         {"best_algorithm", problem.best_algorithm},
                         {"cells", cells},

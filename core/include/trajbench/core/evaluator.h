@@ -93,9 +93,10 @@ class Evaluator {
 
  private:
   void Record(std::span<const double> x, double value);
-  // Throws ContractViolation naming the evaluation (and the batch's column) when `x` is not a
-  // point of the problem's box.
-  void CheckPoint(std::span<const double> x, std::int64_t column = -1) const;
+  // Throws ContractViolation for `x`, a point outside the contract, naming the evaluation (and
+  // the batch's column) and what is wrong (PointContractBreach).
+  [[noreturn]] void ThrowContractViolation(std::span<const double> x,
+                                           std::int64_t column = -1) const;
   void CheckStop() const {
     if (stop_ && stop_->load(std::memory_order_relaxed)) throw StopRequested{};
   }

@@ -123,6 +123,18 @@ void ValidateOptions(std::string owner, Options options) {
   list.Validate();
 }
 
+// An options struct from JSON ({} for its defaults), each field set and checked by its Bind
+// rules, errors named after `owner` ("staged.stages = 0: must be >= 1"). Throws InputError.
+template <typename Options>
+Options OptionsFromJson(std::string owner, const nlohmann::json& json) {
+  Options options;
+  OptionList list(std::move(owner));
+  options.Bind(list);
+  list.SetAll(json);
+  list.Validate();
+  return options;
+}
+
 // Parses "k=v,k=v" (as given on the command line) into a JSON object of strings.
 nlohmann::json ParseOptionText(const std::string& text);
 

@@ -25,6 +25,10 @@ struct ReferenceInfo {
   std::string upper_method, lower_method, source;
 };
 
+// The bracket as the manifest, report.json and compare --json write it: lb, ub, gap,
+// certified, upper_method, lower_method, source.
+nlohmann::json ToJson(const ReferenceInfo& reference);
+
 // manifest.json's problem_info[label].
 struct ProblemInfo {
   std::string name;  // registry name
