@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "format.h"
+#include "trajbench/results/report.h"
 #include "trajbench/core/detail/enum_names.h"
 #include "trajbench/core/error.h"
 #include "trajbench/results/anytime.h"
@@ -245,11 +246,7 @@ StatisticalComparison CompareStatistical(const ResultFolder& base, const ResultF
       for (const auto* record : n->second) {
         if (record->result.termination == Termination::kFailed) {
           ++cell.new_failed;
-          auto& messages = cell.new_failure_messages;
-          if (messages.size() < 3 && std::find(messages.begin(), messages.end(),
-                                               record->result.message) == messages.end()) {
-            messages.push_back(record->result.message);
-          }
+          KeepFailureMessage(cell.new_failure_messages, record->result.message);
         }
         new_values.push_back(record->result.best_value);
         new_feasible += record->feasible ? 1 : 0;

@@ -55,12 +55,7 @@ ProblemReport BuildProblem(const ResultFolder& folder, const std::string& label,
     for (const auto* record : trials) {
       if (record->result.termination == Termination::kFailed) {
         ++cell.failed;
-        const std::string& message = record->result.message;
-        if (cell.failure_messages.size() < kFailureMessagesShown &&
-            std::find(cell.failure_messages.begin(), cell.failure_messages.end(), message) ==
-                cell.failure_messages.end()) {
-          cell.failure_messages.push_back(message);
-        }
+        KeepFailureMessage(cell.failure_messages, record->result.message);
       }
       cell.feasible += record->feasible ? 1 : 0;
       evaluations += static_cast<double>(record->result.evaluations);
@@ -189,6 +184,13 @@ void BuildAcross(Report& report) {
 constexpr auto kVersusNames = detail::EnumNames<VersusBest>("best", "not_significant", "worse");
 
 std::string_view ToString(VersusBest versus) { return kVersusNames.NameOf(versus); }
+
+void KeepFailureMessage(std::vector<std::string>& messages, const std::string& message) {
+  if (messages.size() < kFailureMessagesShown &&
+      std::find(messages.begin(), messages.end(), message) == messages.end()) {
+    messages.push_back(message);
+  }
+}
 
 Report BuildReport(const ResultFolder& folder, const ReportOptions& options) {
   if (folder.trials.empty()) {

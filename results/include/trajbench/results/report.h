@@ -49,6 +49,10 @@ struct CellReport {
 };
 inline constexpr std::size_t kFailureMessagesShown = 3;
 
+// Keeps `message` among a cell's first distinct failure messages: added when it is new and
+// fewer than kFailureMessagesShown are kept.
+void KeepFailureMessage(std::vector<std::string>& messages, const std::string& message);
+
 // A two-sided Mann-Whitney test between two algorithms on one problem.
 struct PairComparison {
   std::string first, second;
