@@ -7,8 +7,8 @@ endif()
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/trajbench/core/version.h @ONLY)
 
 trajbench_library(core
-  SOURCES src/algorithm.cc src/evaluator.cc src/json.cc src/options.cc src/parse.cc src/problem.cc
-          src/rng.cc
+  SOURCES src/algorithm.cc src/child_process.cc src/evaluator.cc src/json.cc src/options.cc
+          src/parse.cc src/problem.cc src/rng.cc
   DEPENDS Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 target_include_directories(trajbench_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)

@@ -2,9 +2,7 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
-#include <poll.h>
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -20,8 +18,10 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
-#include <thread>
+#include <system_error>
 #include <vector>
+
+#include "trajbench/core/detail/child_process.h"
 
 namespace trajbench {
 namespace {
@@ -35,7 +35,7 @@ constexpr std::size_t kMaxLineBytes = std::size_t{256} << 20;
 // How long a client may take to exit after its stdin closes before it is killed.
 constexpr auto kExitGrace = std::chrono::milliseconds(2000);
 // How often a wait for the client looks at the run's stop flag.
-constexpr long long kStopPollMs = 20;
+constexpr std::chrono::milliseconds kStopPoll{20};
 
 // The failure of one run, with the reason that goes into the trial record.
 struct ProtocolError : std::runtime_error {
@@ -48,7 +48,7 @@ struct ProtocolError : std::runtime_error {
 // reaps it: no zombie, no stray descendant.
 class ClientProcess {
  public:
-  explicit ClientProcess(const std::string& command) : command_(command) {
+  explicit ClientProcess(const std::string& command) : command_(command), reader_(kMaxLineBytes) {
     int to_child[2];
     int from_child[2];
     if (::pipe2(to_child, O_CLOEXEC) != 0) throw ProtocolError(SystemError("pipe"));
@@ -57,25 +57,19 @@ class ClientProcess {
       ::close(to_child[1]);
       throw ProtocolError(SystemError("pipe"));
     }
-    pid_ = ::fork();
-    if (pid_ < 0) {
-      for (int fd : {to_child[0], to_child[1], from_child[0], from_child[1]}) ::close(fd);
-      throw ProtocolError(SystemError("fork"));
-    }
-    if (pid_ == 0) {
-      // The child: only async-signal-safe calls until exec. Its own process group, so that
-      // the shell's descendants are killed with it.
-      ::setpgid(0, 0);
-      // Killed with the thread that started it: a trial worker killed for its time limit or
-      // an interrupt takes its client along.
-      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    // In a process group of its own, so that the shell's descendants are killed with it; killed
+    // with the thread that started it, so that a trial worker killed for its time limit or an
+    // interrupt takes its client along (detail::ChildGroup).
+    const bool started = child_.Start([&] {
       ::dup2(to_child[0], STDIN_FILENO);
       ::dup2(from_child[1], STDOUT_FILENO);
       ::signal(SIGPIPE, SIG_DFL);
       ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-      ::_exit(127);
+    });
+    if (!started) {
+      for (int fd : {to_child[0], to_child[1], from_child[0], from_child[1]}) ::close(fd);
+      throw ProtocolError(SystemError("fork"));
     }
-    ::setpgid(pid_, pid_);  // also from the parent: whichever runs first, the group exists
     ::close(to_child[0]);
     ::close(from_child[1]);
     write_fd_ = to_child[1];
@@ -127,42 +121,32 @@ class ClientProcess {
   // StopRequested as soon as `evaluator`'s stop flag is set (an interrupted trial is never
   // recorded, so it must not wait out the client's timeout and fail).
   std::string ReceiveLine(double timeout, const Evaluator& evaluator) {
+    using Status = detail::LineReader::Status;
     const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                              std::chrono::duration<double>(timeout));
-    while (true) {
-      const auto newline = buffer_.find('\n', scanned_);
-      if (newline != std::string::npos) {
-        std::string line = buffer_.substr(0, newline);
-        buffer_.erase(0, newline + 1);
-        scanned_ = 0;
-        return line;
-      }
-      scanned_ = buffer_.size();
-      if (buffer_.size() > kMaxLineBytes) {
-        throw ProtocolError(fmt::format("a line longer than {} bytes", kMaxLineBytes));
-      }
-      const auto left =
-          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-      if (left.count() <= 0) {
-        throw ProtocolError(fmt::format("no reply within the timeout of {} s", timeout));
-      }
-      if (evaluator.stop_requested()) throw StopRequested{};
-      pollfd poll_fd{read_fd_, POLLIN, 0};
-      const int ready = ::poll(&poll_fd, 1,
-                               static_cast<int>(std::min<long long>(left.count() + 1, kStopPollMs)));
-      if (ready < 0 && errno == EINTR) continue;
-      if (ready < 0) throw ProtocolError(SystemError("poll"));
-      if (ready == 0) continue;  // the deadline check above reports it
-      char chunk[65536];
-      const ssize_t got = ::read(read_fd_, chunk, sizeof chunk);
-      if (got < 0 && errno == EINTR) continue;
-      if (got < 0) throw ProtocolError(SystemError("read from the client"));
-      if (got == 0) {
-        throw ProtocolError(ExitDescription(buffer_.empty() ? "closed its stdout"
-                                                            : "closed its stdout inside a line"));
-      }
-      buffer_.append(chunk, static_cast<std::size_t>(got));
+    std::string line;
+    Status status = Status::kClosed;
+    try {
+      status = reader_.Read(
+          read_fd_, line, deadline, [&] { return evaluator.stop_requested(); }, kStopPoll);
+    } catch (const std::system_error& e) {
+      throw ProtocolError(fmt::format("{} (from the client)", e.what()));
     }
+    switch (status) {
+      case Status::kLine:
+        break;
+      case Status::kStopped:
+        throw StopRequested{};
+      case Status::kTimedOut:
+        throw ProtocolError(fmt::format("no reply within the timeout of {} s", timeout));
+      case Status::kTooLong:
+        throw ProtocolError(fmt::format("a line longer than {} bytes", kMaxLineBytes));
+      case Status::kClosed:
+        throw ProtocolError(ExitDescription(reader_.holds_partial_line()
+                                                ? "closed its stdout inside a line"
+                                                : "closed its stdout"));
+    }
+    return line;
   }
 
   // Closes the pipes and reaps the client (killing its group after the grace period).
@@ -170,50 +154,31 @@ class ClientProcess {
     if (write_fd_ >= 0) ::close(write_fd_);
     if (read_fd_ >= 0) ::close(read_fd_);
     write_fd_ = read_fd_ = -1;
-    if (pid_ <= 0) return;
-    if (!reaped_) {
-      const auto deadline = Clock::now() + grace;
-      while (!TryReap() && Clock::now() < deadline) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
-      }
-    }
-    ::kill(-pid_, SIGKILL);  // what is left of the group: the client or its descendants
-    if (!reaped_) {
-      while (::waitpid(pid_, &status_, 0) < 0 && errno == EINTR) {
-      }
-      reaped_ = true;
-    }
-    pid_ = -1;
+    if (!child_.started()) return;
+    child_.WaitReaped(grace);
+    child_.KillAndReap();
   }
 
  private:
-  bool TryReap() {
-    if (reaped_) return true;
-    const pid_t done = ::waitpid(pid_, &status_, WNOHANG);
-    if (done == pid_) reaped_ = true;
-    return reaped_;
-  }
-
   // "exited with status 3 (it closed its stdout)"; waits briefly for the exit to show.
   std::string ExitDescription(const std::string& what) {
-    const auto deadline = Clock::now() + std::chrono::milliseconds(200);
-    while (!TryReap() && Clock::now() < deadline) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    if (!child_.WaitReaped(std::chrono::milliseconds(200))) {
+      return fmt::format("{} before the run ended", what);
     }
-    if (!reaped_) return fmt::format("{} before the run ended", what);
-    if (WIFSIGNALED(status_)) {
-      return fmt::format("{} and was killed by signal {} ({})", what, WTERMSIG(status_),
-                         strsignal(WTERMSIG(status_)));
+    const int status = child_.status();
+    if (WIFSIGNALED(status)) {
+      return fmt::format("{} and was killed by signal {} ({})", what, WTERMSIG(status),
+                         strsignal(WTERMSIG(status)));
     }
-    if (WEXITSTATUS(status_) == 127 || WEXITSTATUS(status_) == 126) {
+    if (WEXITSTATUS(status) == 127 || WEXITSTATUS(status) == 126) {
       // The shell's codes for a command it could not find or not execute.
       return fmt::format("{} and exited with status {} before the run ended: /bin/sh could not "
                          "{} the command \"{}\"",
-                         what, WEXITSTATUS(status_),
-                         WEXITSTATUS(status_) == 127 ? "find" : "execute", command_);
+                         what, WEXITSTATUS(status),
+                         WEXITSTATUS(status) == 127 ? "find" : "execute", command_);
     }
     return fmt::format("{} and exited with status {} before the run ended", what,
-                       WEXITSTATUS(status_));
+                       WEXITSTATUS(status));
   }
 
   static std::string SystemError(const std::string& what) {
@@ -221,13 +186,10 @@ class ClientProcess {
   }
 
   std::string command_;
-  pid_t pid_ = -1;
+  detail::ChildGroup child_;
+  detail::LineReader reader_;
   int write_fd_ = -1;
   int read_fd_ = -1;
-  bool reaped_ = false;
-  int status_ = 0;
-  std::string buffer_;
-  std::size_t scanned_ = 0;  // bytes of buffer_ already searched for a newline
 };
 
 nlohmann::json ParseMessage(const std::string& line, std::int64_t number) {

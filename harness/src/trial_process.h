@@ -8,9 +8,12 @@
 
 #include <atomic>
 #include <chrono>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "trajbench/core/detail/child_process.h"
 
 namespace trajbench::detail {
 
@@ -18,7 +21,8 @@ namespace trajbench::detail {
 // (a worker that died is a closed channel, not a signal that kills the runner).
 class LineChannel {
  public:
-  explicit LineChannel(int fd = -1) : fd_(fd) {}
+  // A record line is as long as its trace: no limit.
+  explicit LineChannel(int fd = -1) : fd_(fd), reader_(std::numeric_limits<std::size_t>::max()) {}
   ~LineChannel() { Close(); }
   LineChannel(const LineChannel&) = delete;
   LineChannel& operator=(const LineChannel&) = delete;
@@ -28,8 +32,7 @@ class LineChannel {
   void Reset(int fd) {
     Close();
     fd_ = fd;
-    buffer_.clear();
-    scanned_ = 0;
+    reader_.Clear();
   }
 
   // Writes `line` and a newline; false when the other end is gone.
@@ -44,8 +47,7 @@ class LineChannel {
 
  private:
   int fd_;
-  std::string buffer_;
-  std::size_t scanned_ = 0;
+  LineReader reader_;
 };
 
 // A child process running `argv` (argv[0] an absolute path) with `environment`, the other end
@@ -61,7 +63,7 @@ class WorkerProcess {
   WorkerProcess& operator=(const WorkerProcess&) = delete;
 
   LineChannel& channel() { return channel_; }
-  pid_t pid() const { return pid_; }
+  pid_t pid() const { return child_.pid(); }
 
   // Kills the process group (SIGKILL) and reaps the child.
   void Kill();
@@ -71,13 +73,8 @@ class WorkerProcess {
   std::string Reap(std::chrono::milliseconds grace = std::chrono::milliseconds(2000));
 
  private:
-  pid_t pid_ = -1;
-  bool reaped_ = false;
-  int status_ = 0;
+  ChildGroup child_;
   LineChannel channel_;
 };
-
-// How a wait status reads in a trial's message.
-std::string DescribeWaitStatus(int status);
 
 }  // namespace trajbench::detail
