@@ -17,7 +17,7 @@ namespace {
 std::string Trim(std::string_view s) { return TrimSpaces(s); }
 
 bool IsDecimalInteger(std::string_view text) {
-  const std::string t = Trim(text);
+  const std::string t(text);
   const std::size_t first = !t.empty() && t[0] == '-' ? 1 : 0;
   return t.size() > first && t.find_first_not_of("0123456789", first) == std::string::npos;
 }
@@ -132,7 +132,7 @@ void OptionList::SetFromText(const std::string& name, const std::string& text) {
       [&](auto* field) {
         using T = std::remove_pointer_t<decltype(field)>;
         if constexpr (std::is_same_v<T, bool>) {
-          const std::string t = Trim(text);
+          const std::string& t = text;
           if (t == "true" || t == "1" || t == "yes" || t == "on") {
             *field = true;
           } else if (t == "false" || t == "0" || t == "no" || t == "off") {
@@ -234,7 +234,8 @@ nlohmann::json ParseOptionText(const std::string& text) {
   std::string pending_name, pending_value;
   const auto flush = [&] {
     if (pending_name.empty()) return;
-    out[pending_name] = Trim(pending_value);
+    // The value as given: " 0.5" is refused where a number is due, as the flags refuse it.
+    out[pending_name] = pending_value;
     pending_name.clear();
     pending_value.clear();
   };

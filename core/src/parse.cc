@@ -40,37 +40,38 @@ std::string TrimSpaces(std::string_view text) {
 }
 
 std::optional<double> ParseFiniteReal(std::string_view text) {
-  const std::string trimmed = TrimSpaces(text);
+  // No spaces either side: a number means exactly what it says (" 5" is not 5, as "+5" is not).
+  const std::string token(text);
   // from_chars takes "nan", "inf" and "infinity"; a finite number starts with a digit, a sign or
   // a point, and then never needs a letter other than the exponent's 'e'.
-  if (trimmed.find_first_not_of("0123456789+-.eE") != std::string::npos) return {};
+  if (token.find_first_not_of("0123456789+-.eE") != std::string::npos) return {};
   double value = 0;
-  const char* end = trimmed.data() + trimmed.size();
-  const auto [stop, ec] = std::from_chars(trimmed.data(), end, value);
-  if (trimmed.empty() || ec != std::errc() || stop != end || !std::isfinite(value)) return {};
+  const char* end = token.data() + token.size();
+  const auto [stop, ec] = std::from_chars(token.data(), end, value);
+  if (token.empty() || ec != std::errc() || stop != end || !std::isfinite(value)) return {};
   return value;
 }
 
 namespace detail {
 
 std::optional<std::int64_t> ParseSigned(std::string_view text) {
-  const std::string trimmed = TrimSpaces(text);
-  if (LooksLikeDecimalInteger(trimmed)) return Digits<std::int64_t>(trimmed);
-  if (const auto real = IntegralReal(trimmed)) return static_cast<std::int64_t>(*real);
+  const std::string token(text);
+  if (LooksLikeDecimalInteger(token)) return Digits<std::int64_t>(token);
+  if (const auto real = IntegralReal(token)) return static_cast<std::int64_t>(*real);
   return {};
 }
 
 std::optional<std::uint64_t> ParseUnsigned(std::string_view text) {
-  const std::string trimmed = TrimSpaces(text);
-  if (LooksLikeDecimalInteger(trimmed)) {
-    if (trimmed[0] == '-') {  // "-0" is zero; any other negative is out of range
-      const auto value = Digits<std::int64_t>(trimmed);
+  const std::string token(text);
+  if (LooksLikeDecimalInteger(token)) {
+    if (token[0] == '-') {  // "-0" is zero; any other negative is out of range
+      const auto value = Digits<std::int64_t>(token);
       if (value && *value == 0) return 0;
       return {};
     }
-    return Digits<std::uint64_t>(trimmed);
+    return Digits<std::uint64_t>(token);
   }
-  if (const auto real = IntegralReal(trimmed); real && *real >= 0)
+  if (const auto real = IntegralReal(token); real && *real >= 0)
     return static_cast<std::uint64_t>(*real);
   return {};
 }

@@ -154,7 +154,29 @@ Spec ParseArgument(const std::string& text) {
   spec.name = text.substr(0, colon);
   if (spec.name.empty()) throw InputError(fmt::format("'{}': expected name or name:k=v,...", text));
   if (colon != std::string::npos) spec.options = ParseOptionText(text.substr(colon + 1));
+  spec.options_as_text = true;
   return spec;
+}
+
+// In a JSON object of options every value has its option's JSON type: "50" where an integer is
+// due is refused, as "trials": "8" is. Only k=v text is read from strings (OptionList::Set).
+void RefuseStringNumbers(const nlohmann::json& options, const std::vector<OptionInfo>& infos,
+                         const std::string& owner) {
+  for (const auto& [name, value] : options.items()) {
+    if (!value.is_string()) continue;
+    const auto info = std::find_if(infos.begin(), infos.end(),
+                                   [&](const OptionInfo& o) { return o.name == name; });
+    if (info == infos.end() || info->type == "string") continue;  // unknown: SetAll names it
+    const std::string expected = info->type == "int"    ? "an integer"
+                                 : info->type == "real" ? "a finite number"
+                                 : info->type == "bool" ? "true or false"
+                                                        : "a list of finite numbers";
+    throw InputError(fmt::format("{}.{} = {}: must be {} (a JSON {}, not a string)", owner, name,
+                                 JsonExcerpt(value), expected,
+                                 info->type == "bool"   ? "boolean"
+                                 : info->type == "list" ? "array"
+                                                        : "number"));
+  }
 }
 
 nlohmann::json ReadRestart(const nlohmann::json& json, const std::string& where) {
@@ -208,7 +230,11 @@ void ExperimentSpec::Resolve(const Registries& registries) {
     }
     // An unknown name lists the valid ones; options are checked without building the problem.
     in_entry("problems", i, problem.label, [&] {
-      problem.options = registries.problems.Get(problem.name).resolve_options(problem.options);
+      const auto& entry = registries.problems.Get(problem.name);
+      if (!problem.options_as_text) {
+        RefuseStringNumbers(problem.options, entry.describe_options(), problem.name);
+      }
+      problem.options = entry.resolve_options(problem.options);
     });
     problem_labels.insert(problem.label);
   }
@@ -236,6 +262,11 @@ void ExperimentSpec::Resolve(const Registries& registries) {
         }
       }
       const auto& entry = registries.algorithms.Get(algorithm.name);
+      const std::vector<OptionInfo> infos = entry.describe_options();
+      if (!algorithm.options_as_text) RefuseStringNumbers(algorithm.options, infos, entry.name);
+      for (const auto& [label, override_] : algorithm.per_problem) {
+        RefuseStringNumbers(override_.options, infos, entry.name);
+      }
       const nlohmann::json resolved = entry.resolve_options(algorithm.options);
       // Keep in each override only what differs from the entry's own options.
       for (auto& [label, override_] : algorithm.per_problem) {

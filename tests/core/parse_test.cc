@@ -11,7 +11,7 @@ namespace {
 
 TEST(ParseInteger, TakesDecimalIntegersThatFit) {
   EXPECT_EQ(ParseInteger<int>("16"), 16);
-  EXPECT_EQ(ParseInteger<int>(" -12 "), -12);
+  EXPECT_EQ(ParseInteger<int>("-12"), -12);
   EXPECT_EQ(ParseInteger<int>("2147483647"), 2147483647);
   EXPECT_EQ(ParseInteger<std::int64_t>("9223372036854775807"), INT64_MAX);
   EXPECT_EQ(ParseInteger<std::uint64_t>("18446744073709551615"), UINT64_MAX);
@@ -33,6 +33,10 @@ TEST(ParseInteger, RefusesWrapsHexFractionsAndJunk) {
   EXPECT_FALSE(ParseInteger<int>("2.5"));
   EXPECT_FALSE(ParseInteger<int>("+3"));
   EXPECT_FALSE(ParseInteger<int>("1 2"));
+  // The text is the number: a space either side is refused as "+3" is (`--seed ' 5'`).
+  EXPECT_FALSE(ParseInteger<int>(" 5"));
+  EXPECT_FALSE(ParseInteger<int>("5 "));
+  EXPECT_FALSE(ParseInteger<std::uint64_t>("\t5"));
   EXPECT_FALSE(ParseInteger<int>(""));
   EXPECT_FALSE(ParseInteger<int>("nan"));
   EXPECT_FALSE(ParseInteger<std::int64_t>("1e300"));  // beyond 2^53: not exact as a double
@@ -41,10 +45,10 @@ TEST(ParseInteger, RefusesWrapsHexFractionsAndJunk) {
 
 TEST(ParseFiniteReal, TakesDecimalRealsOnly) {
   EXPECT_EQ(ParseFiniteReal("0.25"), 0.25);
-  EXPECT_EQ(ParseFiniteReal(" -1e-3"), -1e-3);
+  EXPECT_EQ(ParseFiniteReal("-1e-3"), -1e-3);
   EXPECT_EQ(ParseFiniteReal("7"), 7.0);
   for (const char* bad :
-       {"nan", "NaN", "inf", "-inf", "infinity", "1e400", "0x1p3", "", "1,5", "1.5x"}) {
+       {"nan", "NaN", "inf", "-inf", "infinity", "1e400", "0x1p3", "", "1,5", "1.5x", " 0.5", "0.5 "}) {
     EXPECT_FALSE(ParseFiniteReal(bad)) << bad;
   }
 }

@@ -250,6 +250,51 @@ TEST(Spec, ASpecFileIsReadNoFurtherThanItsLimit) {
             std::string::npos);
 }
 
+// Numbers mean what they say in every form: a JSON option is a JSON number, as "trials" is;
+// k=v text is read by each option's type, with no space around the number.
+TEST(Spec, AnOptionIsAJsonNumberOrExactText) {
+  const auto resolve = [](const std::string& text) {
+    ExperimentSpec spec = SpecFromJson(ParseJson(text, "s.json"), "s.json");
+    spec.Resolve(Registries::Builtin());
+    return spec;
+  };
+  EXPECT_EQ(ErrorOf([&] {
+              resolve(R"({"problems": ["sphere"],
+                          "algorithms": [{"name": "pso", "options": {"population": "50"}}]})");
+            }),
+            "algorithms[0] (pso): pso.population = \"50\": must be an integer (a JSON number, "
+            "not a string)");
+  EXPECT_EQ(ErrorOf([&] {
+              resolve(R"({"problems": [{"name": "sphere", "options": {"dimension": "3"}}],
+                          "algorithms": ["random"]})");
+            }),
+            "problems[0] (sphere): sphere.dimension = \"3\": must be an integer (a JSON number, "
+            "not a string)");
+  EXPECT_EQ(ErrorOf([&] {
+              resolve(R"({"problems": ["sphere"], "algorithms": [{"name": "random",
+                          "per_problem": {"sphere": {"options": {"batch": "2"}}}}]})");
+            }),
+            "algorithms[0] (random): random.batch = \"2\": must be an integer (a JSON number, "
+            "not a string)");
+  EXPECT_EQ(resolve(R"({"problems": ["sphere"],
+                        "algorithms": [{"name": "pso", "options": {"population": 50}}]})")
+                .algorithms[0]
+                .options["population"],
+            50);
+
+  ExperimentSpec text;
+  text.problems = {ParseProblemArgument("sphere:dimension=3")};
+  text.algorithms = {ParseAlgorithmArgument("pso:population=50")};
+  text.Resolve(Registries::Builtin());
+  EXPECT_EQ(text.problems[0].options["dimension"], 3);
+  EXPECT_EQ(text.algorithms[0].options["population"], 50);
+  ExperimentSpec spaced;
+  spaced.problems = {ParseProblemArgument("sphere")};
+  spaced.algorithms = {ParseAlgorithmArgument("pso:alpha= 0.5")};
+  EXPECT_EQ(ErrorOf([&] { spaced.Resolve(Registries::Builtin()); }),
+            "algorithms[0] (pso): pso.alpha = \" 0.5\": must be a finite number");
+}
+
 TEST(Spec, ParsesCommandLineEntries) {
   const ProblemSpec problem = ParseProblemArgument("rastrigin:dimension=3");
   EXPECT_EQ(problem.name, "rastrigin");

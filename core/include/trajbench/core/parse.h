@@ -40,7 +40,8 @@ std::optional<Int> Narrow(const std::optional<Wide>& value) {
 // The text with spaces and tabs at both ends removed.
 std::string TrimSpaces(std::string_view text);
 
-// A finite decimal real ("0.5", "-1e-3"); nothing for "nan", "inf", "1e400", "0x1p3", "".
+// A finite decimal real ("0.5", "-1e-3"); nothing for "nan", "inf", "1e400", "0x1p3", "", or a
+// number with a space either side (" 0.5"): the text is the number, as in JSON.
 std::optional<double> ParseFiniteReal(std::string_view text);
 
 // The items of a list of numbers as given in text, "1,2,3", "1;2;3" or "[1, 2, 3]", each
@@ -49,7 +50,7 @@ std::optional<double> ParseFiniteReal(std::string_view text);
 std::vector<std::string> SplitListText(std::string_view text);
 
 // A decimal integer that fits in Int ("-12", "1e3"); nothing for "0x10", "2.5", "4294967297"
-// as an int, "-1" as unsigned, "".
+// as an int, "-1" as unsigned, "", " 5".
 template <typename Int>
 std::optional<Int> ParseInteger(std::string_view text) {
   static_assert(std::is_integral_v<Int> && !std::is_same_v<Int, bool>);

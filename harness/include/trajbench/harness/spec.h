@@ -18,6 +18,9 @@ struct ProblemSpec {
   std::string label;  // unique within the experiment; the name when not given
   nlohmann::json options = nlohmann::json::object();
   std::int64_t budget = 0;  // evaluations per trial on this problem; 0: the experiment's
+  // The options are k=v text (ParseProblemArgument: strings read by each option's type), not
+  // a JSON object, where "50" for an integer option is refused.
+  bool options_as_text = false;
 };
 
 // What an algorithm entry changes on one problem (the paper tunes H, W, S and the number of
@@ -38,6 +41,7 @@ struct AlgorithmSpec {
   // {"population_factor": f}, every option given once resolved), or null: no restarts.
   nlohmann::json restart;
   std::map<std::string, AlgorithmOverride> per_problem;  // by problem label
+  bool options_as_text = false;  // as ProblemSpec's: from `-a name:k=v`, not from JSON
 
   // The options and staging (null: none) that apply on the problem labelled `problem`.
   nlohmann::json OptionsFor(const std::string& problem) const;
