@@ -171,8 +171,11 @@ Command AddRunCommand(CLI::App& app, const Registries& registries,
             mpi::Agree(error);
             control.quiet = true;
             control.progress = nullptr;
+            control.stop_exit_code = InterruptedExitCode;
             RunExperimentToFolder(spec, registries, *output, control);
-            return 0;
+            // A worker stopped by rank 0 (another rank's signal) ends with 0: rank 0 and the
+            // signalled rank give the run's code.
+            return control.stop->load() ? InterruptedExitCode() : 0;
           } catch (const mpi::WorkerExit& e) {
             return e.code();
           }
@@ -199,7 +202,9 @@ Command AddRunCommand(CLI::App& app, const Registries& registries,
           fmt::print(stderr, "{}: {} of {} trials are in {}; run again with --resume to finish\n",
                      InterruptedReason(), outcome.already_done + outcome.finished, outcome.total,
                      *output);
-          return InterruptedExitCode();
+          // Under mpirun a worker's own signal may be what stopped the run: its code.
+          return control.stop->load() || outcome.worker_stop_code == 0 ? InterruptedExitCode()
+                                                                     : outcome.worker_stop_code;
         }
         if (outcome.total == 0) {
           // A shard with no trial of its own (more shards than trials): a valid, empty folder

@@ -78,9 +78,10 @@ bool Schedule(const std::vector<WireTask>& tasks, const std::atomic<bool>* stop,
   return g_backend->schedule(tasks, stop, on_reply, on_busy, stats);
 }
 
-void Serve(const std::function<TaskReply(const WireTask&)>& run) {
+void Serve(const std::function<TaskReply(const WireTask&)>& run, std::atomic<bool>* trial_stop,
+           const std::atomic<bool>* signal) {
   if (!Active()) throw std::logic_error("mpi::Serve outside a launch of several ranks");
-  g_backend->serve(run);
+  g_backend->serve(run, trial_stop, signal);
 }
 
 }  // namespace trajbench::mpi

@@ -3,8 +3,10 @@
 //
 // Protocol, on MPI_COMM_WORLD: a worker sends a Reply (tag kReplyTag: a ReplyHeader, then the
 // payload's bytes) to rank 0, first with task.problem = -1 (ready), then one per task; rank 0
-// answers each with a WireTask (tag kTaskTag), problem = -1 meaning "end". Rank 0 alone
-// touches the result folder.
+// answers each with a WireTask (tag kTaskTag), problem = -1 meaning "end". On a stop, rank 0
+// sends each busy worker an empty message (tag kStopTag), which a thread of the worker's
+// watches for while the trial runs (MPI_THREAD_SERIALIZED: it alone calls MPI meanwhile).
+// Rank 0 alone touches the result folder.
 
 #include <fmt/format.h>
 #include <mpi.h>
@@ -16,6 +18,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
 
 #include "trajbench/core/error.h"
 #include "trajbench/harness/detail/mpi.h"
@@ -27,8 +32,10 @@ namespace {
 constexpr int kReplyTag = 1;
 constexpr int kTaskTag = 2;
 constexpr int kErrorTag = 3;
+constexpr int kStopTag = 4;
 
 bool g_initialised = false;  // by a Session: Finalize is ours to call
+bool g_serialized = false;   // MPI_THREAD_SERIALIZED provided: a worker may watch for a stop
 int g_rank = 0;
 int g_size = 1;
 
@@ -82,8 +89,10 @@ bool Start() {
   int already = 0;
   MPI_Initialized(&already);
   if (already || !Launched()) return false;
-  Check(MPI_Init(nullptr, nullptr), "MPI_Init");
+  int provided = MPI_THREAD_SINGLE;
+  Check(MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided), "MPI_Init_thread");
   g_initialised = true;
+  g_serialized = provided >= MPI_THREAD_SERIALIZED;
   MPI_Comm_rank(MPI_COMM_WORLD, &g_rank);
   MPI_Comm_size(MPI_COMM_WORLD, &g_size);
   return true;
@@ -157,6 +166,8 @@ bool Schedule(const std::vector<WireTask>& tasks, const std::atomic<bool>* stop,
   prctl(PR_SET_TIMERSLACK, 1000UL);  // ns: the default 50 us would stretch each poll's sleep
   const int workers = g_size - 1;
   std::vector<Clock::time_point> sent_at(static_cast<std::size_t>(g_size));
+  std::vector<char> running_task(static_cast<std::size_t>(g_size), 0);
+  bool stop_sent = false;
   std::size_t next = 0;
   int running = workers;  // workers not yet told to end
   int busy = 0;
@@ -172,6 +183,17 @@ bool Schedule(const std::vector<WireTask>& tasks, const std::atomic<bool>* stop,
     int ready = 0;
     MPI_Status probe;
     Check(MPI_Iprobe(MPI_ANY_SOURCE, kReplyTag, MPI_COMM_WORLD, &ready, &probe), "MPI_Iprobe");
+    if (!stop_sent && ((stop && stop->load()) || stopped)) {
+      // One empty message to each worker still running a trial: it stops that trial now
+      // rather than when it would have ended. Its reply is then a kStopped one.
+      stop_sent = true;
+      stopped = true;
+      for (int w = 1; w < g_size; ++w) {
+        if (running_task[static_cast<std::size_t>(w)]) {
+          Check(MPI_Send(nullptr, 0, MPI_BYTE, w, kStopTag, MPI_COMM_WORLD), "MPI_Send");
+        }
+      }
+    }
     if (!ready) {
       const timespec pause{0, 20000};
       nanosleep(&pause, nullptr);
@@ -192,6 +214,7 @@ bool Schedule(const std::vector<WireTask>& tasks, const std::atomic<bool>* stop,
       std::memcpy(&header, buffer.data(), sizeof header);
       if (header.task.problem >= 0) {  // a reply, not the first request
         --busy;
+        running_task[static_cast<std::size_t>(worker)] = 0;
         TaskReply reply{static_cast<TaskReply::Status>(header.status), buffer.substr(sizeof header),
                         header.trial_seconds, header.serialise_seconds};
         if (reply.status == TaskReply::kDone) {
@@ -211,6 +234,9 @@ bool Schedule(const std::vector<WireTask>& tasks, const std::atomic<bool>* stop,
               std::chrono::duration<double>(Clock::now() - received).count());
         } else if (reply.status == TaskReply::kStopped) {
           stopped = true;
+          if (local.worker_stop_code == 0 && !reply.payload.empty()) {
+            local.worker_stop_code = std::atoi(reply.payload.c_str());
+          }
         } else if (!error) {
           error = ErrorOf(reply.status, fmt::format("rank {}: {}", worker, reply.payload));
         }
@@ -220,6 +246,7 @@ bool Schedule(const std::vector<WireTask>& tasks, const std::atomic<bool>* stop,
     if (!error && !stopped && next < tasks.size()) {
       sent_at[static_cast<std::size_t>(worker)] = Clock::now();
       SendTask(worker, tasks[next++]);
+      running_task[static_cast<std::size_t>(worker)] = 1;
       ++busy;
     } else {
       SendTask(worker, WireTask{-1, -1, -1});
@@ -232,7 +259,53 @@ bool Schedule(const std::vector<WireTask>& tasks, const std::atomic<bool>* stop,
   return stopped || next < tasks.size();
 }
 
-void Serve(const std::function<TaskReply(const WireTask&)>& run) {
+// Runs `run(task)` while a second thread watches for rank 0's stop message and for `signal`,
+// and sets `trial_stop` on either. The thread alone calls MPI until it is joined.
+TaskReply RunWatched(const std::function<TaskReply(const WireTask&)>& run, const WireTask& task,
+                     std::atomic<bool>* trial_stop, const std::atomic<bool>* signal) {
+  std::mutex mutex;
+  std::condition_variable wake;
+  bool done = false;
+  std::thread watcher([&] {
+    std::unique_lock lock(mutex);
+    while (!done) {
+      if (signal && signal->load()) trial_stop->store(true);
+      if (g_serialized && !trial_stop->load()) {
+        int arrived = 0;
+        MPI_Status status;
+        Check(MPI_Iprobe(0, kStopTag, MPI_COMM_WORLD, &arrived, &status), "MPI_Iprobe");
+        if (arrived) {
+          Check(MPI_Recv(nullptr, 0, MPI_BYTE, 0, kStopTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
+                "MPI_Recv");
+          trial_stop->store(true);
+        }
+      }
+      // 1 ms between looks: a stop's latency, at no cost to the trial; the trial's end wakes
+      // the thread at once.
+      wake.wait_for(lock, std::chrono::milliseconds(1), [&] { return done; });
+    }
+  });
+  const auto finish = [&] {
+    {
+      std::lock_guard lock(mutex);
+      done = true;
+    }
+    wake.notify_one();
+    watcher.join();
+  };
+  TaskReply reply;
+  try {
+    reply = run(task);
+  } catch (...) {
+    finish();
+    throw;
+  }
+  finish();
+  return reply;
+}
+
+void Serve(const std::function<TaskReply(const WireTask&)>& run, std::atomic<bool>* trial_stop,
+           const std::atomic<bool>* signal) {
   prctl(PR_SET_TIMERSLACK, 1000UL);
   WireTask task{-1, -1, -1};
   SendReply(task, TaskReply{});  // ready
@@ -247,8 +320,19 @@ void Serve(const std::function<TaskReply(const WireTask&)>& run) {
       const timespec pause{0, 20000};
       nanosleep(&pause, nullptr);
     }
-    if (task.problem < 0) return;
-    SendReply(task, run(task));
+    if (task.problem < 0) {
+      // A stop message that crossed this worker's last reply: received, so none is left
+      // pending at MPI_Finalize.
+      for (int arrived = 1; arrived;) {
+        Check(MPI_Iprobe(0, kStopTag, MPI_COMM_WORLD, &arrived, MPI_STATUS_IGNORE), "MPI_Iprobe");
+        if (arrived) {
+          Check(MPI_Recv(nullptr, 0, MPI_BYTE, 0, kStopTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
+                "MPI_Recv");
+        }
+      }
+      return;
+    }
+    SendReply(task, RunWatched(run, task, trial_stop, signal));
   }
 }
 

@@ -573,6 +573,7 @@ RunOutcome ServeAsWorker(ExperimentSpec spec, const Registries& registries,
   }
   mpi::Agree(error);
   mpi::Agree(nullptr);  // rank 0's folder
+  std::atomic<bool> trial_stop{false};
   mpi::Serve([&](const mpi::WireTask& wire) {
     mpi::TaskReply reply;
     try {
@@ -587,11 +588,15 @@ RunOutcome ServeAsWorker(ExperimentSpec spec, const Registries& registries,
                       static_cast<std::size_t>(wire.algorithm), static_cast<int>(wire.trial)};
       const auto start = std::chrono::steady_clock::now();
       const TrialRecord record =
-          RunTrial(spec, *problems[task.problem], registries, task, spec.threads, control.stop);
+          RunTrial(spec, *problems[task.problem], registries, task, spec.threads, &trial_stop);
       reply.trial_seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (record.result.termination == Termination::kStopped) {
         reply.status = mpi::TaskReply::kStopped;
+        // Stopped by this rank's own signal: rank 0 exits with its code.
+        if (control.stop && control.stop->load() && control.stop_exit_code) {
+          reply.payload = std::to_string(control.stop_exit_code());
+        }
       } else {
         const auto serialise = std::chrono::steady_clock::now();
         reply.payload = ToJson(record).dump();
@@ -606,9 +611,10 @@ RunOutcome ServeAsWorker(ExperimentSpec spec, const Registries& registries,
       reply = {mpi::TaskReply::kFailed, e.what(), 0.0};
     }
     return reply;
-  });
+  }, &trial_stop, control.stop);
   RunOutcome outcome;
   outcome.reporter = false;
+  outcome.stopped = trial_stop.load() || (control.stop && control.stop->load());
   return outcome;
 }
 
@@ -832,6 +838,7 @@ RunOutcome RunExperimentToFolder(ExperimentSpec spec, const Registries& registri
         },
         &stats);
     outcome.mpi_workers = stats.workers;
+    outcome.worker_stop_code = stats.worker_stop_code;
     const auto median_ms = [](std::vector<double> x) {
       if (x.empty()) return 0.0;
       std::sort(x.begin(), x.end());

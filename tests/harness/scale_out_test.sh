@@ -130,4 +130,25 @@ for victim in 1 0; do
   exact "$scratch/slow-single" "$out"
   echo "killed rank $victim after $done_lines of 12 trials; --resume on 4 ranks: identical"
 done
+# SIGTERM to one worker rank (as when one node's task is cancelled): that rank stops its trial,
+# rank 0 tells the other worker to stop its own at once, no interrupted trial is recorded, and
+# the run exits 143. Each trial takes about 10 s of CPU, so a worker that ran its trial to the
+# end would have written a line.
+out=$scratch/term
+"${mpi[@]}" -np 3 "$tb" run -q -p sphere -a random --trials 4 --budget 200000000 --threads 1 \
+  -o "$out" >/dev/null 2>"$out.err" &
+job=$!
+for _ in $(seq 600); do  # both workers in their first trial
+  [[ -f $out/manifest.json ]] && break
+  sleep 0.05
+done
+sleep 1
+pid=$(rank_pid "$job" 1) || fail "no process of rank 1 under mpirun $job"
+kill -TERM "$pid"
+got=0
+wait "$job" || got=$?
+[[ $got -eq 143 ]] || { cat "$out.err"; fail "SIGTERM to a worker rank: mpirun exited $got, not 143"; }
+[[ ! -s $out/trials.jsonl ]] || fail "a trial was recorded after the stop: $(cat "$out/trials.jsonl")"
+grep -q "of 4 trials are in" "$out.err" || { cat "$out.err"; fail "rank 0 did not say what was kept"; }
+echo "SIGTERM to worker rank 1: every rank stopped its trial, exit 143, nothing recorded"
 echo "scale_out mpi: ok"

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <set>
@@ -59,6 +60,9 @@ struct RunControl {
   bool quiet = false;   // no progress display
   std::FILE* progress = stderr;
   const std::atomic<bool>* stop = nullptr;  // set it (Ctrl-C) to stop at the next evaluation
+  // The exit code that `stop` being set means (128 + the signal): an MPI worker stopped by
+  // its own signal sends it to rank 0 (RunOutcome::worker_stop_code).
+  std::function<int()> stop_exit_code;
   // Run only the trials of these algorithm labels (empty: all). The folder still holds the
   // whole spec, so a later run without the filter, with `resume`, completes it.
   std::vector<std::string> only_algorithms;
@@ -77,6 +81,8 @@ struct RunOutcome {
   int finished = 0;      // run and written now
   int failed = 0;        // of those, ended with an error (recorded, the run went on)
   bool stopped = false;  // the stop flag ended the run early; the missing trials can resume
+  // Under mpirun, on rank 0: the exit code of a worker stopped by its own signal (0: none).
+  int worker_stop_code = 0;
   // Under mpirun with more than one rank: false on the workers (rank 0 alone reports), and on
   // rank 0 the workers' count and the MPI overhead per trial (mpi::ScheduleStats), its median
   // and mean in ms.

@@ -85,11 +85,15 @@ struct ScheduleStats {
   std::vector<double> overhead_seconds;   // one per trial sent back, in arrival order
   std::vector<double> serialise_seconds;  // of those, the worker's serialising
   std::vector<double> handle_seconds;     // rank 0's on_reply (parse and write the record)
+  // The exit code a worker's own interrupt asked for (the payload of its kStopped reply), or 0
+  // when no worker was interrupted: rank 0 exits with it when it had no signal of its own.
+  int worker_stop_code = 0;
 };
 
 // Rank 0: hands `tasks` out in order, one at a time, to whichever worker asks next (a worker
 // asks when it starts and with each reply), until all are done, `stop` is set, a worker
-// stopped, or a reply is an error; then tells every worker to end and waits for each. Calls
+// stopped, or a reply is an error; then tells every worker to end and waits for each. On a
+// stop it tells the busy workers at once, so that every rank stops its trial promptly. Calls
 // `on_reply` (on rank 0, serialised) with each finished task and `on_busy` with the number
 // of workers running a task after each change. An error from a worker or from `on_reply` is
 // rethrown once every worker has ended. Returns whether the run stopped early.
@@ -98,8 +102,11 @@ bool Schedule(const std::vector<WireTask>& tasks, const std::atomic<bool>* stop,
               const std::function<void(int busy, int workers)>& on_busy, ScheduleStats* stats);
 
 // A worker: asks rank 0 for tasks and runs each with `run` (which catches its own errors
-// into the reply), until rank 0 says to end.
-void Serve(const std::function<TaskReply(const WireTask&)>& run);
+// into the reply), until rank 0 says to end. While a task runs, `trial_stop` is set when
+// rank 0 says to stop or when `signal` (this process's interrupt flag) is set: the flag for
+// the trial to watch.
+void Serve(const std::function<TaskReply(const WireTask&)>& run, std::atomic<bool>* trial_stop,
+           const std::atomic<bool>* signal);
 
 // What trajbench::mpi provides (harness/src/mpi_runner.cc). `start` initialises MPI when a
 // launcher started the process and returns whether it did (then `finish` finalizes it);
@@ -115,7 +122,8 @@ struct Backend {
   bool (*schedule)(const std::vector<WireTask>& tasks, const std::atomic<bool>* stop,
                    const std::function<void(const WireTask&, const TaskReply&)>& on_reply,
                    const std::function<void(int busy, int workers)>& on_busy, ScheduleStats* stats);
-  void (*serve)(const std::function<TaskReply(const WireTask&)>& run);
+  void (*serve)(const std::function<TaskReply(const WireTask&)>& run,
+                std::atomic<bool>* trial_stop, const std::atomic<bool>* signal);
 };
 // Installs `backend` (static storage) for the Sessions to come.
 void SetBackend(const Backend* backend);
