@@ -119,6 +119,7 @@ Command AddRunCommand(CLI::App& app, const Registries& registries,
   auto shard = std::make_shared<std::string>();
   auto isolate = std::make_shared<std::string>();
   auto trial_timeout = std::make_shared<double>(0.0);
+  auto startup_timeout = std::make_shared<double>(IsolationControl{}.startup_timeout);
   flags->AddTo(command);
   command->add_option("-o,--output", *output, "result folder (created if missing)")->required();
   command->add_flag("--resume", *resume, "finish the trials missing from the result folder");
@@ -133,6 +134,10 @@ Command AddRunCommand(CLI::App& app, const Registries& registries,
   AddRealFlag(command, "--trial-timeout", *trial_timeout,
               "wall-clock limit of one isolated trial in seconds (0: none; default: the spec's)",
               0.0, false, 1e9);
+  AddRealFlag(command, "--startup-timeout", *startup_timeout,
+              "wall-clock limit in seconds of a trial worker's start (plugins loaded, problems "
+              "built) and of a trial's problem being ready in it",
+              0.0, true, 1e9);
   return {
       command, [=, &registries, &plugins] {
         // Under mpirun every rank runs this; rank 0 alone prints (the workers end quietly
@@ -157,6 +162,7 @@ Command AddRunCommand(CLI::App& app, const Registries& registries,
               !isolate->empty() ? *isolate : (spec.isolate.empty() ? "auto" : spec.isolate));
           control.isolation.trial_timeout =
               command->count("--trial-timeout") ? *trial_timeout : spec.trial_timeout;
+          control.isolation.startup_timeout = *startup_timeout;
           if (control.isolation.mode == Isolation::kNever && control.isolation.trial_timeout > 0) {
             throw InputError(fmt::format(
                 "--trial-timeout {}: a time limit needs isolated trials; it is refused with "

@@ -227,19 +227,23 @@ class IsolatedSlot {
         ++stats.worker_starts;
       }
       const bool sent = process_->channel().Send(spec_line_);
-      const Status status = sent ? process_->channel().Receive(line, std::nullopt, stop)
-                                 : Status::kClosed;
+      const Status status =
+          sent ? process_->channel().Receive(line, StartupDeadline(), stop) : Status::kClosed;
       if (status == Status::kStopped) {
         process_.reset();
         return std::nullopt;
       }
       if (status != Status::kLine || line != "ready") {
-        const std::string why = status == Status::kLine && line.starts_with("error ")
-                                    ? line.substr(6)
-                                    : "it " + process_->Reap();
+        const std::string why =
+            status == Status::kLine && line.starts_with("error ") ? line.substr(6)
+            : status == Status::kTimedOut
+                ? fmt::format("it was not ready within {} s and was killed",
+                              control_.startup_timeout)
+                : "it " + process_->Reap();
         process_.reset();
-        throw std::runtime_error(fmt::format("the trial worker ({}) did not start: {}",
-                                             fmt::join(control_.worker_command, " "), why));
+        // What keeps a worker from starting is what it loads: a plugin, the spec's problems.
+        throw InputError(fmt::format("the trial worker ({}) did not start: {}",
+                                     fmt::join(control_.worker_command, " "), why));
       }
     }
     {
@@ -261,7 +265,12 @@ class IsolatedSlot {
     Status status = Status::kClosed;
     if (channel.Send(fmt::format("trial {} {} {} {}", task.problem, task.algorithm, task.trial,
                                  threads))) {
-      status = channel.Receive(line, std::nullopt, stop);
+      status = channel.Receive(line, StartupDeadline(), stop);
+      if (status == Status::kTimedOut) {
+        process_.reset();
+        return failed(fmt::format("its problem was not ready within {} s; its process was killed",
+                                  control_.startup_timeout));
+      }
       if (status == Status::kLine && line == "begin") {
         began = Clock::now();
         std::optional<Clock::time_point> deadline;
@@ -308,6 +317,11 @@ class IsolatedSlot {
   }
 
  private:
+  Clock::time_point StartupDeadline() const {
+    return Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                              std::chrono::duration<double>(control_.startup_timeout));
+  }
+
   const IsolationControl& control_;
   const std::string& spec_line_;
   std::optional<detail::WorkerProcess> process_;

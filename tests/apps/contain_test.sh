@@ -190,6 +190,13 @@ expect 3 "busy is in use by another trajbench run \(pid $pid on host" -- "${busy
 kill -TERM $pid
 wait $pid
 
+# A plugin whose start-up hangs in the worker: the run ends after --startup-timeout with exit 2
+# naming the worker, and leaves no process behind.
+MISBEHAVE_HANG_IN_WORKER=1 expect 2 "did not start: it was not ready within 1 s and was killed" \
+  -- run -q -p sphere:dimension=3 -a misbehave --trials 1 --budget 200 --startup-timeout 1 \
+  -o "$scratch/hang-at-start"
+check "a worker that hangs at start-up: no process left behind" no_process_left
+
 # A runner killed outright (SIGKILL) takes its workers with it.
 "$bin" --plugin "$plugin" run -q -p sphere:dimension=3 -a misbehave:how=loop --trials 2 \
   --budget 200 -o "$scratch/killed" >/dev/null 2>&1 &

@@ -1,7 +1,10 @@
 // A plugin whose algorithm misbehaves on purpose, one way per value of its option `how`, for the
 // tests of contained trials (tests/apps/contain_test.sh). It samples the box uniformly for
 // `after` evaluations, then does what `how` says.
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <memory>
@@ -85,7 +88,22 @@ class Misbehave : public trajbench::Algorithm {
   MisbehaveOptions options_;
 };
 
+// Whether this process is a trial worker (`trajbench ... trial-worker`): its command line.
+bool InTrialWorker() {
+  std::FILE* file = std::fopen("/proc/self/cmdline", "rb");
+  if (!file) return false;
+  std::string text(1 << 16, '\0');
+  text.resize(std::fread(text.data(), 1, text.size(), file));
+  std::fclose(file);
+  return text.find(std::string("trial-worker\0", 13)) != std::string::npos;
+}
+
 void Register(trajbench::Registries& registries) {
+  // A plugin whose start-up hangs in the worker alone (the runner loads it too, and must get
+  // as far as starting the worker).
+  if (std::getenv("MISBEHAVE_HANG_IN_WORKER") && InTrialWorker()) {
+    for (;;) pause();
+  }
   registries.algorithms.Add(trajbench::MakeEntry<trajbench::Algorithm, MisbehaveOptions>(
       "misbehave", "misbehaves on purpose (tests of contained trials)",
       [](const MisbehaveOptions& options) { return std::make_unique<Misbehave>(options); }));

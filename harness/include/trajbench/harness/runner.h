@@ -45,6 +45,10 @@ struct IsolationControl {
   // The wall-clock limit of one isolated trial, in seconds (from the moment its problem is
   // ready in the worker); 0: none.
   double trial_timeout = 0.0;
+  // The wall-clock limit of a worker's start (loading the plugins, building every problem of
+  // the spec) and of a trial's problem being made ready in it, in seconds: a plugin whose
+  // start-up hangs ends the run with a message naming it instead of hanging it.
+  double startup_timeout = 300.0;
   // The program and arguments that serve trials over file descriptor 3 (ServeTrialWorker),
   // argv[0] an absolute path: `trajbench --plugin P... trial-worker`. Needed unless kNever.
   std::vector<std::string> worker_command;
