@@ -59,13 +59,6 @@ Command AddReportCommand(CLI::App& app, const Registries& registries) {
             ResultFolder folder = LoadResultFolder(*dir);
             std::vector<std::string> yours;
             std::string target = out->empty() ? *dir : *out;
-            if (!archive->empty() && *figures) {
-              // The figures script reads a result folder from disk, and the combined folder
-              // exists only in memory.
-              throw InputError(
-                  "--figures with --archive: the figures are drawn from a folder on disk; "
-                  "report the archive beside yours without --figures (suite.md, suite.json)");
-            }
             if (!archive->empty()) {
               // The user's trials beside the archived ones; the folder itself is only read.
               const Archive loaded = LoadArchive(*archive);
@@ -90,7 +83,17 @@ Command AddReportCommand(CLI::App& app, const Registries& registries) {
             fmt::print("\nwrote");
             for (const auto& path : written) fmt::print(" {}", path.string());
             fmt::print("\n");
-            return *figures ? MakeFigures(folder, target, registries, *stl) : 0;
+            if (!*figures) return 0;
+            if (!archive->empty()) {
+              // The figures script reads a folder from disk: the combined one, written beside
+              // the report (rerun make_figures.py on it to restyle).
+              const auto combined = std::filesystem::path(target) / "combined";
+              WriteCombinedFolder(folder, combined);
+              folder.path = combined;
+              fmt::print("wrote {} (your trials and the archive's, for the figures)\n",
+                         combined.string());
+            }
+            return MakeFigures(folder, target, registries, *stl);
           }};
 }
 

@@ -62,6 +62,25 @@ void WriteGzip(const std::filesystem::path& path, const std::string& text) {
   if (gzclose(file) != Z_OK) throw IoError(fmt::format("cannot write {}", path.string()));
 }
 
+// manifest.json and trials.jsonl.gz of `folder` in `dest` (created; a plain trials.jsonl there
+// removed). The spec's order, so that a refreshed archive differs from the last only where
+// results do.
+void WriteFolder(const ResultFolder& folder, const std::filesystem::path& dest) {
+  std::string text;
+  for (const auto& problem : folder.problems) {
+    for (const auto& algorithm : folder.algorithms) {
+      for (const TrialRecord* record : folder.TrialsOf(problem, algorithm)) {
+        text += ToJson(*record).dump();
+        text += '\n';
+      }
+    }
+  }
+  std::filesystem::create_directories(dest);
+  std::filesystem::remove(dest / "trials.jsonl");
+  WriteText(dest / "manifest.json", folder.manifest.dump(2) + "\n");
+  WriteGzip(dest / kTrialsFile, text);
+}
+
 // The reference the library holds now for the problem of spec entry `problem`, as the manifest
 // would record it.
 std::optional<ReferenceInfo> CommittedReferenceOf(const nlohmann::json& problem) {
@@ -190,21 +209,12 @@ void PackArchive(const std::filesystem::path& run, const std::filesystem::path& 
   pins.budget = scale.budget;
   pins.algorithms = folder.algorithms;
 
-  // The spec's order, so that a refreshed archive differs from the last only where results do.
-  std::string text;
-  for (const auto& problem : folder.problems) {
-    for (const auto& algorithm : folder.algorithms) {
-      for (const TrialRecord* record : folder.TrialsOf(problem, algorithm)) {
-        text += ToJson(*record).dump();
-        text += '\n';
-      }
-    }
-  }
-  std::filesystem::create_directories(dest);
-  std::filesystem::remove(dest / "trials.jsonl");
-  WriteText(dest / "manifest.json", folder.manifest.dump(2) + "\n");
-  WriteGzip(dest / kTrialsFile, text);
+  WriteFolder(folder, dest);
   WriteText(dest / kPinsFile, ToJson(pins).dump(2) + "\n");
+}
+
+void WriteCombinedFolder(const ResultFolder& combined, const std::filesystem::path& dest) {
+  WriteFolder(combined, dest);
 }
 
 Archive LoadArchive(const std::string& name) {

@@ -64,7 +64,13 @@ expect 0 "24 trials in" -- run -q --suite trajbench-v1 --scale full -a random --
 expect 2 "the suite and scale are trajbench-v1@full, the archive's trajbench-v1@quick" -- \
   report "$scratch/full" --archive trajbench-v1@quick
 expect 2 "the label 'CRS2' is an archived algorithm's" -- report "$archive" --archive trajbench-v1@quick
-expect 2 "--figures with --archive" -- report "$scratch/es11" --archive trajbench-v1@quick --figures
+# --figures with --archive writes the combined folder the figures script reads (the script
+# itself is left out here: TRAJBENCH_PYTHON names no interpreter with matplotlib).
+TRAJBENCH_PYTHON=/bin/false expect 0 "combined \(your trials and the archive's" -- \
+  report "$scratch/es11" --archive trajbench-v1@quick --figures --out "$scratch/es11-figures"
+expect 0 "2400 trials" -- report "$scratch/es11-figures/combined" --out "$scratch/combined-report"
+check "the combined folder holds es11 and the nine" \
+  test "$(grep -c '^| es11 |' "$scratch/combined-report/suite.md")" -ge 5
 expect 2 "--archive trajbench-v1@huge: no such archive" -- report "$scratch/es11" --archive trajbench-v1@huge
 # An archive whose pins no longer match the installed suite or references.
 cp -r "$archive" "$scratch/stale"

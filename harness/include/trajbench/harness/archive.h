@@ -70,6 +70,10 @@ std::string ComparabilityProblem(const ResultFolder& mine, const Archive& archiv
 // report reads. Throws InputError with ComparabilityProblem's text.
 ResultFolder CombineWithArchive(const ResultFolder& mine, const Archive& archive);
 
+// Writes a combined folder (CombineWithArchive) as a result folder that the readers open:
+// `dest`/manifest.json and trials.jsonl.gz, in the spec's order. The figures script reads it.
+void WriteCombinedFolder(const ResultFolder& combined, const std::filesystem::path& dest);
+
 // Re-runs trials of the archive and compares each with its record, bit for bit (everything but
 // wall_seconds). `per_cell` trials of each (instance, algorithm) cell when `cells` is empty,
 // else trial `t` of the given cells. Returns one line per trial that differs.
