@@ -6,7 +6,10 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numeric>
+#include <optional>
+#include <unordered_map>
 
 #include "format.h"
 #include "trajbench/core/error.h"
@@ -95,78 +98,225 @@ std::uint64_t LabelHash(const std::string& problem, const std::string& algorithm
   return hash;
 }
 
+// A cell's trials by kind: trials with the same runtime to every target and the same
+// evaluations count the same in every statistic of the cell, so the bootstrap and the ECDF add
+// per kind, not per trial. Kinds are numbered by their first trial.
+struct TrialKinds {
+  std::vector<std::uint32_t> kind_of;               // per trial, in the cell's trial order
+  std::vector<std::vector<std::int64_t>> runtimes;  // per kind, per target; -1 unreached
+  std::vector<std::int64_t> evaluations;            // per kind: E
+  std::vector<std::int64_t> trials;                 // per kind: how many trials
+  std::vector<std::size_t> reached;  // per kind: targets reached (always the easiest ones)
+};
+
+TrialKinds KindsOf(const std::vector<const TrialRecord*>& trials,
+                   const std::vector<double>& targets) {
+  TrialKinds kinds;
+  kinds.kind_of.reserve(trials.size());
+  // By a hash of (runtimes, E); equal hashes are told apart by the runtimes themselves.
+  std::unordered_multimap<std::uint64_t, std::uint32_t> by_hash;
+  for (const TrialRecord* record : trials) {
+    std::vector<std::int64_t> runtimes = Runtimes(*record, targets);
+    const std::int64_t evaluations = record->result.evaluations;
+    std::uint64_t hash = 14695981039346656037ull ^ static_cast<std::uint64_t>(evaluations);
+    for (const std::int64_t r : runtimes) {
+      hash = (hash ^ static_cast<std::uint64_t>(r)) * 1099511628211ull;
+    }
+    std::optional<std::uint32_t> kind;
+    const auto [first, last] = by_hash.equal_range(hash);
+    for (auto it = first; it != last && !kind; ++it) {
+      if (kinds.evaluations[it->second] == evaluations && kinds.runtimes[it->second] == runtimes) {
+        kind = it->second;
+      }
+    }
+    if (!kind) {
+      kind = static_cast<std::uint32_t>(kinds.runtimes.size());
+      by_hash.emplace(hash, *kind);
+      kinds.reached.push_back(static_cast<std::size_t>(
+          std::find(runtimes.begin(), runtimes.end(), -1) - runtimes.begin()));
+      kinds.runtimes.push_back(std::move(runtimes));
+      kinds.evaluations.push_back(evaluations);
+      kinds.trials.push_back(0);
+    }
+    ++kinds.trials[*kind];
+    kinds.kind_of.push_back(*kind);
+  }
+  return kinds;
+}
+
+// What a trial of kind `g` spent on target `k`: its runtime, or E when it never reached it.
+std::int64_t Spent(const TrialKinds& kinds, std::size_t g, std::size_t k) {
+  const std::int64_t r = kinds.runtimes[g][k];
+  return r >= 0 ? r : kinds.evaluations[g];
+}
+
+// Whether every sum of the spent evaluations of n trials of `kinds` is an integer below 2^53:
+// exact in double and in std::int64_t, and the same in any order.
+bool SumsAreExact(const TrialKinds& kinds, std::size_t n) {
+  const std::int64_t longest =
+      *std::max_element(kinds.evaluations.begin(), kinds.evaluations.end());
+  return static_cast<double>(n) * static_cast<double>(std::max<std::int64_t>(longest, 1)) <
+         9007199254740992.0;
+}
+
+// The runtimes of a cell's reached (trial, target) pairs, by distinct value: counts[i] pairs
+// reached at runtimes[i], ascending; `pairs` counts the unreached ones too (trials x targets).
+struct ReachedRuntimes {
+  std::vector<std::int64_t> runtimes;
+  std::vector<std::int64_t> counts;
+  double pairs = 0;
+};
+
+ReachedRuntimes ReachedOf(const TrialKinds& kinds, std::size_t trials, std::size_t targets) {
+  std::map<std::int64_t, std::int64_t> histogram;
+  for (std::size_t g = 0; g < kinds.runtimes.size(); ++g) {
+    for (std::size_t k = 0; k < kinds.reached[g]; ++k) {
+      histogram[kinds.runtimes[g][k]] += kinds.trials[g];
+    }
+  }
+  ReachedRuntimes reached;
+  for (const auto& [runtime, count] : histogram) {
+    reached.runtimes.push_back(runtime);
+    reached.counts.push_back(count);
+  }
+  reached.pairs = static_cast<double>(trials * targets);
+  return reached;
+}
+
+// ERT's bootstrap: `samples` resamples of the trials with replacement (n draws of
+// rng.UniformInt(n) each), the same resample for every target; resampled[k][b] is resample b's
+// ERT of target k. Every runtime and E is an integer, so where n E stays below 2^53 every sum
+// of them is exact in any order: the resample is then added per kind, from the steps of each
+// kind's spent evaluations over the targets, O(samples (n + kinds x steps)). Beyond, the sums
+// are formed pick by pick, in the order the picks are drawn, O(samples n targets).
+std::vector<std::vector<double>> BootstrapErt(const TrialKinds& kinds, std::size_t n,
+                                              std::size_t k_count, int samples, Rng& rng) {
+  std::vector<std::vector<double>> resampled(k_count, std::vector<double>(samples));
+  const std::size_t g_count = kinds.runtimes.size();
+  if (!SumsAreExact(kinds, n)) {
+    std::vector<std::size_t> pick(n);
+    for (int b = 0; b < samples; ++b) {
+      for (auto& i : pick) i = kinds.kind_of[static_cast<std::size_t>(rng.UniformInt(n))];
+      for (std::size_t k = 0; k < k_count; ++k) {
+        double sum = 0;
+        int successes = 0;
+        for (const std::size_t g : pick) {
+          sum += static_cast<double>(Spent(kinds, g, k));
+          successes += kinds.runtimes[g][k] >= 0 ? 1 : 0;
+        }
+        resampled[k][b] = successes > 0 ? sum / successes : kInfinity;
+      }
+    }
+    return resampled;
+  }
+  // Each kind's spent evaluations as steps over the targets: (target, increase), from 0.
+  std::vector<std::size_t> step_begin(g_count + 1, 0);
+  std::vector<std::uint32_t> step_target;
+  std::vector<std::int64_t> step_size;
+  for (std::size_t g = 0; g < g_count; ++g) {
+    std::int64_t previous = 0;
+    for (std::size_t k = 0; k < k_count; ++k) {
+      const std::int64_t spent = Spent(kinds, g, k);
+      if (spent != previous) {
+        step_target.push_back(static_cast<std::uint32_t>(k));
+        step_size.push_back(spent - previous);
+        previous = spent;
+      }
+    }
+    step_begin[g + 1] = step_target.size();
+  }
+  std::vector<std::int64_t> picks(g_count), increase(k_count), unreached_from(k_count + 1);
+  for (int b = 0; b < samples; ++b) {
+    std::fill(picks.begin(), picks.end(), 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      ++picks[kinds.kind_of[static_cast<std::size_t>(rng.UniformInt(n))]];
+    }
+    std::fill(increase.begin(), increase.end(), 0);
+    std::fill(unreached_from.begin(), unreached_from.end(), 0);
+    for (std::size_t g = 0; g < g_count; ++g) {
+      const std::int64_t c = picks[g];
+      if (c == 0) continue;
+      for (std::size_t s = step_begin[g]; s < step_begin[g + 1]; ++s) {
+        increase[step_target[s]] += c * step_size[s];
+      }
+      unreached_from[kinds.reached[g]] += c;
+    }
+    std::int64_t sum = 0, unreached = 0;
+    for (std::size_t k = 0; k < k_count; ++k) {
+      sum += increase[k];
+      unreached += unreached_from[k];
+      const std::int64_t successes = static_cast<std::int64_t>(n) - unreached;
+      resampled[k][b] =
+          successes > 0 ? static_cast<double>(sum) / static_cast<double>(successes) : kInfinity;
+    }
+  }
+  return resampled;
+}
+
 AnytimeCell BuildCell(const std::string& problem, const std::string& algorithm,
                       const std::vector<const TrialRecord*>& trials, const AnytimeProblem& p,
-                      const std::vector<double>& deltas, const AnytimeOptions& options) {
+                      const std::vector<double>& deltas, const AnytimeOptions& options,
+                      ReachedRuntimes& reached) {
   AnytimeCell cell;
   cell.algorithm = algorithm;
   cell.trials = static_cast<int>(trials.size());
   const std::size_t n = trials.size(), k_count = p.targets.size();
-  // runtimes[t][k]; spent[t][k]: what trial t spent on target k (its runtime, or E).
-  std::vector<std::vector<std::int64_t>> runtimes(n);
-  std::vector<std::vector<double>> spent(n, std::vector<double>(k_count));
-  for (std::size_t t = 0; t < n; ++t) {
-    runtimes[t] = Runtimes(*trials[t], p.targets);
-    for (std::size_t k = 0; k < k_count; ++k) {
-      spent[t][k] = runtimes[t][k] >= 0 ? static_cast<double>(runtimes[t][k])
-                                        : static_cast<double>(trials[t]->result.evaluations);
-    }
-    cell.trial_auc.push_back(TrialAuc(runtimes[t], p.budget));
-  }
+  const TrialKinds kinds = KindsOf(trials, p.targets);
+  const std::size_t g_count = kinds.runtimes.size();
+  std::vector<double> kind_auc(g_count);
+  for (std::size_t g = 0; g < g_count; ++g) kind_auc[g] = TrialAuc(kinds.runtimes[g], p.budget);
+  cell.trial_auc.reserve(n);
+  for (const std::uint32_t g : kinds.kind_of) cell.trial_auc.push_back(kind_auc[g]);
   cell.auc = n > 0 ? std::accumulate(cell.trial_auc.begin(), cell.trial_auc.end(), 0.0) /
                          static_cast<double>(n)
                    : 0;
 
   // ERT and its bootstrap: B resamples of the trials with replacement, the same resample for
-  // every target, percentile interval.
+  // every target, percentile interval. A sum of the trials' spent evaluations is a sum of
+  // integers: below 2^53 exact in any order, so formed per kind; beyond, in trial order.
+  const bool exact = SumsAreExact(kinds, n);
   for (std::size_t k = 0; k < k_count; ++k) {
     TargetErt e;
     e.target = p.targets[k];
     e.delta = deltas.empty() ? kNaN : deltas[k];
     e.trials = static_cast<int>(n);
-    for (std::size_t t = 0; t < n; ++t) {
-      e.successes += runtimes[t][k] >= 0 ? 1 : 0;
-      e.evaluations += spent[t][k];
+    if (exact) {
+      std::int64_t spent = 0;
+      for (std::size_t g = 0; g < g_count; ++g) {
+        e.successes += kinds.runtimes[g][k] >= 0 ? static_cast<int>(kinds.trials[g]) : 0;
+        spent += kinds.trials[g] * Spent(kinds, g, k);
+      }
+      e.evaluations = static_cast<double>(spent);
+    } else {
+      for (const std::uint32_t g : kinds.kind_of) {
+        e.successes += kinds.runtimes[g][k] >= 0 ? 1 : 0;
+        e.evaluations += static_cast<double>(Spent(kinds, g, k));
+      }
     }
     e.ert = e.successes > 0 ? e.evaluations / e.successes : kInfinity;
     cell.ert.push_back(e);
   }
-  const int samples = options.bootstrap_samples;
-  std::vector<std::vector<double>> resampled(k_count, std::vector<double>(samples));
   Rng rng(options.bootstrap_seed ^ LabelHash(problem, algorithm));
-  std::vector<std::size_t> pick(n);
-  for (int b = 0; b < samples; ++b) {
-    for (auto& i : pick) i = static_cast<std::size_t>(rng.UniformInt(n));
-    for (std::size_t k = 0; k < k_count; ++k) {
-      double sum = 0;
-      int successes = 0;
-      for (const std::size_t i : pick) {
-        sum += spent[i][k];
-        successes += runtimes[i][k] >= 0 ? 1 : 0;
-      }
-      resampled[k][b] = successes > 0 ? sum / successes : kInfinity;
-    }
-  }
+  const auto resampled = BootstrapErt(kinds, n, k_count, options.bootstrap_samples, rng);
   const double tail = (1 - options.confidence) / 2;
   for (std::size_t k = 0; k < k_count; ++k) {
-    cell.ert[k].ci_low = Quantile(resampled[k], tail);
-    cell.ert[k].ci_high = Quantile(resampled[k], 1 - tail);
+    const auto interval = Quantiles(resampled[k], std::vector<double>{tail, 1 - tail});
+    cell.ert[k].ci_low = interval[0];
+    cell.ert[k].ci_high = interval[1];
   }
 
-  // ECDF at the problem's budget grid.
-  std::vector<std::int64_t> reached;
-  for (const auto& r : runtimes) {
-    for (const std::int64_t v : r) {
-      if (v >= 0) reached.push_back(v);
-    }
+  // ECDF at the problem's budget grid: the pairs reached within each budget.
+  reached = ReachedOf(kinds, n, k_count);
+  std::vector<std::int64_t> at_most(reached.counts.size() + 1, 0);  // pairs below index i
+  for (std::size_t i = 0; i < reached.counts.size(); ++i) {
+    at_most[i + 1] = at_most[i] + reached.counts[i];
   }
-  std::sort(reached.begin(), reached.end());
-  const double pairs = static_cast<double>(n * k_count);
   for (const double b : BudgetGrid(p.budget, options.ecdf_points)) {
-    const auto count = std::upper_bound(reached.begin(), reached.end(), b,
+    const auto index = std::upper_bound(reached.runtimes.begin(), reached.runtimes.end(), b,
                                         [](double x, std::int64_t v) { return x < v; }) -
-                       reached.begin();
-    cell.ecdf.push_back({b, pairs > 0 ? static_cast<double>(count) / pairs : 0});
+                       reached.runtimes.begin();
+    cell.ecdf.push_back(
+        {b, reached.pairs > 0 ? static_cast<double>(at_most[index]) / reached.pairs : 0});
   }
 
   // Fixed budget: the best-so-far after floor(fraction * B) evaluations.
@@ -182,16 +332,19 @@ AnytimeCell BuildCell(const std::string& problem, const std::string& algorithm,
         best[t] = point.best_value;
       }
     }
-    row.median = Quantile(best, 0.5);
-    row.q1 = Quantile(best, 0.25);
-    row.q3 = Quantile(best, 0.75);
+    const auto quartiles = Quantiles(best, std::vector<double>{0.5, 0.25, 0.75});
+    row.median = quartiles[0];
+    row.q1 = quartiles[1];
+    row.q3 = quartiles[2];
     cell.fixed_budget.push_back(row);
   }
   return cell;
 }
 
-// Aggregated ECDFs and AUCs over problems, on the budget / dimension axis.
-void Aggregate(AnytimeReport& report, const ResultFolder& folder) {
+// Aggregated ECDFs and AUCs over problems, on the budget / dimension axis. `reached[p][c]`:
+// the reached runtimes of report.problems[p].cells[c].
+void Aggregate(AnytimeReport& report, const std::vector<std::string>& algorithms,
+               const std::vector<std::vector<ReachedRuntimes>>& reached) {
   double low = kInfinity, high = 0;
   for (const auto& p : report.problems) {
     low = std::min(low, 1.0 / p.dimension);
@@ -202,37 +355,39 @@ void Aggregate(AnytimeReport& report, const ResultFolder& folder) {
   const std::vector<double> grid =
       high > low ? LogSpaced(low, high, report.options.ecdf_points) : std::vector<double>{low};
   const double log_range = std::log10(high) - std::log10(low);
-  for (const auto& algorithm : folder.algorithms) {
+  for (const auto& algorithm : algorithms) {
     AggregatedEcdf agg;
     agg.algorithm = algorithm;
     std::vector<double> fractions(grid.size(), 0);
     double auc = 0;
-    for (const auto& p : report.problems) {
+    for (std::size_t pi = 0; pi < report.problems.size(); ++pi) {
+      const auto& p = report.problems[pi];
       const auto cell = std::find_if(p.cells.begin(), p.cells.end(), [&](const AnytimeCell& c) {
         return c.algorithm == algorithm;
       });
       if (cell == p.cells.end()) continue;
       ++agg.problems;
-      // The pairs' runtimes again, per dimension.
-      const auto trials = folder.TrialsOf(p.label, algorithm);
-      std::vector<double> reached;
-      for (const auto* record : trials) {
-        for (const std::int64_t r : Runtimes(*record, p.targets)) {
-          if (r >= 0) reached.push_back(static_cast<double>(r) / p.dimension);
-        }
+      // The pairs' runtimes per dimension, ascending, each distinct one with its count.
+      const ReachedRuntimes& r = reached[pi][cell - p.cells.begin()];
+      std::vector<double> per_dimension;
+      std::vector<std::int64_t> at_most = {0};  // pairs below index i
+      for (std::size_t i = 0; i < r.runtimes.size(); ++i) {
+        per_dimension.push_back(static_cast<double>(r.runtimes[i]) / p.dimension);
+        at_most.push_back(at_most.back() + r.counts[i]);
       }
-      std::sort(reached.begin(), reached.end());
-      const double pairs = static_cast<double>(trials.size() * p.targets.size());
       for (std::size_t g = 0; g < grid.size(); ++g) {
-        const auto count =
-            std::upper_bound(reached.begin(), reached.end(), grid[g]) - reached.begin();
-        fractions[g] += static_cast<double>(count) / pairs;
+        const auto index = std::upper_bound(per_dimension.begin(), per_dimension.end(), grid[g]) -
+                           per_dimension.begin();
+        fractions[g] += static_cast<double>(at_most[index]) / r.pairs;
       }
+      // Added pair by pair in ascending order, as the sum over the sorted pairs is defined.
       double sum = 0;
-      for (const double x : reached) {
-        sum += log_range > 0 ? (std::log10(high) - std::log10(x)) / log_range : 1.0;
+      for (std::size_t i = 0; i < per_dimension.size(); ++i) {
+        const double x = per_dimension[i];
+        const double term = log_range > 0 ? (std::log10(high) - std::log10(x)) / log_range : 1.0;
+        for (std::int64_t c = 0; c < r.counts[i]; ++c) sum += term;
       }
-      auc += sum / pairs;
+      auc += sum / r.pairs;
     }
     if (agg.problems == 0) continue;
     for (std::size_t g = 0; g < grid.size(); ++g) {
@@ -453,6 +608,7 @@ AnytimeReport BuildAnytime(const ResultFolder& folder, const AnytimeOptions& opt
   }
   AnytimeReport report;
   report.options = options;
+  std::vector<std::vector<ReachedRuntimes>> reached;  // per reported problem, per cell
   for (const auto& label : folder.problems) {
     AnytimeProblem p;
     p.label = label;
@@ -487,12 +643,14 @@ AnytimeReport BuildAnytime(const ResultFolder& folder, const AnytimeOptions& opt
         deltas.push_back(options.targets.values[i]);
       }
     }
-    for (const auto& [algorithm, trials] : cells) {
-      p.cells.push_back(BuildCell(label, algorithm, trials, p, deltas, options));
+    auto& problem_reached = reached.emplace_back(cells.size());
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      p.cells.push_back(BuildCell(label, cells[c].first, cells[c].second, p, deltas, options,
+                                  problem_reached[c]));
     }
     report.problems.push_back(std::move(p));
   }
-  Aggregate(report, folder);
+  Aggregate(report, folder.algorithms, reached);
   return report;
 }
 

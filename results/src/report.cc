@@ -524,9 +524,10 @@ std::string FormatConvergenceCsv(const ResultFolder& folder, int points) {
             best[t] = point.best_value;
           }
         }
+        const auto quartiles = Quantiles(best, std::vector<double>{0.5, 0.25, 0.75});
         out += fmt::format("{},{},{},{},{},{},{}\n", CsvField(problem), CsvField(algorithm), count,
-                           trials.size(), Number(Quantile(best, 0.5)), Number(Quantile(best, 0.25)),
-                           Number(Quantile(best, 0.75)));
+                           trials.size(), Number(quartiles[0]), Number(quartiles[1]),
+                           Number(quartiles[2]));
       }
     }
   }

@@ -271,7 +271,11 @@ ResultFolder LoadResultFolder(const std::filesystem::path& dir) {
   std::map<std::string, std::size_t> problem_index, algorithm_index;
   for (std::size_t i = 0; i < m.problems.size(); ++i) problem_index[m.problems[i]] = i;
   for (std::size_t i = 0; i < m.algorithms.size(); ++i) algorithm_index[m.algorithms[i]] = i;
-  std::map<TrialKey, int> first_line;
+  // The line of each (problem, algorithm, trial) seen, 0 for none: one int per trial of the
+  // spec (at most kMaxTrialsPerSpec), not a map node per record.
+  const std::size_t algorithm_count = m.algorithms.size();
+  const std::size_t cell_trials = static_cast<std::size_t>(m.trials);
+  std::vector<int> first_line(m.problems.size() * algorithm_count * cell_trials, 0);
   for (std::size_t k = 0; k < file.records.size(); ++k) {
     const TrialRecord& r = file.records[k];
     const auto fail = [&](const std::string& rule) {
@@ -306,21 +310,23 @@ ResultFolder LoadResultFolder(const std::filesystem::path& dir) {
       fail(fmt::format("evaluations = {}: must be in [0, {}] (the budget)", r.result.evaluations,
                        budget));
     }
-    const auto [it, inserted] =
-        first_line.emplace(TrialKey{r.problem, r.algorithm, r.trial}, file.lines[k]);
-    if (!inserted) {
+    int& line = first_line[(p->second * algorithm_count + a->second) * cell_trials +
+                           static_cast<std::size_t>(r.trial)];
+    if (line != 0) {
       fail(
           fmt::format("trial {} of {} / {} appears twice (first at line {}); the folder was "
                       "written by two runs at once and needs repair by hand",
-                      r.trial, r.problem, r.algorithm, it->second));
+                      r.trial, r.problem, r.algorithm, line));
     }
+    line = file.lines[k];
   }
   folder.trials = std::move(file.records);
-  for (const auto& problem : m.problems) {
-    for (const auto& algorithm : m.algorithms) {
-      for (int t = 0; t < m.trials; ++t) {
-        TrialKey key{problem, algorithm, t};
-        if (!first_line.count(key)) folder.missing.push_back(std::move(key));
+  for (std::size_t p = 0; p < m.problems.size(); ++p) {
+    for (std::size_t a = 0; a < algorithm_count; ++a) {
+      for (std::size_t t = 0; t < cell_trials; ++t) {
+        if (first_line[(p * algorithm_count + a) * cell_trials + t] == 0) {
+          folder.missing.emplace_back(m.problems[p], m.algorithms[a], static_cast<int>(t));
+        }
       }
     }
   }

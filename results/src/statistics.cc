@@ -137,6 +137,20 @@ double Quantile(std::span<const double> values, double q) {
   return SortedQuantile(sorted, q);
 }
 
+std::vector<double> Quantiles(std::span<const double> values, std::span<const double> qs) {
+  CheckSample(values, "Quantiles", "values");
+  for (const double q : qs) {
+    if (!(q >= 0 && q <= 1))
+      throw InputError(fmt::format("Quantiles: q = {}: must be in [0, 1]", q));
+  }
+  std::vector<double> sorted(values.begin(), values.end());
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<double> quantiles;
+  quantiles.reserve(qs.size());
+  for (const double q : qs) quantiles.push_back(SortedQuantile(sorted, q));
+  return quantiles;
+}
+
 std::vector<double> AverageRanks(std::span<const double> values) {
   CheckSample(values, "AverageRanks", "values");
   return RankWithTies(values).ranks;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -95,7 +96,9 @@ TrialRecord TrialRecordFromJson(const nlohmann::json& json) {
       }
       record.restarts = *restarts;
     }
-    for (const auto& point : Field(json, "trace")) {
+    const nlohmann::json& trace = Field(json, "trace");
+    if (trace.is_array()) r.trace.reserve(trace.size());  // no spare capacity per record
+    for (const auto& point : trace) {
       // A count that is not an integer in range (1e102) is refused, not converted (UB).
       const auto evaluations = JsonInteger<std::int64_t>(point.at(0));
       if (!evaluations) {
@@ -153,6 +156,21 @@ TrialFile ReadTrialFile(const std::filesystem::path& path) {
     stream = std::move(in);
   }
   std::istream& in = *stream;
+  // The lines counted first, so that the records are allocated once: a growing vector would
+  // hold up to three times their size while it moves them.
+  {
+    std::size_t newlines = 0;
+    std::vector<char> buffer(1 << 20);
+    while (in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())) || in.gcount() > 0) {
+      newlines +=
+          static_cast<std::size_t>(std::count(buffer.data(), buffer.data() + in.gcount(), '\n'));
+    }
+    file.records.reserve(newlines);
+    file.lines.reserve(newlines);
+    in.clear();
+    in.seekg(0);
+    if (!in) throw IoError(fmt::format("cannot read {}", source.string()));
+  }
   std::string line;
   std::uintmax_t offset = 0;
   int number = 0;

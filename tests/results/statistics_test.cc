@@ -114,6 +114,22 @@ TEST(Quantile, MatchesNumpyLinear) {
   ExpectInputError([&] { Quantile(v, 1.5); }, "q = 1.5: must be in [0, 1]");
 }
 
+TEST(Quantiles, AreQuantileOfEachFromOneSort) {
+  const std::vector<double> v = {0.3, 2.7, 1.1, 5.9, 4.4, 3.3, 8.2, 6.5, 7.1, 0.9, kInf};
+  const std::vector<double> qs = {0.1, 0.33, 0.9, 0.99, 0, 1, 0.5};
+  const std::vector<double> quantiles = Quantiles(v, qs);
+  ASSERT_EQ(quantiles.size(), qs.size());
+  for (std::size_t i = 0; i < qs.size(); ++i) EXPECT_EQ(quantiles[i], Quantile(v, qs[i])) << i;
+  EXPECT_EQ(quantiles[3], kInf);
+  ExpectInputError(
+      [&] {
+        Quantiles(v, std::vector<double>{0.5, -1});
+      },
+      "q = -1: must be in [0, 1]");
+  ExpectInputError([] { Quantiles(std::vector<double>{}, std::vector<double>{0.5}); },
+                   "Quantiles: values is empty");
+}
+
 TEST(AverageRanks, MatchesScipyRankdata) {
   // print(rankdata([3, 1, 4, 1, 5, 9, 2, 6, 5, 3, 5, np.inf]))
   // [4.5 1.5 6. 1.5 8. 11. 3. 10. 8. 4.5 8. 12.]

@@ -46,6 +46,9 @@ Descriptive Describe(std::span<const double> values);
 // common value of equal neighbours, otherwise the interpolation (the infinite neighbour when one
 // is infinite).
 double Quantile(std::span<const double> values, double q);
+// Quantile(values, q) for each of `qs`, from one sort of the sample: the same numbers, in
+// O(n log n) for all of them.
+std::vector<double> Quantiles(std::span<const double> values, std::span<const double> qs);
 
 // Ranks 1..n of `values` (smallest first), ties given the average of their ranks, as
 // scipy.stats.rankdata(values, method="average").
