@@ -12,7 +12,7 @@ TSAN_BUILD ?= build/tsan
 CLANG_CXX ?= clang++-14
 CMAKE_FLAGS ?=
 
-.PHONY: demo test sanitize sanitize-build fuzz tsan bench build setup format clean references \
+.PHONY: demo test sanitize sanitize-build fuzz tsan bench reader-scale build setup format clean references \
   docs docs-check reference-docs archive
 
 # The main job: the paper's three experiments at the quick scale (replaces out/paper-quick).
@@ -90,6 +90,11 @@ archive: build
 
 bench: build
 	$(BUILD)/bench/trajbench_bench
+
+# The readers' scale (docs/performance.md): report's wall time and peak memory on 10^5 trials in
+# one cell and 10^6 over 100 cells; the folders are made once, in /tmp/trajbench-reader-scale.
+reader-scale: build
+	TRAJBENCH=$(BUILD)/apps/trajbench nice -n 5 bash bench/reader_scale.sh
 
 # The generated reference pages (docs/reference/: cli.md, problems.md, algorithms.md, spec.md),
 # rewritten from the built program's --help and `list ... --json`; ctest's

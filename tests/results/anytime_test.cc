@@ -2,10 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "trajbench/core/error.h"
+#include "trajbench/core/rng.h"
+#include "trajbench/results/statistics.h"
 
 namespace trajbench {
 namespace {
@@ -180,6 +183,120 @@ TEST(BuildAnytime, BootstrapIsSeededAndCollapsesOnEqualTrials) {
   const TargetErt& all = without_failure.problems[0].cells[0].ert[0];
   EXPECT_DOUBLE_EQ(all.ci_low, 7);
   EXPECT_DOUBLE_EQ(all.ci_high, 7);
+}
+
+// ERT's bootstrap, ECDF and AUCs as they are defined, pair by pair and pick by pick, for the
+// folder of one cell: the report adds per kind of trial and must give the same numbers, bit for
+// bit, with evaluations small (exact integer sums) and large (n E beyond 2^53: sums in double).
+struct Definition {
+  std::vector<double> ert, ci_low, ci_high, ecdf;
+  double auc = 0;
+};
+
+Definition ByDefinition(const std::vector<TrialRecord>& trials, const std::vector<double>& targets,
+                        const std::vector<double>& grid, const AnytimeOptions& options) {
+  const std::size_t n = trials.size(), k_count = targets.size();
+  std::vector<std::vector<double>> spent(n, std::vector<double>(k_count));
+  std::vector<std::vector<bool>> hit(n, std::vector<bool>(k_count));
+  std::vector<std::int64_t> reached;
+  for (std::size_t t = 0; t < n; ++t) {
+    for (std::size_t k = 0; k < k_count; ++k) {
+      spent[t][k] = static_cast<double>(trials[t].result.evaluations);
+      for (const auto& point : trials[t].result.trace) {
+        if (point.best_value <= targets[k]) {
+          spent[t][k] = static_cast<double>(point.evaluations);
+          hit[t][k] = true;
+          reached.push_back(point.evaluations);
+          break;
+        }
+      }
+    }
+  }
+  Definition d;
+  std::uint64_t hash = 14695981039346656037ull;  // FNV-1a of "p", 0xff, "A", 0xff
+  for (const char c : std::string("p\xff" "A\xff")) {
+    hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  }
+  Rng rng(options.bootstrap_seed ^ hash);
+  std::vector<std::vector<double>> resampled(k_count);
+  std::vector<std::size_t> pick(n);
+  for (int b = 0; b < options.bootstrap_samples; ++b) {
+    for (auto& i : pick) i = static_cast<std::size_t>(rng.UniformInt(n));
+    for (std::size_t k = 0; k < k_count; ++k) {
+      double sum = 0;
+      int successes = 0;
+      for (const std::size_t i : pick) {
+        sum += spent[i][k];
+        successes += hit[i][k] ? 1 : 0;
+      }
+      resampled[k].push_back(successes > 0 ? sum / successes : kInf);
+    }
+  }
+  const double tail = (1 - options.confidence) / 2;
+  for (std::size_t k = 0; k < k_count; ++k) {
+    double sum = 0;
+    int successes = 0;
+    for (std::size_t t = 0; t < n; ++t) {
+      sum += spent[t][k];
+      successes += hit[t][k] ? 1 : 0;
+    }
+    d.ert.push_back(successes > 0 ? sum / successes : kInf);
+    d.ci_low.push_back(Quantile(resampled[k], tail));
+    d.ci_high.push_back(Quantile(resampled[k], 1 - tail));
+  }
+  std::sort(reached.begin(), reached.end());
+  for (const double b : grid) {
+    const auto count = std::count_if(reached.begin(), reached.end(),
+                                     [&](std::int64_t r) { return static_cast<double>(r) <= b; });
+    d.ecdf.push_back(static_cast<double>(count) / static_cast<double>(n * k_count));
+  }
+  return d;
+}
+
+TEST(BuildAnytime, PerKindSumsAreThePickByPickDefinition) {
+  for (const std::int64_t scale : {std::int64_t{1}, (std::int64_t{1} << 46) + 12345}) {
+    ResultFolder folder;
+    folder.path = "kinds";
+    folder.problems = {"p"};
+    folder.algorithms = {"A"};
+    Rng draws(scale);
+    for (int t = 0; t < 300; ++t) {
+      // Traces of 0 to 4 improvements in a few patterns, so that kinds repeat and differ.
+      std::vector<TracePoint> trace;
+      std::int64_t e = 0;
+      double f = 10;
+      const int points = static_cast<int>(draws.UniformInt(5));
+      for (int i = 0; i < points; ++i) {
+        e += static_cast<std::int64_t>(1 + draws.UniformInt(3)) * scale;
+        f -= static_cast<double>(1 + draws.UniformInt(4));
+        trace.push_back({e, f});
+      }
+      const std::int64_t evaluations = (20 + static_cast<std::int64_t>(draws.UniformInt(2))) * scale;
+      folder.trials.push_back(Trial("p", "A", t, std::move(trace), evaluations, 1));
+    }
+    AnytimeOptions options = Absolute({9, 7.5, 6, 4, 2, 1});
+    options.bootstrap_samples = 300;
+    const AnytimeReport report = BuildAnytime(folder, options);
+    const AnytimeProblem& p = report.problems.at(0);
+    std::vector<double> grid;
+    for (const auto& point : p.cells.at(0).ecdf) grid.push_back(point.budget);
+    const Definition d = ByDefinition(folder.trials, p.targets, grid, options);
+    const AnytimeCell& cell = p.cells[0];
+    ASSERT_EQ(cell.ert.size(), d.ert.size());
+    for (std::size_t k = 0; k < d.ert.size(); ++k) {
+      EXPECT_EQ(cell.ert[k].ert, d.ert[k]) << "scale " << scale << " target " << k;
+      EXPECT_EQ(cell.ert[k].ci_low, d.ci_low[k]) << "scale " << scale << " target " << k;
+      EXPECT_EQ(cell.ert[k].ci_high, d.ci_high[k]) << "scale " << scale << " target " << k;
+    }
+    EXPECT_LT(cell.ert[2].ci_low, cell.ert[2].ci_high);  // a real interval, not a collapse
+    ASSERT_EQ(cell.ecdf.size(), d.ecdf.size());
+    for (std::size_t i = 0; i < d.ecdf.size(); ++i) EXPECT_EQ(cell.ecdf[i].fraction, d.ecdf[i]);
+    EXPECT_EQ(cell.trial_auc, TrialAucs([&] {
+                std::vector<const TrialRecord*> trials;
+                for (const auto& r : folder.trials) trials.push_back(&r);
+                return trials;
+              }(), p.targets, p.budget));
+  }
 }
 
 TEST(BuildAnytime, RefusesBrokenTracesNamingTrialAndField) {
