@@ -609,12 +609,13 @@ AnytimeReport BuildAnytime(const ResultFolder& folder, const AnytimeOptions& opt
   AnytimeReport report;
   report.options = options;
   std::vector<std::vector<ReachedRuntimes>> reached;  // per reported problem, per cell
+  const TrialsByCell by_cell(folder);
   for (const auto& label : folder.problems) {
     AnytimeProblem p;
     p.label = label;
     std::vector<std::pair<std::string, std::vector<const TrialRecord*>>> cells;
     for (const auto& algorithm : folder.algorithms) {
-      auto trials = folder.TrialsOf(label, algorithm);
+      auto trials = by_cell.Of(label, algorithm);
       if (trials.empty()) continue;
       for (const auto* record : trials) p.budget = std::max(p.budget, record->result.evaluations);
       cells.emplace_back(algorithm, std::move(trials));

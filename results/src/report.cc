@@ -39,13 +39,13 @@ std::vector<double> BestValues(const std::vector<const TrialRecord*>& trials) {
   return values;
 }
 
-ProblemReport BuildProblem(const ResultFolder& folder, const std::string& label,
-                           const ReportOptions& options) {
+ProblemReport BuildProblem(const ResultFolder& folder, const TrialsByCell& cells,
+                           const std::string& label, const ReportOptions& options) {
   ProblemReport problem;
   problem.label = label;
   std::vector<std::vector<double>> samples;
   for (const auto& algorithm : folder.algorithms) {
-    const auto trials = folder.TrialsOf(label, algorithm);
+    const auto& trials = cells.Of(label, algorithm);
     if (trials.empty()) continue;
     samples.push_back(BestValues(trials));
     CellReport cell;
@@ -204,8 +204,9 @@ Report BuildReport(const ResultFolder& folder, const ReportOptions& options) {
   report.expected_trials = folder.expected_trials();
   report.partial = DescribeMissing(folder);
   report.options = options;
+  const TrialsByCell cells(folder);
   for (const auto& label : folder.problems) {
-    ProblemReport problem = BuildProblem(folder, label, options);
+    ProblemReport problem = BuildProblem(folder, cells, label, options);
     if (!problem.cells.empty()) report.problems.push_back(std::move(problem));
   }
   BuildAcross(report);
@@ -497,6 +498,7 @@ std::string FormatTerminalTable(const Report& report) {
 
 std::string FormatConvergenceCsv(const ResultFolder& folder, int points) {
   std::string out = "problem,algorithm,evaluations,trials,median,q1,q3\n";
+  const TrialsByCell cells(folder);
   for (const auto& problem : folder.problems) {
     std::int64_t longest = 1;
     for (const auto& record : folder.trials) {
@@ -512,7 +514,7 @@ std::string FormatConvergenceCsv(const ResultFolder& folder, int points) {
     }
     counts.back() = longest;
     for (const auto& algorithm : folder.algorithms) {
-      const auto trials = folder.TrialsOf(problem, algorithm);
+      const auto& trials = cells.Of(problem, algorithm);
       if (trials.empty()) continue;
       std::vector<double> best(trials.size());
       for (const std::int64_t count : counts) {

@@ -181,6 +181,31 @@ std::vector<const TrialRecord*> ResultFolder::TrialsOf(const std::string& proble
   return cell;
 }
 
+TrialsByCell::TrialsByCell(const ResultFolder& folder) {
+  // Consecutive records are mostly of one cell: the last cell found is tried first.
+  std::vector<const TrialRecord*>* last = nullptr;
+  const TrialRecord* last_record = nullptr;
+  for (const auto& record : folder.trials) {
+    if (!last || record.problem != last_record->problem ||
+        record.algorithm != last_record->algorithm) {
+      last = &cells_[{record.problem, record.algorithm}];
+    }
+    last->push_back(&record);
+    last_record = &record;
+  }
+  // The same sort of the same sequence as TrialsOf, so the same order.
+  for (auto& [key, cell] : cells_) {
+    std::sort(cell.begin(), cell.end(),
+              [](const TrialRecord* a, const TrialRecord* b) { return a->trial < b->trial; });
+  }
+}
+
+const std::vector<const TrialRecord*>& TrialsByCell::Of(const std::string& problem,
+                                                        const std::string& algorithm) const {
+  const auto it = cells_.find({problem, algorithm});
+  return it == cells_.end() ? none_ : it->second;
+}
+
 Manifest ManifestFromJson(const nlohmann::json& json, const std::string& where) {
   const Fields root(json, where);
   Manifest m;

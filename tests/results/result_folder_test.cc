@@ -5,10 +5,12 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <tuple>
 
 #include "tests/support/test_support.h"
 #include "trajbench/core/error.h"
 #include "trajbench/core/rng.h"
+#include "trial_fixture.h"
 
 namespace trajbench {
 namespace {
@@ -96,6 +98,30 @@ std::vector<nlohmann::json> FullFolder() {
   for (const char* algorithm : {"A", "B"})
     for (int t = 0; t < 3; ++t) lines.push_back(ToJson(Record(algorithm, t)));
   return lines;
+}
+
+TEST(TrialsByCell, GivesEachCellAsTrialsOfDoes) {
+  ResultFolder folder;
+  folder.problems = {"p", "q"};
+  folder.algorithms = {"A", "B"};
+  // Interleaved cells, trials out of order.
+  for (const auto& [problem, algorithm, trial] :
+       std::vector<std::tuple<std::string, std::string, int>>{
+           {"p", "A", 2}, {"p", "A", 0}, {"q", "A", 1}, {"p", "B", 0}, {"p", "A", 1}, {"q", "A", 0}}) {
+    folder.trials.push_back(fixture::MakeTrial(problem, algorithm, trial, trial));
+  }
+  const TrialsByCell cells(folder);
+  for (const auto& problem : folder.problems) {
+    for (const auto& algorithm : folder.algorithms) {
+      EXPECT_EQ(cells.Of(problem, algorithm), folder.TrialsOf(problem, algorithm))
+          << problem << " / " << algorithm;
+    }
+  }
+  ASSERT_EQ(cells.Of("p", "A").size(), 3u);
+  EXPECT_EQ(cells.Of("p", "A")[0]->trial, 0);
+  EXPECT_EQ(cells.Of("p", "A")[2]->trial, 2);
+  EXPECT_TRUE(cells.Of("q", "B").empty());
+  EXPECT_TRUE(cells.Of("nowhere", "A").empty());
 }
 
 TEST(LoadResultFolder, NamesAFolderWithoutManifest) {

@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "trajbench/results/trial_record.h"
@@ -98,6 +99,21 @@ struct ResultFolder {
   // The trials of one (problem, algorithm) cell, by trial index.
   std::vector<const TrialRecord*> TrialsOf(const std::string& problem,
                                            const std::string& algorithm) const;
+};
+
+// The trials of every (problem, algorithm) cell of a folder at once, each cell as TrialsOf gives
+// it: one pass over the folder, for readers that visit every cell (TrialsOf scans the whole
+// folder for each). Holds pointers into `folder`, which must outlive it and stay unchanged.
+class TrialsByCell {
+ public:
+  explicit TrialsByCell(const ResultFolder& folder);
+  // Empty when the cell has no trial.
+  const std::vector<const TrialRecord*>& Of(const std::string& problem,
+                                            const std::string& algorithm) const;
+
+ private:
+  std::map<std::pair<std::string, std::string>, std::vector<const TrialRecord*>> cells_;
+  std::vector<const TrialRecord*> none_;
 };
 
 // Throws InputError naming the folder, the file, the line and the broken rule: no
