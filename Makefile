@@ -51,7 +51,7 @@ fuzz: setup
 	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target $(addprefix fuzz_,$(FUZZ_TARGETS))
 	FUZZ_CLOCK=$(FUZZ_CLOCK) bash fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
-# The threaded paths (batch evaluation, the runner's workers, progress) under ThreadSanitizer:
+# The threaded paths (batch evaluation, the runner's workers and their isolated trial processes, progress) under ThreadSanitizer:
 # clang with LLVM's libomp and its TSan annotations (Archer); g++'s libgomp is not annotated and
 # gives false reports. Any report fails the run. The trajectory task's batch test covers the
 # threads' segment memos (thread-local, problems/src/trajectory_problem.cc).

@@ -102,6 +102,9 @@ endforeach()
 target_include_directories(trajbench_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli/src)
 target_compile_definitions(trajbench_tests PRIVATE
   TRAJBENCH_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins")
+# The runner's isolated trials are served by the trajbench program (`trial-worker`).
+target_compile_definitions(trajbench_tests PRIVATE TRAJBENCH_CLI="$<TARGET_FILE:trajbench>")
+add_dependencies(trajbench_tests trajbench)
 
 # Tests, or the parts of tests, that run no compiled code of this tree (Python over source
 # files, a plotting script rerun) run in the release tree only: a sanitizer tree (ASan, TSan)

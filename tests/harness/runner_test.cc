@@ -321,6 +321,28 @@ TEST(RunExperimentToFolder, StopFlagEndsTheRunAndLeavesOnlyWholeTrials) {
   EXPECT_EQ(resumed.finished, 6);
 }
 
+// Isolated trials in worker processes (the trajbench program itself, `trial-worker`), two slots
+// at once: the same records as in-process trials. Under `make tsan` this covers the runner's
+// threads around the workers.
+TEST(RunExperimentToFolder, IsolatedTrialsInWorkersGiveTheSameRecords) {
+  ExperimentSpec spec = SmallSpec();
+  spec.trials = 4;
+  spec.threads = 2;
+  ScratchDir in_process, isolated;
+  RunExperimentToFolder(spec, Registries::Builtin(), in_process.path, {.quiet = true});
+  RunControl control{.quiet = true};
+  control.isolation.mode = Isolation::kAlways;
+  control.isolation.worker_command = {TRAJBENCH_CLI, "trial-worker"};
+  const RunOutcome outcome =
+      RunExperimentToFolder(spec, Registries::Builtin(), isolated.path, control);
+  EXPECT_EQ(outcome.isolated, 8);
+  EXPECT_EQ(outcome.failed, 0);
+  EXPECT_GE(outcome.worker_starts, 1);
+  EXPECT_LE(outcome.worker_starts, 2);  // one per slot, kept across its trials
+  EXPECT_EQ(WithoutTimes(isolated.path / "trials.jsonl"),
+            WithoutTimes(in_process.path / "trials.jsonl"));
+}
+
 TEST(RunExperimentToFolder, RefusesTrialsWithoutAManifestWithOrWithoutResume) {
   ScratchDir dir;
   RunExperimentToFolder(SmallSpec(), Registries::Builtin(), dir.path, {.quiet = true});
