@@ -38,6 +38,7 @@ add_executable(trajbench_tests
   harness/catalogue_test.cc
   harness/merge_test.cc
   harness/mpi_test.cc
+  harness/one_reader_test.cc
   harness/progress_test.cc
   harness/runner_test.cc
   harness/shard_test.cc

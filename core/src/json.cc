@@ -71,4 +71,13 @@ std::string JsonExcerpt(const nlohmann::json& value, std::size_t max_chars) {
   return out;
 }
 
+bool IsValidUtf8(std::string_view text) {
+  try {
+    (void)nlohmann::json(std::string(text)).dump();  // the writer's own check (type_error 316)
+    return true;
+  } catch (const nlohmann::json::type_error&) {
+    return false;
+  }
+}
+
 }  // namespace trajbench

@@ -29,6 +29,8 @@ MergeOutcome MergeResultFolders(const std::filesystem::path& out,
                                 const std::vector<std::filesystem::path>& inputs,
                                 bool allow_incomplete) {
   if (inputs.empty()) throw InputError("merge: give at least one folder to merge");
+  RefuseNonUtf8Path(out, "merge: the output folder");
+  for (const auto& input : inputs) RefuseNonUtf8Path(input, "the result folder");
   for (const auto& input : inputs) {
     if (SameFolder(out, input)) {
       throw InputError(

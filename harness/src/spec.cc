@@ -417,15 +417,6 @@ ExperimentSpec SpecFromJson(const nlohmann::json& json, const std::string& sourc
   return spec;
 }
 
-bool IsValidUtf8(std::string_view text) {
-  try {
-    (void)nlohmann::json(std::string(text)).dump();  // the writer's own check (type_error 316)
-    return true;
-  } catch (const nlohmann::json::type_error&) {
-    return false;
-  }
-}
-
 std::string ReadSpecFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::error_code error;

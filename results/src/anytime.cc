@@ -383,35 +383,6 @@ void AnytimeOptions::Validate() const {
   }
 }
 
-void ValidateTrace(const TrialRecord& record, const std::string& where) {
-  const auto& trace = record.result.trace;
-  const auto fail = [&](std::size_t i, const std::string& what) {
-    throw InputError(fmt::format("{}: trial {} of {} / {}: field trace[{}]: {}", where,
-                                 record.trial, record.problem, record.algorithm, i, what));
-  };
-  for (std::size_t i = 0; i < trace.size(); ++i) {
-    const auto& point = trace[i];
-    if (point.evaluations < 1) {
-      fail(i, fmt::format("evaluations {} must be >= 1", point.evaluations));
-    }
-    if (point.evaluations > record.result.evaluations) {
-      fail(i, fmt::format("evaluations {} exceed the trial's evaluations {}", point.evaluations,
-                          record.result.evaluations));
-    }
-    if (std::isnan(point.best_value)) fail(i, "best value is NaN");
-    if (i > 0 && point.evaluations <= trace[i - 1].evaluations) {
-      fail(i, fmt::format("evaluations {} not after the previous point's {}: the trace must be "
-                          "in increasing order",
-                          point.evaluations, trace[i - 1].evaluations));
-    }
-    if (i > 0 && point.best_value > trace[i - 1].best_value) {
-      fail(i, fmt::format("best value {} above the previous point's {}: a best-so-far trace "
-                          "never increases",
-                          Number(point.best_value), Number(trace[i - 1].best_value)));
-    }
-  }
-}
-
 std::vector<double> AbsoluteTargets(const TargetSpec& spec, double reference_value) {
   std::vector<double> targets;
   for (const double v : spec.values) {
@@ -441,10 +412,7 @@ AnytimeReport BuildAnytime(const ResultFolder& folder, const AnytimeOptions& opt
     throw InputError(fmt::format("{}: no finished trial: no anytime performance", where));
   }
   bool any_trace = false;
-  for (const auto& record : folder.trials) {
-    ValidateTrace(record, where);
-    any_trace = any_trace || !record.result.trace.empty();
-  }
+  for (const auto& record : folder.trials) any_trace = any_trace || !record.result.trace.empty();
   if (!any_trace) {
     throw InputError(fmt::format(
         "{}: no trial has a trace (field trace): the anytime analysis needs the improvement "

@@ -175,8 +175,7 @@ double SmallestPValue(int n1, int n2) {
 // larger budget of both folders, so that both sides are measured on the same axis.
 AnytimeComparison CompareAnytime(const std::vector<const TrialRecord*>& base_trials,
                                  const std::vector<const TrialRecord*>& new_trials,
-                                 double reference, std::int64_t budget,
-                                 const std::string& base_file, const std::string& new_file) {
+                                 double reference, std::int64_t budget) {
   AnytimeComparison a;
   const auto has_trace = [](const TrialRecord* r) { return !r->result.trace.empty(); };
   if (!std::isfinite(reference)) {
@@ -188,8 +187,6 @@ AnytimeComparison CompareAnytime(const std::vector<const TrialRecord*>& base_tri
     a.note = "no traces";
     return a;
   }
-  for (const auto* r : base_trials) ValidateTrace(*r, base_file);
-  for (const auto* r : new_trials) ValidateTrace(*r, new_file);
   const auto targets = AbsoluteTargets(DefaultTargets(), reference);
   const auto base_auc = TrialAucs(base_trials, targets, budget);
   const auto new_auc = TrialAucs(new_trials, targets, budget);
@@ -263,8 +260,7 @@ StatisticalComparison CompareStatistical(const ResultFolder& base, const ResultF
       cell.min_p_value = SmallestPValue(nb, nn);
       cell.feasibility = Rate(base_feasible, nb, new_feasible, nn);
       cell.success = Rate(base_success, nb, new_success, nn);
-      cell.anytime = CompareAnytime(b->second, n->second, reference, budget, TrialsFile(base),
-                                    TrialsFile(candidate));
+      cell.anytime = CompareAnytime(b->second, n->second, reference, budget);
       result.cells.push_back(std::move(cell));
     }
   }

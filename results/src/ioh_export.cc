@@ -37,11 +37,6 @@ std::string AttributeText(double value) { return fmt::format("{}", value); }
 }  // namespace
 
 IohExportSummary ExportIoh(const ResultFolder& folder, const std::filesystem::path& out) {
-  // Every trace is checked before anything is written: a broken one would become rows that
-  // IOHanalyzer reads without complaint and aligns wrongly.
-  const std::string where = (folder.path / "trials.jsonl").string();
-  for (const auto& record : folder.trials) ValidateTrace(record, where);
-
   IohExportSummary summary;
   for (const auto& algorithm : folder.algorithms) {
     const auto algorithm_dir = out / SafeName(algorithm);

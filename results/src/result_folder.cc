@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
+#include <limits>
 #include <cstring>
 #include <ctime>
 #include <fstream>
@@ -113,6 +115,12 @@ ProblemInfo ProblemInfoFromJson(const Fields& p) {
   info.dimension = static_cast<int>(p.Integer("dimension", 0, 1 << 30));
   info.lower = p.Numbers("lower");
   info.upper = p.Numbers("upper");
+  for (const auto& [key, bound] : {std::pair{"lower", &info.lower}, {"upper", &info.upper}}) {
+    if (static_cast<int>(bound->size()) != info.dimension) {
+      p.Sub(key).Fail(fmt::format("{} numbers, but dimension is {}", bound->size(),
+                                  info.dimension));
+    }
+  }
   if (const auto* best = p.Find("best_known_value"); best && !best->is_null()) {
     info.best_known_value = p.Number("best_known_value");
   }
@@ -122,6 +130,156 @@ ProblemInfo ProblemInfoFromJson(const Fields& p) {
   }
   return info;
 }
+
+// The record rules of results/FORMAT.md ("What a reader checks"), against one manifest. Every
+// reader of a folder goes through LoadResultFolder, so this is the one place that decides which
+// records are valid: Check returns "" for a valid record, else "field F: what is wrong".
+class RecordRules {
+ public:
+  explicit RecordRules(const Manifest& m) : m_(m) {
+    for (std::size_t i = 0; i < m.problems.size(); ++i) problem_index_[m.problems[i]] = i;
+    for (std::size_t i = 0; i < m.algorithms.size(); ++i) algorithm_index_[m.algorithms[i]] = i;
+  }
+
+  std::string Check(const TrialRecord& r) const {
+    const auto p = problem_index_.find(r.problem);
+    if (p == problem_index_.end()) {
+      return fmt::format("field problem: '{}' is not a problem label of the manifest's spec",
+                         r.problem);
+    }
+    const auto a = algorithm_index_.find(r.algorithm);
+    if (a == algorithm_index_.end()) {
+      return fmt::format("field algorithm: '{}' is not an algorithm label of the manifest's spec",
+                         r.algorithm);
+    }
+    if (r.problem_name != m_.problem_names[p->second]) {
+      return fmt::format("field problem_name: '{}', but the manifest's problem '{}' is '{}'",
+                         r.problem_name, r.problem, m_.problem_names[p->second]);
+    }
+    if (r.algorithm_name != m_.algorithm_names[a->second]) {
+      return fmt::format("field algorithm_name: '{}', but the manifest's algorithm '{}' is '{}'",
+                         r.algorithm_name, r.algorithm, m_.algorithm_names[a->second]);
+    }
+    if (r.trial < 0 || r.trial >= m_.trials) {
+      return fmt::format("field trial: {} is outside the spec's trials 0..{}", r.trial,
+                         m_.trials - 1);
+    }
+    const std::uint64_t seed =
+        DeriveSeed(m_.seed, r.problem, r.algorithm, static_cast<std::uint64_t>(r.trial));
+    if (r.seed != seed) return fmt::format("field seed: {} is not the trial's seed {}", r.seed, seed);
+    const RunResult& result = r.result;
+    const std::int64_t budget = m_.budgets[p->second];
+    if (result.evaluations < 0 || result.evaluations > budget) {
+      return fmt::format("field evaluations: {} must be in [0, {}] (the budget)",
+                         result.evaluations, budget);
+    }
+    if (!(std::isfinite(result.wall_seconds) && result.wall_seconds >= 0)) {
+      return fmt::format("field wall_seconds: {} must be a finite number >= 0",
+                         result.wall_seconds);
+    }
+    // null (+inf) stands for "no point evaluated"; -inf or NaN is no cost a trial can find.
+    if (std::isnan(result.best_value) || result.best_value == -kInfinity) {
+      return fmt::format("field best_value: {} must be a finite number or null",
+                         result.best_value);
+    }
+    if (std::string broken = CheckFailure(r); !broken.empty()) return broken;
+    if (std::string broken = CheckPoint(r); !broken.empty()) return broken;
+    return CheckTrace(result);
+  }
+
+ private:
+  static constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+  // A failed trial says why; any other one evaluated a point and has no message.
+  static std::string CheckFailure(const TrialRecord& r) {
+    const RunResult& result = r.result;
+    if (result.termination == Termination::kFailed) {
+      if (result.message.empty()) return "field message: a failed trial must say why (it is empty)";
+      return "";
+    }
+    if (!result.message.empty()) {
+      return fmt::format("field message: must be empty for a trial that did not fail "
+                         "(termination {})",
+                         ToString(result.termination));
+    }
+    if (result.evaluations < 1 || result.best_point.empty()) {
+      return fmt::format(
+          "field best_point: a trial that did not fail (termination {}) evaluated a point; "
+          "only a failed trial may have none",
+          ToString(result.termination));
+    }
+    return "";
+  }
+
+  // best_point is the point evaluated to best_value: the problem's dimension, finite, in the
+  // box (the evaluator refuses every other point); empty only when no point was evaluated.
+  std::string CheckPoint(const TrialRecord& r) const {
+    const RunResult& result = r.result;
+    if (result.best_point.empty()) {
+      if (result.best_value != kInfinity) {
+        return fmt::format("field best_point: empty, but best_value is {}: a trial without a "
+                           "best point has best_value null",
+                           result.best_value);
+      }
+      return "";
+    }
+    if (result.evaluations < 1) {
+      return "field best_point: a trial of 0 evaluations has no best point (must be [])";
+    }
+    const auto info = m_.problem_info.find(r.problem);
+    const ProblemInfo* problem = info == m_.problem_info.end() ? nullptr : &info->second;
+    if (problem && static_cast<int>(result.best_point.size()) != problem->dimension) {
+      return fmt::format(
+          "field best_point: {} coordinates, but the manifest's problem_info.{}.dimension is {}",
+          result.best_point.size(), r.problem, problem->dimension);
+    }
+    for (std::size_t i = 0; i < result.best_point.size(); ++i) {
+      const double x = result.best_point[i];
+      if (!std::isfinite(x)) return fmt::format("field best_point[{}]: {} is not finite", i, x);
+      if (problem && !(x >= problem->lower[i] && x <= problem->upper[i])) {
+        return fmt::format("field best_point[{}]: {} is outside the box [{}, {}]", i, x,
+                           problem->lower[i], problem->upper[i]);
+      }
+    }
+    return "";
+  }
+
+  // The best-so-far value after each improvement: evaluations strictly increasing from 1 up to
+  // the trial's, values finite and strictly decreasing.
+  static std::string CheckTrace(const RunResult& result) {
+    const auto& trace = result.trace;
+    for (std::size_t i = 0; i < trace.size(); ++i) {
+      const TracePoint& point = trace[i];
+      const auto fail = [i](const std::string& what) {
+        return fmt::format("field trace[{}]: {}", i, what);
+      };
+      if (point.evaluations < 1) {
+        return fail(fmt::format("evaluations {} must be >= 1", point.evaluations));
+      }
+      if (point.evaluations > result.evaluations) {
+        return fail(fmt::format("evaluations {} exceed the trial's evaluations {}",
+                                point.evaluations, result.evaluations));
+      }
+      if (!std::isfinite(point.best_value)) {
+        return fail(fmt::format("best value {} is not finite", point.best_value));
+      }
+      if (i > 0 && point.evaluations <= trace[i - 1].evaluations) {
+        return fail(fmt::format("evaluations {} not after the previous point's {}: the trace "
+                                "must be in increasing order",
+                                point.evaluations, trace[i - 1].evaluations));
+      }
+      if (i > 0 && !(point.best_value < trace[i - 1].best_value)) {
+        return fail(fmt::format("best value {} not below the previous point's {}: a trace "
+                                "records only improvements",
+                                point.best_value, trace[i - 1].best_value));
+      }
+    }
+    return "";
+  }
+
+  const Manifest& m_;
+  std::map<std::string, std::size_t> problem_index_, algorithm_index_;
+};
 
 std::string ErrnoText() { return std::strerror(errno); }
 
@@ -154,6 +312,40 @@ void WriteAll(int fd, const std::string& text, const std::filesystem::path& path
 }
 
 }  // namespace
+
+namespace {
+
+// `text` for a terminal: each byte that does not start a well-formed UTF-8 sequence as \xHH.
+std::string EscapeInvalidUtf8(std::string_view text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto lead = static_cast<unsigned char>(text[i]);
+    const std::size_t length = lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xe ? 3
+                                             : (lead >> 3) == 0x1e ? 4 : 0;
+    bool valid = length > 0 && i + length <= text.size();
+    for (std::size_t k = 1; valid && k < length; ++k) {
+      valid = (static_cast<unsigned char>(text[i + k]) >> 6) == 0x2;
+    }
+    if (valid && IsValidUtf8(text.substr(i, length))) {
+      out.append(text.substr(i, length));
+      i += length;
+    } else {
+      out += fmt::format("\\x{:02X}", lead);
+      ++i;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void RefuseNonUtf8Path(const std::filesystem::path& path, std::string_view what) {
+  if (IsValidUtf8(path.native())) return;
+  throw InputError(fmt::format("{} {} has a path that is not valid UTF-8 (bytes shown as \\xHH), "
+                               "which the result files (JSON) cannot hold; rename or move it to "
+                               "a UTF-8 path (nothing was read or written)",
+                               what, EscapeInvalidUtf8(path.native())));
+}
 
 std::string UtcTimestamp() {
   const std::time_t now = std::time(nullptr);
@@ -242,6 +434,9 @@ Manifest ManifestFromJson(const nlohmann::json& json, const std::string& where) 
 }
 
 ResultFolder LoadResultFolder(const std::filesystem::path& dir) {
+  // The folder's path goes into JSON (report.json, compare --json, a merge's manifest), which
+  // holds UTF-8 only: refused here, before any reader has written anything.
+  RefuseNonUtf8Path(dir, "the result folder");
   ResultFolder folder;
   folder.path = dir;
   const auto manifest_path = dir / "manifest.json";
@@ -268,51 +463,24 @@ ResultFolder LoadResultFolder(const std::filesystem::path& dir) {
   TrialFile file = ReadTrialFile(trials_path);
   folder.valid_bytes = file.valid_bytes;
   folder.had_partial_line = file.had_partial_line;
-  std::map<std::string, std::size_t> problem_index, algorithm_index;
-  for (std::size_t i = 0; i < m.problems.size(); ++i) problem_index[m.problems[i]] = i;
-  for (std::size_t i = 0; i < m.algorithms.size(); ++i) algorithm_index[m.algorithms[i]] = i;
+  const RecordRules rules(m);
   std::map<TrialKey, int> first_line;
   for (std::size_t k = 0; k < file.records.size(); ++k) {
     const TrialRecord& r = file.records[k];
-    const auto fail = [&](const std::string& rule) {
-      throw InputError(fmt::format("{}:{}: {}", trials_path.string(), file.lines[k], rule));
-    };
-    const auto p = problem_index.find(r.problem);
-    if (p == problem_index.end()) {
-      fail(fmt::format("problem '{}' is not in the manifest's spec", r.problem));
+    std::string broken = rules.Check(r);
+    if (broken.empty()) {
+      const auto [it, inserted] =
+          first_line.emplace(TrialKey{r.problem, r.algorithm, r.trial}, file.lines[k]);
+      if (!inserted) {
+        broken = fmt::format(
+            "field trial: appears twice (first at line {}); the folder was written by two runs "
+            "at once and needs repair by hand",
+            it->second);
+      }
     }
-    const auto a = algorithm_index.find(r.algorithm);
-    if (a == algorithm_index.end()) {
-      fail(fmt::format("algorithm '{}' is not in the manifest's spec", r.algorithm));
-    }
-    if (r.problem_name != m.problem_names[p->second]) {
-      fail(fmt::format("problem '{}' is '{}' in the manifest, '{}' here", r.problem,
-                       m.problem_names[p->second], r.problem_name));
-    }
-    if (r.algorithm_name != m.algorithm_names[a->second]) {
-      fail(fmt::format("algorithm '{}' is '{}' in the manifest, '{}' here", r.algorithm,
-                       m.algorithm_names[a->second], r.algorithm_name));
-    }
-    if (r.trial < 0 || r.trial >= m.trials) {
-      fail(fmt::format("trial {} is outside the spec's trials 0..{}", r.trial, m.trials - 1));
-    }
-    const std::uint64_t seed =
-        DeriveSeed(m.seed, r.problem, r.algorithm, static_cast<std::uint64_t>(r.trial));
-    if (r.seed != seed) {
-      fail(fmt::format("seed {} is not the trial's seed {}", r.seed, seed));
-    }
-    const std::int64_t budget = m.budgets[p->second];
-    if (r.result.evaluations < 0 || r.result.evaluations > budget) {
-      fail(fmt::format("evaluations = {}: must be in [0, {}] (the budget)", r.result.evaluations,
-                       budget));
-    }
-    const auto [it, inserted] =
-        first_line.emplace(TrialKey{r.problem, r.algorithm, r.trial}, file.lines[k]);
-    if (!inserted) {
-      fail(
-          fmt::format("trial {} of {} / {} appears twice (first at line {}); the folder was "
-                      "written by two runs at once and needs repair by hand",
-                      r.trial, r.problem, r.algorithm, it->second));
+    if (!broken.empty()) {
+      throw InputError(fmt::format("{} line {} (trial {} of {} / {}): {}", file.source.string(),
+                                   file.lines[k], r.trial, r.problem, r.algorithm, broken));
     }
   }
   folder.trials = std::move(file.records);
@@ -435,15 +603,21 @@ bool ResultWriter::has_trials() const {
 void ResultWriter::WriteManifest(const nlohmann::json& manifest) {
   const auto path = dir_ / "manifest.json";
   const auto temporary = dir_ / "manifest.json.tmp";
-  {
-    std::ofstream out(temporary);
-    out << manifest.dump(2) << '\n';
-    out.flush();
-    if (!out) throw IoError(fmt::format("cannot write {}", temporary.string()));
-  }
+  const std::string text = manifest.dump(2) + '\n';  // before any file: dump() may throw
   std::error_code error;
+  // Every way out but success leaves no temporary behind.
+  const auto fail = [&](const std::string& why) {
+    std::filesystem::remove(temporary, error);
+    throw IoError(fmt::format("cannot write {}: {}", path.string(), why));
+  };
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    out << text;
+    out.flush();
+    if (!out) fail(fmt::format("cannot write {}", temporary.string()));
+  }
   std::filesystem::rename(temporary, path, error);
-  if (error) throw IoError(fmt::format("cannot write {}: {}", path.string(), error.message()));
+  if (error) fail(error.message());
 }
 
 void ResultWriter::OpenTrials(std::uintmax_t valid_bytes) {

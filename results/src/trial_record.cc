@@ -139,7 +139,8 @@ TrialFile ReadTrialFile(const std::filesystem::path& path) {
   TrialFile file;
   std::error_code error;
   std::unique_ptr<std::istream> stream;
-  std::filesystem::path source = path;
+  std::filesystem::path& source = file.source;
+  source = path;
   if (!std::filesystem::exists(path, error)) {
     // An archived folder keeps its trials gzip'd beside where trials.jsonl would be.
     source = std::filesystem::path(path.string() + ".gz");
@@ -167,12 +168,12 @@ TrialFile ReadTrialFile(const std::filesystem::path& path) {
       file.valid_bytes = offset;
       continue;
     }
-    const nlohmann::json json = ParseJson(line, fmt::format("{}:{}", source.string(), number));
+    const nlohmann::json json = ParseJson(line, fmt::format("{} line {}", source.string(), number));
     try {
       file.records.push_back(TrialRecordFromJson(json));
       file.lines.push_back(number);
     } catch (const std::exception& e) {
-      throw InputError(fmt::format("{}:{}: {}", source.string(), number, e.what()));
+      throw InputError(fmt::format("{} line {}: {}", source.string(), number, e.what()));
     }
     file.valid_bytes = offset;
   }

@@ -207,7 +207,7 @@ expect 0 "sphere +random +1 " -- run -q -p sphere:dimension=2 -a random --trials
 expect 2 "tolerance = \"nan\": must be a finite number >= 0" -- report "$strict" --tolerance nan
 expect 2 "a12 = \"nan\": must be a number in \[0.5, 1\]" -- compare "$strict" "$strict" --a12 nan
 sed -i 's/"trial":0/"trial":4294967296/' "$strict/trials.jsonl"
-expect 2 "trials.jsonl:1: trial record field 'trial' = 4294967296: must be an integer" -- report "$strict"
+expect 2 "trials.jsonl line 1: trial record field 'trial' = 4294967296: must be an integer" -- report "$strict"
 rm -rf "$out"
 
 # Hardening: exit codes 2 (bad input), 3 (cannot read/write), 143 (SIGTERM).
@@ -249,14 +249,56 @@ cp -r "$h/ok" "$h/orphans" && rm "$h/orphans/manifest.json"
 expect 2 "holds trials.jsonl but no manifest.json" -- "${small[@]}" -o "$h/orphans" --resume
 [[ $(wc -l <"$h/orphans/trials.jsonl") -eq 3 ]] || { echo "FAIL: orphan trials.jsonl changed"; failures=$((failures + 1)); }
 cp -r "$h/ok" "$h/dup" && head -1 "$h/ok/trials.jsonl" >>"$h/dup/trials.jsonl"
-expect 2 "dup/trials.jsonl:4: trial [0-9] of sphere / random appears twice \(first at line 1\)" -- report "$h/dup"
+expect 2 "dup/trials.jsonl line 4 \(trial [0-9] of sphere / random\): field trial: appears twice \(first at line 1\)" -- report "$h/dup"
 expect 2 "appears twice" -- "${small[@]}" -o "$h/dup" --resume
 expect 2 "appears twice" -- export-ioh "$h/dup" "$h/dup-ioh"
 cp -r "$h/ok" "$h/partial" && sed -i '$d' "$h/partial/trials.jsonl"
 expect 0 "partial folder: 2 of 3 trials; missing: sphere / random trial [0-9]" -- report "$h/partial"
 grep -q "Incomplete" "$h/partial/report.md" || { echo "FAIL: report.md does not say the folder is partial"; failures=$((failures + 1)); }
 sed -i 's/"evaluations":100,/"evaluations":-5,/' "$h/partial/trials.jsonl"
-expect 2 "evaluations = -5: must be in \[0, 100\]" -- report "$h/partial"
+expect 2 "field evaluations: -5 must be in \[0, 100\]" -- report "$h/partial"
+# One reader: report, compare, merge and export-ioh refuse a broken folder with exit 2 and one
+# message, and write nothing.
+one_reader() {  # FOLDER PATTERN
+  local folder=$1 pattern=$2 first="" message status
+  local -a commands=("report $folder" "compare $h/ok $folder" "merge $h/one-out $h/ok $folder"
+                     "export-ioh $folder $h/one-ioh")
+  for command in "${commands[@]}"; do
+    # shellcheck disable=SC2086  # the folders hold no spaces
+    message=$("$bin" $command 2>&1 >/dev/null)
+    status=$?
+    if [[ $status -ne 2 ]] || ! grep -Eq -- "$pattern" <<<"$message"; then
+      echo "FAIL: $command -> exit $status (want 2, /$pattern/): $message"; failures=$((failures + 1))
+    elif [[ -n $first && $message != "$first" ]]; then
+      echo "FAIL: $command says '$message', report said '$first'"; failures=$((failures + 1))
+    else
+      echo "ok: $command refused"
+    fi
+    [[ -n $first ]] || first=$message
+  done
+  if [[ -e $h/one-out || -e $h/one-ioh || -e $folder/report.md ]]; then
+    echo "FAIL: a reader of $folder wrote before refusing"; failures=$((failures + 1))
+  fi
+  rm -rf "$h/one-out" "$h/one-ioh"
+}
+cp -r "$h/ok" "$h/rising"
+sed -i '1s/"trace":\[[^]]*\(\],\[[^]]*\)*\]\]/"trace":[[1,1.0],[2,2.0]]/' "$h/rising/trials.jsonl"
+one_reader "$h/rising" "rising/trials.jsonl line 1 \(trial [0-9] of sphere / random\): field trace\[1\]: best value 2 not below the previous point's 1"
+cp -r "$h/ok" "$h/past"
+sed -i '2s/"trace":\[[^]]*\(\],\[[^]]*\)*\]\]/"trace":[[101,1.0]]/' "$h/past/trials.jsonl"
+one_reader "$h/past" "past/trials.jsonl line 2 \(trial [0-9] of sphere / random\): field trace\[0\]: evaluations 101 exceed the trial's evaluations 100"
+cp -r "$h/ok" "$h/short"
+sed -i '1s/"best_point":\[[^]]*\]/"best_point":[0.5]/' "$h/short/trials.jsonl"
+one_reader "$h/short" "short/trials.jsonl line 1 \(trial [0-9] of sphere / random\): field best_point: 1 coordinates, but the manifest's problem_info.sphere.dimension is 2"
+cp -r "$h/ok" "$h/slow"
+sed -i '3s/"wall_seconds":[^,}]*/"wall_seconds":-5/' "$h/slow/trials.jsonl"
+one_reader "$h/slow" "slow/trials.jsonl line 3 \(trial [0-9] of sphere / random\): field wall_seconds: -5 must be a finite number >= 0"
+# A folder whose path is not UTF-8 (the result files are JSON, which holds UTF-8 only): every
+# reader refuses it at the start, and merge leaves nothing behind, no manifest.json.tmp either.
+cp -r "$h/ok" "$h/"$'\xff'
+one_reader "$h/"$'\xff' "the result folder .*/hard/\\\\xFF has a path that is not valid UTF-8"
+expect 2 "merge: the output folder .*/hard/\\\\xFE has a path that is not valid UTF-8" -- merge "$h/"$'\xfe' "$h/ok"
+[[ ! -e "$h/"$'\xfe' ]] || { echo "FAIL: merge created its refused output folder"; failures=$((failures + 1)); }
 # export-ioh into a non-empty folder, export over another task's export: refused unless --force.
 expect 2 "is not an empty folder" -- export-ioh "$h/ok" "$h/ok"
 expect 0 "wrote 3 runs" -- export-ioh "$h/ok" "$h/ioh"

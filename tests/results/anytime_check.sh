@@ -45,10 +45,10 @@ crafted=$source_dir/tests/results/anytime_data/crafted
 fresh() { rm -rf "$scratch/bad"; cp -r "$crafted" "$scratch/bad"; }
 fresh
 sed -i '3s/\[\[1,8\],\[100,2\]\]/[[1,8],[100,9]]/' "$scratch/bad/trials.jsonl"
-expect_refused "a rising trace" "bad/trials.jsonl: trial 1 of p / A: field trace\[1\]: best value 9 above" "$scratch/bad"
+expect_refused "a rising trace" "bad/trials.jsonl line 3 \(trial 1 of p / A\): field trace\[1\]: best value 9 not below" "$scratch/bad"
 fresh
 sed -i '5s/\[\[1,9\]\]/[[1,9],[61,8]]/' "$scratch/bad/trials.jsonl"
-expect_refused "a trace beyond the evaluations" "trial 2 of p / A: field trace\[1\]: evaluations 61 exceed the trial's evaluations 60" "$scratch/bad"
+expect_refused "a trace beyond the evaluations" "bad/trials.jsonl line 5 \(trial 2 of p / A\): field trace\[1\]: evaluations 61 exceed the trial's evaluations 60" "$scratch/bad"
 fresh
 sed -i 's/"trace":\[[^]]*\(\],\[[^]]*\)*\]\]/"trace":[]/' "$scratch/bad/trials.jsonl"
 expect_refused "a folder without traces" "bad/trials.jsonl: no trial has a trace \(field trace\)" "$scratch/bad"

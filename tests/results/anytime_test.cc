@@ -182,33 +182,17 @@ TEST(BuildAnytime, BootstrapIsSeededAndCollapsesOnEqualTrials) {
   EXPECT_DOUBLE_EQ(all.ci_high, 7);
 }
 
-TEST(BuildAnytime, RefusesBrokenTracesNamingTrialAndField) {
-  const auto expect_error = [](ResultFolder folder, const std::string& needle) {
-    try {
-      BuildAnytime(folder);
-      ADD_FAILURE() << "no error for " << needle;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("crafted/trials.jsonl"), std::string::npos) << e.what();
-    }
-  };
+TEST(BuildAnytime, RefusesAFolderWithoutTraces) {
   ResultFolder folder = Crafted();
-  folder.trials[2].result.trace = {{1, 8}, {100, 9}};
-  expect_error(folder, "trial 1 of p / A: field trace[1]: best value 9 above");
-  folder = Crafted();
-  folder.trials[2].result.trace = {{10, 8}, {5, 7}};
-  expect_error(folder, "trial 1 of p / A: field trace[1]: evaluations 5 not after");
-  folder = Crafted();
-  folder.trials[4].result.trace = {{1, 9}, {61, 8}};
-  expect_error(folder,
-               "trial 2 of p / A: field trace[1]: evaluations 61 exceed the trial's "
-               "evaluations 60");
-  folder = Crafted();
-  folder.trials[0].result.trace[0].best_value = std::nan("");
-  expect_error(folder, "trial 0 of p / A: field trace[0]: best value is NaN");
-  folder = Crafted();
   for (auto& record : folder.trials) record.result.trace.clear();
-  expect_error(folder, "no trial has a trace (field trace)");
+  try {
+    BuildAnytime(folder);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("crafted/trials.jsonl: no trial has a trace (field trace)"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Targets, ParsesListsAndRanges) {

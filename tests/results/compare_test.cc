@@ -266,16 +266,6 @@ TEST(CompareStatistical, TheAnytimeCheckFlagsTheSameValuesReachedLater) {
   EXPECT_EQ(cell.verdict, CellVerdict::kRegression);
   // The other way round it is no regression.
   EXPECT_FALSE(CompareFolders(slow, fast).statistical.cells[0].anytime.regression);
-  // A trace beyond its trial's evaluations is unusable input naming the file and trial.
-  slow.trials[3].result.trace.back().evaluations = 501;
-  try {
-    CompareFolders(fast, slow);
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("new/trials.jsonl: trial 3 of p / A: field trace[2]"),
-              std::string::npos)
-        << e.what();
-  }
 }
 
 TEST(CompareOutput, JsonAndJunitCarryEveryCell) {

@@ -307,26 +307,6 @@ TEST(ExportIoh, LeavesOutTrialsWithoutATracePoint) {
   std::filesystem::remove_all(out);
 }
 
-TEST(ExportIoh, RefusesABrokenTraceBeforeWritingAnything) {
-  ResultFolder folder;
-  folder.path = "/results/r";
-  folder.problems = {"sphere"};
-  folder.algorithms = {"GA"};
-  folder.trials = {Trial("sphere", "GA", 0)};
-  folder.trials[0].result.trace = {{5, 1.0}, {3, 0.5}};
-  const auto out = Scratch("broken");
-  try {
-    ExportIoh(folder, out);
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("/results/r/trials.jsonl: trial 0 of sphere / GA: "
-                                         "field trace[1]"),
-              std::string::npos)
-        << e.what();
-  }
-  EXPECT_FALSE(std::filesystem::exists(out));
-}
-
 // The committed quick baseline (3 problems x 3 algorithms, real traces): every file of its
 // export meets the format, and every run is its trial.
 TEST(ExportIoh, TheQuickBaselineExportsInTheLoggersFormat) {

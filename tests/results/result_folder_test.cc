@@ -152,7 +152,7 @@ TEST(LoadResultFolder, RefusesADuplicateTrialNamingBothLines) {
   lines.push_back(lines[1]);
   Write(dir.path, ManifestJson(), lines);
   const std::string error = LoadError(dir.path);
-  EXPECT_NE(error.find("trials.jsonl:7: trial 1 of p / A appears twice (first at line 2)"),
+  EXPECT_NE(error.find("trials.jsonl line 7 (trial 1 of p / A): field trial: appears twice (first at line 2)"),
             std::string::npos)
       << error;
 }
@@ -167,7 +167,8 @@ TEST(LoadResultFolder, RefusesTrialIndicesOutsideTheSpec) {
     lines.push_back(ToJson(record));
     Write(dir.path, ManifestJson(), lines);
     EXPECT_NE(LoadError(dir.path).find(
-                  fmt::format(":7: trial {} is outside the spec's trials 0..2", trial)),
+                  fmt::format("line 7 (trial {0} of p / A): field trial: {0} is outside the spec's trials 0..2",
+                              trial)),
               std::string::npos)
         << LoadError(dir.path);
   }
@@ -178,17 +179,23 @@ TEST(LoadResultFolder, RefusesUnknownLabelsAndNames) {
   auto lines = FullFolder();
   lines[2]["algorithm"] = "C";
   Write(dir.path, ManifestJson(), lines);
-  EXPECT_NE(LoadError(dir.path).find(":3: algorithm 'C' is not in the manifest's spec"),
+  EXPECT_NE(LoadError(dir.path).find(
+                "line 3 (trial 2 of p / C): field algorithm: 'C' is not an algorithm label of the "
+                "manifest's spec"),
             std::string::npos);
   lines = FullFolder();
   lines[0]["problem"] = "q";
   Write(dir.path, ManifestJson(), lines);
-  EXPECT_NE(LoadError(dir.path).find(":1: problem 'q' is not in the manifest's spec"),
+  EXPECT_NE(LoadError(dir.path).find(
+                "line 1 (trial 0 of q / A): field problem: 'q' is not a problem label of the "
+                "manifest's spec"),
             std::string::npos);
   lines = FullFolder();
   lines[0]["algorithm_name"] = "ga";
   Write(dir.path, ManifestJson(), lines);
-  EXPECT_NE(LoadError(dir.path).find(":1: algorithm 'A' is 'random' in the manifest, 'ga' here"),
+  EXPECT_NE(LoadError(dir.path).find(
+                "line 1 (trial 0 of p / A): field algorithm_name: 'ga', but the manifest's "
+                "algorithm 'A' is 'random'"),
             std::string::npos);
 }
 
@@ -199,14 +206,15 @@ TEST(LoadResultFolder, RefusesImpossibleEvaluationCountsAndSeeds) {
     lines[5]["evaluations"] = evaluations;
     Write(dir.path, ManifestJson(), lines);
     EXPECT_NE(LoadError(dir.path).find(fmt::format(
-                  ":6: evaluations = {}: must be in [0, 100] (the budget)", evaluations)),
+                  "line 6 (trial 2 of p / B): field evaluations: {} must be in [0, 100] (the budget)",
+                  evaluations)),
               std::string::npos)
         << LoadError(dir.path);
   }
   auto lines = FullFolder();
   lines[0]["seed"] = 12345;
   Write(dir.path, ManifestJson(), lines);
-  EXPECT_NE(LoadError(dir.path).find(":1: seed 12345 is not the trial's seed"), std::string::npos);
+  EXPECT_NE(LoadError(dir.path).find("line 1 (trial 0 of p / A): field seed: 12345 is not the trial's seed"), std::string::npos);
 }
 
 TEST(LoadResultFolder, RefusesMalformedManifestsNamingTheField) {

@@ -104,7 +104,7 @@ TEST(ReadTrialFile, RefusesALineNestedTooDeepNamingIt) {
     ReadTrialFile(path);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), path.string() + ":2: nested deeper than 64 levels");
+    EXPECT_EQ(std::string(e.what()), path.string() + " line 2: nested deeper than 64 levels");
   }
   std::filesystem::remove(path);
 }
@@ -129,7 +129,7 @@ TEST(ReadTrialFile, SkipsALastLineCutShortAndNamesABrokenOne) {
     ReadTrialFile(path);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(":2: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(" line 2: "), std::string::npos) << e.what();
   }
   std::filesystem::remove(path);
   EXPECT_TRUE(ReadTrialFile(path).records.empty());  // a missing file reads as empty

@@ -20,6 +20,9 @@ nlohmann::json ParseJson(std::string_view text, std::string_view source);
 
 // A JSON value for an error message: at most `max_chars` characters, never a walk deeper than
 // a few levels, whatever the value holds.
+// Whether `text` is valid UTF-8, as JSON needs every string to be.
+bool IsValidUtf8(std::string_view text);
+
 std::string JsonExcerpt(const nlohmann::json& value, std::size_t max_chars = 80);
 
 }  // namespace trajbench

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "trajbench/core/json.h"  // IsValidUtf8
 #include "trajbench/harness/registries.h"
 
 namespace trajbench {
@@ -85,8 +86,6 @@ struct ExperimentSpec {
 
 // The longest label of a problem or algorithm, in bytes.
 inline constexpr std::size_t kMaxLabelBytes = 100;
-// Whether `text` is valid UTF-8, as JSON needs every string to be.
-bool IsValidUtf8(std::string_view text);
 
 // Reads a spec from JSON; `source` (a file name) prefixes every error, with the field:
 // "paper.json: problems[1].budget: must be an integer >= 1".

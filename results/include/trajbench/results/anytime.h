@@ -140,8 +140,6 @@ std::vector<double> TrialAucs(const std::vector<const TrialRecord*>& trials,
                               const std::vector<double>& targets, std::int64_t budget);
 // Absolute targets from a spec and a reference value.
 std::vector<double> AbsoluteTargets(const TargetSpec& spec, double reference_value);
-// InputError naming `where` (the trials file), the trial and the field when a trace is broken.
-void ValidateTrace(const TrialRecord& record, const std::string& where);
 // The dimension of `problem`: the manifest's problem_info dimension, else the size of the first
 // non-empty best point of `trials`, else 1.
 int DimensionOf(const ResultFolder& folder, const std::string& problem,

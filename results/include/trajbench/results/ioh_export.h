@@ -28,8 +28,7 @@ struct IohExportSummary {
 // evaluation). Problems are numbered from 1 in the spec's order. Every run carries trajbench's
 // run attributes gap (where the problem has a reference bracket), seed (as a decimal string, so
 // that 64-bit seeds read back exactly), termination and trial. docs/coco-ioh.md gives every field
-// and the sources it follows. Checks every trace (ValidateTrace) before it writes anything:
-// InputError naming the trial and the field.
+// and the sources it follows. The folder's traces are valid as LoadResultFolder checks them.
 IohExportSummary ExportIoh(const ResultFolder& folder, const std::filesystem::path& out);
 
 }  // namespace trajbench

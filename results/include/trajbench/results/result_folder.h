@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <tuple>
 #include <vector>
 
@@ -104,6 +105,10 @@ struct ResultFolder {
 // manifest.json, a malformed one, a malformed or invalid record, a duplicate trial. Missing
 // trials are not an error: see `missing`.
 ResultFolder LoadResultFolder(const std::filesystem::path& dir);
+
+// Throws InputError naming `what` ("the result folder") and the path when the path is not valid
+// UTF-8: the result files are JSON, and a path they hold must be UTF-8 text.
+void RefuseNonUtf8Path(const std::filesystem::path& path, std::string_view what);
 
 // The manifest's "started_at" and "host": UTC now as ISO 8601, and this machine's name.
 std::string UtcTimestamp();

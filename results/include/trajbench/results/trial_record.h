@@ -39,13 +39,14 @@ TrialRecord TrialRecordFromJson(const nlohmann::json& json);
 // its newline: it is not a finished trial, so it is skipped, and `valid_bytes` says where the
 // complete lines end (a resumed run truncates the file there before appending).
 struct TrialFile {
+  std::filesystem::path source;  // the file read: trials.jsonl, or trials.jsonl.gz beside it
   std::vector<TrialRecord> records;
   std::vector<int> lines;  // each record's 1-based line number in the file
   std::uintmax_t valid_bytes = 0;
   bool had_partial_line = false;
 };
 // A missing file reads as empty; one that exists but cannot be read is an IoError. A malformed
-// complete line is an InputError naming the file and the line number.
+// complete line is an InputError naming the file and the line number ("F line N: ...").
 TrialFile ReadTrialFile(const std::filesystem::path& path);
 
 }  // namespace trajbench
