@@ -49,6 +49,14 @@ for i, line in enumerate(records):
           chr(i % 64 + 32) + "0" + ",".join(f"{k}={v}" for k, v in options.items()))
 write("result_folder", "baseline", manifest_text + "\n---\n" + "\n".join(records[:3]) + "\n")
 write("result_folder", "cut", manifest_text + "\n---\n" + records[0] + "\n" + records[1][:40])
+# The record rules' other side (LoadResultFolder's RecordRules): a failed trial that evaluated no
+# point, as an isolated trial's crash is written, and a manifest without problem_info, whose
+# points have no dimension or box to be checked against.
+failed = dict(json.loads(records[0]), termination="failed", message="isolated trial: signal 11",
+              best_value=None, best_point=[], evaluations=0, trace=[], feasible=False)
+write("result_folder", "failed", manifest_text + "\n---\n" + json.dumps(failed) + "\n")
+bare = {key: value for key, value in manifest.items() if key != "problem_info"}
+write("result_folder", "no-problem-info", json.dumps(bare) + "\n---\n" + records[0] + "\n")
 
 def shard_manifest(index, count):
     return json.dumps(dict(manifest, shard={"index": index, "count": count}), indent=2)

@@ -45,7 +45,8 @@ RunResult Algorithm::Run(const Problem& problem, const RunSettings& settings, Rn
   } catch (const std::exception& error) {
     result.termination = Termination::kFailed;
     // A failed record always says why (results/FORMAT.md): an empty what() is no reason.
-    result.message = *error.what() ? error.what() : "the algorithm threw an exception with no message";
+    result.message =
+        *error.what() ? error.what() : "the algorithm threw an exception with no message";
   } catch (...) {  // `throw 42`: still this trial's failure, not the end of the run
     result.termination = Termination::kFailed;
     result.message = "the algorithm threw an exception that is not a std::exception";

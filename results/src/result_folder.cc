@@ -8,11 +8,11 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
-#include <limits>
 #include <cstring>
 #include <ctime>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <set>
 
 #include "trajbench/core/error.h"
@@ -117,8 +117,8 @@ ProblemInfo ProblemInfoFromJson(const Fields& p) {
   info.upper = p.Numbers("upper");
   for (const auto& [key, bound] : {std::pair{"lower", &info.lower}, {"upper", &info.upper}}) {
     if (static_cast<int>(bound->size()) != info.dimension) {
-      p.Sub(key).Fail(fmt::format("{} numbers, but dimension is {}", bound->size(),
-                                  info.dimension));
+      p.Sub(key).Fail(
+          fmt::format("{} numbers, but dimension is {}", bound->size(), info.dimension));
     }
   }
   if (const auto* best = p.Find("best_known_value"); best && !best->is_null()) {
@@ -166,7 +166,8 @@ class RecordRules {
     }
     const std::uint64_t seed =
         DeriveSeed(m_.seed, r.problem, r.algorithm, static_cast<std::uint64_t>(r.trial));
-    if (r.seed != seed) return fmt::format("field seed: {} is not the trial's seed {}", r.seed, seed);
+    if (r.seed != seed)
+      return fmt::format("field seed: {} is not the trial's seed {}", r.seed, seed);
     const RunResult& result = r.result;
     const std::int64_t budget = m_.budgets[p->second];
     if (result.evaluations < 0 || result.evaluations > budget) {
@@ -179,8 +180,7 @@ class RecordRules {
     }
     // null (+inf) stands for "no point evaluated"; -inf or NaN is no cost a trial can find.
     if (std::isnan(result.best_value) || result.best_value == -kInfinity) {
-      return fmt::format("field best_value: {} must be a finite number or null",
-                         result.best_value);
+      return fmt::format("field best_value: {} must be a finite number or null", result.best_value);
     }
     if (std::string broken = CheckFailure(r); !broken.empty()) return broken;
     if (std::string broken = CheckPoint(r); !broken.empty()) return broken;
@@ -198,9 +198,10 @@ class RecordRules {
       return "";
     }
     if (!result.message.empty()) {
-      return fmt::format("field message: must be empty for a trial that did not fail "
-                         "(termination {})",
-                         ToString(result.termination));
+      return fmt::format(
+          "field message: must be empty for a trial that did not fail "
+          "(termination {})",
+          ToString(result.termination));
     }
     if (result.evaluations < 1 || result.best_point.empty()) {
       return fmt::format(
@@ -217,9 +218,10 @@ class RecordRules {
     const RunResult& result = r.result;
     if (result.best_point.empty()) {
       if (result.best_value != kInfinity) {
-        return fmt::format("field best_point: empty, but best_value is {}: a trial without a "
-                           "best point has best_value null",
-                           result.best_value);
+        return fmt::format(
+            "field best_point: empty, but best_value is {}: a trial without a "
+            "best point has best_value null",
+            result.best_value);
       }
       return "";
     }
@@ -264,14 +266,16 @@ class RecordRules {
         return fail(fmt::format("best value {} is not finite", point.best_value));
       }
       if (i > 0 && point.evaluations <= trace[i - 1].evaluations) {
-        return fail(fmt::format("evaluations {} not after the previous point's {}: the trace "
-                                "must be in increasing order",
-                                point.evaluations, trace[i - 1].evaluations));
+        return fail(
+            fmt::format("evaluations {} not after the previous point's {}: the trace "
+                        "must be in increasing order",
+                        point.evaluations, trace[i - 1].evaluations));
       }
       if (i > 0 && !(point.best_value < trace[i - 1].best_value)) {
-        return fail(fmt::format("best value {} not below the previous point's {}: a trace "
-                                "records only improvements",
-                                point.best_value, trace[i - 1].best_value));
+        return fail(
+            fmt::format("best value {} not below the previous point's {}: a trace "
+                        "records only improvements",
+                        point.best_value, trace[i - 1].best_value));
       }
     }
     return "";
@@ -320,8 +324,11 @@ std::string EscapeInvalidUtf8(std::string_view text) {
   std::string out;
   for (std::size_t i = 0; i < text.size();) {
     const auto lead = static_cast<unsigned char>(text[i]);
-    const std::size_t length = lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xe ? 3
-                                             : (lead >> 3) == 0x1e ? 4 : 0;
+    const std::size_t length = lead < 0x80           ? 1
+                               : (lead >> 5) == 0x6  ? 2
+                               : (lead >> 4) == 0xe  ? 3
+                               : (lead >> 3) == 0x1e ? 4
+                                                     : 0;
     bool valid = length > 0 && i + length <= text.size();
     for (std::size_t k = 1; valid && k < length; ++k) {
       valid = (static_cast<unsigned char>(text[i + k]) >> 6) == 0x2;
@@ -341,10 +348,11 @@ std::string EscapeInvalidUtf8(std::string_view text) {
 
 void RefuseNonUtf8Path(const std::filesystem::path& path, std::string_view what) {
   if (IsValidUtf8(path.native())) return;
-  throw InputError(fmt::format("{} {} has a path that is not valid UTF-8 (bytes shown as \\xHH), "
-                               "which the result files (JSON) cannot hold; rename or move it to "
-                               "a UTF-8 path (nothing was read or written)",
-                               what, EscapeInvalidUtf8(path.native())));
+  throw InputError(
+      fmt::format("{} {} has a path that is not valid UTF-8 (bytes shown as \\xHH), "
+                  "which the result files (JSON) cannot hold; rename or move it to "
+                  "a UTF-8 path (nothing was read or written)",
+                  what, EscapeInvalidUtf8(path.native())));
 }
 
 std::string UtcTimestamp() {

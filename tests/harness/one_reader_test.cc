@@ -80,33 +80,42 @@ struct BrokenFolder {
 std::vector<BrokenFolder> BrokenFolders() {
   using Json = nlohmann::json;
   using Lines = std::vector<Json>;
-  const auto constant = [](std::string text) {
-    return [text](const Json&) { return text; };
-  };
+  const auto constant = [](std::string text) { return [text](const Json&) { return text; }; };
   return {
       {"trace_out_of_order",
-       [](Json&, Lines& l) { l[0]["trace"] = {{2, 10.0}, {1, 5.0}}; },
+       [](Json&, Lines& l) {
+         l[0]["trace"] = {{2, 10.0}, {1, 5.0}};
+       },
        constant("field trace[1]: evaluations 1 not after the previous point's 2: the trace must "
                 "be in increasing order")},
       {"trace_increasing",
-       [](Json&, Lines& l) { l[0]["trace"] = {{1, 5.0}, {2, 6.0}}; },
+       [](Json&, Lines& l) {
+         l[0]["trace"] = {{1, 5.0}, {2, 6.0}};
+       },
        constant("field trace[1]: best value 6 not below the previous point's 5: a trace records "
                 "only improvements")},
       {"trace_repeats_a_value",
-       [](Json&, Lines& l) { l[0]["trace"] = {{1, 5.0}, {2, 5.0}}; },
+       [](Json&, Lines& l) {
+         l[0]["trace"] = {{1, 5.0}, {2, 5.0}};
+       },
        constant("field trace[1]: best value 5 not below the previous point's 5: a trace records "
                 "only improvements")},
       {"trace_past_the_evaluations",
-       [](Json&, Lines& l) { l[0]["trace"] = {{201, 1.0}}; },
+       [](Json&, Lines& l) {
+         l[0]["trace"] = {{201, 1.0}};
+       },
        constant("field trace[0]: evaluations 201 exceed the trial's evaluations 200")},
       {"trace_starts_at_zero",
-       [](Json&, Lines& l) { l[0]["trace"] = {{0, 1.0}}; },
+       [](Json&, Lines& l) {
+         l[0]["trace"] = {{0, 1.0}};
+       },
        constant("field trace[0]: evaluations 0 must be >= 1")},
       {"trace_value_null",
-       [](Json&, Lines& l) { l[0]["trace"] = {{1, nullptr}}; },
+       [](Json&, Lines& l) {
+         l[0]["trace"] = {{1, nullptr}};
+       },
        constant("field trace[0]: best value inf is not finite")},
-      {"best_point_too_short",
-       [](Json&, Lines& l) { l[0]["best_point"] = {0.5}; },
+      {"best_point_too_short", [](Json&, Lines& l) { l[0]["best_point"] = {0.5}; },
        constant("field best_point: 1 coordinates, but the manifest's "
                 "problem_info.sphere.dimension is 2")},
       {"manifest_dimension_contradicts_the_points",
@@ -121,28 +130,27 @@ std::vector<BrokenFolder> BrokenFolders() {
       {"lower_of_the_wrong_length",
        [](Json& m, Lines&) { m["problem_info"]["sphere"]["lower"] = {-1.0}; },
        constant("manifest.json.problem_info.sphere.lower: 1 numbers, but dimension is 2"), true},
-      {"best_point_outside_the_box",
-       [](Json&, Lines& l) { l[0]["best_point"][0] = 1e9; },
-       [](const Json&) { return std::string("field best_point[0]: 1000000000 is outside the box"); }},
-      {"negative_wall_seconds",
-       [](Json&, Lines& l) { l[0]["wall_seconds"] = -5; },
-       constant("field wall_seconds: -5 must be a finite number >= 0")},
-      {"failed_without_a_message",
-       [](Json&, Lines& l) { l[0]["termination"] = "failed"; },
-       constant("field message: a failed trial must say why (it is empty)")},
-      {"message_on_a_trial_that_did_not_fail",
-       [](Json&, Lines& l) { l[0]["message"] = "oops"; },
-       [](const Json& first) {
-         return fmt::format("field message: must be empty for a trial that did not fail "
-                            "(termination {})",
-                            first["termination"].get<std::string>());
+      {"best_point_outside_the_box", [](Json&, Lines& l) { l[0]["best_point"][0] = 1e9; },
+       [](const Json&) {
+         return std::string("field best_point[0]: 1000000000 is outside the box");
        }},
-      {"no_best_point_without_failing",
-       [](Json&, Lines& l) { l[0]["best_point"] = Json::array(); },
+      {"negative_wall_seconds", [](Json&, Lines& l) { l[0]["wall_seconds"] = -5; },
+       constant("field wall_seconds: -5 must be a finite number >= 0")},
+      {"failed_without_a_message", [](Json&, Lines& l) { l[0]["termination"] = "failed"; },
+       constant("field message: a failed trial must say why (it is empty)")},
+      {"message_on_a_trial_that_did_not_fail", [](Json&, Lines& l) { l[0]["message"] = "oops"; },
        [](const Json& first) {
-         return fmt::format("field best_point: a trial that did not fail (termination {}) "
-                            "evaluated a point; only a failed trial may have none",
-                            first["termination"].get<std::string>());
+         return fmt::format(
+             "field message: must be empty for a trial that did not fail "
+             "(termination {})",
+             first["termination"].get<std::string>());
+       }},
+      {"no_best_point_without_failing", [](Json&, Lines& l) { l[0]["best_point"] = Json::array(); },
+       [](const Json& first) {
+         return fmt::format(
+             "field best_point: a trial that did not fail (termination {}) "
+             "evaluated a point; only a failed trial may have none",
+             first["termination"].get<std::string>());
        }},
       {"failed_without_a_point_but_a_value",
        [](Json&, Lines& l) {
@@ -153,8 +161,7 @@ std::vector<BrokenFolder> BrokenFolders() {
        },
        constant("field best_point: empty, but best_value is 2.5: a trial without a best point has "
                 "best_value null")},
-      {"wrong_seed",
-       [](Json&, Lines& l) { l[0]["seed"] = 12345; },
+      {"wrong_seed", [](Json&, Lines& l) { l[0]["seed"] = 12345; },
        [](const Json&) { return std::string("field seed: 12345 is not the trial's seed "); }},
   };
 }
@@ -187,7 +194,9 @@ TEST(OneReader, EveryReaderRefusesEachBrokenFolderWithTheSameMessage) {
     const fs::path out = scratch.path / (std::string(broken.name) + "_out");
     const std::map<std::string, std::string> refusals = {
         {"compare", Refusal([&] { CompareResultFolders(good, dir); })},
-        {"merge", Refusal([&] { MergeResultFolders(out, {good, dir}, true); })},
+        {"merge", Refusal([&] {
+           MergeResultFolders(out, {good, dir}, true);
+         })},
         {"export-ioh", Refusal([&] { ExportIoh(LoadResultFolder(dir), out); })},
         {"resume", Refusal([&] {
            RunControl resume{.resume = true, .quiet = true};

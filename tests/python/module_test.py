@@ -344,6 +344,21 @@ class Folders(Scratch):
         frame = trajbench.load(self.scratch / "a", frame=True)
         self.assertEqual(list(frame["evaluations"]), [1000] * 3)
 
+    def test_load_refuses_a_broken_folder_with_the_command_lines_message(self):
+        trajbench.run(SPHERE_SPEC, output=self.scratch / "a", algorithms={"py": random_search.RandomSearch})
+        trials = self.scratch / "a" / "trials.jsonl"
+        lines = trials.read_text().splitlines(keepends=True)
+        record = json.loads(lines[0])
+        record["trace"] = [[1, 5.0], [2, 6.0]]
+        trials.write_text(json.dumps(record) + "\n" + "".join(lines[1:]))
+        with self.assertRaises(trajbench.InputError) as caught:
+            trajbench.load(self.scratch / "a")
+        self.assertIn(f"trials.jsonl line 1 (trial {record['trial']} of ", str(caught.exception))
+        self.assertIn("field trace[1]: best value 6 not below the previous point's 5", str(caught.exception))
+        reported = cli("report", str(self.scratch / "a"))
+        self.assertEqual(reported.returncode, 2)
+        self.assertIn(str(caught.exception), reported.stderr)
+
     def test_a_missing_folder_is_an_input_error(self):
         with self.assertRaises(trajbench.InputError):
             trajbench.load(self.scratch / "nothing")

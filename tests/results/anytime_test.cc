@@ -189,8 +189,9 @@ TEST(BuildAnytime, RefusesAFolderWithoutTraces) {
     BuildAnytime(folder);
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("crafted/trials.jsonl: no trial has a trace (field trace)"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("crafted/trials.jsonl: no trial has a trace (field trace)"),
+        std::string::npos)
         << e.what();
   }
 }

@@ -152,8 +152,10 @@ TEST(LoadResultFolder, RefusesADuplicateTrialNamingBothLines) {
   lines.push_back(lines[1]);
   Write(dir.path, ManifestJson(), lines);
   const std::string error = LoadError(dir.path);
-  EXPECT_NE(error.find("trials.jsonl line 7 (trial 1 of p / A): field trial: appears twice (first at line 2)"),
-            std::string::npos)
+  EXPECT_NE(
+      error.find(
+          "trials.jsonl line 7 (trial 1 of p / A): field trial: appears twice (first at line 2)"),
+      std::string::npos)
       << error;
 }
 
@@ -166,9 +168,9 @@ TEST(LoadResultFolder, RefusesTrialIndicesOutsideTheSpec) {
     record.seed = DeriveSeed(7, "p", "A", static_cast<std::uint64_t>(trial));
     lines.push_back(ToJson(record));
     Write(dir.path, ManifestJson(), lines);
-    EXPECT_NE(LoadError(dir.path).find(
-                  fmt::format("line 7 (trial {0} of p / A): field trial: {0} is outside the spec's trials 0..2",
-                              trial)),
+    EXPECT_NE(LoadError(dir.path).find(fmt::format(
+                  "line 7 (trial {0} of p / A): field trial: {0} is outside the spec's trials 0..2",
+                  trial)),
               std::string::npos)
         << LoadError(dir.path);
   }
@@ -205,16 +207,19 @@ TEST(LoadResultFolder, RefusesImpossibleEvaluationCountsAndSeeds) {
     auto lines = FullFolder();
     lines[5]["evaluations"] = evaluations;
     Write(dir.path, ManifestJson(), lines);
-    EXPECT_NE(LoadError(dir.path).find(fmt::format(
-                  "line 6 (trial 2 of p / B): field evaluations: {} must be in [0, 100] (the budget)",
-                  evaluations)),
-              std::string::npos)
+    EXPECT_NE(
+        LoadError(dir.path).find(fmt::format(
+            "line 6 (trial 2 of p / B): field evaluations: {} must be in [0, 100] (the budget)",
+            evaluations)),
+        std::string::npos)
         << LoadError(dir.path);
   }
   auto lines = FullFolder();
   lines[0]["seed"] = 12345;
   Write(dir.path, ManifestJson(), lines);
-  EXPECT_NE(LoadError(dir.path).find("line 1 (trial 0 of p / A): field seed: 12345 is not the trial's seed"), std::string::npos);
+  EXPECT_NE(LoadError(dir.path).find(
+                "line 1 (trial 0 of p / A): field seed: 12345 is not the trial's seed"),
+            std::string::npos);
 }
 
 TEST(LoadResultFolder, RefusesMalformedManifestsNamingTheField) {
@@ -307,6 +312,19 @@ TEST(ResultWriter, AppendsWholeLinesAfterCuttingAPartialOne) {
   EXPECT_EQ(folder.trials.size(), 7u);
   EXPECT_EQ(folder.trials.back().trial, 3);
   EXPECT_EQ(folder.missing, (std::vector<TrialKey>{{"p", "B", 3}}));
+}
+
+TEST(ResultWriter, AManifestThatCannotBeWrittenLeavesNoTemporaryFile) {
+  ScratchDir dir;
+  ResultWriter writer(dir.path);
+  auto manifest = ManifestJson();
+  manifest["host"] = "h\xff";  // not UTF-8: JSON cannot hold it
+  EXPECT_ANY_THROW(writer.WriteManifest(manifest));
+  EXPECT_FALSE(std::filesystem::exists(dir.path / "manifest.json.tmp"));
+  // The rename fails when manifest.json is a folder that holds a file.
+  std::filesystem::create_directories(dir.path / "manifest.json" / "x");
+  EXPECT_THROW(writer.WriteManifest(ManifestJson()), IoError);
+  EXPECT_FALSE(std::filesystem::exists(dir.path / "manifest.json.tmp"));
 }
 
 TEST(ResultWriter, APathThatIsAFileIsAnIoError) {

@@ -79,9 +79,10 @@ inline constexpr std::int64_t kMaxTrialsPerSpec = 10000000;
 // (problem label, algorithm label, trial index).
 using TrialKey = std::tuple<std::string, std::string, int>;
 
-// A result folder as the report and the comparison read it: every record checked against the
-// manifest (known labels and names, trial index in [0, trials), seed, 0 <= evaluations <=
-// budget), no (problem, algorithm, trial) twice.
+// A result folder as every reader sees it: every record checked against the manifest by the
+// rules of results/FORMAT.md, "What a reader checks" (labels and names, trial index, seed,
+// evaluations, times, the best point's length, finiteness and box, a failure's message, the
+// trace), no (problem, algorithm, trial) twice.
 struct ResultFolder {
   std::filesystem::path path;
   nlohmann::json manifest;  // manifest.json as written; prefer `info`
@@ -101,9 +102,10 @@ struct ResultFolder {
                                            const std::string& algorithm) const;
 };
 
-// Throws InputError naming the folder, the file, the line and the broken rule: no
-// manifest.json, a malformed one, a malformed or invalid record, a duplicate trial. Missing
-// trials are not an error: see `missing`.
+// The one validation of a folder: report, compare, merge, export-ioh, reproduce, run --resume
+// and Python's load all read through it. Throws InputError for a path that is not UTF-8, no
+// manifest.json, a malformed one, or a malformed or invalid record, as "DIR/trials.jsonl line N
+// (trial T of P / A): field F: what is wrong". Missing trials are not an error: see `missing`.
 ResultFolder LoadResultFolder(const std::filesystem::path& dir);
 
 // Throws InputError naming `what` ("the result folder") and the path when the path is not valid
