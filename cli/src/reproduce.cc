@@ -40,6 +40,12 @@ Command AddReproduceCommand(CLI::App& app, const Registries& registries) {
                       "run only the trials of these labels (GA GWO PSO CRS2 ISRES ESCH, with "
                       "--peers CMA-ES DE SaDE); --resume later runs the rest");
   return {command, [flags, &registries] {
+            // As run's -o: the folder's path goes into JSON, which holds UTF-8 only.
+            if (!IsValidUtf8(flags->output)) {
+              throw InputError(
+                  "-o: the result folder's path is not valid UTF-8; choose a path of UTF-8 "
+                  "characters");
+            }
             ExperimentSpec spec = PaperSpec(flags->quick, flags->peers);
             spec.threads = flags->threads;
             const auto start = std::chrono::steady_clock::now();

@@ -299,6 +299,9 @@ cp -r "$h/ok" "$h/"$'\xff'
 one_reader "$h/"$'\xff' "the result folder .*/hard/\\\\xFF has a path that is not valid UTF-8"
 expect 2 "merge: the output folder .*/hard/\\\\xFE has a path that is not valid UTF-8" -- merge "$h/"$'\xfe' "$h/ok"
 [[ ! -e "$h/"$'\xfe' ]] || { echo "FAIL: merge created its refused output folder"; failures=$((failures + 1)); }
+expect 2 "-o: the result folder's path is not valid UTF-8" -- run -q -p sphere -a random --trials 1 --budget 10 -o "$h/"$'\xfd'
+expect 2 "-o: the result folder's path is not valid UTF-8" -- reproduce --quick --quiet -o "$h/"$'\xfd'
+[[ ! -e "$h/"$'\xfd' ]] || { echo "FAIL: a refused run created its folder"; failures=$((failures + 1)); }
 # export-ioh into a non-empty folder, export over another task's export: refused unless --force.
 expect 2 "is not an empty folder" -- export-ioh "$h/ok" "$h/ok"
 expect 0 "wrote 3 runs" -- export-ioh "$h/ok" "$h/ioh"
