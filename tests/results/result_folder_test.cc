@@ -178,8 +178,10 @@ TEST(LoadResultFolder, RefusesADuplicateTrialNamingBothLines) {
   lines.push_back(lines[1]);
   Write(dir.path, ManifestJson(), lines);
   const std::string error = LoadError(dir.path);
-  EXPECT_NE(error.find("trials.jsonl:7: trial 1 of p / A appears twice (first at line 2)"),
-            std::string::npos)
+  EXPECT_NE(
+      error.find(
+          "trials.jsonl line 7 (trial 1 of p / A): field trial: appears twice (first at line 2)"),
+      std::string::npos)
       << error;
 }
 
@@ -192,8 +194,9 @@ TEST(LoadResultFolder, RefusesTrialIndicesOutsideTheSpec) {
     record.seed = DeriveSeed(7, "p", "A", static_cast<std::uint64_t>(trial));
     lines.push_back(ToJson(record));
     Write(dir.path, ManifestJson(), lines);
-    EXPECT_NE(LoadError(dir.path).find(
-                  fmt::format(":7: trial {} is outside the spec's trials 0..2", trial)),
+    EXPECT_NE(LoadError(dir.path).find(fmt::format(
+                  "line 7 (trial {0} of p / A): field trial: {0} is outside the spec's trials 0..2",
+                  trial)),
               std::string::npos)
         << LoadError(dir.path);
   }
@@ -204,17 +207,23 @@ TEST(LoadResultFolder, RefusesUnknownLabelsAndNames) {
   auto lines = FullFolder();
   lines[2]["algorithm"] = "C";
   Write(dir.path, ManifestJson(), lines);
-  EXPECT_NE(LoadError(dir.path).find(":3: algorithm 'C' is not in the manifest's spec"),
+  EXPECT_NE(LoadError(dir.path).find(
+                "line 3 (trial 2 of p / C): field algorithm: 'C' is not an algorithm label of the "
+                "manifest's spec"),
             std::string::npos);
   lines = FullFolder();
   lines[0]["problem"] = "q";
   Write(dir.path, ManifestJson(), lines);
-  EXPECT_NE(LoadError(dir.path).find(":1: problem 'q' is not in the manifest's spec"),
+  EXPECT_NE(LoadError(dir.path).find(
+                "line 1 (trial 0 of q / A): field problem: 'q' is not a problem label of the "
+                "manifest's spec"),
             std::string::npos);
   lines = FullFolder();
   lines[0]["algorithm_name"] = "ga";
   Write(dir.path, ManifestJson(), lines);
-  EXPECT_NE(LoadError(dir.path).find(":1: algorithm 'A' is 'random' in the manifest, 'ga' here"),
+  EXPECT_NE(LoadError(dir.path).find(
+                "line 1 (trial 0 of p / A): field algorithm_name: 'ga', but the manifest's "
+                "algorithm 'A' is 'random'"),
             std::string::npos);
 }
 
@@ -224,15 +233,19 @@ TEST(LoadResultFolder, RefusesImpossibleEvaluationCountsAndSeeds) {
     auto lines = FullFolder();
     lines[5]["evaluations"] = evaluations;
     Write(dir.path, ManifestJson(), lines);
-    EXPECT_NE(LoadError(dir.path).find(fmt::format(
-                  ":6: evaluations = {}: must be in [0, 100] (the budget)", evaluations)),
-              std::string::npos)
+    EXPECT_NE(
+        LoadError(dir.path).find(fmt::format(
+            "line 6 (trial 2 of p / B): field evaluations: {} must be in [0, 100] (the budget)",
+            evaluations)),
+        std::string::npos)
         << LoadError(dir.path);
   }
   auto lines = FullFolder();
   lines[0]["seed"] = 12345;
   Write(dir.path, ManifestJson(), lines);
-  EXPECT_NE(LoadError(dir.path).find(":1: seed 12345 is not the trial's seed"), std::string::npos);
+  EXPECT_NE(LoadError(dir.path).find(
+                "line 1 (trial 0 of p / A): field seed: 12345 is not the trial's seed"),
+            std::string::npos);
 }
 
 TEST(LoadResultFolder, RefusesMalformedManifestsNamingTheField) {
@@ -325,6 +338,19 @@ TEST(ResultWriter, AppendsWholeLinesAfterCuttingAPartialOne) {
   EXPECT_EQ(folder.trials.size(), 7u);
   EXPECT_EQ(folder.trials.back().trial, 3);
   EXPECT_EQ(folder.missing, (std::vector<TrialKey>{{"p", "B", 3}}));
+}
+
+TEST(ResultWriter, AManifestThatCannotBeWrittenLeavesNoTemporaryFile) {
+  ScratchDir dir;
+  ResultWriter writer(dir.path);
+  auto manifest = ManifestJson();
+  manifest["host"] = "h\xff";  // not UTF-8: JSON cannot hold it
+  EXPECT_ANY_THROW(writer.WriteManifest(manifest));
+  EXPECT_FALSE(std::filesystem::exists(dir.path / "manifest.json.tmp"));
+  // The rename fails when manifest.json is a folder that holds a file.
+  std::filesystem::create_directories(dir.path / "manifest.json" / "x");
+  EXPECT_THROW(writer.WriteManifest(ManifestJson()), IoError);
+  EXPECT_FALSE(std::filesystem::exists(dir.path / "manifest.json.tmp"));
 }
 
 TEST(ResultWriter, APathThatIsAFileIsAnIoError) {
