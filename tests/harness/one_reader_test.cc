@@ -9,6 +9,7 @@
 #include <fstream>
 #include <functional>
 
+#include "tests/support/test_support.h"
 #include "trajbench/core/error.h"
 #include "trajbench/harness/merge.h"
 #include "trajbench/harness/runner.h"
@@ -18,6 +19,8 @@
 
 namespace trajbench {
 namespace {
+
+using ::trajbench::test_support::ErrorOf;  // what a reader says when it refuses a folder
 
 namespace fs = std::filesystem;
 
@@ -57,15 +60,6 @@ void WriteFolder(const fs::path& dir, const nlohmann::json& manifest,
   for (const auto& line : lines) out << line.dump() << '\n';
 }
 
-// What a reader says when it refuses the folder; "" when it accepts it.
-std::string Refusal(const std::function<void()>& read) {
-  try {
-    read();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 // One malformed folder: a change to the healthy one's manifest and lines, and the refusal's
 // text after "DIR/trials.jsonl line 1 (trial T of sphere / random): " (or, for a manifest rule,
@@ -189,16 +183,16 @@ TEST(OneReader, EveryReaderRefusesEachBrokenFolderWithTheSameMessage) {
             : fmt::format("{}/trials.jsonl line 1 (trial {} of sphere / random): {}", dir.string(),
                           l[0]["trial"].get<int>(), broken.rule(l[0]));
 
-    const std::string loaded = Refusal([&] { LoadResultFolder(dir); });
+    const std::string loaded = ErrorOf([&] { LoadResultFolder(dir); });
     EXPECT_EQ(loaded.substr(0, expected.size()), expected) << loaded;
     const fs::path out = scratch.path / (std::string(broken.name) + "_out");
     const std::map<std::string, std::string> refusals = {
-        {"compare", Refusal([&] { CompareResultFolders(good, dir); })},
-        {"merge", Refusal([&] {
+        {"compare", ErrorOf([&] { CompareResultFolders(good, dir); })},
+        {"merge", ErrorOf([&] {
            MergeResultFolders(out, {good, dir}, true);
          })},
-        {"export-ioh", Refusal([&] { ExportIoh(LoadResultFolder(dir), out); })},
-        {"resume", Refusal([&] {
+        {"export-ioh", ErrorOf([&] { ExportIoh(LoadResultFolder(dir), out); })},
+        {"resume", ErrorOf([&] {
            RunControl resume{.resume = true, .quiet = true};
            RunExperimentToFolder(Spec(), Registries::Builtin(), dir, resume);
          })},
@@ -220,7 +214,7 @@ TEST(OneReader, TheDuplicateOfATrialIsNamedAtItsSecondLine) {
   auto lines = ReadLines(good / "trials.jsonl");
   lines.push_back(lines[0]);
   std::ofstream(good / "trials.jsonl", std::ios::app) << lines[0].dump() << '\n';
-  EXPECT_EQ(Refusal([&] { LoadResultFolder(good); }),
+  EXPECT_EQ(ErrorOf([&] { LoadResultFolder(good); }),
             fmt::format("{}/trials.jsonl line 3 (trial {} of sphere / random): field trial: "
                         "appears twice (first at line 1); the folder was written by two runs at "
                         "once and needs repair by hand",
@@ -238,11 +232,11 @@ TEST(OneReader, AFolderPathThatIsNotUtf8IsRefusedByEveryReader) {
       "which the result files (JSON) cannot hold; rename or move it to a UTF-8 path (nothing was "
       "read or written)",
       scratch.path.string());
-  EXPECT_EQ(Refusal([&] { LoadResultFolder(bad); }), expected);
-  EXPECT_EQ(Refusal([&] { CompareResultFolders(bad, bad); }), expected);
-  EXPECT_EQ(Refusal([&] { MergeResultFolders(scratch.path / "out", {bad}, true); }), expected);
+  EXPECT_EQ(ErrorOf([&] { LoadResultFolder(bad); }), expected);
+  EXPECT_EQ(ErrorOf([&] { CompareResultFolders(bad, bad); }), expected);
+  EXPECT_EQ(ErrorOf([&] { MergeResultFolders(scratch.path / "out", {bad}, true); }), expected);
   const fs::path out = scratch.path / "out\xfe";
-  EXPECT_EQ(Refusal([&] { MergeResultFolders(out, {bad}, true); }),
+  EXPECT_EQ(ErrorOf([&] { MergeResultFolders(out, {bad}, true); }),
             fmt::format("merge: the output folder {}/out\\xFE has a path that is not valid "
                         "UTF-8 (bytes shown as \\xHH), which the result files (JSON) cannot "
                         "hold; rename or move it to a UTF-8 path (nothing was read or written)",
