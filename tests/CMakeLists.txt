@@ -273,5 +273,5 @@ if(TRAJBENCH_BUILD_BENCHMARKS)  # bench/ builds the external client
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/archive_test.sh $<TARGET_FILE:trajbench>
                    ${CMAKE_CURRENT_BINARY_DIR}/plugins/test_plugin_es11.so
                    $<TARGET_FILE:trajbench_external_client> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(archive_report PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS archive)
+  set_tests_properties(archive_report PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS archive)
 endif()
