@@ -187,6 +187,15 @@ class RecordRules {
     return CheckTrace(result);
   }
 
+  // The record's place among the spec's (problem, algorithm, trial) triples, in the spec's
+  // order; for a record that Check accepted.
+  std::size_t TrialIndex(const TrialRecord& r) const {
+    return (problem_index_.at(r.problem) * m_.algorithms.size() +
+            algorithm_index_.at(r.algorithm)) *
+               static_cast<std::size_t>(m_.trials) +
+           static_cast<std::size_t>(r.trial);
+  }
+
  private:
   static constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
@@ -497,9 +506,6 @@ ResultFolder LoadResultFolder(const std::filesystem::path& dir) {
   folder.valid_bytes = file.valid_bytes;
   folder.had_partial_line = file.had_partial_line;
   const RecordRules rules(m);
-  std::map<std::string, std::size_t> problem_index, algorithm_index;
-  for (std::size_t i = 0; i < m.problems.size(); ++i) problem_index[m.problems[i]] = i;
-  for (std::size_t i = 0; i < m.algorithms.size(); ++i) algorithm_index[m.algorithms[i]] = i;
   // The line of each (problem, algorithm, trial) seen, 0 for none: one int per trial of the
   // spec (at most kMaxTrialsPerSpec), not a map node per record.
   const std::size_t algorithm_count = m.algorithms.size();
@@ -510,10 +516,7 @@ ResultFolder LoadResultFolder(const std::filesystem::path& dir) {
     std::string broken = rules.Check(r);
     int* line = nullptr;
     if (broken.empty()) {  // the problem, the algorithm and the trial are the spec's
-      line = &first_line[(problem_index.at(r.problem) * algorithm_count +
-                          algorithm_index.at(r.algorithm)) *
-                             cell_trials +
-                         static_cast<std::size_t>(r.trial)];
+      line = &first_line[rules.TrialIndex(r)];
       if (*line != 0) {
         broken = fmt::format(
             "field trial: appears twice (first at line {}); the folder was written by two runs "
