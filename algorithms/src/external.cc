@@ -337,7 +337,13 @@ Termination ExternalAlgorithm::Search(SearchContext& context) {
   }
 
   ClientProcess client(options_.command);
-  client.Send(hello.dump() + '\n');
+  // A client that exits without reading the hello (`echo '{...}'`) may have written its
+  // messages already, and what they say is the better reason: read them first; with nothing
+  // written the read reports how the client ended.
+  try {
+    client.Send(hello.dump() + '\n');
+  } catch (const ProtocolError&) {
+  }
   const int dimension = bounds.dimension();
   std::vector<double> coordinates;
   Eigen::VectorXd values;
