@@ -162,7 +162,9 @@ Spec ParseArgument(const std::string& text) {
 // due is refused, as "trials": "8" is. Only k=v text is read from strings (OptionList::Set).
 void RefuseStringNumbers(const nlohmann::json& options, const std::vector<OptionInfo>& infos,
                          const std::string& owner) {
-  for (const auto& [name, value] : options.items()) {
+  for (const auto& item : options.items()) {
+    const std::string& name = item.key();
+    const nlohmann::json& value = item.value();
     if (!value.is_string()) continue;
     const auto info = std::find_if(infos.begin(), infos.end(),
                                    [&](const OptionInfo& o) { return o.name == name; });
