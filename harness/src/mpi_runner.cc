@@ -259,6 +259,17 @@ bool Schedule(const std::vector<WireTask>& tasks, const std::atomic<bool>* stop,
   return stopped || next < tasks.size();
 }
 
+// Receives rank 0's stop message if one has arrived; returns whether one had.
+bool TakeStopMessage() {
+  int arrived = 0;
+  Check(MPI_Iprobe(0, kStopTag, MPI_COMM_WORLD, &arrived, MPI_STATUS_IGNORE), "MPI_Iprobe");
+  if (arrived) {
+    Check(MPI_Recv(nullptr, 0, MPI_BYTE, 0, kStopTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
+          "MPI_Recv");
+  }
+  return arrived != 0;
+}
+
 // Runs `run(task)` while a second thread watches for rank 0's stop message and for `signal`,
 // and sets `trial_stop` on either. The thread alone calls MPI until it is joined.
 TaskReply RunWatched(const std::function<TaskReply(const WireTask&)>& run, const WireTask& task,
@@ -270,16 +281,7 @@ TaskReply RunWatched(const std::function<TaskReply(const WireTask&)>& run, const
     std::unique_lock lock(mutex);
     while (!done) {
       if (signal && signal->load()) trial_stop->store(true);
-      if (g_serialized && !trial_stop->load()) {
-        int arrived = 0;
-        MPI_Status status;
-        Check(MPI_Iprobe(0, kStopTag, MPI_COMM_WORLD, &arrived, &status), "MPI_Iprobe");
-        if (arrived) {
-          Check(MPI_Recv(nullptr, 0, MPI_BYTE, 0, kStopTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
-                "MPI_Recv");
-          trial_stop->store(true);
-        }
-      }
+      if (g_serialized && !trial_stop->load() && TakeStopMessage()) trial_stop->store(true);
       // 1 ms between looks: a stop's latency, at no cost to the trial; the trial's end wakes
       // the thread at once.
       wake.wait_for(lock, std::chrono::milliseconds(1), [&] { return done; });
@@ -323,12 +325,7 @@ void Serve(const std::function<TaskReply(const WireTask&)>& run, std::atomic<boo
     if (task.problem < 0) {
       // A stop message that crossed this worker's last reply: received, so none is left
       // pending at MPI_Finalize.
-      for (int arrived = 1; arrived;) {
-        Check(MPI_Iprobe(0, kStopTag, MPI_COMM_WORLD, &arrived, MPI_STATUS_IGNORE), "MPI_Iprobe");
-        if (arrived) {
-          Check(MPI_Recv(nullptr, 0, MPI_BYTE, 0, kStopTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
-                "MPI_Recv");
-        }
+      while (TakeStopMessage()) {
       }
       return;
     }
