@@ -67,20 +67,24 @@ int main(int argc, char** argv) {
         }
         options.threads = *threads;
       } else if (arg == "--x") {
+        ReferenceStart start{{}, "the trajectory given by --x"};
         for (const std::string& item : SplitListText(value()))
-          settings.initial_x.push_back(RealArgument("--x", item));
-      } else if (arg == "--geodesic-subdivision" || arg == "--euclidean-hops") {
+          start.x.push_back(RealArgument("--x", item));
+        options.starts.push_back(std::move(start));
+      } else if (arg == "--geodesic-subdivision" || arg == "--euclidean-hops" ||
+                 arg == "--euclidean-subdivision") {
         const std::string text = value();
         const auto count = ParseInteger<int>(text);
         // sub-cells per cell side (0: no geodesic bound; memory grows with its cube) or hop
         // lengths tried
-        const int most = arg == "--geodesic-subdivision" ? 8 : 256;
+        const int most = arg == "--euclidean-hops" ? 256 : 8;
         if (!count || *count < 0 || *count > most) {
           throw InputError(
               fmt::format("{} = \"{}\": must be an integer in [0, {}]", arg, text, most));
         }
-        (arg == "--geodesic-subdivision" ? settings.geodesic_subdivision
-                                         : settings.euclidean_hops) = *count;
+        (arg == "--geodesic-subdivision"  ? settings.geodesic_subdivision
+         : arg == "--euclidean-hops" ? settings.euclidean_hops
+                                     : settings.euclidean_subdivision) = *count;
       } else if (arg == "--debug-lb-path") {
         settings.debug = [](const std::string& text) { fmt::print(stderr, "{}", text); };
       } else if (arg == "--options") {

@@ -138,6 +138,7 @@ bool KingStep(const SubCellBits& cells, const std::vector<std::uint64_t>& fronti
 // Euclidean: exact squared distance transforms in integers.
 
 constexpr std::int64_t kFar = std::numeric_limits<std::int64_t>::max() / 4;
+constexpr std::int32_t kFar32 = std::numeric_limits<std::int32_t>::max();
 
 // d[q] = min_v f[v] + (q - v)^2 over the v with f[v] < kFar (kFar when there is none): the
 // lower envelope of parabolas (Felzenszwalb and Huttenlocher 2012), its breakpoints kept as
@@ -185,7 +186,8 @@ void Envelope(const std::int64_t* f, std::int64_t* d, int n, std::vector<int>& v
 
 class EuclideanLayers {
  public:
-  EuclideanLayers(const CellGrid<3>& grid, int subdivision, int threads) : threads_(threads) {
+  EuclideanLayers(const CellGrid<3>& grid, int subdivision, int threads)
+      : threads_(threads), bits_(grid, subdivision) {
     for (int axis = 0; axis < 3; ++axis) n_[axis] = grid.size()[axis] * subdivision;
     cells_ = static_cast<std::size_t>(n_[0]) * static_cast<std::size_t>(n_[1]) *
              static_cast<std::size_t>(n_[2]);
@@ -195,7 +197,7 @@ class EuclideanLayers {
         for (int i = 0; i < n_[0]; ++i)
           present_[Index(i, j, k)] =
               grid.Contains(Cell<3>{i / subdivision, j / subdivision, k / subdivision});
-    field_.assign(cells_, kFar);
+    field_.assign(cells_, kFar32);
   }
 
   std::size_t Index(int i, int j, int k) const {
@@ -208,8 +210,10 @@ class EuclideanLayers {
   const std::array<int, 3>& n() const { return n_; }
 
   // Marks as layer `layer` the present cells with no layer yet whose box distance from a cell
-  // of layer - 1 is at most `reach` cells (squared: reach2); true when there is one.
-  bool Step(std::vector<int>& layer_of, int layer, double reach2) {
+  // of layer - 1 is at most `reach` cells (squared: reach2) and that a walk of `king_steps`
+  // king moves through present cells reaches from one; true when there is one.
+  bool Step(std::vector<std::int16_t>& layer_of, int layer, double reach2, int king_steps) {
+    KingBall(layer_of, layer - 1, king_steps);
     // Seeds: the king dilation of layer - 1 (the box distance of cells with index offset delta
     // is the distance from delta to {-1, 0, 1}^3).
 #pragma omp parallel for schedule(static) num_threads(threads_)
@@ -224,7 +228,7 @@ class EuclideanLayers {
                 if (a < 0 || b < 0 || c < 0 || a >= n_[0] || b >= n_[1] || c >= n_[2]) continue;
                 near = layer_of[Index(a, b, c)] == layer - 1;
               }
-          field_[Index(i, j, k)] = near ? 0 : kFar;
+          field_[Index(i, j, k)] = near ? 0 : kFar32;
         }
     // The squared distance transform, axis by axis.
     for (int axis = 0; axis < 3; ++axis) {
@@ -244,12 +248,14 @@ class EuclideanLayers {
             c[a2] = p2;
             for (int q = 0; q < length; ++q) {
               c[axis] = q;
-              in[static_cast<std::size_t>(q)] = field_[Index(c[0], c[1], c[2])];
+              const std::int32_t f = field_[Index(c[0], c[1], c[2])];
+              in[static_cast<std::size_t>(q)] = f == kFar32 ? kFar : f;
             }
             Envelope(in.data(), out.data(), length, v, num, den);
             for (int q = 0; q < length; ++q) {
               c[axis] = q;
-              field_[Index(c[0], c[1], c[2])] = out[static_cast<std::size_t>(q)];
+              const std::int64_t d = out[static_cast<std::size_t>(q)];
+              field_[Index(c[0], c[1], c[2])] = d >= kFar32 ? kFar32 : static_cast<std::int32_t>(d);
             }
           }
       }
@@ -258,8 +264,8 @@ class EuclideanLayers {
 #pragma omp parallel for schedule(static) num_threads(threads_) reduction(|| : any)
     for (std::size_t at = 0; at < cells_; ++at) {
       if (!present_[at] || layer_of[at] >= 0) continue;
-      if (static_cast<double>(field_[at]) <= reach2) {
-        layer_of[at] = layer;
+      if (static_cast<double>(field_[at]) <= reach2 && InBall(at)) {
+        layer_of[at] = static_cast<std::int16_t>(layer);
         any = true;
       }
     }
@@ -267,11 +273,58 @@ class EuclideanLayers {
   }
 
  private:
+  // ball_ = the cells that at most `steps` king moves through present cells reach from a cell
+  // of layer `from`.
+  void KingBall(const std::vector<std::int16_t>& layer_of, int from, int steps) {
+    frontier_.assign(bits_.size(), 0);
+    for (int k = 0; k < n_[2]; ++k)
+      for (int j = 0; j < n_[1]; ++j)
+        for (int i = 0; i < n_[0]; ++i)
+          if (layer_of[Index(i, j, k)] == from) {
+            const std::array<int, 3> c{i, j, k};
+            frontier_[bits_.Word(c)] |= SubCellBits::Bit(c);
+          }
+    GrowBall(steps);
+  }
+
+ public:
+  // ball_ = the cells that at most `steps` king moves through present cells reach from one of
+  // `seeds` (present ones).
+  void KingBall(const std::vector<std::array<int, 3>>& seeds, int steps) {
+    frontier_.assign(bits_.size(), 0);
+    for (const auto& c : seeds)
+      if (Present(c)) frontier_[bits_.Word(c)] |= SubCellBits::Bit(c);
+    GrowBall(steps);
+  }
+  bool InBall(std::size_t at) const {
+    const int i = static_cast<int>(at % static_cast<std::size_t>(n_[0]));
+    const std::size_t row = at / static_cast<std::size_t>(n_[0]);
+    const int j = static_cast<int>(row % static_cast<std::size_t>(n_[1]));
+    const int k = static_cast<int>(row / static_cast<std::size_t>(n_[1]));
+    const std::array<int, 3> c{i, j, k};
+    return ball_[bits_.Word(c)] & SubCellBits::Bit(c);
+  }
+
+ private:
+  void GrowBall(int steps) {
+    const std::size_t words = bits_.size();
+    ball_ = frontier_;
+    next_.assign(words, 0);
+    scratch_.assign(words, 0);
+    for (int step = 0; step < steps; ++step) {
+      if (!KingStep(bits_, frontier_, ball_, scratch_, next_, threads_)) break;
+      frontier_.swap(next_);
+      for (std::size_t w = 0; w < words; ++w) ball_[w] |= frontier_[w];
+    }
+  }
+
   int threads_;
   std::array<int, 3> n_{};
   std::size_t cells_ = 0;
   std::vector<std::uint8_t> present_;
-  std::vector<std::int64_t> field_;
+  std::vector<std::int32_t> field_;  // squared distances; kFar32: none (sides < 2^15 sub-cells)
+  SubCellBits bits_;  // the same present cells, as bit sets for the king walk
+  std::vector<std::uint64_t> frontier_, ball_, next_, scratch_;
 };
 
 }  // namespace
@@ -366,12 +419,19 @@ double EuclideanPathBound(const CellGrid<3>& grid, const std::array<double, 3>& 
   const double reach = hop / r;  // in cells
   // Widened by a hair: a larger reach only adds hops, which only lowers the bound.
   const double reach2 = reach * reach * (1 + 1e-12) + 1e-9;
-  // Targets: the present cells within hop of the end, with that distance.
+  // A piece of L_2-length hop is at most hop long in L_inf too, so a walk of king moves through
+  // present cells, one per sub-cell side of its L_inf-arclength, follows it from the cell of its
+  // first point to the cell of its last: a hop cannot leap over a blocked region, however thin.
+  // Two moves more than the pieces need (a point on a cell face is held by either cell).
+  const int king_steps = static_cast<int>(std::ceil(reach)) + 2;
+  // Targets: the present cells within hop of the end, with that distance, that the last piece's
+  // king walk reaches from the end.
   struct Target {
     std::size_t index;
     double distance;
   };
   std::vector<Target> targets;
+  layers.KingBall(CellsHolding(u_end, layers.n()), king_steps);
   {
     int lo[3], hi[3];
     for (int axis = 0; axis < 3; ++axis) {
@@ -386,11 +446,12 @@ double EuclideanPathBound(const CellGrid<3>& grid, const std::array<double, 3>& 
           const double di = Outside(u_end[0], i), dj = Outside(u_end[1], j),
                        dk = Outside(u_end[2], k);
           const double distance = r * std::sqrt(di * di + dj * dj + dk * dk);
-          if (distance <= hop) targets.push_back({layers.Index(i, j, k), distance});
+          if (distance <= hop && layers.InBall(layers.Index(i, j, k)))
+            targets.push_back({layers.Index(i, j, k), distance});
         }
   }
-  std::vector<int> layer_of(static_cast<std::size_t>(layers.n()[0]) * layers.n()[1] * layers.n()[2],
-                            -1);
+  std::vector<std::int16_t> layer_of(
+      static_cast<std::size_t>(layers.n()[0]) * layers.n()[1] * layers.n()[2], -1);
   bool any = false;
   for (const auto& c : CellsHolding(u_start, layers.n())) {
     if (!layers.Present(c)) continue;
@@ -406,11 +467,62 @@ double EuclideanPathBound(const CellGrid<3>& grid, const std::array<double, 3>& 
   check(0);
   for (int d = 1;; ++d) {
     if (hop * d >= best) break;
-    if (GeodesicClock::now() > deadline) return std::max(straight, std::min(best, hop * d));
-    if (!layers.Step(layer_of, d, reach2)) break;
+    // Cut by the deadline or past the layers an int16 counts: the layers done prove hop d.
+    if (GeodesicClock::now() > deadline || d > std::numeric_limits<std::int16_t>::max())
+      return std::max(straight, std::min(best, hop * d));
+    if (!layers.Step(layer_of, d, reach2, king_steps)) break;
     check(d);
   }
   return std::isinf(best) ? best : std::max(best, straight);
+}
+
+CellGrid<3> EllipsoidCells(const CellGrid<3>& grid, const std::array<double, 3>& start,
+                           const std::array<double, 3>& end, double length) {
+  Point middle, axis_unit;
+  double focal = 0.0;
+  for (int axis = 0; axis < 3; ++axis) {
+    middle[axis] = 0.5 * (start[axis] + end[axis]);
+    axis_unit[axis] = end[axis] - start[axis];
+    focal += axis_unit[axis] * axis_unit[axis];
+  }
+  focal = std::sqrt(focal);
+  const double a = 0.5 * length;                                    // semi-major axis
+  const double b = std::sqrt(std::max(0.0, a * a - 0.25 * focal * focal));  // semi-minor
+  double half_diagonal = 0.0;
+  Cell<3> lo{}, hi{};
+  for (int axis = 0; axis < 3; ++axis) {
+    const double u = focal > 0.0 ? axis_unit[axis] / focal : 0.0;
+    const double extent = std::sqrt(a * a * u * u + b * b * (1.0 - u * u));
+    const double r = grid.resolution()[axis];
+    half_diagonal += 0.25 * r * r;
+    lo[axis] = std::max(0, static_cast<int>(std::floor(grid.ToGrid(axis, middle[axis] - extent))) - 1);
+    hi[axis] = std::min(grid.size()[axis] - 1,
+                        static_cast<int>(std::floor(grid.ToGrid(axis, middle[axis] + extent))) + 1);
+  }
+  half_diagonal = std::sqrt(half_diagonal);
+  Cell<3> size{};
+  Point offset;
+  for (int axis = 0; axis < 3; ++axis) {
+    size[axis] = std::max(0, hi[axis] - lo[axis] + 1);
+    offset[axis] = grid.offset()[axis] - lo[axis] * grid.resolution()[axis];
+  }
+  CellGrid<3> cropped(size, offset, grid.resolution());
+  for (int k = 0; k < size[2]; ++k)
+    for (int j = 0; j < size[1]; ++j)
+      for (int i = 0; i < size[0]; ++i) {
+        const Cell<3> source{lo[0] + i, lo[1] + j, lo[2] + k};
+        if (!grid.Contains(source)) continue;
+        double to_start = 0.0, to_end = 0.0;
+        for (int axis = 0; axis < 3; ++axis) {
+          const double c = grid.CellCentre(axis, source[axis]);
+          to_start += (c - start[axis]) * (c - start[axis]);
+          to_end += (c - end[axis]) * (c - end[axis]);
+        }
+        // |p - start| + |p - end| changes by at most 2 |p - c| over the cell.
+        if (std::sqrt(to_start) + std::sqrt(to_end) - 2.0 * half_diagonal <= length)
+          cropped.Set(Cell<3>{i, j, k});
+      }
+  return cropped;
 }
 
 }  // namespace trajbench

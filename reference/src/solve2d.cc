@@ -639,7 +639,9 @@ ReferenceBracket SolveReference2d(const GridTrajectoryProblem<2>& problem,
   const Point end = geometry.ToGrid(problem.end());
   ReferenceBracket bracket;
   const auto finish = [&]() {
-    bracket.lower_bound = std::min(bracket.lower_bound, bracket.upper_bound);
+    // Times 1 - 1e-12: F' and the bound are sums of a few norms each, rounded differently, so
+    // where the bracket closes a trial's F' may come out an ulp or two below the bound's sum.
+    bracket.lower_bound = std::min(bracket.lower_bound, bracket.upper_bound) * (1.0 - 1e-12);
     bracket.seconds = clock.Seconds();
     if (options.progress) options.progress(bracket);
     return bracket;
@@ -687,6 +689,11 @@ ReferenceBracket SolveReference2d(const GridTrajectoryProblem<2>& problem,
           fmt::format("hop-limited corner path ({} segments, unconstrained shortest needs {}), "
                       "compass-polished on F'",
                       segments, shortest_segments));
+  }
+  // The known starts (trials' best points, say): polished from a quarter of a cell.
+  for (const ReferenceStart& known : options.starts) {
+    if (known.x.size() == static_cast<std::size_t>(2 * n) && problem.IsFeasible(known.x))
+      offer(known.x, 0.25, known.origin + ", compass-polished on F'");
   }
   // Where the shortest path has too many bends, every choice of n of them (pulled off their
   // corners) is a start for the polish: the best n-vertex paths bend near the obstacle.

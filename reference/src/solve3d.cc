@@ -761,12 +761,29 @@ void GeodesicBound(const Geometry& geometry, const Reference3dSettings& settings
   for (int axis = 0; axis < 3; ++axis)
     straight += (end[axis] - start[axis]) * (end[axis] - start[axis]);
   straight = std::sqrt(straight);
-  // Sub-cells for the Euclidean layers: as fine as keeps them near 8 million (delta3d's 180^3
-  // grid: none; the tests' small grids: 4 per side).
-  const double cells = static_cast<double>(geometry.grid().size()[0]) * geometry.grid().size()[1] *
-                       geometry.grid().size()[2];
-  const int euclidean_subdivision = std::clamp(static_cast<int>(std::cbrt(8e6 / cells)), 1, 4);
+  // The Euclidean layers need only the cells a trajectory better than the UB can pass: its
+  // L_2-length is at most (UB - L_inf bound) / epsilon (its L_inf-length is at least the walk's
+  // bound), so it lies in that ellipsoid round the start and the end.
+  const bool prune = std::isfinite(bracket.upper_bound) && epsilon > 0.0 && std::isfinite(chebyshev);
+  const CellGrid<3> layer_grid =
+      prune ? EllipsoidCells(geometry.grid(), start, end,
+                             (bracket.upper_bound - chebyshev) / epsilon * (1.0 + 1e-9))
+            : geometry.grid();
+  const std::int64_t layer_cells = layer_grid.Count();
+  // Sub-cells for the Euclidean layers: a coarse sweep of hop lengths over layers near 3e7
+  // sub-cells, then its best hops again over layers near 4e8, which lose less per hop (a hop
+  // reaches up to a sub-cell diagonal further than its length). The tests' small grids: at
+  // most 4 and 6 per side.
+  const double cells = static_cast<double>(layer_grid.size()[0]) * layer_grid.size()[1] *
+                       layer_grid.size()[2];
+  const auto subdivision_for = [&](double budget, int most) {
+    return std::clamp(static_cast<int>(std::cbrt(budget / std::max(1.0, cells))), 1, most);
+  };
+  const int coarse = subdivision_for(3e7, 4);
+  const int fine = settings.euclidean_subdivision > 0 ? settings.euclidean_subdivision
+                                                      : subdivision_for(4e8, 6);
   double euclidean = straight, best_hop = 0.0;
+  int best_subdivision = coarse;
   const auto offer = [&] {
     const double value = (chebyshev + epsilon * euclidean) * (1.0 - 1e-9);
     if (!(value > bracket.lower_bound)) return;
@@ -776,25 +793,50 @@ void GeodesicBound(const Geometry& geometry, const Reference3dSettings& settings
         "({:.6f})",
         settings.geodesic_subdivision, chebyshev, epsilon,
         best_hop > 0.0
-            ? fmt::format("hop layers over 1/{} cells, hop {:.4g}", euclidean_subdivision, best_hop)
+            ? fmt::format("hop layers over 1/{} cells{}, hop {:.4g}", best_subdivision,
+                          prune ? fmt::format(" of the {} that a path under the UB can reach",
+                                              layer_cells)
+                                : std::string(),
+                          best_hop)
             : "straight line",
         euclidean);
   };
   offer();
   report();
   if (std::isinf(chebyshev)) return;
-  // Hops from a third to a fifth of the straight distance, in geometric steps (longer hops
-  // leap over too much, shorter ones lose a cell's reach per hop and take more layers).
+  // The coarse sweep: hops from 1/2.5 to 1/5 of the straight distance, in geometric steps
+  // (longer hops cut the corners of a path that bends within one, shorter ones lose a
+  // sub-cell's reach per hop over more hops).
   const int hops = std::max(1, settings.euclidean_hops);
+  std::vector<std::pair<double, double>> swept;  // (bound, hop)
   for (int k = 0; k < hops && Clock::now() < deadline; ++k) {
     const double hop =
-        straight / 3.0 * std::pow(0.6, hops == 1 ? 0.0 : static_cast<double>(k) / (hops - 1));
-    const double value = EuclideanPathBound(geometry.grid(), start, end, hop, euclidean_subdivision,
-                                            deadline, threads);
-    if (value > euclidean) euclidean = value, best_hop = hop;
+        straight / 2.5 * std::pow(0.5, hops == 1 ? 0.0 : static_cast<double>(k) / (hops - 1));
+    const double value =
+        EuclideanPathBound(layer_grid, start, end, hop, coarse, deadline, threads);
+    swept.emplace_back(value, hop);
+    if (value > euclidean) euclidean = value, best_hop = hop, best_subdivision = coarse;
     offer();
     report();
     if (std::isinf(euclidean)) return;
+  }
+  if (fine <= coarse || best_hop == 0.0) return;
+  // The fine layers, from the coarse sweep's best hop upwards: with the number of hops fixed,
+  // the bound grows with the hop length until one hop fewer reaches the end, where it drops;
+  // so climb in steps of 1.5 % while it grows, then halve the step past the drop.
+  const int budget = std::max(0, settings.euclidean_fine_hops);
+  double hop = best_hop, at_hop = -kInf, step = 1.015;
+  for (int k = 0; k < budget && Clock::now() < deadline; ++k) {
+    const double trial = k == 0 ? hop : hop * step;
+    const double value = EuclideanPathBound(layer_grid, start, end, trial, fine, deadline, threads);
+    if (value > euclidean) euclidean = value, best_hop = trial, best_subdivision = fine;
+    offer();
+    report();
+    if (value >= at_hop) {
+      hop = trial, at_hop = value;
+    } else {
+      step = std::sqrt(step);
+    }
   }
 }
 
@@ -841,7 +883,7 @@ ReferenceBracket SolveReference3d(const GridTrajectoryProblem<3>& problem,
     bracket.upper_method = method;
     return true;
   };
-  if (!settings.initial_x.empty()) offer(settings.initial_x, "the given start trajectory");
+  for (const ReferenceStart& start : options.starts) offer(start.x, start.origin);
 
   // Upper bound: candidate DP, then the polish of the best few paths, all by upper_deadline.
   const Cell<3> size = problem.workspace().size();
@@ -859,27 +901,37 @@ ReferenceBracket SolveReference3d(const GridTrajectoryProblem<3>& problem,
     scale = std::max(scale, problem.workspace().resolution()[axis]);
   // Small grids (the tests') need fewer kicks.
   const int kicks = largest >= 64 ? kKicks : kKicks / 8;
-  std::vector<std::vector<double>> starts;
-  if (!bracket.x.empty() && !settings.initial_x.empty()) starts.push_back(bracket.x);
-  for (const auto& path : paths) starts.push_back(VertexVector(path));
-  std::vector<double> values(starts.size(), kInf);
-  std::size_t polished = 0;
+  // The polish: the known starts (a step of one cell: they are near a local optimum already)
+  // and the DP's paths, each with its own random stream.
+  struct Polished {
+    std::vector<double> x;
+    double step;
+    std::string method;
+  };
+  std::vector<Polished> starts;
+  for (const ReferenceStart& start : options.starts) {
+    if (start.x.size() == static_cast<std::size_t>(3 * n) && problem.IsFeasible(start.x))
+      starts.push_back({start.x, scale, start.origin + ", pattern-search polished"});
+  }
+  const std::size_t known = starts.size();
   const std::string polish_method = dp_method + ", pattern search polish";
+  for (const auto& path : paths) starts.push_back({VertexVector(path), spacing * scale, polish_method});
+  std::size_t polished = 0;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (std::size_t p = 0; p < starts.size(); ++p) {
     if (Clock::now() > upper_deadline) continue;
-    values[p] =
-        Polish(problem, starts[p], spacing * scale, 1e-7 * scale, kicks, 1 + p, upper_deadline);
+    Polish(problem, starts[p].x, starts[p].step, 1e-7 * scale, kicks, 1 + p, upper_deadline);
 #pragma omp critical
     {
       ++polished;
-      offer(starts[p], polish_method);
+      offer(starts[p].x, starts[p].method);
       report();
     }
   }
   if (bracket.upper_method == polish_method) {
     bracket.upper_method = fmt::format("{}, the best of {} pattern-search polishes (of {} paths)",
-                                       dp_method, polished, starts.size());
+                                       dp_method, polished - std::min(polished, known),
+                                       starts.size() - known);
   }
   report();
 

@@ -38,8 +38,10 @@ std::vector<std::array<int, 3>> Holding(const Point& u, int n) {
 }
 
 // The bounds of geodesic3d.h by plain breadth-first search over explicit neighbour lists:
-// king moves (chebyshev = true) or every pair within box distance `hop` (false), over
-// sub-cells of side 1 / sub of a grid cell. Grid cubic, the same resolution on every axis.
+// king moves (chebyshev = true), or layers (false): a cell joins layer d when some cell of layer
+// d - 1 is within box distance `hop` of it and a walk of ceil(hop / side) + 2 king moves through
+// present cells reaches it from layer d - 1; over sub-cells of side 1 / sub of a grid cell.
+// Grid cubic, the same resolution on every axis.
 double BruteForceBound(const CellGrid<3>& grid, const Point& start, const Point& end,
                        bool chebyshev, int sub, double hop) {
   const int size = grid.size()[0];
@@ -69,26 +71,66 @@ double BruteForceBound(const CellGrid<3>& grid, const Point& start, const Point&
   const auto gap = [&](const std::array<int, 3>& a, const std::array<int, 3>& b, int axis) {
     return std::max(0, std::abs(a[axis] - b[axis]) - 1) * side;
   };
-  while (!queue.empty()) {
-    const auto c = queue.front();
-    queue.pop();
-    for (const auto& d : all) {
-      if (depth[index(d)] >= 0) continue;
-      bool edge;
-      if (chebyshev) {
-        edge =
-            std::abs(d[0] - c[0]) <= 1 && std::abs(d[1] - c[1]) <= 1 && std::abs(d[2] - c[2]) <= 1;
-      } else {
-        const double g0 = gap(c, d, 0), g1 = gap(c, d, 1), g2 = gap(c, d, 2);
-        edge = std::sqrt(g0 * g0 + g1 * g1 + g2 * g2) <= hop;
+  const auto king = [](const std::array<int, 3>& a, const std::array<int, 3>& b) {
+    return std::abs(a[0] - b[0]) <= 1 && std::abs(a[1] - b[1]) <= 1 && std::abs(a[2] - b[2]) <= 1;
+  };
+  if (chebyshev) {
+    while (!queue.empty()) {
+      const auto c = queue.front();
+      queue.pop();
+      for (const auto& d : all)
+        if (depth[index(d)] < 0 && king(c, d)) depth[index(d)] = depth[index(c)] + 1, queue.push(d);
+    }
+  } else {
+    const int king_steps = static_cast<int>(std::ceil(hop / side)) + 2;
+    for (int layer = 1;; ++layer) {
+      // King distance from layer - 1 through present cells, up to king_steps.
+      std::vector<int> walk(depth.size(), -1);
+      std::queue<std::array<int, 3>> frontier;
+      for (const auto& c : all)
+        if (depth[index(c)] == layer - 1) walk[index(c)] = 0, frontier.push(c);
+      while (!frontier.empty()) {
+        const auto c = frontier.front();
+        frontier.pop();
+        if (walk[index(c)] == king_steps) continue;
+        for (const auto& d : all)
+          if (walk[index(d)] < 0 && king(c, d)) walk[index(d)] = walk[index(c)] + 1, frontier.push(d);
       }
-      if (edge) depth[index(d)] = depth[index(c)] + 1, queue.push(d);
+      bool any = false;
+      for (const auto& d : all) {
+        if (depth[index(d)] >= 0 || walk[index(d)] < 0) continue;
+        for (const auto& c : all) {
+          if (depth[index(c)] != layer - 1) continue;
+          const double g0 = gap(c, d, 0), g1 = gap(c, d, 1), g2 = gap(c, d, 2);
+          if (std::sqrt(g0 * g0 + g1 * g1 + g2 * g2) <= hop) {
+            depth[index(d)] = layer, any = true;
+            break;
+          }
+        }
+      }
+      if (!any) break;
+    }
+  }
+  // The last piece too: its king walk from the end (the layers' rule, for the L_2 bound).
+  std::vector<int> from_end(depth.size(), chebyshev ? 0 : -1);
+  if (!chebyshev) {
+    const int king_steps = static_cast<int>(std::ceil(hop / side)) + 2;
+    std::queue<std::array<int, 3>> frontier;
+    for (const auto& c : Holding(ue, n))
+      if (present(c)) from_end[index(c)] = 0, frontier.push(c);
+    while (!frontier.empty()) {
+      const auto c = frontier.front();
+      frontier.pop();
+      if (from_end[index(c)] == king_steps) continue;
+      for (const auto& d : all)
+        if (from_end[index(d)] < 0 && king(c, d))
+          from_end[index(d)] = from_end[index(c)] + 1, frontier.push(d);
     }
   }
   const double step = chebyshev ? side : hop;
   double best = kInf;
   for (const auto& c : all) {
-    if (depth[index(c)] < 0) continue;
+    if (depth[index(c)] < 0 || from_end[index(c)] < 0) continue;
     double distance = 0.0, squares = 0.0;
     for (int axis = 0; axis < 3; ++axis) {
       const double out = std::max({0.0, c[axis] - ue[axis], ue[axis] - (c[axis] + 1.0)}) * side;
@@ -298,9 +340,9 @@ TEST(GeodesicBound, AWallWithoutAGapIsInfinite) {
   const CellGrid<3> grid = BoxedGrid(8, {{3, 5, 0, 8, 0, 8}});
   const Point start{1.5, 4.0, 4.0}, end{6.5, 4.0, 4.0};
   EXPECT_EQ(ChebyshevPathBound(grid, start, end, 2, Never()), kInf);
-  EXPECT_EQ(EuclideanPathBound(grid, start, end, 1.5, 1, Never()), kInf);
-  // A hop as long as the wall is thick leaps over it (a weaker bound, still a bound).
-  EXPECT_LT(EuclideanPathBound(grid, start, end, 2.0, 1, Never()), kInf);
+  // No hop leaps over it, however long: the king walk of each hop goes round, and there is no
+  // way round.
+  for (double hop : {1.5, 2.0, 5.0}) EXPECT_EQ(EuclideanPathBound(grid, start, end, hop, 1, Never()), kInf);
 }
 
 // Past the deadline the walks stop after their first layer, with the weaker bound that the

@@ -28,11 +28,21 @@ struct ReferenceBracket {
   double relative_gap() const;
 };
 
+// A feasible trajectory known beforehand (e.g. a trial's best point) and where it came from.
+struct ReferenceStart {
+  std::vector<double> x;  // the task's decision vector, n * m coordinates
+  std::string origin;     // one line for upper_method, e.g. "trial 3 of de in DIR"
+};
+
 struct ReferenceOptions {
   double time_limit_seconds = 600.0;  // wall clock; past it the bounds so far, not certified
   int threads = 2;                    // OpenMP threads the solver may use
   // Called now and then with the bounds so far (for a progress line); may be empty.
   std::function<void(const ReferenceBracket&)> progress;
+  // Trajectories to start the UB from: each is re-evaluated by the task (an infeasible one is
+  // dropped), offered as it is and polished like the solver's own candidates, so the UB is at
+  // most the best of them.
+  std::vector<ReferenceStart> starts;
 };
 
 }  // namespace trajbench

@@ -28,4 +28,12 @@ double EuclideanPathBound(const CellGrid<3>& grid, const std::array<double, 3>& 
                           const std::array<double, 3>& end, double hop, int subdivision,
                           GeodesicClock::time_point deadline, int threads = 1);
 
+// The cells of `grid` that can hold a point of a path from `start` to `end` of L_2-length at
+// most `length` (every point p of it has |p - start|_2 + |p - end|_2 <= length: an ellipsoid),
+// in a grid cropped to that ellipsoid's bounding box. A path that short lies in these cells, so
+// the bounds above computed on them hold for every such path; a cell is kept unless its
+// centre is further outside than its diagonal allows.
+CellGrid<3> EllipsoidCells(const CellGrid<3>& grid, const std::array<double, 3>& start,
+                           const std::array<double, 3>& end, double length);
+
 }  // namespace trajbench

@@ -21,13 +21,17 @@ struct Reference3dSettings {
   // geodesic bound), and the number of hop lengths its Euclidean part tries.
   int geodesic_subdivision = 2;
   int euclidean_hops = 24;
+  // The Euclidean part sweeps `euclidean_hops` hop lengths over coarse layers, then climbs
+  // from the best of them over fine layers of `euclidean_subdivision` sub-cells per cell side
+  // (0: as many as keep them near 4e8 sub-cells), `euclidean_fine_hops` hops at most. Each hop
+  // can reach a sub-cell diagonal further than its length, so finer layers lose less per hop;
+  // memory (7 bytes a sub-cell) and time grow with the cube.
+  int euclidean_fine_hops = 6;
+  int euclidean_subdivision = 0;
   // Called once after the branch and bound, when it ran, with its last DP path (the boxes per
   // vertex, each hop's weight and the norm between the boxes' centres): what the LB is made
   // of. Empty: not called.
   std::function<void(const std::string&)> debug;
-  // A feasible trajectory to start from (n * 3 coordinates), e.g. a trial's best point; the
-  // UB is at most its value and it is polished too. Empty: none.
-  std::vector<double> initial_x;
 };
 
 // Brackets the optimum of a 3D grid trajectory task (delta3d): LB <= F'* <= UB, where F'* is
