@@ -64,13 +64,16 @@ tsan: setup
 	  OMP_TOOL_LIBRARIES=$$(dirname $$(readlink -f $$(command -v $(CLANG_CXX))))/../lib/libarcher.so \
 	  $(TSAN_BUILD)/tests/trajbench_tests --gtest_filter='$(TSAN_TESTS)'
 # Recomputes the committed reference optima (docs/references.md) at the tasks' default
-# options; commit the JSON files it writes (the tasks' best_known_value comes from them).
+# options; commit the JSON files it writes (the tasks' best_known_value comes from them). Each
+# UB starts from the best points of the archive's and the quick baseline's trials too.
+REFERENCE_FOLDERS = experiments/baselines/paper-quick experiments/archive/trajbench-v1@quick \
+  experiments/archive/trajbench-v1@full
 references: build
-	$(BUILD)/apps/trajbench reference delta2d --time-limit 120 -o problems/references/delta2d.json
-	$(BUILD)/apps/trajbench reference maze2d --time-limit 120 -o problems/references/maze2d.json
-	$(BUILD)/apps/trajbench reference delta3d --time-limit 600 --threads 1 -o problems/references/delta3d.json
-	$(BUILD)/apps/trajbench reference maze3d --time-limit 600 --threads 1 -o problems/references/maze3d.json
-	scripts/suite_references.sh $(BUILD)
+	$(BUILD)/apps/trajbench reference delta2d --time-limit 120 --improve-from $(REFERENCE_FOLDERS) -o problems/references/delta2d.json
+	$(BUILD)/apps/trajbench reference maze2d --time-limit 120 --improve-from $(REFERENCE_FOLDERS) -o problems/references/maze2d.json
+	$(BUILD)/apps/trajbench reference delta3d --time-limit 900 --threads 1 --improve-from $(REFERENCE_FOLDERS) -o problems/references/delta3d.json
+	$(BUILD)/apps/trajbench reference maze3d --time-limit 900 --threads 1 --improve-from $(REFERENCE_FOLDERS) -o problems/references/maze3d.json
+	scripts/suite_references.sh $(BUILD) experiments/suites/trajbench-v1.json $(REFERENCE_FOLDERS)
 	cmake --build $(BUILD) -j $(JOBS)
 
 # The user guide (docs/, mkdocs.yml) as a static site in build/docs; warnings are errors.

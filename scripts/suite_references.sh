@@ -2,15 +2,19 @@
 # Recomputes the committed references of a suite's instances (docs/suite.md): every instance of the
 # suite file without "awaiting_reference" and with options of its own (the default instances'
 # references are problems/references/TASK.json) gets
-#   trajbench reference NAME --set OPTIONS -o problems/references/SUITE/LABEL.json
-# (time limit 60 s in 2D, 600 s in 3D)
+#   trajbench reference NAME --set OPTIONS [--improve-from FOLDER...] -o problems/references/SUITE/LABEL.json
+# (time limit 60 s in 2D, 900 s of wall clock in 3D, one thread)
 # and a line with its bracket and time. Rebuild afterwards: the references are built into the
 # problems library.
-# usage: scripts/suite_references.sh [BUILD_DIR] [SUITE_FILE]
+# usage: scripts/suite_references.sh [BUILD_DIR] [SUITE_FILE] [FOLDER...]
+# FOLDERs: result folders whose trials' best points start each UB too (make references passes the
+# archive's and the quick baseline's).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build/release}
 suite_file=${2:-$root/experiments/suites/trajbench-v1.json}
+improve=()
+(($# > 2)) && improve=(--improve-from "${@:3}")
 bin=$build/apps/trajbench
 [[ -x $bin ]] || { echo "error: $bin not built" >&2; exit 2; }
 python=/usr/bin/python3
@@ -25,8 +29,9 @@ for p in suite["problems"]:
         continue
     sets = [f"{k}=" + (",".join(str(x) for x in v) if isinstance(v, list) else str(v))
             for k, v in p["options"].items()]
-    # the 3D solver's time limit is 10 minutes, the 2D one's 60 s (docs/references.md)
-    limit = 600 if p["name"] in ("delta3d", "maze3d") else 60
+    # the 3D solver's time limit is 15 minutes of wall clock (10 of CPU), the 2D one's 60 s
+    # (docs/references.md)
+    limit = 900 if p["name"] in ("delta3d", "maze3d") else 60
     print(p["label"], p["name"], limit, ",".join(sets))
 PY
 exec 3<"${TMPDIR:-/tmp}/suite_references.$$"
@@ -34,7 +39,7 @@ rm -f "${TMPDIR:-/tmp}/suite_references.$$"
 read -r suite <&3
 mkdir -p "$root/problems/references/$suite"
 while read -r label name limit set <&3; do
-  out=$("$bin" reference "$name" --set "$set" --threads 1 --time-limit "$limit" --quiet \
+  out=$("$bin" reference "$name" --set "$set" --threads 1 --time-limit "$limit" --quiet "${improve[@]}" \
         -o "$root/problems/references/$suite/$label.json")
   echo "$label: $(grep -E '^[a-z0-9]+: LB' <<<"$out") ($(grep '^time' <<<"$out"))"
 done

@@ -3,15 +3,12 @@
 #include "committed_reference_files.h"
 
 namespace trajbench {
-namespace {
 
 bool SameInstance(nlohmann::json a, nlohmann::json b) {
   a.erase("threads");
   b.erase("threads");
   return a == b;
 }
-
-}  // namespace
 
 const std::vector<std::pair<std::string, nlohmann::json>>& CommittedReferenceFiles() {
   static const auto* files = [] {

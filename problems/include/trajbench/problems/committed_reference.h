@@ -27,6 +27,10 @@ struct CommittedReference {
 // Every committed reference file: (source path, its JSON), in path order.
 const std::vector<std::pair<std::string, nlohmann::json>>& CommittedReferenceFiles();
 
+// Whether two resolved option sets describe the same instance (option `threads` aside: it does
+// not change the instance).
+bool SameInstance(nlohmann::json a, nlohmann::json b);
+
 // The reference committed for problem `name` at exactly these resolved options (option
 // `threads` aside: it does not change the instance), or nothing: a changed instance (other
 // options, another maze seed) has no committed reference.
