@@ -71,6 +71,13 @@ Command AddReportCommand(CLI::App& app, const Registries& registries) {
               }
             }
             const Report report = BuildReport(folder, *options);
+            // Loudly: a trial below a reference's LB means the task or the bound is wrong.
+            for (const auto& problem : report.problems) {
+              if (!problem.reference_refused.empty()) {
+                fmt::print(stderr, "warning: {}: the reference is refused: {}\n", problem.label,
+                           problem.reference_refused);
+              }
+            }
             fmt::print("{}", FormatMarkdown(report));
             auto written = WriteReportFiles(report, folder, target);
             // A suite's run (trajbench run --suite) also gets the view across its instances.

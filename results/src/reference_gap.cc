@@ -25,6 +25,12 @@ std::string DescribeBracket(const ReferenceInfo& r) {
 
 std::string FormatReferenceGapsMarkdown(const Report& report) {
   std::string out = "\n## Gap to the certified optimum\n\n";
+  for (const auto& problem : report.problems) {
+    if (!problem.reference_refused.empty()) {
+      out += fmt::format("**{}: the reference is refused**: {}.\n\n", problem.label,
+                         problem.reference_refused);
+    }
+  }
   const bool any = std::any_of(report.problems.begin(), report.problems.end(),
                                [](const ProblemReport& p) { return p.reference.has_value(); });
   if (!any) {
@@ -34,12 +40,20 @@ std::string FormatReferenceGapsMarkdown(const Report& report) {
   }
   out +=
       "The relative gap (f - UB) / UB of the median and the best final value, UB the "
-      "reference trajectory's value (LB <= F'* <= UB, problems/references/).\n\n";
+      "reference trajectory's value (LB <= F'* <= UB, problems/references/); where a trial "
+      "is below the UB, it is the new best-known value and the gaps are to it.\n\n";
   for (const auto& problem : report.problems) {
     if (!problem.reference) continue;
-    out +=
-        fmt::format("\n### {}\n\n{}.\n\n| algorithm | median gap | best gap |\n|---|---:|---:|\n",
-                    problem.label, DescribeBracket(*problem.reference));
+    out += fmt::format("\n### {}\n\n{}.\n\n", problem.label, DescribeBracket(*problem.reference));
+    if (const auto& best = problem.below_ub) {
+      out += fmt::format(
+          "**New best-known point**: trial {} of {} in `{}`, {:.12g}, below the UB by {:.3g} "
+          "(relative). `trajbench reference NAME --improve-from {}` takes it into the "
+          "reference.\n\n",
+          best->trial, best->algorithm, best->folder, best->value,
+          (problem.reference->ub - best->value) / std::fabs(problem.reference->ub), best->folder);
+    }
+    out += "| algorithm | median gap | best gap |\n|---|---:|---:|\n";
     for (const auto& cell : problem.cells) {
       out +=
           fmt::format("| {} | {:.3e} | {:.3e} |\n", cell.algorithm, cell.gap_median, cell.gap_best);

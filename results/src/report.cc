@@ -71,6 +71,8 @@ ProblemReport BuildProblem(const ResultFolder& folder, const TrialsByCell& cells
   problem.reference_value = success.reference.value;
   problem.reference_source = success.reference.source;
   problem.reference = success.reference.bracket;
+  problem.below_ub = success.reference.below_ub;
+  problem.reference_refused = success.reference.refused;
   for (std::size_t i = 0; i < problem.cells.size(); ++i) {
     auto& cell = problem.cells[i];
     for (double v : samples[i]) cell.successes += success.Succeeds(v) ? 1 : 0;
@@ -128,7 +130,9 @@ ProblemReport BuildProblem(const ResultFolder& folder, const TrialsByCell& cells
 std::string ReferenceText(const ProblemReport& problem) {
   switch (problem.reference_source) {
     case ReferenceSource::kReference:
-      return "the UB of the problem's certified reference";
+      return problem.below_ub ? "a trial below the UB of the problem's certified reference (a new "
+                                "best-known point)"
+                              : "the UB of the problem's certified reference";
     case ReferenceSource::kBestKnown:
       return "the problem's best-known value";
     case ReferenceSource::kBestFound:
@@ -426,6 +430,16 @@ nlohmann::json ToJson(const Report& report) {
                         {"reference_source", std::string(ToString(problem.reference_source))},
                         {"reference", problem.reference ? ToJson(*problem.reference)
                                                         : nlohmann::json(nullptr)},
+                        {"new_best_known",
+                         problem.below_ub
+                             ? nlohmann::json{{"value", problem.below_ub->value},
+                                              {"folder", problem.below_ub->folder},
+                                              {"algorithm", problem.below_ub->algorithm},
+                                              {"trial", problem.below_ub->trial}}
+                             : nlohmann::json(nullptr)},
+                        {"reference_refused", problem.reference_refused.empty()
+                                                  ? nlohmann::json(nullptr)
+                                                  : nlohmann::json(problem.reference_refused)},
                         {"best_algorithm", problem.best_algorithm},
                         {"cells", cells},
                         {"comparisons", comparisons}});

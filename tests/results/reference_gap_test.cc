@@ -45,6 +45,26 @@ TEST(FormatReferenceGapsMarkdown, GivesTheBracketAndEachCellsGaps) {
       << md;
 }
 
+TEST(FormatReferenceGapsMarkdown, NamesANewBestKnownPointAndARefusedReference) {
+  Report report = TwoProblems();
+  report.problems[0].below_ub = TrialPoint{159.3585, "runs/mine", "DE", 4};
+  std::string md = FormatReferenceGapsMarkdown(report);
+  EXPECT_NE(md.find("**New best-known point**: trial 4 of DE in `runs/mine`, 159.3585, below the "
+                    "UB by 2.51e-07 (relative). `trajbench reference NAME --improve-from "
+                    "runs/mine` takes it into the reference."),
+            std::string::npos)
+      << md;
+  report.problems[1].reference_refused = "trial 2 of GA in runs/mine has -1, below the LB";
+  md = FormatReferenceGapsMarkdown(report);
+  EXPECT_NE(md.find("**sphere: the reference is refused**: trial 2 of GA in runs/mine has -1, "
+                    "below the LB."),
+            std::string::npos)
+      << md;
+  report.problems.erase(report.problems.begin());  // no bracket left: the refusal still shows
+  EXPECT_NE(FormatReferenceGapsMarkdown(report).find("the reference is refused"),
+            std::string::npos);
+}
+
 TEST(FormatReferenceGapsMarkdown, SaysSoWhenNoProblemHasAReference) {
   Report report = TwoProblems();
   report.problems.erase(report.problems.begin());

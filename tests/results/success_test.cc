@@ -68,14 +68,51 @@ TEST(ReferenceOf, OverTwoFoldersTakesTheFirstBracketAndTheBestOfAllTrials) {
   EXPECT_TRUE(std::isinf(ReferenceOf(both, "q").value));
 }
 
-TEST(ProblemReference, GapIsRelativeToTheUpperBound) {
+TEST(ProblemReference, GapIsRelativeToTheReferenceValue) {
   ProblemReference r;
   EXPECT_TRUE(std::isnan(r.GapOf(1.0)));  // no bracket
   r.bracket = Bracket(150.0, 160.0);
+  r.value = 160.0;
   EXPECT_DOUBLE_EQ(r.GapOf(168.0), 0.05);
   EXPECT_DOUBLE_EQ(r.GapOf(160.0), 0.0);
-  EXPECT_DOUBLE_EQ(r.GapOf(156.0), -0.025);  // a value below UB gives a negative gap
   EXPECT_TRUE(std::isinf(r.GapOf(std::numeric_limits<double>::infinity())));
+}
+
+TEST(ReferenceOf, ATrialBelowTheUpperBoundIsTheNewBestKnownValueAndNoGapIsNegative) {
+  ResultFolder folder = FolderWithValues("p", {3.3, 3.2, 3.25});
+  folder.path = "runs/mine";
+  folder.info.problem_info["p"].reference = Bracket(3.0, 3.25);
+  const ProblemReference r = ReferenceOf(folder, "p");
+  EXPECT_EQ(r.source, ReferenceSource::kReference);
+  EXPECT_EQ(r.value, 3.2);
+  ASSERT_TRUE(r.below_ub.has_value());
+  EXPECT_EQ(r.below_ub->value, 3.2);
+  EXPECT_EQ(r.below_ub->trial, 1);
+  EXPECT_EQ(r.below_ub->algorithm, "A");
+  EXPECT_EQ(r.below_ub->folder, "runs/mine");
+  EXPECT_TRUE(r.refused.empty());
+  for (const auto& record : folder.trials) EXPECT_GE(r.GapOf(record.result.best_value), 0.0);
+  EXPECT_NEAR(r.GapOf(3.3), 0.1 / 3.2, 1e-14);
+  // At the UB itself: no new best-known point.
+  folder.trials.erase(folder.trials.begin() + 1);
+  EXPECT_FALSE(ReferenceOf(folder, "p").below_ub.has_value());
+  EXPECT_EQ(ReferenceOf(folder, "p").value, 3.25);
+}
+
+TEST(ReferenceOf, ATrialBelowTheLowerBoundRefusesTheBracketNamingTheTrial) {
+  ResultFolder folder = FolderWithValues("p", {3.3, 2.9});
+  folder.path = "runs/mine";
+  folder.best_known["p"] = 3.25;  // the task's best-known value is the same UB: not used either
+  folder.info.problem_info["p"].reference = Bracket(3.0, 3.25);
+  const ProblemReference r = ReferenceOf(folder, "p");
+  EXPECT_EQ(r.source, ReferenceSource::kBestFound);
+  EXPECT_EQ(r.value, 2.9);
+  EXPECT_FALSE(r.bracket.has_value());
+  EXPECT_NE(r.refused.find("trial 1 of A in runs/mine has 2.9, below the reference's LB 3 by "
+                           "0.0333 (relative)"),
+            std::string::npos)
+      << r.refused;
+  EXPECT_NE(r.refused.find("problems/references/p.json"), std::string::npos) << r.refused;
 }
 
 TEST(SuccessCriterion, ToleranceIsRelativeWithAnAbsoluteFloor) {

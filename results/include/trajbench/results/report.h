@@ -66,6 +66,8 @@ struct ProblemReport {
   double reference_value = 0;  // what success is measured against (SuccessCriterion)
   ReferenceSource reference_source = ReferenceSource::kBestFound;
   std::optional<ReferenceInfo> reference;  // the bracket LB <= F'* <= UB, where the folder has one
+  std::optional<TrialPoint> below_ub;      // the best trial, when below the bracket's UB
+  std::string reference_refused;           // why the folder's bracket is not used (success.h)
   std::vector<CellReport> cells;           // in the spec's algorithm order
   std::vector<PairComparison> comparisons;
   std::string best_algorithm;  // the lowest median

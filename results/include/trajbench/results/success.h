@@ -5,7 +5,10 @@
 //
 // The reference value of a problem is, in this order:
 // 1. the UB of its reference bracket (manifest problem_info[label].reference: the
-//    value of a real trajectory, LB <= F'* <= UB), in the first folder that has one;
+//    value of a real trajectory, LB <= F'* <= UB), in the first folder that has one, or the
+//    best value of a trial below that UB (a new best-known point, named); a bracket that a
+//    trial beats below its LB is refused (the task or the bound is wrong) and the rules below
+//    apply;
 // 2. else its best-known value (problem_info[label].best_known_value), in the first folder that
 //    has one (the test functions' known optima);
 // 3. else the best value any trial of the folders found (+inf when none has a finite one).
@@ -33,13 +36,26 @@ struct SuccessOptions {
 enum class ReferenceSource { kReference, kBestKnown, kBestFound };
 std::string_view ToString(ReferenceSource source);
 
+// A trial's best point: its value and where it is.
+struct TrialPoint {
+  double value = 0;
+  std::string folder;     // the result folder's path
+  std::string algorithm;  // its label
+  int trial = 0;
+};
+
 struct ProblemReference {
   double value = 0;
   ReferenceSource source = ReferenceSource::kBestFound;
   std::optional<ReferenceInfo> bracket;  // set when source is kReference
+  // The best trial, when it is below the bracket's UB: a new best-known point, and `value`.
+  std::optional<TrialPoint> below_ub;
+  // Set when a trial is below the folder's bracket's LB: the bracket is not used (an error in
+  // the task or in the bound), and this says which trial and by how much.
+  std::string refused;
 
-  // (f - UB) / |UB|, the relative gap to the reference trajectory's value; NaN without a
-  // bracket (or a UB of 0).
+  // (f - value) / |value|, the relative gap to the best known value (the UB, or the trial
+  // below it), never negative for a trial of the folders; NaN without a bracket (or at 0).
   double GapOf(double value) const;
 };
 
