@@ -52,6 +52,7 @@ add_executable(trajbench_tests
   results/ioh_export_test.cc
   results/statistics_test.cc
   results/success_test.cc
+  results/ground_truth_test.cc
   results/reference_gap_test.cc
   results/report_test.cc
   results/suite_report_test.cc

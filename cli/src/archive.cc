@@ -1,6 +1,7 @@
 #include "trajbench/harness/archive.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <chrono>
 
@@ -24,6 +25,14 @@ Command AddArchiveCommand(CLI::App& app, const Registries& registries) {
   pack->add_option("run", *run_dir, "the result folder of trajbench run --suite")->required();
   pack->add_option("-o,--output", *dest, "the archive folder (replaced)")->required();
 
+  auto* repin = command->add_subcommand(
+      "repin",
+      "write the committed references into an archive's manifest and pins (after make "
+      "references); its trials stay as they are");
+  auto repin_dir = std::make_shared<std::string>();
+  repin->add_option("archive", *repin_dir, "SUITE@SCALE (trajbench-v1@quick) or an archive folder")
+      ->required();
+
   auto* check = command->add_subcommand(
       "check",
       "re-run a sample of an archive's trials and require them bit-identical (exit 1 "
@@ -45,6 +54,14 @@ Command AddArchiveCommand(CLI::App& app, const Registries& registries) {
               fmt::print("{}: {} trials of {} algorithms on {} instances ({}@{})\n", *dest,
                          archive.folder.trials.size(), archive.folder.algorithms.size(),
                          archive.folder.problems.size(), archive.pins.suite, archive.pins.scale);
+              return 0;
+            }
+            if (repin->parsed()) {
+              const auto dir = FindArchive(*repin_dir);
+              const auto changed = RepinArchive(dir);
+              const Archive archive = LoadArchive(dir.string());  // it passes its checks now
+              fmt::print("{}: {} references changed{}{}\n", dir.string(), changed.size(),
+                         changed.empty() ? "" : ": ", fmt::join(changed, ", "));
               return 0;
             }
             const Archive archive = LoadArchive(*name);

@@ -213,6 +213,40 @@ void PackArchive(const std::filesystem::path& run, const std::filesystem::path& 
   WriteText(dest / kPinsFile, ToJson(pins).dump(2) + "\n");
 }
 
+std::vector<std::string> RepinArchive(const std::filesystem::path& dir) {
+  const std::string where = (dir / kPinsFile).string();
+  if (!std::filesystem::exists(dir / kPinsFile))
+    throw InputError(fmt::format("{}: not an archive (no {})", dir.string(), kPinsFile));
+  ArchivePins pins = ArchivePinsFromJson(ParseJson(ReadText(dir / kPinsFile), where), where);
+  const ResultFolder folder = LoadResultFolder(dir);
+  nlohmann::json manifest = folder.manifest;
+  std::vector<std::string> changed;
+  for (const auto& p : manifest.at("spec").at("problems")) {
+    const std::string label = p.at("label").get<std::string>();
+    const auto now = CommittedReferenceOf(p);
+    const std::string hash = now ? ReferenceHash(*now) : "";
+    if (pins.references[label] == hash) continue;
+    changed.push_back(label);
+    pins.references[label] = hash;
+    nlohmann::json& info = manifest["problem_info"][label];
+    if (now) {
+      info["reference"] = ToJson(*now);
+      info["best_known_value"] = now->ub;
+    } else {
+      info.erase("reference");
+    }
+  }
+  if (changed.empty()) return changed;
+  // The manifest first, each file whole or not at all (written beside, then renamed).
+  for (const auto& [name, text] : {std::pair{std::string("manifest.json"), manifest.dump(2)},
+                                   std::pair{std::string(kPinsFile), ToJson(pins).dump(2)}}) {
+    const auto tmp = dir / (name + ".tmp");
+    WriteText(tmp, text + "\n");
+    std::filesystem::rename(tmp, dir / name);
+  }
+  return changed;
+}
+
 void WriteCombinedFolder(const ResultFolder& combined, const std::filesystem::path& dest) {
   WriteFolder(combined, dest);
 }

@@ -52,6 +52,12 @@ std::filesystem::path FindArchive(const std::string& name);
 // suite run, or its instances or references are not the installed ones.
 void PackArchive(const std::filesystem::path& run, const std::filesystem::path& dest);
 
+// Writes the committed references into the archive folder `dir`'s manifest (each instance's
+// problem_info reference and best_known_value) and its pins, after `make references` improved
+// them: no trial depends on a reference, so trials.jsonl.gz stays as it is. Returns the labels
+// whose reference changed. InputError when `dir` is not an archive.
+std::vector<std::string> RepinArchive(const std::filesystem::path& dir);
+
 // An archive, read and checked: its pins against its manifest, the installed suite's
 // instances hash and the committed references. InputError naming the difference ("the
 // archive's reference of d2-paper differs from the committed one: ...").
