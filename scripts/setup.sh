@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages trajbench needs, and only those missing.
-# Idempotent: with everything present it installs nothing and says so.
+# Installs the Debian 12 packages trajbench needs, and only those missing, then the report
+# page's charting library from the npm registry into web/node_modules (npm ci: the versions of
+# web/package-lock.json). Idempotent: with everything present it installs nothing and says so.
 set -euo pipefail
 
 packages=(
@@ -18,8 +19,30 @@ packages=(
   zlib1g-dev  # the archive's gzip'd trials.jsonl, read directly (results/src/trial_record.cc)
   libopenmpi-dev openmpi-bin  # mpirun -np N trajbench run (harness/src/mpi_runner.cc; TRAJBENCH_MPI)
   mkdocs  # make docs: the user guide (docs/, mkdocs.yml), its built-in theme
-  chromium  # make docs-check: every page of the built guide opened headless
+  chromium  # make docs-check, and the report page's test (tests/web/report_page_test.mjs)
+  nodejs  # the report page's charting library (web/package.json, by npm) and its browser test
 )
+
+# web/node_modules as web/package-lock.json pins it; skipped when it is already that.
+install_web() {
+  local web
+  web="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/web"
+  if [[ -f "$web/node_modules/.package-lock.json" ]] &&
+     cmp -s <(jq -S .packages "$web/package-lock.json" | jq -S 'del(.[""])') \
+            <(jq -S .packages "$web/node_modules/.package-lock.json"); then
+    echo "setup: web/node_modules is as web/package-lock.json pins it"
+    return
+  fi
+  if ! command -v npm >/dev/null; then
+    echo "setup: error: npm not found (Debian's nodejs comes without it: sudo apt-get install npm)" >&2
+    exit 1
+  fi
+  echo "setup: npm ci in web/ (the report page's charting library)"
+  if ! (cd "$web" && npm ci --no-audit --no-fund --loglevel=error); then
+    echo "setup: error: npm ci in $web failed (is the npm registry reachable?)" >&2
+    exit 1
+  fi
+}
 
 missing=()
 for package in "${packages[@]}"; do
@@ -30,6 +53,7 @@ done
 
 if [[ ${#missing[@]} -eq 0 ]]; then
   echo "setup: all ${#packages[@]} required packages are installed"
+  install_web
   exit 0
 fi
 
@@ -52,3 +76,4 @@ if ! "${sudo[@]}" apt-get update -qq || ! "${sudo[@]}" apt-get install -y -qq --
   exit 1
 fi
 echo "setup: installed ${missing[*]}"
+install_web

@@ -89,7 +89,7 @@ int MakeFigures(const ResultFolder& folder, const std::filesystem::path& out,
   if (!python) {
     fmt::print(stderr,
                "figures: not made: no Python interpreter with matplotlib and numpy (tried {}).\n"
-               "  The tables are written. To get the figures and report.html, install Debian's "
+               "  The tables are written. To get the figures and figures.html, install Debian's "
                "python3-matplotlib\n"
                "  (sudo apt-get install python3-matplotlib, or bash scripts/setup.sh) or set "
                "TRAJBENCH_PYTHON to an\n"

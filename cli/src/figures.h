@@ -22,7 +22,7 @@ std::optional<std::string> FindPlottingPython(std::string* tried);
 // After the report files: the trajectory tasks' exports into `out`/export (the 3D cell sets'
 // STL boundaries too when `stl`: tens of MB for delta3d), the plotting script
 // into `out`/figures/make_figures.py, then the script, which writes `out`/figures/*.png|svg and
-// `out`/report.html. Without a suitable interpreter it says how to get the figures and returns
+// `out`/figures.html. Without a suitable interpreter it says how to get the figures and returns
 // 0 (the tables are written); returns 1 when the script fails.
 int MakeFigures(const ResultFolder& folder, const std::filesystem::path& out,
                 const Registries& registries, bool stl = false);

@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
-"""Figures and report.html for a trajbench result folder.
+"""Figures and figures.html for a trajbench result folder.
 
 usage: make_figures.py RESULT_DIR [--out DIR] [--formats png,svg]
 
 Reads only files: RESULT_DIR/manifest.json and trials.jsonl (the results), and from the
 output folder (default RESULT_DIR) report.json and convergence.csv (`trajbench report`) and
 export/ (the tasks' cell sets and best trajectories, `trajbench report --figures`). Writes
-OUT/figures/*.png and *.svg and OUT/report.html. `trajbench report DIR --figures` runs it;
+OUT/figures/*.png and *.svg and OUT/figures.html (the figures with the tables, a static page
+for papers; `trajbench report` writes the interactive OUT/report.html). `trajbench report DIR --figures` runs it;
 run it yourself to restyle the figures. Needs matplotlib and numpy (Debian's
 python3-matplotlib) and nothing else. The output is deterministic: the same inputs give the
 same bytes.
@@ -826,7 +827,7 @@ def suite_instance_table(suite, label):
 
 
 def write_page(out, manifest, report, figures, exports, colours):
-    """report.html: the tables of report.json and the figures, one self-contained page."""
+    """figures.html: the tables of report.json and the figures, one self-contained page."""
     spec = manifest.get("spec", {})
     title = html.escape(f"trajbench report: {report['name']}")
     parts = [f"<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
@@ -878,7 +879,7 @@ def write_page(out, manifest, report, figures, exports, colours):
     parts.append("<p class=\"meta\">Made by figures/make_figures.py from manifest.json, "
                  "trials.jsonl, report.json, convergence.csv and export/; rerun it to restyle."
                  "</p></body></html>")
-    page = out / "report.html"
+    page = out / "figures.html"
     page.write_text("\n".join(p for p in parts if p) + "\n", encoding="utf-8")
     return page
 
@@ -1070,7 +1071,7 @@ def main():
     plt.rcParams.update(STYLE)
     written = make_all(args.result_dir, out, formats)
     print(f"figures: wrote {len(written) - 1} image files into {out / 'figures'} and "
-          f"{out / 'report.html'}")
+          f"{out / 'figures.html'}")
 
 
 if __name__ == "__main__":

@@ -2,9 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <future>
+
 #include "commands.h"
 #include "figures.h"
 #include "flags.h"
+#include "report_page.h"
 #include "trajbench/harness/archive.h"
 #include "trajbench/harness/suite.h"
 #include "trajbench/results/suite_report.h"
@@ -46,7 +49,7 @@ Command AddReportCommand(CLI::App& app, const Registries& registries) {
   command->add_flag("--no-anytime", *no_anytime,
                     "skip the anytime analysis (ERT, ECDF), e.g. for a folder without traces");
   command->add_flag("--figures", *figures,
-                    "also the figures (matplotlib), the tasks' exports and report.html");
+                    "also the figures (matplotlib), the tasks' exports and figures.html");
   command->add_flag("--stl", *stl,
                     "with --figures: the 3D cell sets' boundaries as STL too (tens of MB)");
   return {command, [=, &registries] {
@@ -70,6 +73,10 @@ Command AddReportCommand(CLI::App& app, const Registries& registries) {
                              .string();
               }
             }
+            // The page's workspace views rebuild the trajectory tasks, the report reads the
+            // trials: independent work on the same unchanged folder, so side by side.
+            auto workspaces = std::async(std::launch::async,
+                                         [&] { return WorkspaceViews(folder, registries); });
             const Report report = BuildReport(folder, *options);
             fmt::print("{}", FormatMarkdown(report));
             auto written = WriteReportFiles(report, folder, target);
@@ -79,6 +86,9 @@ Command AddReportCommand(CLI::App& app, const Registries& registries) {
               suite.marked = yours;
               fmt::print("\n{}", FormatSuiteMarkdown(suite));
               for (auto& path : WriteSuiteReportFiles(suite, target)) written.push_back(path);
+              written.push_back(WriteReportPage(report, &suite, workspaces.get(), yours, target));
+            } else {
+              written.push_back(WriteReportPage(report, nullptr, workspaces.get(), yours, target));
             }
             fmt::print("\nwrote");
             for (const auto& path : written) fmt::print(" {}", path.string());

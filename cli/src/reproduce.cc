@@ -8,6 +8,7 @@
 #include "figures.h"
 #include "flags.h"
 #include "interrupt.h"
+#include "report_page.h"
 #include "trajbench/harness/paper.h"
 #include "trajbench/harness/runner.h"
 #include "trajbench/results/report.h"
@@ -31,7 +32,7 @@ Command AddReproduceCommand(CLI::App& app, const Registries& registries) {
   command->add_flag("--resume", flags->resume, "finish the trials missing from the folder");
   command->add_flag("--quiet,-q", flags->quiet, "no progress display");
   command->add_flag("--figures", flags->figures,
-                    "also the figures, the tasks' exports and report.html (as report --figures)");
+                    "also the figures, the tasks' exports and figures.html (as report --figures)");
   command->add_flag("--stl", flags->stl,
                     "with --figures: the 3D cell sets' boundaries as STL too (tens of MB)");
   AddIntegerFlag<int>(command, "--threads", flags->threads,
@@ -68,6 +69,7 @@ Command AddReproduceCommand(CLI::App& app, const Registries& registries) {
             const ResultFolder folder = LoadResultFolder(flags->output);
             const Report report = BuildReport(folder);
             WriteReportFiles(report, folder, flags->output);
+            WriteReportPage(report, nullptr, WorkspaceViews(folder, registries), {}, flags->output);
             fmt::print("{}\n{}\n", FormatPaperComparison(folder), FormatTerminalTable(report));
             // Trial time summed per algorithm, in the spec's order.
             std::vector<std::string> times;

@@ -266,7 +266,11 @@ AnytimeCell BuildCell(const std::string& problem, const std::string& algorithm,
   std::vector<double> kind_auc(g_count);
   for (std::size_t g = 0; g < g_count; ++g) kind_auc[g] = TrialAuc(kinds.runtimes[g], p.budget);
   cell.trial_auc.reserve(n);
-  for (const std::uint32_t g : kinds.kind_of) cell.trial_auc.push_back(kind_auc[g]);
+  cell.runtimes.reserve(n);
+  for (const std::uint32_t g : kinds.kind_of) {
+    cell.trial_auc.push_back(kind_auc[g]);
+    cell.runtimes.push_back(kinds.runtimes[g]);
+  }
   cell.auc = n > 0 ? std::accumulate(cell.trial_auc.begin(), cell.trial_auc.end(), 0.0) /
                          static_cast<double>(n)
                    : 0;
@@ -758,6 +762,7 @@ nlohmann::json ToJson(const AnytimeReport& report) {
                        {"trials", cell.trials},
                        {"auc", cell.auc},
                        {"trial_auc", cell.trial_auc},
+                       {"runtimes", cell.runtimes},
                        {"ert", ert},
                        {"ecdf", ecdf},
                        {"fixed_budget", fixed}});

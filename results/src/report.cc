@@ -51,6 +51,7 @@ ProblemReport BuildProblem(const ResultFolder& folder, const TrialsByCell& cells
     CellReport cell;
     cell.algorithm = algorithm;
     cell.values = Describe(samples.back());
+    cell.final_values = samples.back();
     double evaluations = 0, seconds = 0;
     for (const auto* record : trials) {
       if (record->result.termination == Termination::kFailed) {
@@ -210,6 +211,7 @@ Report BuildReport(const ResultFolder& folder, const ReportOptions& options) {
     if (!problem.cells.empty()) report.problems.push_back(std::move(problem));
   }
   BuildAcross(report);
+  report.convergence = BuildConvergence(folder);
   if (options.anytime) {
     // A folder whose every trial failed before its first improvement has no trace at all: the
     // report then says so instead of refusing the folder, so that its failures can be read.
@@ -408,6 +410,9 @@ nlohmann::json ToJson(const Report& report) {
                    {"failed", cell.failed},
                    {"failure_messages", cell.failure_messages},
                    {"versus_best", std::string(ToString(cell.versus_best))}});
+      nlohmann::json finals = nlohmann::json::array();
+      for (const double value : cell.final_values) finals.push_back(JsonNumber(value));
+      json["final_values"] = std::move(finals);
       cells.push_back(std::move(json));
     }
     nlohmann::json comparisons = nlohmann::json::array();
@@ -443,6 +448,21 @@ nlohmann::json ToJson(const Report& report) {
               {"critical_difference", JsonNumber(a.critical_difference)},
               {"alpha", a.alpha}};
   }
+  nlohmann::json convergence = nlohmann::json::array();
+  for (const auto& curve : report.convergence) {
+    const auto numbers = [](const std::vector<double>& values) {
+      nlohmann::json json = nlohmann::json::array();
+      for (const double value : values) json.push_back(JsonNumber(value));
+      return json;
+    };
+    convergence.push_back({{"problem", curve.problem},
+                           {"algorithm", curve.algorithm},
+                           {"trials", curve.trials},
+                           {"evaluations", curve.evaluations},
+                           {"median", numbers(curve.median)},
+                           {"q1", numbers(curve.q1)},
+                           {"q3", numbers(curve.q3)}});
+  }
   return {{"name", report.name},
           {"folder", report.folder},
           {"trials", report.trials},
@@ -455,6 +475,7 @@ nlohmann::json ToJson(const Report& report) {
           {"problems", problems},
           {"across", across},
           {"across_note", report.across_note},
+          {"convergence", convergence},
           {"anytime", report.anytime ? ToJson(*report.anytime) : nlohmann::json(nullptr)},
           {"anytime_note", report.anytime_note}};
 }
@@ -496,8 +517,8 @@ std::string FormatTerminalTable(const Report& report) {
   return out;
 }
 
-std::string FormatConvergenceCsv(const ResultFolder& folder, int points) {
-  std::string out = "problem,algorithm,evaluations,trials,median,q1,q3\n";
+std::vector<ConvergenceCurve> BuildConvergence(const ResultFolder& folder, int points) {
+  std::vector<ConvergenceCurve> curves;
   const TrialsByCell cells(folder);
   for (const auto& problem : folder.problems) {
     std::int64_t longest = 1;
@@ -516,24 +537,52 @@ std::string FormatConvergenceCsv(const ResultFolder& folder, int points) {
     for (const auto& algorithm : folder.algorithms) {
       const auto& trials = cells.Of(problem, algorithm);
       if (trials.empty()) continue;
-      std::vector<double> best(trials.size());
-      for (const std::int64_t count : counts) {
-        for (std::size_t t = 0; t < trials.size(); ++t) {
-          // The best-so-far after `count` evaluations: the last improvement at or before it.
-          best[t] = kInfinity;
-          for (const auto& point : trials[t]->result.trace) {
-            if (point.evaluations > count) break;
-            best[t] = point.best_value;
+      ConvergenceCurve curve;
+      curve.problem = problem;
+      curve.algorithm = algorithm;
+      curve.trials = static_cast<int>(trials.size());
+      curve.evaluations = counts;
+      // One walk through each trace: the best-so-far after `count` evaluations is the last
+      // improvement at or before it.
+      std::vector<std::vector<double>> best(counts.size(),
+                                            std::vector<double>(trials.size(), kInfinity));
+      for (std::size_t t = 0; t < trials.size(); ++t) {
+        const auto& trace = trials[t]->result.trace;
+        std::size_t next = 0;
+        double value = kInfinity;
+        for (std::size_t c = 0; c < counts.size(); ++c) {
+          while (next < trace.size() && trace[next].evaluations <= counts[c]) {
+            value = trace[next++].best_value;
           }
+          best[c][t] = value;
         }
-        const auto quartiles = Quantiles(best, std::vector<double>{0.5, 0.25, 0.75});
-        out += fmt::format("{},{},{},{},{},{},{}\n", CsvField(problem), CsvField(algorithm), count,
-                           trials.size(), Number(quartiles[0]), Number(quartiles[1]),
-                           Number(quartiles[2]));
       }
+      for (const auto& values : best) {
+        const auto quartiles = Quantiles(values, std::vector<double>{0.5, 0.25, 0.75});
+        curve.median.push_back(quartiles[0]);
+        curve.q1.push_back(quartiles[1]);
+        curve.q3.push_back(quartiles[2]);
+      }
+      curves.push_back(std::move(curve));
+    }
+  }
+  return curves;
+}
+
+std::string FormatConvergenceCsv(const std::vector<ConvergenceCurve>& curves) {
+  std::string out = "problem,algorithm,evaluations,trials,median,q1,q3\n";
+  for (const auto& curve : curves) {
+    for (std::size_t c = 0; c < curve.evaluations.size(); ++c) {
+      out += fmt::format("{},{},{},{},{},{},{}\n", CsvField(curve.problem),
+                         CsvField(curve.algorithm), curve.evaluations[c], curve.trials,
+                         Number(curve.median[c]), Number(curve.q1[c]), Number(curve.q3[c]));
     }
   }
   return out;
+}
+
+std::string FormatConvergenceCsv(const ResultFolder& folder, int points) {
+  return FormatConvergenceCsv(BuildConvergence(folder, points));
 }
 
 std::vector<std::filesystem::path> WriteReportFiles(const Report& report,
@@ -548,7 +597,7 @@ std::vector<std::filesystem::path> WriteReportFiles(const Report& report,
   return detail::WriteTextFiles(dir, {{"report.md", FormatMarkdown(report)},
                                       {"summary.csv", FormatCsv(report)},
                                       {"report.json", ToJson(report).dump(2) + "\n"},
-                                      {"convergence.csv", FormatConvergenceCsv(folder)}});
+                                      {"convergence.csv", FormatConvergenceCsv(report.convergence)}});
 }
 
 }  // namespace trajbench

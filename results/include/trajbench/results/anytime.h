@@ -94,6 +94,9 @@ struct AnytimeCell {
   std::vector<EcdfPoint> ecdf;    // at the problem's budget grid
   double auc = 0;                 // mean of trial_auc
   std::vector<double> trial_auc;  // each trial's own AUC, in trial order
+  // Each trial's runtime to each target (the evaluations when it first reached it; -1 when it
+  // never did), in trial order: what the ECDF over any subset of the targets is made of.
+  std::vector<std::vector<std::int64_t>> runtimes;
   std::vector<FixedBudgetRow> fixed_budget;
 };
 

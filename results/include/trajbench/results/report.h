@@ -31,6 +31,7 @@ std::string_view ToString(VersusBest versus);
 struct CellReport {
   std::string algorithm;
   Descriptive values;
+  std::vector<double> final_values;  // each trial's final best value, in trial order
   int feasible = 0;
   int successes = 0;
   double feasibility_rate = 0;
@@ -79,6 +80,16 @@ struct AcrossProblemsReport {
   double alpha = 0.05;
 };
 
+// The best-so-far value of a problem x algorithm over its trials at log-spaced evaluation
+// counts from 1 to the problem's longest run: median and quartiles (+inf while a trial has no
+// trace point yet).
+struct ConvergenceCurve {
+  std::string problem, algorithm;
+  int trials = 0;
+  std::vector<std::int64_t> evaluations;
+  std::vector<double> median, q1, q3;
+};
+
 struct Report {
   std::string name;
   std::string folder;
@@ -89,6 +100,7 @@ struct Report {
   std::vector<ProblemReport> problems;
   std::optional<AcrossProblemsReport> across;  // when there are >= 2 problems and algorithms
   std::string across_note;                     // why `across` is missing, when it is
+  std::vector<ConvergenceCurve> convergence;   // per problem, then algorithm (spec order)
   std::optional<AnytimeReport> anytime;        // when options.anytime is set
   std::string anytime_note;  // why `anytime` is missing although asked for (every trial failed)
 };
@@ -104,11 +116,15 @@ nlohmann::json ToJson(const Report& report);
 // A compact table for a terminal: one row per problem x algorithm.
 std::string FormatTerminalTable(const Report& report);
 
+// The convergence curves of every problem x algorithm with trials, at `points` counts at most.
+std::vector<ConvergenceCurve> BuildConvergence(const ResultFolder& folder, int points = 25);
 // Median and quartiles of the best-so-far value over trials at log-spaced evaluation counts,
 // per problem and algorithm: problem,algorithm,evaluations,trials,median,q1,q3.
+std::string FormatConvergenceCsv(const std::vector<ConvergenceCurve>& curves);
 std::string FormatConvergenceCsv(const ResultFolder& folder, int points = 25);
 
-// Writes report.md, summary.csv, report.json and convergence.csv into `dir`; returns their paths.
+// Writes report.md, summary.csv, report.json and convergence.csv (from report.convergence)
+// into `dir`; returns their paths.
 std::vector<std::filesystem::path> WriteReportFiles(const Report& report,
                                                     const ResultFolder& folder,
                                                     const std::filesystem::path& dir);
