@@ -137,6 +137,10 @@ add_test(NAME figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/figures_test
 set_tests_properties(figures PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # The anytime analysis against numpy (tests/results/anytime_check.sh); skipped (77) without numpy.
+# report.html in headless Chromium (Debian's chromium, driven by playwright-core from web/).
+add_test(NAME report_page COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/web/report_page_test.sh
+                                  $<TARGET_FILE:trajbench> ${PROJECT_SOURCE_DIR})
+set_tests_properties(report_page PROPERTIES TIMEOUT 300)
 add_test(NAME anytime_numpy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results/anytime_check.sh
                                     $<TARGET_FILE:trajbench> ${PROJECT_SOURCE_DIR}/scripts/find_python.sh
                                     ${PROJECT_SOURCE_DIR})

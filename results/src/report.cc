@@ -219,9 +219,17 @@ Report BuildReport(const ResultFolder& folder, const ReportOptions& options) {
         std::all_of(folder.trials.begin(), folder.trials.end(), [](const TrialRecord& r) {
           return r.result.termination == Termination::kFailed && r.result.trace.empty();
         });
+    const bool no_trace =
+        std::all_of(folder.trials.begin(), folder.trials.end(),
+                    [](const TrialRecord& r) { return r.result.trace.empty(); });
     if (all_failed_without_trace) {
       report.anytime_note =
           "No anytime analysis: every trial failed before its first evaluation (no trace).";
+    } else if (no_trace) {
+      // A folder written without traces still has its final values to report.
+      report.anytime_note =
+          "No anytime analysis: no trial has a trace (field trace), which ERT, the ECDFs and the "
+          "fixed-budget values are computed from.";
     } else {
       report.anytime = BuildAnytime(folder, *options.anytime);
     }

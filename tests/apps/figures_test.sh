@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # `trajbench report DIR --figures`: the figures (valid PNG and SVG, one per expected plot), the
-# tasks' exports, report.html (it references only files that exist, nothing on the network),
+# tasks' exports, figures.html, the static page (it references only files that exist, nothing on the network),
 # deterministic output, and a clear message rather than a traceback without matplotlib.
 # usage: figures_test.sh path/to/trajbench path/to/scripts/find_python.sh [sanitized]
 # Exits 77 (ctest's SKIP_RETURN_CODE) when no interpreter on this machine has matplotlib.
@@ -103,7 +103,7 @@ PY
 
 # The page: every local reference exists, nothing is fetched from the network, and every PNG
 # figure and each problem's table are on it.
-"$python" - "$dir" <<'PY' || fail "report.html"
+"$python" - "$dir" <<'PY' || fail "figures.html"
 import html.parser, pathlib, sys
 d = pathlib.Path(sys.argv[1])
 class Refs(html.parser.HTMLParser):
@@ -112,19 +112,19 @@ class Refs(html.parser.HTMLParser):
     def handle_starttag(self, tag, attrs):
         self.tables += tag == "table"
         self.refs += [v for k, v in attrs if k in ("src", "href") and not v.startswith("#")]
-page = (d / "report.html").read_text()
+page = (d / "figures.html").read_text()
 parser = Refs(); parser.feed(page)
 bad = 0
 for ref in parser.refs:
     if "://" in ref or ref.startswith("//") or not (d / ref).is_file():
-        print("report.html references", ref); bad += 1
+        print("figures.html references", ref); bad += 1
 for png in sorted((d / "figures").glob("*.png")):
     if f'src="figures/{png.name}"' not in page:
-        print("report.html does not show", png.name); bad += 1
+        print("figures.html does not show", png.name); bad += 1
 if "<link" in page or "@import" in page or "<script" in page:
-    print("report.html loads something"); bad += 1
+    print("figures.html loads something"); bad += 1
 if parser.tables < 4 or "Friedman" not in page:
-    print("report.html: tables missing"); bad += 1
+    print("figures.html: tables missing"); bad += 1
 sys.exit(1 if bad else 0)
 PY
 
@@ -137,15 +137,15 @@ cmp -s "$dir/figures/make_figures.py" "$source_script" ||
 # the test short; the PNGs are drawn by the same Agg pipeline without a date).
 if [[ $sanitized -eq 0 ]]; then
 cp -r "$dir/figures" "$scratch/first"
-cp "$dir/report.html" "$scratch/first/"
+cp "$dir/figures.html" "$scratch/first/"
 "$python" "$dir/figures/make_figures.py" "$dir" --formats svg >/dev/null ||
   fail "rerunning make_figures.py"
 for f in "$scratch/first"/*.svg; do
   cmp -s "$f" "$dir/figures/$(basename "$f")" || fail "$(basename "$f") differs on a rerun"
 done
 # The page of an SVG-only run shows the SVGs; with the first run's PNGs it was the same text.
-sed 's/\.svg"/.png"/g' "$dir/report.html" | cmp -s - "$scratch/first/report.html" ||
-  fail "report.html differs on a rerun"
+sed 's/\.svg"/.png"/g' "$dir/figures.html" | cmp -s - "$scratch/first/figures.html" ||
+  fail "figures.html differs on a rerun"
 else
   echo "sanitized tree: the rerun of make_figures.py is the release tree's check"
 fi
@@ -168,7 +168,7 @@ for pattern in "figures: not made: no Python interpreter with matplotlib" \
 done
 grep -q -e "Traceback" -e "ModuleNotFoundError" <<<"$out" && fail "without matplotlib: $out"
 [[ -s "$copy/report.md" && -s "$copy/report.json" ]] || fail "without matplotlib: no tables"
-[[ -e "$copy/report.html" ]] && fail "without matplotlib: a report.html"
+[[ -e "$copy/figures.html" ]] && fail "without matplotlib: a figures.html"
 # The script itself, run by an interpreter without matplotlib, says so in one message.
 bare=$(command -v python3)
 if [[ $sanitized -eq 1 ]]; then
@@ -189,7 +189,7 @@ fi
   >/dev/null || fail "trajbench run (unreached)"
 out=$(TRAJBENCH_PYTHON=$python "$bin" report "$scratch/unreached" --figures 2>&1) ||
   fail "report --figures with no target reached: $out"
-[[ -s $scratch/unreached/report.html ]] || fail "no report.html with no target reached"
+[[ -s $scratch/unreached/figures.html ]] || fail "no figures.html with no target reached"
 
 if [[ $failures -ne 0 ]]; then
   echo "$failures figure check(s) failed"

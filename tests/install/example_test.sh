@@ -2,7 +2,7 @@
 # docs/adding-an-algorithm.md's walkthrough, as a user runs it: install trajbench into a
 # scratch prefix, build examples/my-algorithm against it (plugin, own main, conformance
 # test), run its spec through the installed CLI with the plugin and through the user's main,
-# then check the two folders (trials, report, report.html when matplotlib is there) and
+# then check the two folders (trials, report, report.html, figures.html when matplotlib is there) and
 # compare them exactly.
 # usage: example_test.sh BUILD_DIR EXAMPLE_SOURCE_DIR CMAKE FIND_PYTHON
 set -euo pipefail
@@ -78,12 +78,14 @@ grep -q "$sum" out/plugin/manifest.json || { echo "FAIL: the manifest's hash is 
   grep "(0 run now, 30 already there)"
 if python=$(bash "$find_python" matplotlib numpy); then
   TRAJBENCH_PYTHON=$python "$trajbench" --plugin build/es11_plugin.so report out/plugin --figures >/dev/null
-  [[ -s out/plugin/report.html ]] || { echo "FAIL: no report.html"; exit 1; }
-  grep -q es11 out/plugin/report.html || { echo "FAIL: report.html does not name es11"; exit 1; }
+  [[ -s out/plugin/figures.html ]] || { echo "FAIL: no figures.html"; exit 1; }
+  grep -q es11 out/plugin/figures.html || { echo "FAIL: figures.html does not name es11"; exit 1; }
 else
-  echo "(no matplotlib: report.html not checked)"
+  echo "(no matplotlib: figures.html not checked)"
   "$trajbench" --plugin build/es11_plugin.so report out/plugin >/dev/null
 fi
+[[ -s out/plugin/report.html ]] || { echo "FAIL: no report.html"; exit 1; }
+grep -q es11 out/plugin/report.html || { echo "FAIL: report.html does not name es11"; exit 1; }
 grep -q "es11" out/plugin/report.md || { echo "FAIL: report.md does not name es11"; exit 1; }
 if mpirun=$(command -v mpirun); then
   step "a program of your own with trajbench::mpi (find_package(trajbench COMPONENTS mpi))"

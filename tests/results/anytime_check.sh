@@ -51,7 +51,12 @@ sed -i '5s/\[\[1,9\]\]/[[1,9],[61,8]]/' "$scratch/bad/trials.jsonl"
 expect_refused "a trace beyond the evaluations" "bad/trials.jsonl line 5 \(trial 2 of p / A\): field trace\[1\]: evaluations 61 exceed the trial's evaluations 60" "$scratch/bad"
 fresh
 sed -i 's/"trace":\[[^]]*\(\],\[[^]]*\)*\]\]/"trace":[]/' "$scratch/bad/trials.jsonl"
-expect_refused "a folder without traces" "bad/trials.jsonl: no trial has a trace \(field trace\)" "$scratch/bad"
+if "$bin" report "$scratch/bad" --out "$scratch/untraced" >"$scratch/log" 2>&1 &&
+   grep -q "No anytime analysis: no trial has a trace" "$scratch/untraced/report.md"; then
+  echo "ok: a folder without traces reported without the anytime analysis"
+else
+  cat "$scratch/log"; echo "FAIL: a folder without traces"; failures=$((failures + 1))
+fi
 fresh
 expect_refused "an empty target list" "targets: the list is empty" "$scratch/bad" --targets abs:
 expect_refused "a non-finite target" "targets: inf is not finite" "$scratch/bad" --targets rel:1,inf

@@ -4,9 +4,11 @@
 // an algorithm toggle changing what is drawn, the tables' numbers equal to report.json's, and
 // the charts saved as SVG and PNG.
 //
-// usage: node report_page_test.mjs DIR [--expect-notes VIEW,...] [--screenshots OUT]
+// usage: node report_page_test.mjs DIR [--expect-notes VIEW,...] [--expect-partial]
+//                                    [--screenshots OUT]
 //   DIR holds report.html, report.json (and suite.json for a suite's run). --expect-notes names
-//   the views that must say why they cannot show the folder (and draw nothing).
+//   the views that must say why they cannot show the folder (and draw nothing); with
+//   --expect-partial the page must say the folder is partial.
 import {createRequire} from "node:module";
 import {readFileSync, mkdirSync} from "node:fs";
 import {dirname, join, resolve} from "node:path";
@@ -24,6 +26,7 @@ const option = (name) => {
 };
 const expectNotes = new Set((option("--expect-notes") || "").split(",").filter(Boolean));
 const screenshots = option("--screenshots");
+const expectPartial = args.includes("--expect-partial");
 const report = JSON.parse(readFileSync(join(dir, "report.json"), "utf8"));
 let suite = null;
 try {
@@ -64,6 +67,10 @@ const start = Date.now();
 await page.goto(pathToFileURL(join(dir, "report.html")).href);
 await page.waitForSelector("body[data-ready=true]", {timeout: 30000});
 console.log(`page ready in ${Date.now() - start} ms`);
+
+const warning = await page.$eval("body", (b) => b.querySelector(".warning")?.textContent || "");
+check(expectPartial ? warning.includes(report.partial) && report.partial !== ""
+                    : warning === "", `the partial-folder warning: "${warning}"`);
 
 const algorithms = [];
 for (const p of report.problems) for (const c of p.cells) {

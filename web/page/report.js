@@ -466,6 +466,7 @@
   addView(single, "cells", "Final values",
     "Per algorithm, the best value each trial reached (lower is better): mean, standard " +
     "deviation, median, quartiles, best and worst over trials; feasible and success shares; the " +
+    "gaps (f − UB) / UB of the median and the best to the reference, where there is one; the " +
     "mark against the problem's best algorithm (two-sided Mann-Whitney, Holm-adjusted). Click a " +
     "column to sort.",
     (view) => {
@@ -491,6 +492,10 @@
          text: (c) => c.mean_evaluations.toFixed(0)},
         {name: "seconds", numeric: true, value: (c) => c.mean_seconds,
          text: (c) => c.mean_seconds.toFixed(3)},
+        ...(ref ? [{name: "median gap", numeric: true, value: (c) => c.gap_median,
+                    text: (c) => exponential(c.gap_median, 3)},
+                   {name: "best gap", numeric: true, value: (c) => c.gap_best,
+                    text: (c) => exponential(c.gap_best, 3)}] : []),
         {name: "vs best", value: (c) => c.versus_best,
          text: (c) => ({best: "best", worse: "worse", not_significant: "~"}[c.versus_best] ||
                        c.versus_best)},
