@@ -739,7 +739,8 @@
         say(view, `No workspace view: ${w ? w.note : "this folder's report has no workspace data"}.`);
         return;
       }
-      const names = w.dimension === 3 ? ["x", "y", "z"] : ["q₁", "q₂"];
+      // Cartesian tasks (mm) by their axes; joint or other spaces by coordinate index.
+      const names = w.unit === "mm" ? ["x", "y", "z"] : ["q₁", "q₂", "q₃"];
       const trajectories = w.trajectories.filter((t) => state.shown.has(t.algorithm));
       const charts = w.rasters.map((raster) => {
         const bytes = Uint8Array.from(atob(raster.pixels), (c) => c.charCodeAt(0));
