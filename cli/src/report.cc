@@ -16,7 +16,9 @@ namespace trajbench::cli {
 
 Command AddReportCommand(CLI::App& app, const Registries& registries) {
   auto* command = app.add_subcommand(
-      "report", "statistics of a result folder: tables, tests, convergence (Markdown, CSV, JSON)");
+      "report",
+      "statistics of a result folder: tables, tests, convergence (Markdown, CSV, JSON, an HTML "
+      "page)");
   auto dir = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto figures = std::make_shared<bool>(false);

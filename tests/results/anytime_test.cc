@@ -89,6 +89,20 @@ TEST(BuildAnytime, ErtByHand) {
   }
 }
 
+TEST(BuildAnytime, RuntimesPerTrialByHand) {
+  const AnytimeReport report = BuildAnytime(Crafted(), Absolute({5, 2, 1, 0.5}));
+  // A on p, targets 5, 2, 1, 0.5: trial 0 reaches 5 at 10, 2 and 1 at 50; trial 1 reaches 5
+  // and 2 at 100; trial 2 none.
+  using Runtimes = std::vector<std::vector<std::int64_t>>;
+  EXPECT_EQ(report.problems[0].cells[0].runtimes,
+            (Runtimes{{10, 50, 50, -1}, {100, 100, -1, -1}, {-1, -1, -1, -1}}));
+  // B: trial 0 reaches 5 at 2 (value 4) and nothing below 3; trial 1 never reaches 5.
+  EXPECT_EQ(report.problems[0].cells[1].runtimes,
+            (Runtimes{{2, -1, -1, -1}, {-1, -1, -1, -1}}));
+  const auto json = ToJson(report);
+  EXPECT_EQ(json["problems"][0]["cells"][0]["runtimes"][1][0], 100);
+}
+
 TEST(BuildAnytime, EcdfAndAucByHand) {
   const AnytimeReport report = BuildAnytime(Crafted(), Absolute({5, 2, 1, 0.5}));
   const AnytimeCell& a = report.problems[0].cells[0];

@@ -55,6 +55,23 @@ TEST(BuildReport, DescribesEachCell) {
   EXPECT_DOUBLE_EQ(bad.mean_seconds, 0.25);
 }
 
+TEST(BuildReport, KeepsEachTrialsFinalValueAndTheConvergenceCurves) {
+  const ResultFolder folder = Folder();
+  const Report report = BuildReport(folder);
+  const CellReport& good = report.problems[0].cells[1];
+  ASSERT_EQ(good.final_values.size(), 10u);
+  for (int t = 0; t < 10; ++t) EXPECT_DOUBLE_EQ(good.final_values[t], 1.0 + 0.01 * t);
+  // One curve per cell, the same as convergence.csv's rows.
+  ASSERT_EQ(report.convergence.size(), 4u);
+  EXPECT_EQ(report.convergence[0].problem, "p1");
+  EXPECT_EQ(report.convergence[0].algorithm, "bad");
+  EXPECT_EQ(FormatConvergenceCsv(report.convergence), FormatConvergenceCsv(folder));
+  const auto json = ToJson(report);
+  EXPECT_DOUBLE_EQ(json["problems"][0]["cells"][1]["final_values"][3].get<double>(), 1.03);
+  EXPECT_EQ(json["convergence"].size(), 4u);
+  EXPECT_EQ(json["convergence"][1]["evaluations"], report.convergence[1].evaluations);
+}
+
 TEST(BuildReport, SuccessIsMeasuredAgainstTheReferenceValue) {
   const Report report = BuildReport(Folder());
   // p1 has no best-known value: the reference is the best found, 1.0; within 0.1% means
