@@ -2,9 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <future>
+
 #include "commands.h"
 #include "figures.h"
 #include "flags.h"
+#include "report_page.h"
 #include "trajbench/harness/archive.h"
 #include "trajbench/harness/suite.h"
 #include "trajbench/results/suite_report.h"
@@ -13,7 +16,9 @@ namespace trajbench::cli {
 
 Command AddReportCommand(CLI::App& app, const Registries& registries) {
   auto* command = app.add_subcommand(
-      "report", "statistics of a result folder: tables, tests, convergence (Markdown, CSV, JSON)");
+      "report",
+      "statistics of a result folder: tables, tests, convergence (Markdown, CSV, JSON, an HTML "
+      "page)");
   auto dir = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto figures = std::make_shared<bool>(false);
@@ -46,7 +51,7 @@ Command AddReportCommand(CLI::App& app, const Registries& registries) {
   command->add_flag("--no-anytime", *no_anytime,
                     "skip the anytime analysis (ERT, ECDF), e.g. for a folder without traces");
   command->add_flag("--figures", *figures,
-                    "also the figures (matplotlib), the tasks' exports and report.html");
+                    "also the figures (matplotlib), the tasks' exports and figures.html");
   command->add_flag("--stl", *stl,
                     "with --figures: the 3D cell sets' boundaries as STL too (tens of MB)");
   return {command, [=, &registries] {
@@ -70,6 +75,10 @@ Command AddReportCommand(CLI::App& app, const Registries& registries) {
                              .string();
               }
             }
+            // The page's workspace views rebuild the trajectory tasks, the report reads the
+            // trials: independent work on the same unchanged folder, so side by side.
+            auto workspaces = std::async(std::launch::async,
+                                         [&] { return WorkspaceViews(folder, registries); });
             const Report report = BuildReport(folder, *options);
             // Loudly: a trial below a reference's LB means the task or the bound is wrong.
             for (const auto& problem : report.problems) {
@@ -86,6 +95,9 @@ Command AddReportCommand(CLI::App& app, const Registries& registries) {
               suite.marked = yours;
               fmt::print("\n{}", FormatSuiteMarkdown(suite));
               for (auto& path : WriteSuiteReportFiles(suite, target)) written.push_back(path);
+              written.push_back(WriteReportPage(report, &suite, workspaces.get(), yours, target));
+            } else {
+              written.push_back(WriteReportPage(report, nullptr, workspaces.get(), yours, target));
             }
             fmt::print("\nwrote");
             for (const auto& path : written) fmt::print(" {}", path.string());
