@@ -45,6 +45,7 @@ find_package(NLopt 2.7 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math distributions
 find_package(Pagmo 2.18 REQUIRED)  # the pagmo2 peers (algorithms/src/pagmo_*.cc)
+find_package(ompl 1.5 REQUIRED)  # the sampling-based planners (algorithms/src/ompl/)
 find_package(ZLIB REQUIRED)  # gzip'd trials.jsonl of the archive (results/src/trial_record.cc)
 # `mpirun -np N trajbench run` (harness/src/mpi_runner.cc, the library trajbench::mpi). On when
 # an MPI is found (Debian: libopenmpi-dev); OFF builds without any MPI header or library.

@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libboost-math-dev  # Boost.Math distributions for results/statistics.cc
   libpagmo-dev  # pagmo2's algorithms as registry entries (algorithms/src/pagmo_*.cc)
+  libompl-dev  # OMPL 1.5's sampling-based planners as registry entries (algorithms/src/ompl/)
   valgrind jq  # the instruction-count gate (scripts/instruction_gate.sh)
   ccache  # a compiler cache that rebuilds of other checkouts share (CMake uses it when found)
   python3-scipy python3-matplotlib  # statistics references and figures, for /usr/bin/python3

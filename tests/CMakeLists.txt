@@ -29,6 +29,7 @@ add_executable(trajbench_tests
   algorithms/ga_test.cc
   algorithms/gwo_test.cc
   algorithms/nlopt_baselines_test.cc
+  algorithms/ompl_planners_test.cc
   algorithms/pagmo_peers_test.cc
   algorithms/population_test.cc
   algorithms/pso_test.cc

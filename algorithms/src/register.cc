@@ -3,6 +3,7 @@
 #include "trajbench/algorithms/ga.h"
 #include "trajbench/algorithms/gwo.h"
 #include "trajbench/algorithms/nlopt_baselines.h"
+#include "trajbench/algorithms/ompl_planners.h"
 #include "trajbench/algorithms/pagmo_peers.h"
 #include "trajbench/algorithms/pso.h"
 #include "trajbench/algorithms/random_search.h"
@@ -30,6 +31,7 @@ void RegisterBuiltinAlgorithms(AlgorithmRegistry& registry) {
       MakeGreyWolf);
   RegisterNloptBaselines(registry);
   RegisterPagmoPeers(registry);
+  RegisterOmplPlanners(registry);
 }
 
 }  // namespace trajbench

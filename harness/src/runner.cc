@@ -22,6 +22,7 @@
 #include <thread>
 #include <tuple>
 
+#include "trajbench/algorithms/planning.h"
 #include "trajbench/algorithms/restart.h"
 #include "trajbench/algorithms/staged.h"
 #include "trajbench/core/error.h"
@@ -179,6 +180,7 @@ TrialRecord RunTrial(const ExperimentSpec& spec, const Problem& problem,
   record.result =
       algorithm->Run(problem, {.budget = spec.BudgetFor(p), .threads = threads, .stop = stop}, rng);
   record.restarts = RestartsOf(*algorithm);
+  record.path = PlannedPathOf(*algorithm);
   record.feasible =
       !record.result.best_point.empty() && problem.IsFeasible(record.result.best_point);
   return record;

@@ -216,6 +216,8 @@ GridTrajectoryProblem<Dim>::GridTrajectoryProblem(std::string name, CellGrid<Dim
                                  this->name(), free_vertices, Dim, free_vertices * Dim,
                                  dimension()));
   }
+  space_box_.lower.assign(this->bounds().lower.begin(), this->bounds().lower.begin() + Dim);
+  space_box_.upper.assign(this->bounds().upper.begin(), this->bounds().upper.begin() + Dim);
   for (int axis = 0; axis < Dim; ++axis) {
     int exponent = 0;
     const double mantissa = std::frexp(workspace_.resolution()[axis], &exponent);
@@ -469,6 +471,43 @@ TrajectoryReport GridTrajectoryProblem<Dim>::EvaluateDetailed(std::span<const do
   }
   report.penalised_cost += report.cost;
   return report;
+}
+
+namespace {
+
+template <int Dim>
+std::array<double, Dim> ToPoint(std::span<const double> q) {
+  std::array<double, Dim> point;
+  for (int axis = 0; axis < Dim; ++axis) point[axis] = q[static_cast<std::size_t>(axis)];
+  return point;
+}
+
+}  // namespace
+
+template <int Dim>
+bool GridTrajectoryProblem<Dim>::PointValid(std::span<const double> q) const {
+  const Point point = ToPoint<Dim>(q);
+  return SegmentInside(point, point);
+}
+
+template <int Dim>
+bool GridTrajectoryProblem<Dim>::SegmentValid(std::span<const double> from,
+                                              std::span<const double> to) const {
+  return SegmentInside(ToPoint<Dim>(from), ToPoint<Dim>(to));
+}
+
+template <int Dim>
+double GridTrajectoryProblem<Dim>::SegmentCost(std::span<const double> from,
+                                               std::span<const double> to) const {
+  const SegmentLengths<Dim> lengths = Lengths<Dim>(ToPoint<Dim>(from), ToPoint<Dim>(to));
+  return lengths.chebyshev + weights_.epsilon * lengths.euclidean;  // as Cost sums it, eq. (3)
+}
+
+template <int Dim>
+double GridTrajectoryProblem<Dim>::SegmentPenalty(std::span<const double> from,
+                                                  std::span<const double> to) const {
+  const SegmentLengths<Dim> lengths = Lengths<Dim>(ToPoint<Dim>(from), ToPoint<Dim>(to));
+  return weights_.p1 * lengths.euclidean + weights_.p2;  // as Cost adds it, eq. (6)
 }
 
 template <int Dim>

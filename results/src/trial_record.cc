@@ -66,6 +66,12 @@ nlohmann::json ToJson(const TrialRecord& record) {
   };
   // Only for a restarting run, so that other records read as they always did.
   if (record.restarts) json["restarts"] = *record.restarts;
+  // Only for a planner's trial, likewise.
+  if (record.path) {
+    json["path"] = {{"cost", JsonNumber(record.path->cost)},
+                    {"vertices", record.path->vertices},
+                    {"segment_checks", record.path->segment_checks}};
+  }
   return json;
 }
 
@@ -95,6 +101,18 @@ TrialRecord TrialRecordFromJson(const nlohmann::json& json) {
                                      JsonExcerpt(json["restarts"])));
       }
       record.restarts = *restarts;
+    }
+    if (json.contains("path")) {
+      const nlohmann::json& path = json["path"];
+      if (!path.is_object()) {
+        throw InputError(fmt::format("trial record field 'path' = {}: must be an object",
+                                     JsonExcerpt(path)));
+      }
+      PlannedPath planned;
+      planned.cost = NumberFromJson(Field(path, "cost"));
+      planned.vertices = IntegerField<int>(path, "vertices");
+      planned.segment_checks = IntegerField<std::int64_t>(path, "segment_checks");
+      record.path = planned;
     }
     const nlohmann::json& trace = Field(json, "trace");
     if (trace.is_array()) r.trace.reserve(trace.size());  // no spare capacity per record

@@ -31,6 +31,23 @@ Settings With(Settings settings, std::string check, std::string reason,
   return settings;
 }
 
+// A sampling-based planner plans on a trajectory task's planning view, which the suite's test
+// functions do not have (it refuses them before any trial): the checks that run on them are
+// made on delta2d for every planner in ompl_planners_test.cc (budget in segment checks, bounds,
+// repeatability whatever the thread count and trial order, the best point's value). Its
+// options' rules apply here as for any algorithm.
+Settings Planner() {
+  Settings settings;
+  settings.staged = false;  // a planner searches the task's whole vertex box
+  const std::string reason =
+      "a sampling-based planner needs a planning view, which the test functions lack: checked "
+      "on delta2d in ompl_planners_test.cc";
+  for (const std::string& check : conformance::CheckNames()) {
+    if (check != "RefusesOptionsOutOfRangeNamingThem") settings.skip[check] = reason;
+  }
+  return settings;
+}
+
 const std::map<std::string, Settings>& TuningTable() {
   const std::string nlopt_memory = "NLopt's own memory";
   static const std::map<std::string, Settings> table = {
@@ -73,6 +90,13 @@ const std::map<std::string, Settings>& TuningTable() {
        With(Pagmo(1), "SolvesTheSphere",
             "each annealing schedule restarts hot (Ts 10, full-range steps): ~1e-2")},
       {"pagmo-ihs", Pagmo()},
+      {"ompl-rrtstar", Planner()},
+      {"ompl-informed-rrtstar", Planner()},
+      {"ompl-bitstar", Planner()},
+      {"ompl-prmstar", Planner()},
+      {"ompl-lazyprmstar", Planner()},
+      {"ompl-fmtstar", Planner()},
+      {"ompl-rrtconnect", Planner()},
   };
   return table;
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <optional>
@@ -80,6 +81,13 @@ class Evaluator {
   // throws BudgetExhausted.
   void EvaluateBatch(const Eigen::Ref<const Eigen::MatrixXd>& population,
                      Eigen::Ref<Eigen::VectorXd> values);
+
+  // Counts `evaluations` of work done outside Evaluate against the budget, up to what is left:
+  // a sampling-based planner's motion checks, in units of the segment checks one evaluation
+  // makes, so that its trace and its evaluation count share the optimisers' axis.
+  void Charge(std::int64_t evaluations) {
+    if (evaluations > 0) used_ += std::min(evaluations, remaining());
+  }
 
   // Lowers the limit to at most `used() + evaluations` (staged refinement runs each stage on
   // part of the budget); ResetLimit() restores the full budget.

@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "trajbench/core/planning_view.h"
 #include "trajbench/core/problem.h"
 #include "trajbench/problems/cell_grid.h"
 #include "trajbench/problems/clearance.h"
@@ -81,9 +82,10 @@ class TrajectoryProblem : public Problem {
   virtual TrajectoryReport EvaluateDetailed(std::span<const double> x) const = 0;
 };
 
-// The cost on a grid of Dim dimensions (m = Dim).
+// The cost on a grid of Dim dimensions (m = Dim), and its planning view: the same segment
+// test and segment cost that Evaluate sums.
 template <int Dim>
-class GridTrajectoryProblem : public TrajectoryProblem {
+class GridTrajectoryProblem : public TrajectoryProblem, public PlanningView {
  public:
   using Point = std::array<double, Dim>;
 
@@ -111,6 +113,15 @@ class GridTrajectoryProblem : public TrajectoryProblem {
   const CostWeights& weights() const override { return weights_; }
   const std::string& unit() const override { return unit_; }
   std::vector<NamedGrid> Grids() const override;
+
+  // The planning view (core/planning_view.h).
+  const Bounds& space_box() const override { return space_box_; }
+  std::span<const double> start_point() const override { return start_vector_; }
+  std::span<const double> goal_point() const override { return end_vector_; }
+  bool PointValid(std::span<const double> q) const override;
+  bool SegmentValid(std::span<const double> from, std::span<const double> to) const override;
+  double SegmentCost(std::span<const double> from, std::span<const double> to) const override;
+  double SegmentPenalty(std::span<const double> from, std::span<const double> to) const override;
 
   const CellGrid<Dim>& workspace() const { return workspace_; }
   // Whether the cell set B of the segment (real coordinates) lies in the workspace; stops at
@@ -147,6 +158,7 @@ class GridTrajectoryProblem : public TrajectoryProblem {
   std::uint64_t memo_owner_;  // this task's mark in the threads' verdict memos, unique, > 0
   Point start_, end_;
   std::vector<double> start_vector_, end_vector_;
+  Bounds space_box_;  // the first vertex's part of the box
   int free_vertices_;
   CostWeights weights_;
   std::string unit_;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "trajbench/core/algorithm.h"
+#include "trajbench/core/planning_view.h"
 
 namespace trajbench {
 
@@ -29,6 +30,9 @@ struct TrialRecord {
   // How many times a restart wrapper (trajbench/algorithms/restart.h) started the algorithm
   // again within the trial; none when it ran unwrapped.
   std::optional<int> restarts;
+  // A sampling-based planner's path as found (the best point is its reduction to n free
+  // vertices); none for every other algorithm.
+  std::optional<PlannedPath> path;
 };
 
 nlohmann::json ToJson(const TrialRecord& record);
