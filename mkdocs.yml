@@ -27,6 +27,7 @@ nav:
       - Where does my algorithm stand?: where-it-stands.md
       - Reference optima: references.md
       - Algorithms: algorithms.md
+      - Sampling-based planners: planners.md
       - Adding an algorithm: adding-an-algorithm.md
       - Regression tracking: regression-tracking.md
       - Scale-out: scale-out.md
