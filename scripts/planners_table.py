@@ -5,7 +5,8 @@ report's rule) and, for a planner, the median of its path as found against the a
 bound, (F - LB) / LB, and the median wall time. UB and LB from each folder's manifest (the
 committed reference of the instance).
 
-usage: scripts/planners_table.py FOLDER [FOLDER ...]
+usage: scripts/planners_table.py [--spec SPEC] FOLDER [FOLDER ...]
+(--spec: rows in the order of that spec's algorithm labels)
 """
 import json
 import statistics
@@ -13,7 +14,7 @@ import sys
 from pathlib import Path
 
 
-def main(folders):
+def main(folders, labels=None):
     rows = {}
     order = []
     refs = {}  # the first folder's reference of each problem that has one
@@ -32,7 +33,12 @@ def main(folders):
             rows[key]["trials"].append(record)
     print("| problem | algorithm | trials | median gap | success | path as found vs LB | median s |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
-    for key in sorted(order, key=lambda k: (k[0], order.index(k))):
+    def rank(key):
+        if labels and key[1] in labels:
+            return (key[0], labels.index(key[1]))
+        return (key[0], len(labels or []) + order.index(key))
+
+    for key in sorted(order, key=rank):
         ref = rows[key]["ref"]
         trials = rows[key]["trials"]
         if not ref:
@@ -52,6 +58,12 @@ def main(folders):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) < 2:
+    args = sys.argv[1:]
+    labels = None
+    if args[:1] == ["--spec"] and len(args) >= 2:
+        spec = json.loads(Path(args[1]).read_text())
+        labels = [a.get("label", a["name"]) for a in spec["algorithms"]]
+        args = args[2:]
+    if not args:
         sys.exit(__doc__)
-    main(sys.argv[1:])
+    main(args, labels)
