@@ -88,7 +88,7 @@ Command AddReportCommand(CLI::App& app, const Registries& registries) {
               }
             }
             fmt::print("{}", FormatMarkdown(report));
-            auto written = WriteReportFiles(report, folder, target);
+            auto written = WriteReportFiles(report, target);
             // A suite's run (trajbench run --suite) also gets the view across its instances.
             if (!SuiteOfSpecName(folder.info.spec_name).empty()) {
               SuiteReport suite = BuildSuiteReport(report, folder);

@@ -68,7 +68,7 @@ Command AddReproduceCommand(CLI::App& app, const Registries& registries) {
             }
             const ResultFolder folder = LoadResultFolder(flags->output);
             const Report report = BuildReport(folder);
-            WriteReportFiles(report, folder, flags->output);
+            WriteReportFiles(report, flags->output);
             WriteReportPage(report, nullptr, WorkspaceViews(folder, registries), {}, flags->output);
             fmt::print("{}\n{}\n", FormatPaperComparison(folder), FormatTerminalTable(report));
             // Trial time summed per algorithm, in the spec's order.

@@ -501,7 +501,7 @@ PYBIND11_MODULE(_trajbench, m) {
           options.success.relative = tolerance;
           options.alpha = alpha;
           const Report report = BuildReport(folder, options);
-          WriteReportFiles(report, folder, out.empty() ? dir : out);
+          WriteReportFiles(report, out.empty() ? dir : out);
           return FormatMarkdown(report);
         });
   m.def("_batch_seconds",

@@ -608,7 +608,6 @@ std::string FormatConvergenceCsv(const ResultFolder& folder, int points) {
 }
 
 std::vector<std::filesystem::path> WriteReportFiles(const Report& report,
-                                                    const ResultFolder& folder,
                                                     const std::filesystem::path& dir) {
   std::error_code error;
   std::filesystem::create_directories(dir, error);

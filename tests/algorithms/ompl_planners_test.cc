@@ -175,7 +175,9 @@ TEST(OmplPlanners, KeepTheBudgetInSegmentChecksAndRepeatBitForBit) {
     }
     EXPECT_TRUE(problem->bounds().Contains(one.best_point));
     EXPECT_EQ(one.best_value, problem->Evaluate(one.best_point));
-    if (path->vertices > 0) EXPECT_GE(path->cost, reference->lb);
+    if (path->vertices > 0) {
+      EXPECT_GE(path->cost, reference->lb);
+    }
     // Another trial runs in another thread meanwhile: OMPL's process-wide seeding must not
     // reach this trial's draws.
     RunResult beside_other;

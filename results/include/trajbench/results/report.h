@@ -128,7 +128,6 @@ std::string FormatConvergenceCsv(const ResultFolder& folder, int points = 25);
 // Writes report.md, summary.csv, report.json and convergence.csv (from report.convergence)
 // into `dir`; returns their paths.
 std::vector<std::filesystem::path> WriteReportFiles(const Report& report,
-                                                    const ResultFolder& folder,
                                                     const std::filesystem::path& dir);
 
 }  // namespace trajbench
