@@ -9,6 +9,7 @@ trajbench_library(problems
 # editing a file in problems/references/ re-runs CMake.
 file(GLOB_RECURSE reference_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/references/*.json)
 list(SORT reference_files)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${reference_files})
 set(ENTRIES "")
 foreach(path ${reference_files})
   file(READ ${path} text)

@@ -755,8 +755,14 @@ void GeodesicBound(const Geometry& geometry, const Reference3dSettings& settings
   const Point start{problem.start()[0], problem.start()[1], problem.start()[2]};
   const Point end{problem.end()[0], problem.end()[1], problem.end()[2]};
   const double epsilon = geometry.epsilon();
-  const double chebyshev = ChebyshevPathBound(geometry.grid(), start, end,
-                                              settings.geodesic_subdivision, deadline, threads);
+  const double grid_cells = static_cast<double>(geometry.grid().size()[0]) *
+                            geometry.grid().size()[1] * geometry.grid().size()[2];
+  const int walk_subdivision =
+      settings.geodesic_subdivision > 0
+          ? settings.geodesic_subdivision
+          : std::clamp(static_cast<int>(std::cbrt(6.4e7 / std::max(1.0, grid_cells))), 2, 8);
+  const double chebyshev =
+      ChebyshevPathBound(geometry.grid(), start, end, walk_subdivision, deadline, threads);
   double straight = 0.0;
   for (int axis = 0; axis < 3; ++axis)
     straight += (end[axis] - start[axis]) * (end[axis] - start[axis]);
@@ -791,7 +797,7 @@ void GeodesicBound(const Geometry& geometry, const Reference3dSettings& settings
     bracket.lower_method = fmt::format(
         "any-path geodesic bound: L_inf king walk over 1/{} cells ({:.6f}) + {} x L_2 {} "
         "({:.6f})",
-        settings.geodesic_subdivision, chebyshev, epsilon,
+        walk_subdivision, chebyshev, epsilon,
         best_hop > 0.0
             ? fmt::format("hop layers over 1/{} cells{}, hop {:.4g}", best_subdivision,
                           prune ? fmt::format(" of the {} that a path under the UB can reach",
@@ -936,7 +942,7 @@ ReferenceBracket SolveReference3d(const GridTrajectoryProblem<3>& problem,
   report();
 
   // Lower bound, first: the geodesic bound of geodesic3d.h (any number of segments).
-  if (settings.geodesic_subdivision > 0)
+  if (settings.geodesic_subdivision != 0)
     GeodesicBound(geometry, settings, deadline, threads, bracket, report);
   const auto met = [&] {
     return (std::isinf(bracket.lower_bound) && bracket.lower_bound > 0) ||

@@ -19,7 +19,9 @@ struct Reference3dSettings {
   int max_rounds = 0;         // branch-and-bound rounds at most (0: until the time limit)
   // The geodesic bound (geodesic3d.h): sub-cells per cell side of its Chebyshev walk (0: no
   // geodesic bound), and the number of hop lengths its Euclidean part tries.
-  int geodesic_subdivision = 2;
+  // -1: as fine as keeps the walk's bit set near 6.4e7 sub-cells, 2 at least (delta3d's 180^3
+  // grid: 2, maze3d's 100^3: 4), where a walk loses up to one sub-cell side.
+  int geodesic_subdivision = -1;
   int euclidean_hops = 24;
   // The Euclidean part sweeps `euclidean_hops` hop lengths over coarse layers, then climbs
   // from the best of them over fine layers of `euclidean_subdivision` sub-cells per cell side
