@@ -814,13 +814,11 @@ void GeodesicBound(const Geometry& geometry, const Reference3dSettings& settings
   // (longer hops cut the corners of a path that bends within one, shorter ones lose a
   // sub-cell's reach per hop over more hops).
   const int hops = std::max(1, settings.euclidean_hops);
-  std::vector<std::pair<double, double>> swept;  // (bound, hop)
   for (int k = 0; k < hops && Clock::now() < deadline; ++k) {
     const double hop =
         straight / 2.5 * std::pow(0.5, hops == 1 ? 0.0 : static_cast<double>(k) / (hops - 1));
     const double value =
         EuclideanPathBound(layer_grid, start, end, hop, coarse, deadline, threads);
-    swept.emplace_back(value, hop);
     if (value > euclidean) euclidean = value, best_hop = hop, best_subdivision = coarse;
     offer();
     report();
