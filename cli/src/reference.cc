@@ -141,7 +141,7 @@ void SolveCommand(const ReferenceArguments& args, const Registries& registries) 
 
 Command AddReferenceCommand(CLI::App& app, const Registries& registries) {
   const auto declare = [](CLI::App* command, ReferenceArguments& args) {
-    command->add_option("--time-limit", args.time_limit, "wall-clock limit, s")
+    command->add_option("--time-limit", args.time_limit, "CPU-time limit, s (the solver's threads together; on one thread its CPU seconds)")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
     command->add_option("--threads", args.threads, "threads of the lower bound's DP")

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -323,7 +324,7 @@ class EuclideanLayers {
   std::size_t cells_ = 0;
   std::vector<std::uint8_t> present_;
   std::vector<std::int32_t> field_;  // squared distances; kFar32: none (sides < 2^15 sub-cells)
-  SubCellBits bits_;  // the same present cells, as bit sets for the king walk
+  SubCellBits bits_;                 // the same present cells, as bit sets for the king walk
   std::vector<std::uint64_t> frontier_, ball_, next_, scratch_;
 };
 
@@ -486,7 +487,7 @@ CellGrid<3> EllipsoidCells(const CellGrid<3>& grid, const std::array<double, 3>&
     focal += axis_unit[axis] * axis_unit[axis];
   }
   focal = std::sqrt(focal);
-  const double a = 0.5 * length;                                    // semi-major axis
+  const double a = 0.5 * length;                                            // semi-major axis
   const double b = std::sqrt(std::max(0.0, a * a - 0.25 * focal * focal));  // semi-minor
   double half_diagonal = 0.0;
   Cell<3> lo{}, hi{};
@@ -495,7 +496,8 @@ CellGrid<3> EllipsoidCells(const CellGrid<3>& grid, const std::array<double, 3>&
     const double extent = std::sqrt(a * a * u * u + b * b * (1.0 - u * u));
     const double r = grid.resolution()[axis];
     half_diagonal += 0.25 * r * r;
-    lo[axis] = std::max(0, static_cast<int>(std::floor(grid.ToGrid(axis, middle[axis] - extent))) - 1);
+    lo[axis] =
+        std::max(0, static_cast<int>(std::floor(grid.ToGrid(axis, middle[axis] - extent))) - 1);
     hi[axis] = std::min(grid.size()[axis] - 1,
                         static_cast<int>(std::floor(grid.ToGrid(axis, middle[axis] + extent))) + 1);
   }
@@ -522,6 +524,113 @@ CellGrid<3> EllipsoidCells(const CellGrid<3>& grid, const std::array<double, 3>&
         if (std::sqrt(to_start) + std::sqrt(to_end) - 2.0 * half_diagonal <= length)
           cropped.Set(Cell<3>{i, j, k});
       }
+  return cropped;
+}
+
+namespace {
+
+constexpr std::int32_t kUnreached = std::numeric_limits<std::int32_t>::max();
+
+// depth[g] = the least breadth-first king distance over present sub-cells, from the sub-cells
+// holding `from`, of a sub-cell of grid cell g, for the depths up to `most` (kUnreached
+// beyond); false when the deadline cut the walk.
+bool CellDepths(const SubCellBits& cells, const CellGrid<3>& grid, const Point& from,
+                int subdivision, int most, GeodesicClock::time_point deadline, int threads,
+                std::vector<std::int32_t>& depth) {
+  const std::array<int, 3>& n = cells.n();
+  depth.assign(static_cast<std::size_t>(grid.size()[0]) * grid.size()[1] * grid.size()[2],
+               kUnreached);
+  std::vector<std::uint64_t> visited(cells.size(), 0), frontier(cells.size(), 0),
+      next(cells.size(), 0), scratch(cells.size(), 0);
+  for (const auto& c : CellsHolding(from, n)) {
+    if (!cells.Present(c)) continue;
+    frontier[cells.Word(c)] |= SubCellBits::Bit(c);
+    visited[cells.Word(c)] |= SubCellBits::Bit(c);
+  }
+  const auto record = [&](int d) {
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j) {
+        const std::size_t row = cells.Row(j, k);
+        for (std::size_t w = 0; w < cells.words(); ++w) {
+          for (std::uint64_t bits = frontier[row + w]; bits != 0; bits &= bits - 1) {
+            const int i = static_cast<int>(w * 64) + std::countr_zero(bits);
+            const std::size_t g = (static_cast<std::size_t>(k / subdivision) * grid.size()[1] +
+                                   static_cast<std::size_t>(j / subdivision)) *
+                                      grid.size()[0] +
+                                  static_cast<std::size_t>(i / subdivision);
+            depth[g] = std::min(depth[g], d);
+          }
+        }
+      }
+  };
+  record(0);
+  for (int d = 1; d <= most; ++d) {
+    if (GeodesicClock::now() > deadline) return false;
+    if (!KingStep(cells, frontier, visited, scratch, next, threads)) break;
+    frontier.swap(next);
+    for (std::size_t w = 0; w < visited.size(); ++w) visited[w] |= frontier[w];
+    record(d);
+  }
+  return true;
+}
+
+}  // namespace
+
+CellGrid<3> ChebyshevCorridor(const CellGrid<3>& grid, const std::array<double, 3>& start,
+                              const std::array<double, 3>& end, double length, int subdivision,
+                              GeodesicClock::time_point deadline, int threads) {
+  subdivision = std::max(1, subdivision);
+  if (!std::isfinite(length)) return grid;
+  const SubCellBits cells(grid, subdivision);
+  Point u_start, u_end;
+  double h = kInf;
+  for (int axis = 0; axis < 3; ++axis) {
+    u_start[axis] = grid.ToGrid(axis, start[axis]) * subdivision;
+    u_end[axis] = grid.ToGrid(axis, end[axis]) * subdivision;
+    h = std::min(h, grid.resolution()[axis] / subdivision);
+  }
+  // A point p at L_inf-arclength L from the start: cut there every h, the walk's argument puts
+  // the last cut point in a sub-cell of depth <= floor(L / h), p in a king neighbour of it, and
+  // any other sub-cell holding p shares p with that one: depth <= L / h + 2 for every sub-cell
+  // holding p, and the same from the end. So every cell holding a point of the path has a
+  // sub-cell of start depth Ds and one of end depth De with Ds + De <= length / h + 4.
+  const double limit = length / h + 4.0 + 1e-9;
+  const int most = static_cast<int>(std::min(limit, 1e9));
+  std::vector<std::int32_t> from_start, from_end;
+  if (!CellDepths(cells, grid, u_start, subdivision, most, deadline, threads, from_start) ||
+      !CellDepths(cells, grid, u_end, subdivision, most, deadline, threads, from_end))
+    return grid;
+  Cell<3> lo = grid.size(), hi{-1, -1, -1};
+  const auto kept = [&](int i, int j, int k) {
+    const std::size_t g =
+        (static_cast<std::size_t>(k) * grid.size()[1] + static_cast<std::size_t>(j)) *
+            grid.size()[0] +
+        static_cast<std::size_t>(i);
+    return from_start[g] != kUnreached && from_end[g] != kUnreached &&
+           static_cast<double>(from_start[g]) + from_end[g] <= limit;
+  };
+  for (int k = 0; k < grid.size()[2]; ++k)
+    for (int j = 0; j < grid.size()[1]; ++j)
+      for (int i = 0; i < grid.size()[0]; ++i)
+        if (kept(i, j, k)) {
+          const Cell<3> c{i, j, k};
+          for (int axis = 0; axis < 3; ++axis) {
+            lo[axis] = std::min(lo[axis], c[axis]);
+            hi[axis] = std::max(hi[axis], c[axis]);
+          }
+        }
+  Cell<3> size{};
+  Point offset;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (hi[axis] < lo[axis]) lo[axis] = hi[axis] = 0;  // nothing kept: an empty grid
+    size[axis] = hi[axis] - lo[axis] + 1;
+    offset[axis] = grid.offset()[axis] - lo[axis] * grid.resolution()[axis];
+  }
+  CellGrid<3> cropped(size, offset, grid.resolution());
+  for (int k = 0; k < size[2]; ++k)
+    for (int j = 0; j < size[1]; ++j)
+      for (int i = 0; i < size[0]; ++i)
+        if (kept(lo[0] + i, lo[1] + j, lo[2] + k)) cropped.Set(Cell<3>{i, j, k});
   return cropped;
 }
 

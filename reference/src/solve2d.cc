@@ -14,6 +14,7 @@
 
 #include "trajbench/core/rng.h"
 #include "trajbench/problems/detail/segment_cells.h"
+#include "trajbench/reference/clock.h"
 
 namespace trajbench {
 namespace {
@@ -23,15 +24,13 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 class Clock {
  public:
-  explicit Clock(double limit) : limit_(limit), start_(std::chrono::steady_clock::now()) {}
-  double Seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
+  explicit Clock(double limit) : limit_(limit), start_(CpuClock::now()) {}
+  double Seconds() const { return std::chrono::duration<double>(CpuClock::now() - start_).count(); }
   bool Expired() const { return Seconds() > limit_; }
 
  private:
   double limit_;
-  std::chrono::steady_clock::time_point start_;
+  CpuClock::time_point start_;  // the time limit is CPU time (clock.h)
 };
 
 // The workspace in grid coordinates, with what both bounds need.

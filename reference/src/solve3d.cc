@@ -34,7 +34,7 @@ constexpr int kDeepestLevel = 6;
 constexpr int kPolishedPaths = 8;
 constexpr int kKicks = 40;
 
-using Clock = std::chrono::steady_clock;
+using Clock = CpuClock;  // the time limit is CPU time (clock.h)
 
 // Eq. (3)'s norm of a real-coordinate difference.
 double Norm(const Point& d, double epsilon) {
@@ -757,37 +757,58 @@ void GeodesicBound(const Geometry& geometry, const Reference3dSettings& settings
   const double epsilon = geometry.epsilon();
   const double grid_cells = static_cast<double>(geometry.grid().size()[0]) *
                             geometry.grid().size()[1] * geometry.grid().size()[2];
-  const int walk_subdivision =
+  int walk_subdivision =
       settings.geodesic_subdivision > 0
           ? settings.geodesic_subdivision
           : std::clamp(static_cast<int>(std::cbrt(6.4e7 / std::max(1.0, grid_cells))), 2, 8);
-  const double chebyshev =
+  double chebyshev =
       ChebyshevPathBound(geometry.grid(), start, end, walk_subdivision, deadline, threads);
   double straight = 0.0;
   for (int axis = 0; axis < 3; ++axis)
     straight += (end[axis] - start[axis]) * (end[axis] - start[axis]);
   straight = std::sqrt(straight);
-  // The Euclidean layers need only the cells a trajectory better than the UB can pass: its
-  // L_2-length is at most (UB - L_inf bound) / epsilon (its L_inf-length is at least the walk's
-  // bound), so it lies in that ellipsoid round the start and the end.
-  const bool prune = std::isfinite(bracket.upper_bound) && epsilon > 0.0 && std::isfinite(chebyshev);
-  const CellGrid<3> layer_grid =
-      prune ? EllipsoidCells(geometry.grid(), start, end,
-                             (bracket.upper_bound - chebyshev) / epsilon * (1.0 + 1e-9))
-            : geometry.grid();
-  const std::int64_t layer_cells = layer_grid.Count();
+  // Both bounds need only the cells a trajectory better than the UB can pass: its L_2-length
+  // is at most (UB - L_inf bound) / epsilon (its L_inf-length is at least the walk's bound),
+  // so it lies in that ellipsoid round the start and the end. A trajectory outside costs more
+  // than the UB, which the optimum does not.
+  const bool prune =
+      std::isfinite(bracket.upper_bound) && epsilon > 0.0 && std::isfinite(chebyshev);
+  const auto ellipsoid = [&] {
+    return EllipsoidCells(geometry.grid(), start, end,
+                          (bracket.upper_bound - chebyshev) / epsilon * (1.0 + 1e-9));
+  };
+  CellGrid<3> layer_grid = prune ? ellipsoid() : geometry.grid();
+  const auto box_cells = [&] {
+    return static_cast<double>(layer_grid.size()[0]) * layer_grid.size()[1] * layer_grid.size()[2];
+  };
+  const auto subdivision_for = [&](double budget, int most) {
+    return std::clamp(static_cast<int>(std::cbrt(budget / std::max(1.0, box_cells()))), 1, most);
+  };
+  // The walk again over the ellipsoid's cells, finer (a walk loses up to a sub-cell side):
+  // sub-cells near 4e8 bits; then the ellipsoid of the higher bound, which is smaller.
+  bool walk_cropped = false;
+  if (prune && settings.geodesic_subdivision < 0) {
+    const int fine_walk = subdivision_for(4e8, 8);
+    if (fine_walk > walk_subdivision) {
+      const double value = ChebyshevPathBound(layer_grid, start, end, fine_walk, deadline, threads);
+      if (value > chebyshev) {
+        chebyshev = value, walk_subdivision = fine_walk, walk_cropped = true;
+        layer_grid = ellipsoid();
+      }
+    }
+  }
+  std::int64_t layer_cells = layer_grid.Count();
+  bool in_corridor = false;
+  const std::string walk_cells = walk_cropped
+                                     ? fmt::format("1/{} cells of the ellipsoid", walk_subdivision)
+                                     : fmt::format("1/{} cells", walk_subdivision);
   // Sub-cells for the Euclidean layers: a coarse sweep of hop lengths over layers near 3e7
   // sub-cells, then its best hops again over layers near 4e8, which lose less per hop (a hop
   // reaches up to a sub-cell diagonal further than its length). The tests' small grids: at
   // most 4 and 6 per side.
-  const double cells = static_cast<double>(layer_grid.size()[0]) * layer_grid.size()[1] *
-                       layer_grid.size()[2];
-  const auto subdivision_for = [&](double budget, int most) {
-    return std::clamp(static_cast<int>(std::cbrt(budget / std::max(1.0, cells))), 1, most);
-  };
   const int coarse = subdivision_for(3e7, 4);
-  const int fine = settings.euclidean_subdivision > 0 ? settings.euclidean_subdivision
-                                                      : subdivision_for(4e8, 6);
+  int fine =
+      settings.euclidean_subdivision > 0 ? settings.euclidean_subdivision : subdivision_for(4e8, 6);
   double euclidean = straight, best_hop = 0.0;
   int best_subdivision = coarse;
   const auto offer = [&] {
@@ -795,15 +816,16 @@ void GeodesicBound(const Geometry& geometry, const Reference3dSettings& settings
     if (!(value > bracket.lower_bound)) return;
     bracket.lower_bound = value;
     bracket.lower_method = fmt::format(
-        "any-path geodesic bound: L_inf king walk over 1/{} cells ({:.6f}) + {} x L_2 {} "
-        "({:.6f})",
-        walk_subdivision, chebyshev, epsilon,
+        "any-path geodesic bound: L_inf king walk over {} ({:.6f}) + {} x L_2 {} ({:.6f})",
+        walk_cells, chebyshev, epsilon,
         best_hop > 0.0
-            ? fmt::format("hop layers over 1/{} cells{}, hop {:.4g}", best_subdivision,
-                          prune ? fmt::format(" of the {} that a path under the UB can reach",
-                                              layer_cells)
-                                : std::string(),
-                          best_hop)
+            ? fmt::format(
+                  "hop layers over 1/{} cells{}, hop {:.4g}", best_subdivision,
+                  prune
+                      ? fmt::format(" of the {} that a path under the UB can reach{}", layer_cells,
+                                    in_corridor ? " (L_2 ellipsoid and L_inf corridor)" : "")
+                      : std::string(),
+                  best_hop)
             : "straight line",
         euclidean);
   };
@@ -817,14 +839,31 @@ void GeodesicBound(const Geometry& geometry, const Reference3dSettings& settings
   for (int k = 0; k < hops && Clock::now() < deadline; ++k) {
     const double hop =
         straight / 2.5 * std::pow(0.5, hops == 1 ? 0.0 : static_cast<double>(k) / (hops - 1));
-    const double value =
-        EuclideanPathBound(layer_grid, start, end, hop, coarse, deadline, threads);
+    const double value = EuclideanPathBound(layer_grid, start, end, hop, coarse, deadline, threads);
     if (value > euclidean) euclidean = value, best_hop = hop, best_subdivision = coarse;
     offer();
     report();
     if (std::isinf(euclidean)) return;
   }
   if (fine <= coarse || best_hop == 0.0) return;
+  // A trajectory under the UB is also at most UB - epsilon * (the L_2 bound) long in L_inf, only
+  // a little above the walk's bound: it stays near the L_inf-shortest paths, a corridor that the
+  // walks from both ends find (ChebyshevCorridor). The fine layers cover only that corridor.
+  if (prune && settings.corridor) {
+    const CellGrid<3> corridor = ChebyshevCorridor(
+        layer_grid, start, end, (bracket.upper_bound - epsilon * euclidean) * (1.0 + 1e-9),
+        walk_subdivision, deadline, threads);
+    if (settings.debug)
+      settings.debug(fmt::format("L_inf corridor: {} of the ellipsoid's {} cells, box {}x{}x{}\n",
+                                 corridor.Count(), layer_cells, corridor.size()[0],
+                                 corridor.size()[1], corridor.size()[2]));
+    if (corridor.Count() < layer_cells) {
+      layer_grid = corridor;
+      layer_cells = layer_grid.Count();
+      in_corridor = true;
+      if (settings.euclidean_subdivision <= 0) fine = subdivision_for(4e8, 6);
+    }
+  }
   // The fine layers, from the coarse sweep's best hop upwards: with the number of hops fixed,
   // the bound grows with the hop length until one hop fewer reaches the end, where it drops;
   // so climb in steps of 1.5 % while it grows, then halve the step past the drop.
@@ -919,7 +958,8 @@ ReferenceBracket SolveReference3d(const GridTrajectoryProblem<3>& problem,
   }
   const std::size_t known = starts.size();
   const std::string polish_method = dp_method + ", pattern search polish";
-  for (const auto& path : paths) starts.push_back({VertexVector(path), spacing * scale, polish_method});
+  for (const auto& path : paths)
+    starts.push_back({VertexVector(path), spacing * scale, polish_method});
   std::size_t polished = 0;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (std::size_t p = 0; p < starts.size(); ++p) {
@@ -933,9 +973,9 @@ ReferenceBracket SolveReference3d(const GridTrajectoryProblem<3>& problem,
     }
   }
   if (bracket.upper_method == polish_method) {
-    bracket.upper_method = fmt::format("{}, the best of {} pattern-search polishes (of {} paths)",
-                                       dp_method, polished - std::min(polished, known),
-                                       starts.size() - known);
+    bracket.upper_method =
+        fmt::format("{}, the best of {} pattern-search polishes (of {} paths)", dp_method,
+                    polished - std::min(polished, known), starts.size() - known);
   }
   report();
 

@@ -3,7 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cmath>
 #include <limits>
+#include <thread>
+
+#include "trajbench/reference/clock.h"
 
 namespace trajbench {
 namespace {
@@ -18,6 +23,20 @@ TEST(ReferenceBracket, RelativeGapIsUpperMinusLowerOverUpper) {
   EXPECT_DOUBLE_EQ(b.relative_gap(), 0.1);
   b.lower_bound = 100.0;
   EXPECT_EQ(b.relative_gap(), 0.0);
+}
+
+// The solvers' time limits are CPU time: work advances the clock, sleeping does not.
+TEST(CpuClock, CountsWorkNotWaiting) {
+  const auto seconds = [](CpuClock::duration d) { return std::chrono::duration<double>(d).count(); };
+  const CpuClock::time_point before_sleep = CpuClock::now();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const double slept = seconds(CpuClock::now() - before_sleep);
+  EXPECT_GE(slept, 0.0);
+  EXPECT_LT(slept, 0.15);
+  const CpuClock::time_point before_work = CpuClock::now();
+  volatile double sink = 0.0;
+  while (seconds(CpuClock::now() - before_work) < 0.05) sink = sink + std::sqrt(sink + 1.0);
+  EXPECT_GE(seconds(CpuClock::now() - before_work), 0.05);
 }
 
 }  // namespace

@@ -324,6 +324,73 @@ TEST(GeodesicBound, RandomFeasiblePolylinesAreNotShorter) {
   EXPECT_GE(feasible, 2000);
 }
 
+// Every cell that holds a point of a feasible polyline at most `length` long in L_inf is in
+// the corridor, and the corridor is a real crop. The L_inf geodesics pass the block's side
+// edges, (1.5, 5, 3) -> (3, 2, 3) -> (7, 2, 3) -> (8.5, 5, 3) or the same at y = 8, 3 + 4 + 3
+// = 10 (an infimum); the polylines are drawn near them.
+TEST(GeodesicBound, TheCorridorHoldsEveryShortFeasiblePolyline) {
+  const auto task = MakeTask(BoxedGrid(10, {{3, 7, 2, 8, 0, 7}}), {1.5, 5.0, 3.0}, {8.5, 5.0, 3.0});
+  const Point start{1.5, 5.0, 3.0}, end{8.5, 5.0, 3.0};
+  const CellGrid<3>& grid = task->workspace();
+  const double length = 10.8;
+  for (int sub : {2, 3, 4}) {
+    const CellGrid<3> corridor = ChebyshevCorridor(grid, start, end, length, sub, Never());
+    EXPECT_LT(corridor.Count(), grid.Count()) << "subdivision " << sub;
+    // Over the top of the block a path is at least 6.5 + 6.5 = 13 long: not in the corridor
+    // once its slack (four sub-cell sides, and a cell's spread of depths) is small enough.
+    Cell<3> top;
+    bool in_box = true;
+    for (int axis = 0; axis < 3; ++axis) {
+      top[axis] = static_cast<int>(std::floor(corridor.ToGrid(axis, axis == 2 ? 9.5 : 5.5)));
+      in_box = in_box && top[axis] >= 0 && top[axis] < corridor.size()[axis];
+    }
+    if (sub == 4) EXPECT_FALSE(in_box && corridor.Contains(top));
+    Rng rng(5);
+    int short_paths = 0;
+    for (int trial = 0; trial < 20000 && short_paths < 300; ++trial) {
+      const double side = rng.UniformInt(2) == 0 ? -1.0 : 1.0;  // past y = 2 or y = 8
+      const double y = side < 0 ? 2.0 : 8.0;
+      const auto near = [&](double x, double z) {
+        return Point{x + rng.Uniform(-0.8, 0.8), y + side * rng.Uniform(0.0, 0.8),
+                     z + rng.Uniform(-0.8, 0.8)};
+      };
+      const std::vector<Point> path = {start, near(3.0, 3.0), near(7.0, 3.0), end};
+      bool inside = true;
+      double m = 0.0;
+      for (std::size_t i = 0; i + 1 < path.size() && inside; ++i) {
+        inside = task->SegmentInside(path[i], path[i + 1]);
+        double seg = 0.0;
+        for (int axis = 0; axis < 3; ++axis)
+          seg = std::max(seg, std::abs(path[i + 1][axis] - path[i][axis]));
+        m += seg;
+      }
+      if (!inside || m > length) continue;
+      ++short_paths;
+      for (std::size_t i = 0; i + 1 < path.size(); ++i)
+        for (int t = 0; t <= 64; ++t) {
+          Point p, u;
+          for (int axis = 0; axis < 3; ++axis) {
+            p[axis] = path[i][axis] + (path[i + 1][axis] - path[i][axis]) * t / 64.0;
+            u[axis] = corridor.ToGrid(axis, p[axis]);
+          }
+          // Strictly inside the corridor's box (a cell outside it is not kept), and every
+          // cell holding the point kept.
+          for (int axis = 0; axis < 3; ++axis)
+            ASSERT_TRUE(u[axis] > 0.0 && u[axis] < corridor.size()[axis])
+                << "subdivision " << sub << ", trial " << trial;
+          for (const auto& c : Holding(u, std::numeric_limits<int>::max())) {
+            ASSERT_TRUE(corridor.Contains(Cell<3>{c[0], c[1], c[2]}))
+                << "subdivision " << sub << ", trial " << trial << ", point (" << p[0] << ", "
+                << p[1] << ", " << p[2] << ")";
+          }
+        }
+    }
+    EXPECT_GE(short_paths, 300) << "subdivision " << sub;
+  }
+  // No length limit: the grid itself.
+  EXPECT_EQ(ChebyshevCorridor(grid, start, end, kInf, 2, Never()).Count(), grid.Count());
+}
+
 TEST(GeodesicBound, FreeSpaceGivesTheStraightLineWithinASubCell) {
   const CellGrid<3> grid = BoxedGrid(9, {});
   const Point start{0.7, 1.2, 4.0}, end{8.1, 5.5, 2.25};

@@ -22,7 +22,7 @@ struct ReferenceBracket {
   bool certified = false;    // the LB's argument ran to completion (not cut by a time limit)
   std::string upper_method;  // how x was found, one line
   std::string lower_method;  // how the LB was proven, one line
-  double seconds = 0.0;      // wall time of the solve
+  double seconds = 0.0;      // CPU time of the solve (clock.h), its threads together
 
   // (UB - LB) / UB; 0 when both are equal, +inf when no UB is known.
   double relative_gap() const;
@@ -35,7 +35,7 @@ struct ReferenceStart {
 };
 
 struct ReferenceOptions {
-  double time_limit_seconds = 600.0;  // wall clock; past it the bounds so far, not certified
+  double time_limit_seconds = 600.0;  // CPU time (clock.h); past it the bounds so far, not certified
   int threads = 2;                    // OpenMP threads the solver may use
   // Called now and then with the bounds so far (for a progress line); may be empty.
   std::function<void(const ReferenceBracket&)> progress;

@@ -1,9 +1,9 @@
 #pragma once
 
 #include <array>
-#include <chrono>
 
 #include "trajbench/problems/cell_grid.h"
+#include "trajbench/reference/clock.h"
 
 namespace trajbench {
 
@@ -18,7 +18,7 @@ namespace trajbench {
 // deadline cuts it. The proofs are written out in docs/references.md ("3D: the geodesic bound").
 //
 // threads: OpenMP threads for the passes over the grid (the result does not depend on it).
-using GeodesicClock = std::chrono::steady_clock;
+using GeodesicClock = CpuClock;  // deadlines in CPU time (clock.h)
 
 double ChebyshevPathBound(const CellGrid<3>& grid, const std::array<double, 3>& start,
                           const std::array<double, 3>& end, int subdivision,
@@ -35,5 +35,14 @@ double EuclideanPathBound(const CellGrid<3>& grid, const std::array<double, 3>& 
 // centre is further outside than its diagonal allows.
 CellGrid<3> EllipsoidCells(const CellGrid<3>& grid, const std::array<double, 3>& start,
                            const std::array<double, 3>& end, double length);
+
+// The cells of `grid` that can hold a point of a path from `start` to `end` of L_inf-length at
+// most `length`, in a grid cropped to their bounding box: a point p of such a path has
+// d_inf(start, p) + d_inf(p, end) <= length, and two king walks over sub-cells (from the start
+// and from the end, as in ChebyshevPathBound) bound both distances from below for every cell
+// holding p. `grid` itself when the deadline cuts the walks.
+CellGrid<3> ChebyshevCorridor(const CellGrid<3>& grid, const std::array<double, 3>& start,
+                              const std::array<double, 3>& end, double length, int subdivision,
+                              GeodesicClock::time_point deadline, int threads = 1);
 
 }  // namespace trajbench

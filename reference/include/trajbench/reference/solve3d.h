@@ -30,6 +30,9 @@ struct Reference3dSettings {
   // memory (7 bytes a sub-cell) and time grow with the cube.
   int euclidean_fine_hops = 6;
   int euclidean_subdivision = 0;
+  // After the coarse sweep, the layers again over the L_inf corridor of a trajectory under the
+  // UB (geodesic3d.h's ChebyshevCorridor), then the fine climb there.
+  bool corridor = true;
   // Called once after the branch and bound, when it ran, with its last DP path (the boxes per
   // vertex, each hop's weight and the norm between the boxes' centres): what the LB is made
   // of. Empty: not called.
