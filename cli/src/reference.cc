@@ -105,6 +105,13 @@ void SolveCommand(const ReferenceArguments& args, const Registries& registries) 
   reference_options.threads = args.threads;
   if (!args.improve_from.empty())
     reference_options.starts = StartsFrom(args.improve_from, name, resolved, trajectory);
+  // The committed reference's UB trajectory starts the UB too: a recomputed reference is never
+  // worse than the one it replaces.
+  const std::optional<CommittedReference> committed = FindCommittedReference(name, resolved);
+  if (committed && !committed->x.empty()) {
+    reference_options.starts.push_back(
+        {committed->x, fmt::format("the UB trajectory of {}", committed->source)});
+  }
   if (!args.quiet) {
     reference_options.progress = [](const ReferenceBracket& b) {
       fmt::print(stderr, "\rreference: LB {} UB {} gap {:.3g} ({:.1f} s)   ", Bound(b.lower_bound),
