@@ -110,7 +110,9 @@ void SolveCommand(const ReferenceArguments& args, const Registries& registries) 
   const std::optional<CommittedReference> committed = FindCommittedReference(name, resolved);
   if (committed && !committed->x.empty()) {
     reference_options.starts.push_back(
-        {committed->x, fmt::format("the UB trajectory of {}", committed->source)});
+        {committed->x, committed->upper_method.empty()
+                           ? fmt::format("the UB trajectory of {}", committed->source)
+                           : committed->upper_method});
   }
   if (!args.quiet) {
     reference_options.progress = [](const ReferenceBracket& b) {

@@ -37,6 +37,11 @@ expect 2 "'sphere' is not a trajectory task" -- reference sphere --quiet
 expect 2 "unknown problem 'moon'" -- reference moon --quiet
 expect 2 "unknown option 'sed' for 'maze2d'" -- reference maze2d --set sed=3 --quiet
 expect 0 "maze2d: LB = 235.2557.*certified" -- reference maze2d --quiet -o "$scratch/maze2d.json"
+# A recomputed reference starts from the committed one's UB trajectory: cut at once, its UB is
+# the committed UB.
+committed_ub=$(/usr/bin/python3 -c 'import json, sys; print("%.6f" % json.load(open(sys.argv[1]))["ub"])' \
+  "$(dirname "$0")/../../problems/references/maze3d.json")
+expect 0 "maze3d: LB = .*, UB = $committed_ub, " -- reference maze3d --quiet --threads 1 --time-limit 0.05
 expect 2 "unknown algorithm 'sa'; valid algorithms: random" -- run -p sphere -a sa -o "$out"
 expect 2 "unknown problem 'moon'" -- run -p moon -a random -o "$out"
 expect 2 "random.batch = 0: must be in \[1, 1000000\]" -- run -p sphere -a random:batch=0 -o "$out"
