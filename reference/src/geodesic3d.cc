@@ -514,15 +514,31 @@ CellGrid<3> EllipsoidCells(const CellGrid<3>& grid, const std::array<double, 3>&
       for (int i = 0; i < size[0]; ++i) {
         const Cell<3> source{lo[0] + i, lo[1] + j, lo[2] + k};
         if (!grid.Contains(source)) continue;
+        Point centre;
         double to_start = 0.0, to_end = 0.0;
         for (int axis = 0; axis < 3; ++axis) {
-          const double c = grid.CellCentre(axis, source[axis]);
-          to_start += (c - start[axis]) * (c - start[axis]);
-          to_end += (c - end[axis]) * (c - end[axis]);
+          centre[axis] = grid.CellCentre(axis, source[axis]);
+          to_start += (centre[axis] - start[axis]) * (centre[axis] - start[axis]);
+          to_end += (centre[axis] - end[axis]) * (centre[axis] - end[axis]);
         }
-        // |p - start| + |p - end| changes by at most 2 |p - c| over the cell.
-        if (std::sqrt(to_start) + std::sqrt(to_end) - 2.0 * half_diagonal <= length)
-          cropped.Set(Cell<3>{i, j, k});
+        to_start = std::sqrt(to_start), to_end = std::sqrt(to_end);
+        // f(p) = |p - start| + |p - end| is convex, so over the cell f(p) >= f(c) + g (p - c)
+        // with g its gradient at the centre c: at least f(c) - sum_j |g_j| (half side j), which
+        // near the major axis (g small) is much closer to f's least value than f(c) minus the
+        // cell's diagonal (which bounds it too).
+        double least = to_start + to_end - 2.0 * half_diagonal;
+        if (to_start > 0.0 && to_end > 0.0) {
+          double slope = 0.0;
+          for (int axis = 0; axis < 3; ++axis) {
+            const double g =
+                (centre[axis] - start[axis]) / to_start + (centre[axis] - end[axis]) / to_end;
+            slope += std::abs(g) * 0.5 * grid.resolution()[axis];
+          }
+          least = std::max(least, to_start + to_end - slope);
+        } else {
+          least = -kInf;  // the cell holds the start or the end
+        }
+        if (least <= length) cropped.Set(Cell<3>{i, j, k});
       }
   return cropped;
 }

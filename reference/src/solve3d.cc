@@ -743,6 +743,71 @@ class BoxBranchAndBound {
   std::vector<Box> path_;  // the last complete round's DP path, start to end
 };
 
+// The trade-off between the two lengths. A trajectory under the UB has L_2-length l in
+// [euclidean, (UB - chebyshev) / epsilon]; cut that range into slices [a, b]: on a slice its
+// L_inf-length is at least W(b), the walk's bound over the ellipsoid of L_2-length b (which holds
+// every path that short), so F >= max(W(b), chebyshev) + epsilon a there, and LB = the least of
+// these over the slices (or the UB, if that is lower). The slice of the lowest bound is split in
+// two, a walk each, until the walks or the time run out. Raises bracket.lower_bound when higher.
+template <typename Report>
+void Tradeoff(const Geometry& geometry, const Reference3dSettings& settings, double chebyshev,
+              double euclidean, Clock::time_point deadline, int threads, ReferenceBracket& bracket,
+              const Report& report) {
+  const double epsilon = geometry.epsilon();
+  const double ub = bracket.upper_bound;
+  if (settings.tradeoff_walks <= 0 || !std::isfinite(ub) || !(epsilon > 0.0) ||
+      !std::isfinite(chebyshev) || !std::isfinite(euclidean))
+    return;
+  const auto& problem = geometry.problem();
+  const Point start{problem.start()[0], problem.start()[1], problem.start()[2]};
+  const Point end{problem.end()[0], problem.end()[1], problem.end()[2]};
+  const double top = (ub - chebyshev) / epsilon;
+  if (!(top > euclidean)) return;
+  // W(b): the walk over the ellipsoid of L_2-length b, at about 2e8 sub-cells.
+  const auto walk = [&](double b) {
+    const CellGrid<3> cells = EllipsoidCells(geometry.grid(), start, end, b * (1.0 + 1e-9));
+    const double box = static_cast<double>(cells.size()[0]) * cells.size()[1] * cells.size()[2];
+    const int subdivision = std::clamp(static_cast<int>(std::cbrt(2e8 / std::max(1.0, box))), 2, 8);
+    return std::max(chebyshev,
+                    ChebyshevPathBound(cells, start, end, subdivision, deadline, threads));
+  };
+  struct Slice {
+    double a, b, w;  // L_2-lengths [a, b], W(b)
+    double bound(double e) const { return w + e * a; }
+  };
+  std::vector<Slice> slices = {{euclidean, top, chebyshev}};
+  int walks = 0;
+  const auto lowest = [&] {
+    return std::min_element(slices.begin(), slices.end(), [&](const Slice& x, const Slice& y) {
+      return x.bound(epsilon) < y.bound(epsilon);
+    });
+  };
+  while (walks < settings.tradeoff_walks && Clock::now() < deadline) {
+    const auto it = lowest();
+    const Slice slice = *it;
+    if (slice.bound(epsilon) >= ub) break;
+    const double middle = 0.5 * (slice.a + slice.b);
+    const double w = walk(middle);
+    if (Clock::now() > deadline) break;  // a cut walk: its value is a bound all the same
+    if (settings.debug)
+      settings.debug(fmt::format(
+          "trade-off: L_inf walk {:.6f} over the ellipsoid of L_2-length {:.6f}\n", w, middle));
+    ++walks;
+    *it = {slice.a, middle, w};
+    slices.push_back({middle, slice.b, slice.w});
+    const double value = std::min(ub, lowest()->bound(epsilon)) * (1.0 - 1e-9);
+    if (value > bracket.lower_bound) {
+      bracket.lower_bound = value;
+      bracket.lower_method = fmt::format(
+          "any-path geodesic trade-off bound: over {} slices of the L_2-length in [{:.6f}, "
+          "{:.6f}], the "
+          "L_inf king walk over each slice's ellipsoid + {} x its shortest length",
+          slices.size(), euclidean, top, epsilon);
+    }
+    report();
+  }
+}
+
 // The geodesic bound of geodesic3d.h: LB = Chebyshev bound + epsilon * the best Euclidean
 // bound over a sweep of hop lengths (each hop gives a valid bound), times 1 - 1e-9 for the
 // rounding of the sums (a lower value is still a bound). Raises bracket.lower_bound when it
@@ -845,42 +910,45 @@ void GeodesicBound(const Geometry& geometry, const Reference3dSettings& settings
     report();
     if (std::isinf(euclidean)) return;
   }
-  if (fine <= coarse || best_hop == 0.0) return;
-  // A trajectory under the UB is also at most UB - epsilon * (the L_2 bound) long in L_inf, only
-  // a little above the walk's bound: it stays near the L_inf-shortest paths, a corridor that the
-  // walks from both ends find (ChebyshevCorridor). The fine layers cover only that corridor.
-  if (prune && settings.corridor) {
-    const CellGrid<3> corridor = ChebyshevCorridor(
-        layer_grid, start, end, (bracket.upper_bound - epsilon * euclidean) * (1.0 + 1e-9),
-        walk_subdivision, deadline, threads);
-    if (settings.debug)
-      settings.debug(fmt::format("L_inf corridor: {} of the ellipsoid's {} cells, box {}x{}x{}\n",
-                                 corridor.Count(), layer_cells, corridor.size()[0],
-                                 corridor.size()[1], corridor.size()[2]));
-    if (corridor.Count() < layer_cells) {
-      layer_grid = corridor;
-      layer_cells = layer_grid.Count();
-      in_corridor = true;
-      if (settings.euclidean_subdivision <= 0) fine = subdivision_for(4e8, 6);
+  if (fine > coarse && best_hop > 0.0) {
+    // A trajectory under the UB is also at most UB - epsilon * (the L_2 bound) long in L_inf, only
+    // a little above the walk's bound: it stays near the L_inf-shortest paths, a corridor that the
+    // walks from both ends find (ChebyshevCorridor). The fine layers cover only that corridor.
+    if (prune && settings.corridor) {
+      const CellGrid<3> corridor = ChebyshevCorridor(
+          layer_grid, start, end, (bracket.upper_bound - epsilon * euclidean) * (1.0 + 1e-9),
+          walk_subdivision, deadline, threads);
+      if (settings.debug)
+        settings.debug(fmt::format("L_inf corridor: {} of the ellipsoid's {} cells, box {}x{}x{}\n",
+                                   corridor.Count(), layer_cells, corridor.size()[0],
+                                   corridor.size()[1], corridor.size()[2]));
+      if (corridor.Count() < layer_cells) {
+        layer_grid = corridor;
+        layer_cells = layer_grid.Count();
+        in_corridor = true;
+        if (settings.euclidean_subdivision <= 0) fine = subdivision_for(4e8, 8);
+      }
+    }
+    // The fine layers, from the coarse sweep's best hop upwards: with the number of hops fixed,
+    // the bound grows with the hop length until one hop fewer reaches the end, where it drops;
+    // so climb in steps of 1.5 % while it grows, then halve the step past the drop.
+    const int budget = std::max(0, settings.euclidean_fine_hops);
+    double hop = best_hop, at_hop = -kInf, step = 1.015;
+    for (int k = 0; k < budget && Clock::now() < deadline; ++k) {
+      const double trial = k == 0 ? hop : hop * step;
+      const double value =
+          EuclideanPathBound(layer_grid, start, end, trial, fine, deadline, threads);
+      if (value > euclidean) euclidean = value, best_hop = trial, best_subdivision = fine;
+      offer();
+      report();
+      if (value >= at_hop) {
+        hop = trial, at_hop = value;
+      } else {
+        step = std::sqrt(step);
+      }
     }
   }
-  // The fine layers, from the coarse sweep's best hop upwards: with the number of hops fixed,
-  // the bound grows with the hop length until one hop fewer reaches the end, where it drops;
-  // so climb in steps of 1.5 % while it grows, then halve the step past the drop.
-  const int budget = std::max(0, settings.euclidean_fine_hops);
-  double hop = best_hop, at_hop = -kInf, step = 1.015;
-  for (int k = 0; k < budget && Clock::now() < deadline; ++k) {
-    const double trial = k == 0 ? hop : hop * step;
-    const double value = EuclideanPathBound(layer_grid, start, end, trial, fine, deadline, threads);
-    if (value > euclidean) euclidean = value, best_hop = trial, best_subdivision = fine;
-    offer();
-    report();
-    if (value >= at_hop) {
-      hop = trial, at_hop = value;
-    } else {
-      step = std::sqrt(step);
-    }
-  }
+  Tradeoff(geometry, settings, chebyshev, euclidean, deadline, threads, bracket, report);
 }
 
 }  // namespace

@@ -94,7 +94,8 @@ double BruteForceBound(const CellGrid<3>& grid, const Point& start, const Point&
         frontier.pop();
         if (walk[index(c)] == king_steps) continue;
         for (const auto& d : all)
-          if (walk[index(d)] < 0 && king(c, d)) walk[index(d)] = walk[index(c)] + 1, frontier.push(d);
+          if (walk[index(d)] < 0 && king(c, d))
+            walk[index(d)] = walk[index(c)] + 1, frontier.push(d);
       }
       bool any = false;
       for (const auto& d : all) {
@@ -391,6 +392,56 @@ TEST(GeodesicBound, TheCorridorHoldsEveryShortFeasiblePolyline) {
   EXPECT_EQ(ChebyshevCorridor(grid, start, end, kInf, 2, Never()).Count(), grid.Count());
 }
 
+// Every cell holding a point p with |p - start| + |p - end| <= length is kept, and a thin
+// ellipsoid keeps little more than the cells along its axis.
+TEST(GeodesicBound, TheEllipsoidHoldsEveryShortPathsPoints) {
+  const CellGrid<3> grid = BoxedGrid(20, {{8, 12, 8, 12, 0, 20}}, 0.5);
+  const Point start{1.3, 2.1, 1.7}, end{8.6, 7.9, 8.2};
+  double straight = 0.0;
+  for (int axis = 0; axis < 3; ++axis)
+    straight += (end[axis] - start[axis]) * (end[axis] - start[axis]);
+  straight = std::sqrt(straight);
+  Rng rng(11);
+  for (double extra : {0.01, 0.5, 3.0}) {
+    const double length = straight + extra;
+    const CellGrid<3> kept = EllipsoidCells(grid, start, end, length);
+    int inside = 0;
+    for (int trial = 0; trial < 200000; ++trial) {
+      // Points near the segment, most of them inside the ellipsoid.
+      const double t = rng.Uniform();
+      Point p;
+      double sum = 0.0, to_start = 0.0, to_end = 0.0;
+      for (int axis = 0; axis < 3; ++axis) {
+        p[axis] = start[axis] + t * (end[axis] - start[axis]) + rng.Uniform(-1.0, 1.0) * extra;
+        to_start += (p[axis] - start[axis]) * (p[axis] - start[axis]);
+        to_end += (p[axis] - end[axis]) * (p[axis] - end[axis]);
+      }
+      sum = std::sqrt(to_start) + std::sqrt(to_end);
+      if (sum > length) continue;
+      ++inside;
+      Point u;
+      for (int axis = 0; axis < 3; ++axis) u[axis] = kept.ToGrid(axis, p[axis]);
+      for (const auto& c : Holding(u, std::numeric_limits<int>::max())) {
+        bool in_box = true;
+        for (int axis = 0; axis < 3; ++axis) in_box = in_box && c[axis] < kept.size()[axis];
+        // A cell of the grid that holds p (a workspace cell) is in the crop.
+        Cell<3> source;
+        for (int axis = 0; axis < 3; ++axis)
+          source[axis] =
+              static_cast<int>(std::floor(grid.ToGrid(axis, kept.CellCentre(axis, c[axis]))));
+        if (!grid.Contains(source)) continue;
+        ASSERT_TRUE(in_box && kept.Contains(Cell<3>{c[0], c[1], c[2]}))
+            << "extra " << extra << ", point (" << p[0] << ", " << p[1] << ", " << p[2] << ")";
+      }
+    }
+    EXPECT_GE(inside, 1000) << "extra " << extra;
+    if (extra == 0.01) {
+      // The segment is about 12 long, 24 cells of side 0.5: a tube a cell or two wide.
+      EXPECT_LT(kept.Count(), 24 * 12) << kept.Count();
+    }
+  }
+}
+
 TEST(GeodesicBound, FreeSpaceGivesTheStraightLineWithinASubCell) {
   const CellGrid<3> grid = BoxedGrid(9, {});
   const Point start{0.7, 1.2, 4.0}, end{8.1, 5.5, 2.25};
@@ -409,7 +460,8 @@ TEST(GeodesicBound, AWallWithoutAGapIsInfinite) {
   EXPECT_EQ(ChebyshevPathBound(grid, start, end, 2, Never()), kInf);
   // No hop leaps over it, however long: the king walk of each hop goes round, and there is no
   // way round.
-  for (double hop : {1.5, 2.0, 5.0}) EXPECT_EQ(EuclideanPathBound(grid, start, end, hop, 1, Never()), kInf);
+  for (double hop : {1.5, 2.0, 5.0})
+    EXPECT_EQ(EuclideanPathBound(grid, start, end, hop, 1, Never()), kInf);
 }
 
 // Past the deadline the walks stop after their first layer, with the weaker bound that the

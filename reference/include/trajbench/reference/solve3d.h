@@ -30,9 +30,15 @@ struct Reference3dSettings {
   // memory (7 bytes a sub-cell) and time grow with the cube.
   int euclidean_fine_hops = 6;
   int euclidean_subdivision = 0;
-  // After the coarse sweep, the layers again over the L_inf corridor of a trajectory under the
-  // UB (geodesic3d.h's ChebyshevCorridor), then the fine climb there.
+  // The fine climb runs over the L_inf corridor of a trajectory under the UB (geodesic3d.h's
+  // ChebyshevCorridor).
   bool corridor = true;
+  // Then the trade-off between the two lengths: the L_2-lengths a trajectory under the UB can
+  // have, [L_2 bound, (UB - L_inf bound) / epsilon], cut into slices, each with the L_inf walk
+  // over the ellipsoid of its longest length: F >= walk + epsilon * (the slice's shortest
+  // length) on the slice. `tradeoff_walks` walks at most, each splitting the slice of the
+  // lowest bound (0: none).
+  int tradeoff_walks = 12;
   // Called once after the branch and bound, when it ran, with its last DP path (the boxes per
   // vertex, each hop's weight and the norm between the boxes' centres): what the LB is made
   // of. Empty: not called.
