@@ -36,6 +36,12 @@ constexpr int kKicks = 40;
 
 using Clock = CpuClock;  // the time limit is CPU time (clock.h)
 
+// `origin` with `suffix` (what polished it), unless it says so already: a start that was
+// polished before, by an earlier reference, is not described twice.
+std::string WithSuffix(const std::string& origin, const std::string& suffix) {
+  return origin.ends_with(suffix) ? origin : origin + suffix;
+}
+
 // Eq. (3)'s norm of a real-coordinate difference.
 double Norm(const Point& d, double epsilon) {
   double chebyshev = 0.0, squares = 0.0;
@@ -1022,7 +1028,7 @@ ReferenceBracket SolveReference3d(const GridTrajectoryProblem<3>& problem,
   std::vector<Polished> starts;
   for (const ReferenceStart& start : options.starts) {
     if (start.x.size() == static_cast<std::size_t>(3 * n) && problem.IsFeasible(start.x))
-      starts.push_back({start.x, scale, start.origin + ", pattern-search polished"});
+      starts.push_back({start.x, scale, WithSuffix(start.origin, ", pattern-search polished")});
   }
   const std::size_t known = starts.size();
   const std::string polish_method = dp_method + ", pattern search polish";
