@@ -27,6 +27,7 @@ add_executable(trajbench_tests
   algorithms/conformance_test.cc
   algorithms/external_test.cc
   algorithms/ga_test.cc
+  algorithms/grid_neighbours_test.cc
   algorithms/gwo_test.cc
   algorithms/nlopt_baselines_test.cc
   algorithms/ompl_planners_test.cc
@@ -69,6 +70,17 @@ target_link_libraries(trajbench_tests PRIVATE trajbench::harness trajbench::resu
 target_include_directories(trajbench_tests PRIVATE ${PROJECT_SOURCE_DIR}/results/src)
 # Tests of a library's private pieces include them by path: "algorithms/src/population.h".
 target_include_directories(trajbench_tests PRIVATE ${PROJECT_SOURCE_DIR})
+# The planners' grid neighbours are an OMPL structure: that test alone sees OMPL's headers.
+# (as system headers, as the planners library sees them: not "/usr/include" before the
+# compiler's own, which breaks #include_next).
+set(TRAJBENCH_OMPL_SYSTEM_INCLUDES "")
+foreach(dir IN LISTS OMPL_INCLUDE_DIRS)
+  if(NOT dir STREQUAL "/usr/include")
+    list(APPEND TRAJBENCH_OMPL_SYSTEM_INCLUDES "-isystem${dir}")
+  endif()
+endforeach()
+set_source_files_properties(algorithms/grid_neighbours_test.cc PROPERTIES
+                            COMPILE_OPTIONS "${TRAJBENCH_OMPL_SYSTEM_INCLUDES}")
 
 # The reference optima: the solver and the committed references, in a binary of
 # their own so that `ctest -R reference` runs them alone (they build the tasks' workspaces).

@@ -8,10 +8,12 @@
 #include <cmath>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "trajbench/algorithms/planning.h"
 #include "trajbench/algorithms/register.h"
+#include "trajbench/algorithms/restart.h"
 #include "trajbench/core/error.h"
 #include "trajbench/harness/registries.h"
 #include "trajbench/harness/runner.h"
@@ -137,6 +139,10 @@ TEST(OmplPlanners, RefuseOptionsOutOfRange) {
   EXPECT_THROW(registry.Create("ompl-fmtstar", {{"samples", 1}}), InputError);
   EXPECT_THROW(registry.Create("ompl-rrtconnect", {{"range", -1}}), InputError);
   EXPECT_THROW(registry.Create("ompl-prmstar", {{"batch", 0}}), InputError);
+  EXPECT_THROW(registry.Create("ompl-bitstar", {{"max_samples", -1}}), InputError);
+  EXPECT_THROW(registry.Create("ompl-lazyprmstar", {{"milestones", 1}}), InputError);
+  EXPECT_THROW(registry.Create("ompl-rrtstar", {{"neighbours", "kd"}}), InputError);
+  EXPECT_THROW(registry.Create("ompl-bitstar", {{"neighbours", "linear"}}), InputError);
 }
 
 // One trial of every planner on delta2d: within the budget, in the box, the best point's value
@@ -169,10 +175,10 @@ TEST(OmplPlanners, KeepTheBudgetInSegmentChecksAndRepeatBitForBit) {
     EXPECT_LE(one.evaluations, kBudget);
     EXPECT_LE(path->segment_checks, kBudget * per);
     EXPECT_GE(path->segment_checks / per, one.evaluations);
-    if (one.termination == Termination::kBudgetExhausted) {
-      // The planner stops with the final reduction's twentieth and one evaluation left.
-      EXPECT_GE(path->segment_checks, kBudget * per * 19 / 20 - per);
-    }
+    // Every planner works until the budget is used (those that end on their own start
+    // again): it stops with the final reduction's twentieth and one evaluation left.
+    EXPECT_EQ(one.termination, Termination::kBudgetExhausted);
+    EXPECT_GE(path->segment_checks, kBudget * per * 19 / 20 - per);
     EXPECT_TRUE(problem->bounds().Contains(one.best_point));
     EXPECT_EQ(one.best_value, problem->Evaluate(one.best_point));
     if (path->vertices > 0) {
@@ -196,6 +202,99 @@ TEST(OmplPlanners, KeepTheBudgetInSegmentChecksAndRepeatBitForBit) {
     }
     EXPECT_EQ(path_two, path);
     EXPECT_EQ(path_beside, path);
+  }
+}
+
+// The planners that end on their own (LazyPRM* at its roadmap size, FMT* after its search,
+// RRT-Connect at its first path, BIT* at max_samples) start again until the budget is used,
+// and their traces record the improvements of the later passes; bit for bit again.
+TEST(OmplPlanners, PlannersThatEndOnTheirOwnStartAgainUntilTheBudgetIsUsed) {
+  const auto problem = MakeProblem("delta2d");
+  const PlanningView* view = PlanningViewOf(*problem);
+  ASSERT_NE(view, nullptr);
+  AlgorithmRegistry registry("algorithm");
+  RegisterBuiltinAlgorithms(registry);
+  constexpr std::int64_t kBudget = 3000;
+  const std::int64_t per = view->free_vertices() + 1;
+  const std::vector<std::pair<std::string, nlohmann::json>> planners = {
+      {"ompl-lazyprmstar", {{"milestones", 200}}},
+      {"ompl-fmtstar", {{"samples", 100}}},
+      {"ompl-rrtconnect", nlohmann::json::object()},
+      {"ompl-bitstar", {{"max_samples", 300}}}};
+  for (const auto& [name, options] : planners) {
+    SCOPED_TRACE(name);
+    const auto run = [&](int threads, std::optional<PlannedPath>* path) {
+      const auto planner = registry.Create(name, options);
+      Rng rng(5);
+      RunResult result = planner->Run(*problem, {.budget = kBudget, .threads = threads}, rng);
+      *path = PlannedPathOf(*planner);
+      return result;
+    };
+    std::optional<PlannedPath> path, path_two;
+    const RunResult one = run(1, &path);
+    ASSERT_TRUE(path.has_value());
+    EXPECT_EQ(one.termination, Termination::kBudgetExhausted);
+    EXPECT_GE(path->segment_checks, kBudget * per * 19 / 20 - per);
+    EXPECT_GE(one.evaluations, kBudget * 9 / 10);
+    // The straight line, the first pass's path and at least one later improvement, each
+    // better than the one before; the last is the best point's value.
+    ASSERT_GE(one.trace.size(), 3u);
+    for (std::size_t i = 1; i < one.trace.size(); ++i) {
+      EXPECT_LT(one.trace[i].best_value, one.trace[i - 1].best_value);
+      EXPECT_GT(one.trace[i].evaluations, one.trace[i - 1].evaluations);
+    }
+    EXPECT_EQ(one.trace.back().best_value, one.best_value);
+    EXPECT_EQ(one.best_value, problem->Evaluate(one.best_point));
+    const RunResult two = run(2, &path_two);
+    EXPECT_EQ(two.best_point, one.best_point);
+    EXPECT_EQ(two.trace, one.trace);
+    EXPECT_EQ(path_two, path);
+  }
+}
+
+// Under a restart policy (a suite's, for an added algorithm) a planner, which spends its
+// budget, runs once: its path as found is the wrapper's.
+TEST(OmplPlanners, ARestartPolicyKeepsThePlannersPathAsFound) {
+  const auto problem = MakeProblem("delta2d");
+  AlgorithmRegistry registry("algorithm");
+  RegisterBuiltinAlgorithms(registry);
+  const auto wrapped = MakeRestarting(
+      [&](int, std::int64_t) { return registry.Create("ompl-rrtstar"); }, RestartOptions{});
+  const auto alone = registry.Create("ompl-rrtstar");
+  Rng rng_wrapped(9), rng_alone(9);
+  const RunResult a = wrapped->Run(*problem, {.budget = 400, .threads = 1}, rng_wrapped);
+  const RunResult b = alone->Run(*problem, {.budget = 400, .threads = 1}, rng_alone);
+  EXPECT_EQ(a.best_value, b.best_value);
+  EXPECT_EQ(RestartsOf(*wrapped), 0);
+  ASSERT_TRUE(PlannedPathOf(*wrapped).has_value());
+  EXPECT_EQ(PlannedPathOf(*wrapped), PlannedPathOf(*alone));
+}
+
+// The grid's nearest neighbours are exact: every planner that can choose gives the same
+// trial with the exhaustive search.
+TEST(OmplPlanners, GridAndExhaustiveNeighboursGiveTheSameTrial) {
+  const auto problem = MakeProblem("maze2d");
+  AlgorithmRegistry registry("algorithm");
+  RegisterBuiltinAlgorithms(registry);
+  for (const char* name :
+       {"ompl-rrtstar", "ompl-informed-rrtstar", "ompl-prmstar", "ompl-lazyprmstar",
+        "ompl-fmtstar", "ompl-rrtconnect"}) {
+    SCOPED_TRACE(name);
+    const auto run = [&](const std::string& neighbours, std::optional<PlannedPath>* path) {
+      const auto planner = registry.Create(name, {{"neighbours", neighbours}});
+      Rng rng(3);
+      RunResult result = planner->Run(*problem, {.budget = 400, .threads = 1}, rng);
+      *path = PlannedPathOf(*planner);
+      return result;
+    };
+    std::optional<PlannedPath> grid_path, linear_path;
+    const RunResult grid = run("grid", &grid_path);
+    const RunResult linear = run("linear", &linear_path);
+    EXPECT_EQ(grid.best_point, linear.best_point);
+    EXPECT_EQ(grid.trace, linear.trace);
+    EXPECT_EQ(grid_path, linear_path);
+    ASSERT_TRUE(grid_path.has_value());
+    EXPECT_GT(grid_path->vertices, 0);  // a path was found: the comparison says something
   }
 }
 

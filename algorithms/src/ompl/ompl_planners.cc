@@ -20,13 +20,18 @@
 //   from is reseeded with RNG::setLocalSeed from the trial's own Rng: the state samplers (the
 //   space's sampler allocator makes SeededSampler), the informed sampler (the objective makes
 //   SeededRejectionSampler on such a sampler), the planners' own RNG members (subclasses set
-//   rng_), and the path simplifier's. Nearest neighbours are searched exhaustively
-//   (NearestNeighborsLinear) where OMPL lets one choose: its default GNAT picks random pivots
-//   from a globally seeded RNG (its answers are exact all the same: BIT* keeps it). PRM* runs without its solution-checking thread (DrivenPrmStar):
-//   the thread's timing would decide which roadmap the solution comes from.
+//   rng_), and the path simplifier's. Nearest neighbours are searched on an exact grid over
+//   the box (grid_neighbours.h) where OMPL lets one choose: its default GNAT picks random
+//   pivots from a globally seeded RNG (its answers are exact all the same: BIT* keeps it).
+//   PRM* runs without its solution-checking thread (DrivenPrmStar): the thread's timing would
+//   decide which roadmap the solution comes from.
+// - A planner that ends on its own (LazyPRM* at its roadmap size, FMT* after its one search,
+//   RRT-Connect at its first path, BIT* with max_samples at that many samples) starts again,
+//   a new planner on fresh draws, until the budget is spent; the trial keeps the best path.
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <exception>
@@ -58,6 +63,7 @@
 #include <utility>
 #include <vector>
 
+#include "grid_neighbours.h"
 #include "trajbench/algorithms/ompl_planners.h"
 #include "trajbench/algorithms/planning.h"
 #include "trajbench/core/error.h"
@@ -211,12 +217,40 @@ class CountingMotionValidator final : public ob::MotionValidator {
   std::int64_t reserve_;
 };
 
+const double* StateValues(const ob::State* state) {
+  return state->as<ob::RealVectorStateSpace::StateType>()->values;
+}
+
+// The nearest-neighbour structure of a planner (the option `neighbours`): exact grid
+// neighbours over the space's box (grid_neighbours.h) for elements whose state `values`
+// gives, or the exhaustive search (`linear`), whose answers are the same but slower to get.
+template <typename T, typename Values>
+std::shared_ptr<ompl::NearestNeighbors<T>> MakeNeighbours(const ob::SpaceInformationPtr& si,
+                                                          bool linear, Values values) {
+  if (linear) return std::make_shared<ompl::NearestNeighborsLinear<T>>();
+  const auto& box = si->getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds();
+  return std::make_shared<detail::GridNeighbours<T>>(box.low, box.high, std::move(values));
+}
+
+// A tree planner with its generator seeded and grid neighbours for its tree(s).
 template <typename Base>
 class SeededPlanner final : public Base {
  public:
   template <typename... Args>
-  SeededPlanner(std::uint_fast32_t seed, Args&&... args) : Base(std::forward<Args>(args)...) {
+  SeededPlanner(std::uint_fast32_t seed, bool linear, const ob::SpaceInformationPtr& si,
+                Args&&... args)
+      : Base(si, std::forward<Args>(args)...) {
     this->rng_.setLocalSeed(seed);
+    const auto make = [&si, linear] {
+      return MakeNeighbours<typename Base::Motion*>(
+          si, linear, [](typename Base::Motion* const& m) { return StateValues(m->state); });
+    };
+    if constexpr (requires { this->tStart_; }) {
+      this->tStart_ = make();
+      this->tGoal_ = make();
+    } else {
+      this->nn_ = make();
+    }
   }
 };
 
@@ -229,13 +263,14 @@ class SeededSimplifier final : public og::PathSimplifier {
   }
 };
 
-// Exhaustive nearest neighbours for a roadmap planner, from its constructor (so protected
-// members are reachable). PRM::setNearestNeighbors and LazyPRM's leave the structure without
-// its distance function in OMPL 1.5 (setup sets it only for a structure it makes itself).
+// The neighbour structure of a roadmap planner, from its constructor (so protected members are
+// reachable). PRM::setNearestNeighbors and LazyPRM's leave the structure without its distance
+// function in OMPL 1.5 (setup sets it only for a structure it makes itself).
 template <typename Roadmap>
-void UseLinearRoadmapNeighbours(Roadmap& planner) {
+void UseRoadmapNeighbours(Roadmap& planner, const ob::SpaceInformationPtr& si, bool linear) {
   using Vertex = typename Roadmap::Vertex;
-  auto neighbours = std::make_shared<ompl::NearestNeighborsLinear<Vertex>>();
+  auto neighbours = MakeNeighbours<Vertex>(
+      si, linear, [&planner](const Vertex& v) { return StateValues(planner.StateOf(v)); });
   neighbours->setDistanceFunction(
       [&planner](const Vertex a, const Vertex b) { return planner.Distance(a, b); });
   planner.SetNeighbours(std::move(neighbours));
@@ -248,13 +283,15 @@ void UseLinearRoadmapNeighbours(Roadmap& planner) {
 // searches, which check no motion (PRM checks every edge as it adds it).
 class DrivenPrmStar final : public og::PRM {
  public:
-  DrivenPrmStar(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed, int batch)
+  DrivenPrmStar(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed, int batch,
+                bool linear)
       : og::PRM(si, true), batch_(batch) {
     rng_.setLocalSeed(seed);
-    UseLinearRoadmapNeighbours(*this);
+    UseRoadmapNeighbours(*this, si, linear);
   }
 
   double Distance(Vertex a, Vertex b) const { return distanceFunction(a, b); }
+  const ob::State* StateOf(Vertex v) const { return stateProperty_[v]; }
   void SetNeighbours(std::shared_ptr<ompl::NearestNeighbors<Vertex>> neighbours) {
     nn_ = std::move(neighbours);
   }
@@ -299,21 +336,24 @@ class DrivenPrmStar final : public og::PRM {
   int batch_;
 };
 
-// LazyPRM* with exhaustive nearest neighbours and a roadmap of at most `milestones` states:
+// LazyPRM* with its neighbour structure chosen and a roadmap of at most `milestones` states:
 // its samples are not checked (an edge is checked only once it lies on a candidate path), so
 // the budget in checks alone would let the roadmap, and the time per iteration, grow without
-// end once the best path's edges are all checked.
-class LinearLazyPrmStar final : public og::LazyPRMstar {
+// end once the best path's edges are all checked. A pass ends at that size and the trial
+// starts another on a fresh roadmap (OmplPlanner::Search); a pass's time grows with the square
+// of its roadmap (LazyPRM searches the whole roadmap after each milestone), hence 500.
+class RestartingLazyPrmStar final : public og::LazyPRMstar {
  public:
-  LinearLazyPrmStar(const ob::SpaceInformationPtr& si, int milestones)
+  RestartingLazyPrmStar(const ob::SpaceInformationPtr& si, int milestones, bool linear)
       : og::LazyPRMstar(si), milestones_(static_cast<unsigned long>(milestones)) {
-    UseLinearRoadmapNeighbours(*this);
+    UseRoadmapNeighbours(*this, si, linear);
   }
   ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
     return og::LazyPRMstar::solve(ob::PlannerTerminationCondition(
         [&ptc, this] { return ptc || milestoneCount() >= milestones_; }));
   }
   double Distance(Vertex a, Vertex b) const { return distanceFunction(a, b); }
+  const ob::State* StateOf(Vertex v) const { return stateProperty_[v]; }
   void SetNeighbours(std::shared_ptr<ompl::NearestNeighbors<Vertex>> neighbours) {
     nn_ = std::move(neighbours);
   }
@@ -322,17 +362,40 @@ class LinearLazyPrmStar final : public og::LazyPRMstar {
   unsigned long milestones_;
 };
 
-// FMT* with exhaustive nearest neighbours (FMT has no setter: setup keeps an nn_ set before).
-class LinearFmt final : public og::FMT {
+// FMT* with its neighbour structure chosen (FMT has no setter: setup keeps an nn_ set before).
+class ChosenNeighboursFmt final : public og::FMT {
  public:
-  explicit LinearFmt(const ob::SpaceInformationPtr& si) : og::FMT(si) {
-    nn_ = std::make_shared<ompl::NearestNeighborsLinear<Motion*>>();
+  ChosenNeighboursFmt(const ob::SpaceInformationPtr& si, bool linear) : og::FMT(si) {
+    nn_ = MakeNeighbours<Motion*>(
+        si, linear, [](Motion* const& m) { return StateValues(m->getState()); });
   }
 };
 
-// What a planner needs besides the space: its seed source and the objective.
+// BIT* whose pass ends once it has sampled `max_samples` states (0: never): its time and
+// memory grow with the samples it holds, which a large budget in checks makes many.
+class CappedBitStar final : public og::BITstar {
+ public:
+  CappedBitStar(const ob::SpaceInformationPtr& si, unsigned int samples_per_batch,
+                int max_samples)
+      : og::BITstar(si), samples_per_batch_(samples_per_batch), max_samples_(max_samples) {
+    setSamplesPerBatch(samples_per_batch);
+  }
+  ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+    if (max_samples_ == 0) return og::BITstar::solve(ptc);
+    return og::BITstar::solve(ob::PlannerTerminationCondition([&ptc, this] {
+      return ptc || static_cast<long long>(numBatches()) * samples_per_batch_ >= max_samples_;
+    }));
+  }
+
+ private:
+  long long samples_per_batch_;
+  long long max_samples_;
+};
+
+// What a planner needs besides the space: its seed source and the pass (0 for the first; a
+// planner that ends on its own is made again for each later pass).
 using MakePlanner =
-    std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, SeedSource&)>;
+    std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, SeedSource&, int pass)>;
 
 // 1 / kFinalReductionShare of a trial's checks is kept from the planner for the reduction of its
 // last path: the shortcuts its dynamic programme tests (a path the planner reports only at
@@ -468,8 +531,9 @@ class PlannerTrial {
 // One OMPL planner as a trajbench algorithm.
 class OmplPlanner final : public Algorithm, public PathPlanner {
  public:
-  OmplPlanner(std::string name, MakePlanner make, bool simplify)
-      : name_(std::move(name)), make_(std::move(make)), simplify_(simplify) {}
+  OmplPlanner(std::string name, MakePlanner make, bool simplify, bool restarts)
+      : name_(std::move(name)), make_(std::move(make)), simplify_(simplify),
+        restarts_(restarts) {}
 
   std::string_view name() const override { return name_; }
   void Validate(const Problem& problem) const override {
@@ -520,24 +584,32 @@ class OmplPlanner final : public Algorithm, public PathPlanner {
     const ob::PlannerTerminationCondition ptc([&trial, &evaluator] {
       return trial.exhausted() || trial.aborted() || evaluator.stop_requested();
     });
-    if (!ptc) {
-      ob::PlannerPtr planner = make_(si, seeds);
+    // A planner that ends on its own before the budget is spent starts again on fresh draws
+    // of the trial's seeds (a new planner object, the next pass's size from `passes_`) until
+    // the budget is used; the trial keeps the best path of all passes.
+    for (int pass = 0; !ptc; ++pass) {
+      const std::int64_t used_before = trial.budget().used();
+      problem->clearSolutionPaths();
+      ob::PlannerPtr planner = make_(si, seeds, pass);
       planner->setProblemDefinition(problem);
       planner->setup();
       planner->solve(ptc);
+      const bool last = !restarts_;
       if (problem->hasExactSolution()) {
         auto& path = static_cast<og::PathGeometric&>(*problem->getSolutionPath());
         const auto as_const = [](const std::vector<ob::State*>& states) {
           return std::vector<const ob::State*>(states.begin(), states.end());
         };
-        trial.Offer(as_const(path.getStates()), !simplify_);
+        trial.Offer(as_const(path.getStates()), last && !simplify_);
         if (simplify_ && !ptc) {
           og::PathGeometric simplified(path);
           SeededSimplifier simplifier(si, problem->getGoal(), objective, seeds.Next());
           simplifier.simplify(simplified, ptc);
-          trial.Offer(as_const(simplified.getStates()), true);
+          trial.Offer(as_const(simplified.getStates()), last);
         }
       }
+      // A pass that checked nothing would be repeated for ever.
+      if (last || trial.budget().used() == used_before) break;
     }
     planned_ = trial.planned();
     trial.Finish();
@@ -558,7 +630,20 @@ class OmplPlanner final : public Algorithm, public PathPlanner {
   std::string name_;
   MakePlanner make_;
   bool simplify_;
+  bool restarts_;  // the planner ends on its own: restart it until the budget is spent
   std::optional<PlannedPath> planned_;
+};
+
+// The nearest-neighbour structure: `grid` (an exact grid over the box, the default) or
+// `linear` (the exhaustive search, slower; the same answers up to ties of equal distance).
+struct NeighboursOption {
+  std::string neighbours = "grid";
+  void Bind(OptionList& list) {
+    list.Add("neighbours", &neighbours,
+             "nearest-neighbour search: grid (exact, over the box) or linear (exhaustive)",
+             Rule::OneOf({"grid", "linear"}));
+  }
+  bool Linear() const { return neighbours == "linear"; }
 };
 
 // A range of 0 is OMPL's automatic choice (SelfConfig: a fraction of the box's diagonal).
@@ -568,7 +653,7 @@ void BindRange(OptionList& list, double* range) {
            Rule::AtLeast(0));
 }
 
-struct RrtStarOptions {
+struct RrtStarOptions : NeighboursOption {
   double range = 0.0;          // 0: OMPL's automatic value
   double goal_bias = 0.05;     // OMPL's default
   double rewire_factor = 1.1;  // OMPL's default
@@ -580,7 +665,9 @@ struct RrtStarOptions {
              "multiplier of the rewiring radius or k (>= 1 keeps asymptotic optimality)",
              Rule::Between(1, 100));
     list.Add("k_nearest", &k_nearest, "rewire the k nearest states (false: a radius)");
+    NeighboursOption::Bind(list);
   }
+  bool Restarts() const { return false; }
 };
 
 struct BitStarOptions {
@@ -588,6 +675,7 @@ struct BitStarOptions {
   double rewire_factor = 1.1;   // OMPL's default
   bool k_nearest = true;        // OMPL's default
   bool pruning = true;          // OMPL's default
+  int max_samples = 0;          // 0: one pass over the whole budget
   void Bind(OptionList& list) {
     list.Add("samples_per_batch", &samples_per_batch, "states sampled per batch",
              Rule::Between(1, 1000000));
@@ -595,48 +683,64 @@ struct BitStarOptions {
              Rule::Between(1, 100));
     list.Add("k_nearest", &k_nearest, "connect the k nearest states (false: a radius)");
     list.Add("pruning", &pruning, "prune states that cannot improve the solution");
+    list.Add("max_samples", &max_samples,
+             "states sampled in one pass, after which a fresh pass starts (0: no limit)",
+             Rule::Between(0, 100000000));
   }
+  bool Restarts() const { return max_samples > 0; }
 };
 
-struct PrmStarOptions {
+struct PrmStarOptions : NeighboursOption {
   int batch = 32;  // milestones between searches of the roadmap: only the trace's resolution
   void Bind(OptionList& list) {
     list.Add("batch", &batch,
              "milestones added between two searches of the roadmap (the trace's resolution)",
              Rule::Between(1, 1000000));
+    NeighboursOption::Bind(list);
   }
+  bool Restarts() const { return false; }
 };
 
-struct LazyPrmStarOptions {
+struct LazyPrmStarOptions : NeighboursOption {
   double range = 0.0;
-  int milestones = 4000;  // the roadmap's size at which the planner ends (see LinearLazyPrmStar)
+  int milestones = 500;  // the roadmap size at which a pass ends (see RestartingLazyPrmStar)
   void Bind(OptionList& list) {
     BindRange(list, &range);
     list.Add("milestones", &milestones,
-             "roadmap states at which the planner ends (its samples cost no check)",
+             "roadmap states at which a pass ends and a fresh roadmap starts (its samples cost "
+             "no check)",
              Rule::Between(2, 1000000));
+    NeighboursOption::Bind(list);
   }
+  bool Restarts() const { return true; }
 };
 
-struct FmtStarOptions {
+struct FmtStarOptions : NeighboursOption {
   int samples = 1000;              // OMPL's default
   double radius_multiplier = 1.1;  // OMPL's default
   bool heuristics = false;         // OMPL's default
   void Bind(OptionList& list) {
-    list.Add("samples", &samples, "states sampled before the search", Rule::Between(2, 10000000));
+    list.Add("samples", &samples,
+             "states sampled before the first pass's search; each later pass samples twice the "
+             "previous",
+             Rule::Between(2, 10000000));
     list.Add("radius_multiplier", &radius_multiplier, "multiplier of the connection radius",
              Rule::Between(0.1, 100));
     list.Add("heuristics", &heuristics, "order the search by cost-to-come plus cost-to-go");
+    NeighboursOption::Bind(list);
   }
+  bool Restarts() const { return true; }
 };
 
-struct RrtConnectOptions {
+struct RrtConnectOptions : NeighboursOption {
   double range = 0.0;
   bool simplify = true;  // OMPL's PathSimplifier on the path found, within the budget
   void Bind(OptionList& list) {
     BindRange(list, &range);
     list.Add("simplify", &simplify, "simplify the path found (shortcuts, smoothing)");
+    NeighboursOption::Bind(list);
   }
+  bool Restarts() const { return true; }
 };
 
 template <typename Options, typename Make>
@@ -648,16 +752,11 @@ void Add(AlgorithmRegistry& registry, const std::string& name, std::string descr
         if constexpr (requires { options.simplify; }) simplify = options.simplify;
         return std::make_unique<OmplPlanner>(
             name,
-            [options, make](const ob::SpaceInformationPtr& si, SeedSource& seeds) {
-              return make(options, si, seeds);
+            [options, make](const ob::SpaceInformationPtr& si, SeedSource& seeds, int pass) {
+              return make(options, si, seeds, pass);
             },
-            simplify);
+            simplify, options.Restarts());
       }));
-}
-
-template <typename Planner>
-void UseLinearNeighbours(Planner& planner) {
-  planner.template setNearestNeighbors<ompl::NearestNeighborsLinear>();
 }
 
 }  // namespace
@@ -667,9 +766,8 @@ void RegisterOmplPlanners(AlgorithmRegistry& registry) {
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   Add<RrtStarOptions>(
       registry, "ompl-rrtstar", "OMPL RRT*: an asymptotically optimal tree planner (Karaman-Frazzoli)",
-      [](const RrtStarOptions& o, const ob::SpaceInformationPtr& si, SeedSource& seeds) {
-        auto planner = std::make_shared<SeededPlanner<og::RRTstar>>(seeds.Next(), si);
-        UseLinearNeighbours(*planner);
+      [](const RrtStarOptions& o, const ob::SpaceInformationPtr& si, SeedSource& seeds, int) {
+        auto planner = std::make_shared<SeededPlanner<og::RRTstar>>(seeds.Next(), o.Linear(), si);
         planner->setRange(o.range);
         planner->setGoalBias(o.goal_bias);
         planner->setRewireFactor(o.rewire_factor);
@@ -679,9 +777,9 @@ void RegisterOmplPlanners(AlgorithmRegistry& registry) {
   Add<RrtStarOptions>(
       registry, "ompl-informed-rrtstar",
       "OMPL Informed RRT*: RRT* sampling only where a better path can lie (Gammell et al.)",
-      [](const RrtStarOptions& o, const ob::SpaceInformationPtr& si, SeedSource& seeds) {
-        auto planner = std::make_shared<SeededPlanner<og::InformedRRTstar>>(seeds.Next(), si);
-        UseLinearNeighbours(*planner);
+      [](const RrtStarOptions& o, const ob::SpaceInformationPtr& si, SeedSource& seeds, int) {
+        auto planner = std::make_shared<SeededPlanner<og::InformedRRTstar>>(seeds.Next(), o.Linear(),
+                                                                           si);
         planner->setRange(o.range);
         planner->setGoalBias(o.goal_bias);
         planner->setRewireFactor(o.rewire_factor);
@@ -690,11 +788,12 @@ void RegisterOmplPlanners(AlgorithmRegistry& registry) {
       });
   Add<BitStarOptions>(
       registry, "ompl-bitstar", "OMPL BIT*: batch informed trees, a lazy ordered search (Gammell et al.)",
-      [](const BitStarOptions& o, const ob::SpaceInformationPtr& si, SeedSource&) {
+      [](const BitStarOptions& o, const ob::SpaceInformationPtr& si, SeedSource&, int) {
         // BIT*'s nearest neighbours stay OMPL's default, GNAT (libompl instantiates no other):
         // its pivots come from a process-wide seeded RNG, but its searches are exact, so their
         // answers do not depend on the pivots.
-        auto planner = std::make_shared<og::BITstar>(si);
+        auto planner = std::make_shared<CappedBitStar>(
+            si, static_cast<unsigned int>(o.samples_per_batch), o.max_samples);
         planner->setSamplesPerBatch(static_cast<unsigned int>(o.samples_per_batch));
         planner->setRewireFactor(o.rewire_factor);
         planner->setUseKNearest(o.k_nearest);
@@ -703,32 +802,34 @@ void RegisterOmplPlanners(AlgorithmRegistry& registry) {
       });
   Add<PrmStarOptions>(
       registry, "ompl-prmstar", "OMPL PRM*: a roadmap of the k* nearest connections (Karaman-Frazzoli)",
-      [](const PrmStarOptions& o, const ob::SpaceInformationPtr& si, SeedSource& seeds) {
-        auto planner = std::make_shared<DrivenPrmStar>(si, seeds.Next(), o.batch);
+      [](const PrmStarOptions& o, const ob::SpaceInformationPtr& si, SeedSource& seeds, int) {
+        auto planner = std::make_shared<DrivenPrmStar>(si, seeds.Next(), o.batch, o.Linear());
         return ob::PlannerPtr(planner);
       });
   Add<LazyPrmStarOptions>(
-      registry, "ompl-lazyprmstar", "OMPL LazyPRM*: PRM* checking edges only on candidate paths",
-      [](const LazyPrmStarOptions& o, const ob::SpaceInformationPtr& si, SeedSource&) {
-        auto planner = std::make_shared<LinearLazyPrmStar>(si, o.milestones);
+      registry, "ompl-lazyprmstar", "OMPL LazyPRM*: PRM* checking edges only on candidate paths, on a fresh roadmap each pass",
+      [](const LazyPrmStarOptions& o, const ob::SpaceInformationPtr& si, SeedSource&, int) {
+        auto planner = std::make_shared<RestartingLazyPrmStar>(si, o.milestones, o.Linear());
         planner->setRange(o.range);
         return ob::PlannerPtr(planner);
       });
   Add<FmtStarOptions>(
-      registry, "ompl-fmtstar", "OMPL FMT*: fast marching trees over a fixed sample set (Janson et al.)",
-      [](const FmtStarOptions& o, const ob::SpaceInformationPtr& si, SeedSource&) {
-        auto planner = std::make_shared<LinearFmt>(si);
-        planner->setNumSamples(static_cast<unsigned int>(o.samples));
+      registry, "ompl-fmtstar", "OMPL FMT*: fast marching trees over a sample set, drawn anew and twice as large each pass (Janson et al.)",
+      [](const FmtStarOptions& o, const ob::SpaceInformationPtr& si, SeedSource&, int pass) {
+        auto planner = std::make_shared<ChosenNeighboursFmt>(si, o.Linear());
+        // Pass p samples 2^p times the first pass's states (at most the option's maximum).
+        const double samples = std::ldexp(static_cast<double>(o.samples), std::min(pass, 30));
+        planner->setNumSamples(static_cast<unsigned int>(std::min(samples, 1e7)));
         planner->setRadiusMultiplier(o.radius_multiplier);
         planner->setHeuristics(o.heuristics);
         return ob::PlannerPtr(planner);
       });
   Add<RrtConnectOptions>(
       registry, "ompl-rrtconnect",
-      "OMPL RRT-Connect: two trees grown towards each other, the path then simplified",
-      [](const RrtConnectOptions& o, const ob::SpaceInformationPtr& si, SeedSource& seeds) {
-        auto planner = std::make_shared<SeededPlanner<og::RRTConnect>>(seeds.Next(), si, false);
-        UseLinearNeighbours(*planner);
+      "OMPL RRT-Connect: two trees grown towards each other, the path then simplified; again on fresh trees until the budget is used",
+      [](const RrtConnectOptions& o, const ob::SpaceInformationPtr& si, SeedSource& seeds, int) {
+        auto planner = std::make_shared<SeededPlanner<og::RRTConnect>>(seeds.Next(), o.Linear(), si,
+                                                                      false);
         planner->setRange(o.range);
         return ob::PlannerPtr(planner);
       });
