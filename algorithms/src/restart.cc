@@ -6,12 +6,16 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "trajbench/algorithms/planning.h"
 #include "trajbench/core/error.h"
 
 namespace trajbench {
 namespace {
 
-class Restarting final : public Algorithm {
+// A planner's path as found is the wrapped run's when it was not restarted (a planner spends
+// its whole budget, so it is not): the trial's record keeps both answers under a suite's
+// restart policy.
+class Restarting final : public Algorithm, public PathPlanner {
  public:
   Restarting(RestartFactory make, const RestartOptions& options)
       : make_(std::move(make)), options_(options), first_(make_(0, -1)) {
@@ -28,6 +32,10 @@ class Restarting final : public Algorithm {
   }
 
   int restarts() const { return restarts_; }
+  std::optional<PlannedPath> planned_path() const override {
+    if (restarts_ > 0) return std::nullopt;
+    return PlannedPathOf(*first_);
+  }
 
  protected:
   Termination Search(SearchContext& context) override {
