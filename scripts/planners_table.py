@@ -8,9 +8,9 @@ committed reference of the instance). A folder may be an archive (trials.jsonl.g
 usage: scripts/planners_table.py [--spec SPEC] FOLDER [FOLDER ...]
        scripts/planners_table.py --suite FOLDER [FOLDER ...]
        scripts/planners_table.py --speedup LINEAR_FOLDER GRID_FOLDER
-(--spec: rows in the order of that spec's algorithm labels; --suite: a summary per family of
-the suite's instances, then one row per instance with every algorithm's median gap and
-success rate; --speedup: per problem and algorithm of two runs that differ only in the planners' option
+(--spec: rows in the order of that spec's algorithm labels; --suite: a summary over the
+suite's instances, one per family, then one row per instance with every algorithm's median gap
+and success rate; --speedup: per problem and algorithm of two runs that differ only in the planners' option
 neighbours, linear and grid, the median wall time of a trial of each, their ratio, and
 whether the trials' values are the same)
 """
@@ -129,11 +129,26 @@ def suite_tables(folders):
     print(f"All {len(instances)} instances\n")
     print(header)
     print("\n".join(summary(instances)))
-    for name in families:
-        scope = [i for i in instances if family[i] == name]
-        print(f"\n{name} ({len(scope)} instances)\n")
-        print(header)
-        print("\n".join(summary(scope)))
+    print("\nPer family: median of the instances' median gaps (mean success rate)\n")
+    scopes = {name: [i for i in instances if family[i] == name] for name in families}
+    print("| algorithm | " + " | ".join(f"{name} ({len(scope)})" for name, scope in scopes.items())
+          + " |")
+    print("| --- |" + " --- |" * len(scopes))
+    for algorithm in algorithms:
+        row = []
+        for scope in scopes.values():
+            medians, rates = [], []
+            for instance in scope:
+                trials = cells.get((instance, algorithm))
+                ref = refs.get(instance)
+                if not trials or not ref:
+                    continue
+                g = gaps(trials, ref)
+                medians.append(statistics.median(g))
+                rates.append(sum(x <= SUCCESS for x in g) / len(g))
+            row.append(f"{statistics.median(medians):.1e} ({statistics.mean(rates):.0%})"
+                       if medians else "-")
+        print(f"| {algorithm} | " + " | ".join(row) + " |")
     print("\nPer instance: median gap (success rate)\n")
     print("| instance | " + " | ".join(algorithms) + " |")
     print("| --- |" + " --- |" * len(algorithms))
