@@ -348,6 +348,9 @@ class RestartingLazyPrmStar final : public og::LazyPRMstar {
       : og::LazyPRMstar(si), milestones_(static_cast<unsigned long>(milestones)) {
     UseRoadmapNeighbours(*this, si, linear);
   }
+  // OMPL 1.5's LazyPRM frees its roadmap's states in clear() but not when it is destroyed; a
+  // trial makes a roadmap per pass, so the states would otherwise pile up run after run.
+  ~RestartingLazyPrmStar() override { clear(); }
   ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
     return og::LazyPRMstar::solve(ob::PlannerTerminationCondition(
         [&ptc, this] { return ptc || milestoneCount() >= milestones_; }));
