@@ -769,11 +769,11 @@ void Tradeoff(const Geometry& geometry, const Reference3dSettings& settings, dou
   const Point end{problem.end()[0], problem.end()[1], problem.end()[2]};
   const double top = (ub - chebyshev) / epsilon;
   if (!(top > euclidean)) return;
-  // W(b): the walk over the ellipsoid of L_2-length b, at about 2e8 sub-cells.
+  // W(b): the walk over the ellipsoid of L_2-length b, at about 4e8 sub-cells (the fine walk's).
   const auto walk = [&](double b) {
     const CellGrid<3> cells = EllipsoidCells(geometry.grid(), start, end, b * (1.0 + 1e-9));
     const double box = static_cast<double>(cells.size()[0]) * cells.size()[1] * cells.size()[2];
-    const int subdivision = std::clamp(static_cast<int>(std::cbrt(2e8 / std::max(1.0, box))), 2, 8);
+    const int subdivision = std::clamp(static_cast<int>(std::cbrt(4e8 / std::max(1.0, box))), 2, 8);
     return std::max(chebyshev,
                     ChebyshevPathBound(cells, start, end, subdivision, deadline, threads));
   };
