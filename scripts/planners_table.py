@@ -96,18 +96,21 @@ def suite_tables(folders):
     instances = list(dict.fromkeys(key[0] for key in order))
     families = list(dict.fromkeys(family[i] for i in instances))
 
+    def scored(scope, algorithm):
+        """(trials, reference, gaps) of each instance of scope that has both."""
+        for instance in scope:
+            trials = cells.get((instance, algorithm))
+            ref = refs.get(instance)
+            if trials and ref:
+                yield trials, ref, gaps(trials, ref)
+
     def summary(scope):
         """Per algorithm: trials per cell, median of the cells' median gaps, mean success rate,
         instances solved (best trial within the tolerance), median path gap, median seconds."""
         rows = []
         for algorithm in algorithms:
             medians, rates, path_medians, seconds, counts, solved = [], [], [], [], set(), 0
-            for instance in scope:
-                trials = cells.get((instance, algorithm))
-                ref = refs.get(instance)
-                if not trials or not ref:
-                    continue
-                g = gaps(trials, ref)
+            for trials, ref, g in scored(scope, algorithm):
                 medians.append(statistics.median(g))
                 rates.append(sum(x <= SUCCESS for x in g) / len(g))
                 solved += min(g) <= SUCCESS
@@ -138,12 +141,7 @@ def suite_tables(folders):
         row = []
         for scope in scopes.values():
             medians, rates = [], []
-            for instance in scope:
-                trials = cells.get((instance, algorithm))
-                ref = refs.get(instance)
-                if not trials or not ref:
-                    continue
-                g = gaps(trials, ref)
+            for _, _, g in scored(scope, algorithm):
                 medians.append(statistics.median(g))
                 rates.append(sum(x <= SUCCESS for x in g) / len(g))
             row.append(f"{statistics.median(medians):.1e} ({statistics.mean(rates):.0%})"
