@@ -72,8 +72,8 @@ REFERENCE_FOLDERS = experiments/baselines/paper-quick experiments/archive/trajbe
 references: build
 	$(BUILD)/apps/trajbench reference delta2d --time-limit 120 --improve-from $(REFERENCE_FOLDERS) -o problems/references/delta2d.json
 	$(BUILD)/apps/trajbench reference maze2d --time-limit 120 --improve-from $(REFERENCE_FOLDERS) -o problems/references/maze2d.json
-	$(BUILD)/apps/trajbench reference delta3d --time-limit 600 --threads 1 --improve-from $(REFERENCE_FOLDERS) -o problems/references/delta3d.json
-	$(BUILD)/apps/trajbench reference maze3d --time-limit 600 --threads 1 --improve-from $(REFERENCE_FOLDERS) -o problems/references/maze3d.json
+	$(BUILD)/apps/trajbench reference delta3d --time-limit 580 --threads 1 --improve-from $(REFERENCE_FOLDERS) -o problems/references/delta3d.json
+	$(BUILD)/apps/trajbench reference maze3d --time-limit 580 --threads 1 --improve-from $(REFERENCE_FOLDERS) -o problems/references/maze3d.json
 	scripts/suite_references.sh $(BUILD) experiments/suites/trajbench-v1.json $(REFERENCE_FOLDERS)
 	cmake --build $(BUILD) -j $(JOBS)
 

@@ -3,7 +3,7 @@
 # suite file without "awaiting_reference" and with options of its own (the default instances'
 # references are problems/references/TASK.json) gets
 #   trajbench reference NAME --set OPTIONS [--improve-from FOLDER...] -o problems/references/SUITE/LABEL.json
-# (time limits in CPU seconds: 60 in 2D, 600 in 3D, one thread)
+# (time limits in CPU seconds: 60 in 2D, 580 in 3D, one thread)
 # and a line with its bracket and time. Rebuild afterwards: the references are built into the
 # problems library.
 # usage: scripts/suite_references.sh [BUILD_DIR] [SUITE_FILE] [FOLDER...]
@@ -29,9 +29,10 @@ for p in suite["problems"]:
         continue
     sets = [f"{k}=" + (",".join(str(x) for x in v) if isinstance(v, list) else str(v))
             for k, v in p["options"].items()]
-    # the 3D solver's time limit is 10 minutes of CPU, the 2D one's 60 s
+    # the 3D solver's time limit is 580 s of CPU (with the step in progress when it passes and
+    # reading the folders, the command stays within 10 minutes), the 2D one's 60 s
     # (docs/references.md)
-    limit = 600 if p["name"] in ("delta3d", "maze3d") else 60
+    limit = 580 if p["name"] in ("delta3d", "maze3d") else 60
     print(p["label"], p["name"], limit, ",".join(sets))
 PY
 exec 3<"${TMPDIR:-/tmp}/suite_references.$$"
