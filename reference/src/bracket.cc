@@ -11,4 +11,8 @@ double ReferenceBracket::relative_gap() const {
   return (upper_bound - lower_bound) / std::abs(upper_bound);
 }
 
+std::string PolishedOrigin(const std::string& origin, const std::string& how) {
+  return origin.ends_with(how) ? origin : origin + how;
+}
+
 }  // namespace trajbench

@@ -36,6 +36,25 @@ std::vector<std::array<int, 3>> CellsHolding(const Point& u, const std::array<in
 // Per axis, how far (index units) u lies outside the cell interval [c, c + 1].
 double Outside(double u, int c) { return std::max({0.0, c - u, u - (c + 1.0)}); }
 
+// The cells of `grid` with indices in [lo, hi] per axis for which keep(cell) holds, as a grid
+// of just that box (its offset moved, so coordinates keep their meaning); an empty box (hi <
+// lo) gives an empty grid.
+template <typename Keep>
+CellGrid<3> Crop(const CellGrid<3>& grid, const Cell<3>& lo, const Cell<3>& hi, const Keep& keep) {
+  Cell<3> size{};
+  Point offset;
+  for (int axis = 0; axis < 3; ++axis) {
+    size[axis] = std::max(0, hi[axis] - lo[axis] + 1);
+    offset[axis] = grid.offset()[axis] - lo[axis] * grid.resolution()[axis];
+  }
+  CellGrid<3> cropped(size, offset, grid.resolution());
+  for (int k = 0; k < size[2]; ++k)
+    for (int j = 0; j < size[1]; ++j)
+      for (int i = 0; i < size[0]; ++i)
+        if (keep(Cell<3>{lo[0] + i, lo[1] + j, lo[2] + k})) cropped.Set(Cell<3>{i, j, k});
+  return cropped;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Chebyshev: breadth-first king moves over bit sets.
 
@@ -502,45 +521,34 @@ CellGrid<3> EllipsoidCells(const CellGrid<3>& grid, const std::array<double, 3>&
                         static_cast<int>(std::floor(grid.ToGrid(axis, middle[axis] + extent))) + 1);
   }
   half_diagonal = std::sqrt(half_diagonal);
-  Cell<3> size{};
-  Point offset;
-  for (int axis = 0; axis < 3; ++axis) {
-    size[axis] = std::max(0, hi[axis] - lo[axis] + 1);
-    offset[axis] = grid.offset()[axis] - lo[axis] * grid.resolution()[axis];
-  }
-  CellGrid<3> cropped(size, offset, grid.resolution());
-  for (int k = 0; k < size[2]; ++k)
-    for (int j = 0; j < size[1]; ++j)
-      for (int i = 0; i < size[0]; ++i) {
-        const Cell<3> source{lo[0] + i, lo[1] + j, lo[2] + k};
-        if (!grid.Contains(source)) continue;
-        Point centre;
-        double to_start = 0.0, to_end = 0.0;
-        for (int axis = 0; axis < 3; ++axis) {
-          centre[axis] = grid.CellCentre(axis, source[axis]);
-          to_start += (centre[axis] - start[axis]) * (centre[axis] - start[axis]);
-          to_end += (centre[axis] - end[axis]) * (centre[axis] - end[axis]);
-        }
-        to_start = std::sqrt(to_start), to_end = std::sqrt(to_end);
-        // f(p) = |p - start| + |p - end| is convex, so over the cell f(p) >= f(c) + g (p - c)
-        // with g its gradient at the centre c: at least f(c) - sum_j |g_j| (half side j), which
-        // near the major axis (g small) is much closer to f's least value than f(c) minus the
-        // cell's diagonal (which bounds it too).
-        double least = to_start + to_end - 2.0 * half_diagonal;
-        if (to_start > 0.0 && to_end > 0.0) {
-          double slope = 0.0;
-          for (int axis = 0; axis < 3; ++axis) {
-            const double g =
-                (centre[axis] - start[axis]) / to_start + (centre[axis] - end[axis]) / to_end;
-            slope += std::abs(g) * 0.5 * grid.resolution()[axis];
-          }
-          least = std::max(least, to_start + to_end - slope);
-        } else {
-          least = -kInf;  // the cell holds the start or the end
-        }
-        if (least <= length) cropped.Set(Cell<3>{i, j, k});
+  return Crop(grid, lo, hi, [&](const Cell<3>& source) {
+    if (!grid.Contains(source)) return false;
+    Point centre;
+    double to_start = 0.0, to_end = 0.0;
+    for (int axis = 0; axis < 3; ++axis) {
+      centre[axis] = grid.CellCentre(axis, source[axis]);
+      to_start += (centre[axis] - start[axis]) * (centre[axis] - start[axis]);
+      to_end += (centre[axis] - end[axis]) * (centre[axis] - end[axis]);
+    }
+    to_start = std::sqrt(to_start), to_end = std::sqrt(to_end);
+    // f(p) = |p - start| + |p - end| is convex, so over the cell f(p) >= f(c) + g (p - c)
+    // with g its gradient at the centre c: at least f(c) - sum_j |g_j| (half side j), which
+    // near the major axis (g small) is much closer to f's least value than f(c) minus the
+    // cell's diagonal (which bounds it too).
+    double least = to_start + to_end - 2.0 * half_diagonal;
+    if (to_start > 0.0 && to_end > 0.0) {
+      double slope = 0.0;
+      for (int axis = 0; axis < 3; ++axis) {
+        const double g =
+            (centre[axis] - start[axis]) / to_start + (centre[axis] - end[axis]) / to_end;
+        slope += std::abs(g) * 0.5 * grid.resolution()[axis];
       }
-  return cropped;
+      least = std::max(least, to_start + to_end - slope);
+    } else {
+      least = -kInf;  // the cell holds the start or the end
+    }
+    return least <= length;
+  });
 }
 
 namespace {
@@ -617,37 +625,27 @@ CellGrid<3> ChebyshevCorridor(const CellGrid<3>& grid, const std::array<double, 
       !CellDepths(cells, grid, u_end, subdivision, most, deadline, threads, from_end))
     return grid;
   Cell<3> lo = grid.size(), hi{-1, -1, -1};
-  const auto kept = [&](int i, int j, int k) {
+  const auto kept = [&](const Cell<3>& c) {
     const std::size_t g =
-        (static_cast<std::size_t>(k) * grid.size()[1] + static_cast<std::size_t>(j)) *
+        (static_cast<std::size_t>(c[2]) * grid.size()[1] + static_cast<std::size_t>(c[1])) *
             grid.size()[0] +
-        static_cast<std::size_t>(i);
+        static_cast<std::size_t>(c[0]);
     return from_start[g] != kUnreached && from_end[g] != kUnreached &&
            static_cast<double>(from_start[g]) + from_end[g] <= limit;
   };
   for (int k = 0; k < grid.size()[2]; ++k)
     for (int j = 0; j < grid.size()[1]; ++j)
       for (int i = 0; i < grid.size()[0]; ++i)
-        if (kept(i, j, k)) {
+        if (kept(Cell<3>{i, j, k})) {
           const Cell<3> c{i, j, k};
           for (int axis = 0; axis < 3; ++axis) {
             lo[axis] = std::min(lo[axis], c[axis]);
             hi[axis] = std::max(hi[axis], c[axis]);
           }
         }
-  Cell<3> size{};
-  Point offset;
-  for (int axis = 0; axis < 3; ++axis) {
-    if (hi[axis] < lo[axis]) lo[axis] = hi[axis] = 0;  // nothing kept: an empty grid
-    size[axis] = hi[axis] - lo[axis] + 1;
-    offset[axis] = grid.offset()[axis] - lo[axis] * grid.resolution()[axis];
-  }
-  CellGrid<3> cropped(size, offset, grid.resolution());
-  for (int k = 0; k < size[2]; ++k)
-    for (int j = 0; j < size[1]; ++j)
-      for (int i = 0; i < size[0]; ++i)
-        if (kept(lo[0] + i, lo[1] + j, lo[2] + k)) cropped.Set(Cell<3>{i, j, k});
-  return cropped;
+  for (int axis = 0; axis < 3; ++axis)
+    if (hi[axis] < lo[axis]) lo[axis] = hi[axis] = 0;  // nothing kept: one cell, not kept
+  return Crop(grid, lo, hi, kept);
 }
 
 }  // namespace trajbench

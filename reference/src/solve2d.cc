@@ -692,10 +692,7 @@ ReferenceBracket SolveReference2d(const GridTrajectoryProblem<2>& problem,
   // The known starts (trials' best points, say): polished from a quarter of a cell.
   for (const ReferenceStart& known : options.starts) {
     if (known.x.size() == static_cast<std::size_t>(2 * n) && problem.IsFeasible(known.x))
-      offer(known.x, 0.25,
-            known.origin.ends_with(", compass-polished on F'")
-                ? known.origin
-                : known.origin + ", compass-polished on F'");
+      offer(known.x, 0.25, PolishedOrigin(known.origin, ", compass-polished on F'"));
   }
   // Where the shortest path has too many bends, every choice of n of them (pulled off their
   // corners) is a start for the polish: the best n-vertex paths bend near the obstacle.

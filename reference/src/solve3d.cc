@@ -36,12 +36,6 @@ constexpr int kKicks = 40;
 
 using Clock = CpuClock;  // the time limit is CPU time (clock.h)
 
-// `origin` with `suffix` (what polished it), unless it says so already: a start that was
-// polished before, by an earlier reference, is not described twice.
-std::string WithSuffix(const std::string& origin, const std::string& suffix) {
-  return origin.ends_with(suffix) ? origin : origin + suffix;
-}
-
 // Eq. (3)'s norm of a real-coordinate difference.
 double Norm(const Point& d, double epsilon) {
   double chebyshev = 0.0, squares = 0.0;
@@ -756,17 +750,14 @@ class BoxBranchAndBound {
 // these over the slices (or the UB, if that is lower). The slice of the lowest bound is split in
 // two, a walk each, until the walks or the time run out. Raises bracket.lower_bound when higher.
 template <typename Report>
-void Tradeoff(const Geometry& geometry, const Reference3dSettings& settings, double chebyshev,
-              double euclidean, Clock::time_point deadline, int threads, ReferenceBracket& bracket,
-              const Report& report) {
+void Tradeoff(const Geometry& geometry, const Reference3dSettings& settings, const Point& start,
+              const Point& end, double chebyshev, double euclidean, Clock::time_point deadline,
+              int threads, ReferenceBracket& bracket, const Report& report) {
   const double epsilon = geometry.epsilon();
   const double ub = bracket.upper_bound;
   if (settings.tradeoff_walks <= 0 || !std::isfinite(ub) || !(epsilon > 0.0) ||
       !std::isfinite(chebyshev) || !std::isfinite(euclidean))
     return;
-  const auto& problem = geometry.problem();
-  const Point start{problem.start()[0], problem.start()[1], problem.start()[2]};
-  const Point end{problem.end()[0], problem.end()[1], problem.end()[2]};
   const double top = (ub - chebyshev) / epsilon;
   if (!(top > euclidean)) return;
   // W(b): the walk over the ellipsoid of L_2-length b, at about 4e8 sub-cells (the fine walk's).
@@ -954,7 +945,8 @@ void GeodesicBound(const Geometry& geometry, const Reference3dSettings& settings
       }
     }
   }
-  Tradeoff(geometry, settings, chebyshev, euclidean, deadline, threads, bracket, report);
+  Tradeoff(geometry, settings, start, end, chebyshev, euclidean, deadline, threads, bracket,
+           report);
 }
 
 }  // namespace
@@ -1028,7 +1020,7 @@ ReferenceBracket SolveReference3d(const GridTrajectoryProblem<3>& problem,
   std::vector<Polished> starts;
   for (const ReferenceStart& start : options.starts) {
     if (start.x.size() == static_cast<std::size_t>(3 * n) && problem.IsFeasible(start.x))
-      starts.push_back({start.x, scale, WithSuffix(start.origin, ", pattern-search polished")});
+      starts.push_back({start.x, scale, PolishedOrigin(start.origin, ", pattern-search polished")});
   }
   const std::size_t known = starts.size();
   const std::string polish_method = dp_method + ", pattern search polish";

@@ -34,9 +34,14 @@ struct ReferenceStart {
   std::string origin;     // one line for upper_method, e.g. "trial 3 of de in DIR"
 };
 
+// A start's origin followed by what polished it (`how`, e.g. ", pattern-search polished"),
+// unless it ends so already: a start polished by an earlier reference is not described twice.
+std::string PolishedOrigin(const std::string& origin, const std::string& how);
+
 struct ReferenceOptions {
-  double time_limit_seconds = 600.0;  // CPU time (clock.h); past it the bounds so far, not certified
-  int threads = 2;                    // OpenMP threads the solver may use
+  // CPU time (clock.h); past it the bounds so far, not certified.
+  double time_limit_seconds = 600.0;
+  int threads = 2;  // OpenMP threads the solver may use
   // Called now and then with the bounds so far (for a progress line); may be empty.
   std::function<void(const ReferenceBracket&)> progress;
   // Trajectories to start the UB from: each is re-evaluated by the task (an infeasible one is
